@@ -1,0 +1,2 @@
+//! The `softgl` command (owner: cli).
+fn main() {}

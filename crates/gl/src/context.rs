@@ -1,0 +1,114 @@
+//! The GL context: the state machine's single entry point, `Context::execute`.
+//!
+//! A context owns all GL state (spec chapter 6), the display lists, the texture/buffer/query
+//! objects, the vertex stage (glBegin/glEnd batching) and the renderer (binned tile rasterizer).
+//! It draws into the framebuffer bound with [`Context::make_current`], which belongs to the window
+//! system binding (GLX drawable, OSMesa buffer, or an offscreen `Framebuffer`).
+
+use crate::command::Command;
+use crate::error::GlError;
+use crate::framebuffer::SharedFramebuffer;
+use crate::lists::Lists;
+use crate::objects::Objects;
+use crate::raster::Renderer;
+use crate::state::State;
+use crate::texture::Textures;
+use crate::types::Reply;
+use crate::vertex::VertexStage;
+
+pub struct Context {
+    pub(crate) state: State,
+    pub(crate) vertex: VertexStage,
+    pub(crate) lists: Lists,
+    pub(crate) renderer: Renderer,
+    pub(crate) textures: Textures,
+    pub(crate) objects: Objects,
+    pub(crate) fb: Option<SharedFramebuffer>,
+    /// The error flag (spec 2.5): the first error recorded since the last glGetError.
+    pub(crate) error: Option<GlError>,
+    /// Set whenever a command may have changed state that rendering reads; the renderer
+    /// rebuilds its state snapshot lazily when it is set.
+    pub(crate) render_state_dirty: bool,
+    /// Whether a framebuffer has ever been bound (spec 2.11.1: the viewport and scissor are set
+    /// to the window size the first time a context is made current).
+    pub(crate) ever_bound: bool,
+}
+
+impl Default for Context {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Context {
+    pub fn new() -> Self {
+        Context {
+            state: State::default(),
+            vertex: VertexStage::default(),
+            lists: Lists::default(),
+            renderer: Renderer::default(),
+            textures: Textures::default(),
+            objects: Objects::default(),
+            fb: None,
+            error: None,
+            render_state_dirty: true,
+            ever_bound: false,
+        }
+    }
+
+    /// Executes one command: compiles it into the display list being defined (spec 5.4), or
+    /// checks the Begin/End rule (spec 2.6.3) and runs it.
+    pub fn execute(&mut self, cmd: Command) -> Reply {
+        if self.lists.is_compiling() && cmd.is_compiled() {
+            return self.compile(cmd);
+        }
+        self.execute_now(cmd)
+    }
+
+    /// Executes a command without looking at display-list compilation (used by glCallList too).
+    pub(crate) fn execute_now(&mut self, cmd: Command) -> Reply {
+        if self.vertex.in_begin_end() && !cmd.allowed_in_begin_end() {
+            self.set_error(GlError::InvalidOperation);
+            return Reply::None;
+        }
+        if !cmd.allowed_in_begin_end() {
+            self.render_state_dirty = true;
+        }
+        self.dispatch(cmd)
+    }
+
+    /// Records `err` unless an earlier error is still pending (spec 2.5).
+    pub fn set_error(&mut self, err: GlError) {
+        if self.error.is_none() {
+            self.error = Some(err);
+        }
+    }
+
+    /// Binds the framebuffer that rendering goes to (None: no drawable). The first time a
+    /// framebuffer is bound, viewport and scissor box are set to its size (spec 2.11.1, 4.1.2).
+    pub fn make_current(&mut self, fb: Option<SharedFramebuffer>) {
+        self.finish();
+        if let Some(f) = &fb {
+            if !self.ever_bound {
+                let (w, h) = {
+                    let g = f.lock().unwrap_or_else(|e| e.into_inner());
+                    (g.width(), g.height())
+                };
+                self.state.set_window_size(w as i32, h as i32);
+                self.ever_bound = true;
+            }
+        }
+        self.fb = fb;
+        self.render_state_dirty = true;
+    }
+
+    /// The bound framebuffer, if any.
+    pub fn framebuffer(&self) -> Option<&SharedFramebuffer> {
+        self.fb.as_ref()
+    }
+
+    /// Completes all rendering into the bound framebuffer (what glFinish does).
+    pub fn finish(&mut self) {
+        self.cmd_finish();
+    }
+}

@@ -1,0 +1,3 @@
+//! Evaluators (spec 5.1). Owner: eval.
+
+mod cmds;

@@ -1,0 +1,27 @@
+//! softgl's GL server: a complete OpenGL 1.5 state machine and renderer in safe Rust.
+//!
+//! Every GL call is a [`Command`] executed by [`Context::execute`]; see `docs/ARCHITECTURE.md`.
+#![forbid(unsafe_code)]
+
+pub mod command;
+pub mod context;
+mod dispatch;
+pub mod enums;
+pub mod error;
+pub mod types;
+
+pub mod eval;
+pub mod framebuffer;
+pub mod lists;
+pub mod objects;
+pub mod pixel;
+pub mod raster;
+pub mod state;
+pub mod texture;
+pub mod vertex;
+
+pub use command::Command;
+pub use context::Context;
+pub use error::GlError;
+pub use framebuffer::{Framebuffer, FramebufferConfig, SharedFramebuffer};
+pub use types::{ArrayKind, ClientArrays, Indices, Params, Reply};
