@@ -513,7 +513,9 @@ pub enum Command {
     GetPixelMap {
         map: u32,
     },
-    GetPolygonStipple,
+    GetPolygonStipple {
+        dest: Vec<u8>,
+    },
     GetPointerv {
         pname: u32,
     },
@@ -560,6 +562,7 @@ pub enum Command {
         h: i32,
         format: u32,
         ty: u32,
+        dest: Vec<u8>,
     },
     TexParameter {
         target: u32,
@@ -668,6 +671,7 @@ pub enum Command {
         level: i32,
         format: u32,
         ty: u32,
+        dest: Vec<u8>,
     },
     GetCompressedTexImage {
         target: u32,
@@ -808,7 +812,7 @@ impl Command {
                 | Command::GetTexEnv { .. }
                 | Command::GetTexGen { .. }
                 | Command::GetPixelMap { .. }
-                | Command::GetPolygonStipple
+                | Command::GetPolygonStipple { .. }
                 | Command::GetPointerv { .. }
                 | Command::GetMap { .. }
                 | Command::Flush
@@ -862,7 +866,7 @@ impl Command {
                 | Command::GetTexEnv { .. }
                 | Command::GetTexGen { .. }
                 | Command::GetPixelMap { .. }
-                | Command::GetPolygonStipple
+                | Command::GetPolygonStipple { .. }
                 | Command::GetPointerv { .. }
                 | Command::GetMap { .. }
                 | Command::ReadPixels { .. }
@@ -1024,7 +1028,7 @@ impl Command {
             Command::GetTexEnv { .. } => "GetTexEnv",
             Command::GetTexGen { .. } => "GetTexGen",
             Command::GetPixelMap { .. } => "GetPixelMap",
-            Command::GetPolygonStipple => "GetPolygonStipple",
+            Command::GetPolygonStipple { .. } => "GetPolygonStipple",
             Command::GetPointerv { .. } => "GetPointerv",
             Command::GetMap { .. } => "GetMap",
             Command::Clear { .. } => "Clear",

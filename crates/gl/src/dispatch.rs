@@ -592,7 +592,7 @@ impl Context {
             Command::GetTexEnv { target, pname } => self.cmd_get_tex_env(target, pname),
             Command::GetTexGen { coord, pname } => self.cmd_get_tex_gen(coord, pname),
             Command::GetPixelMap { map } => self.cmd_get_pixel_map(map),
-            Command::GetPolygonStipple => self.cmd_get_polygon_stipple(),
+            Command::GetPolygonStipple { dest } => self.cmd_get_polygon_stipple(dest),
             Command::GetPointerv { pname } => self.cmd_get_pointerv(pname),
             Command::GetMap { target, query } => self.cmd_get_map(target, query),
             Command::Clear { mask } => {
@@ -644,7 +644,8 @@ impl Context {
                 h,
                 format,
                 ty,
-            } => self.cmd_read_pixels(x, y, w, h, format, ty),
+                dest,
+            } => self.cmd_read_pixels(x, y, w, h, format, ty, dest),
             Command::TexParameter {
                 target,
                 pname,
@@ -779,7 +780,8 @@ impl Context {
                 level,
                 format,
                 ty,
-            } => self.cmd_get_tex_image(target, level, format, ty),
+                dest,
+            } => self.cmd_get_tex_image(target, level, format, ty, dest),
             Command::GetCompressedTexImage { target, level } => {
                 self.cmd_get_compressed_tex_image(target, level)
             }

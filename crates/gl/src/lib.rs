@@ -3,6 +3,7 @@
 //! Every GL call is a [`Command`] executed by [`Context::execute`]; see `docs/ARCHITECTURE.md`.
 #![forbid(unsafe_code)]
 
+pub mod client;
 pub mod command;
 pub mod context;
 mod dispatch;

@@ -41,8 +41,9 @@ impl Context {
         h: i32,
         format: u32,
         ty: u32,
+        dest: Vec<u8>,
     ) -> Reply {
-        let _ = (x, y, w, h, format, ty);
+        let _ = (x, y, w, h, format, ty, dest);
         // TODO(owner: pixel)
         Reply::None
     }

@@ -392,7 +392,8 @@ impl Context {
         // TODO(owner: state)
         Reply::None
     }
-    pub(crate) fn cmd_get_polygon_stipple(&mut self) -> Reply {
+    pub(crate) fn cmd_get_polygon_stipple(&mut self, dest: Vec<u8>) -> Reply {
+        let _ = (dest,);
         // TODO(owner: state)
         Reply::None
     }

@@ -160,8 +160,9 @@ impl Context {
         level: i32,
         format: u32,
         ty: u32,
+        dest: Vec<u8>,
     ) -> Reply {
-        let _ = (target, level, format, ty);
+        let _ = (target, level, format, ty, dest);
         // TODO(owner: texture)
         Reply::None
     }

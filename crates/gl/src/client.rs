@@ -1,0 +1,43 @@
+//! What the C ABI asks of the server before it builds a command: how many bytes of client
+//! memory a command will read, and where the enabled client-side arrays are. Pure queries.
+
+use crate::context::Context;
+use crate::types::ArrayKind;
+
+/// Layout of one enabled vertex array that lives in client memory (no buffer object bound).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ClientArrayInfo {
+    pub kind: ArrayKind,
+    /// The address the application gave to gl*Pointer.
+    pub ptr: usize,
+    /// Bytes between consecutive elements (the effective stride).
+    pub stride: usize,
+    /// Bytes of one element (size * sizeof(type)).
+    pub element_size: usize,
+}
+
+impl Context {
+    /// The enabled client-side arrays that draw calls must copy from client memory.
+    /// (owner: state)
+    pub fn client_arrays(&self) -> Vec<ClientArrayInfo> {
+        Vec::new()
+    }
+
+    /// Bytes of client memory that an image of w*h*d pixels of `format`/`ty` occupies under the
+    /// current unpack state (spec 3.6.4), or None when format/type are invalid (the command
+    /// then reports the error). Bitmaps use format GL_COLOR_INDEX, type GL_BITMAP. (owner: pixel)
+    pub fn unpack_image_size(&self, w: i32, h: i32, d: i32, format: u32, ty: u32) -> Option<usize> {
+        let _ = (w, h, d, format, ty);
+        None
+    }
+
+    /// Bytes of client memory that glReadPixels/glGetTexImage/glGetPolygonStipple write for
+    /// w*h*d pixels under the current pack state, or None when format/type are invalid. The C
+    /// ABI copies that much of the destination into the command's `dest` (so bytes the pack
+    /// state skips keep their values), the server writes the pixels into it and returns it as
+    /// `Reply::Bytes`, and the C ABI copies it back. (owner: pixel)
+    pub fn pack_image_size(&self, w: i32, h: i32, d: i32, format: u32, ty: u32) -> Option<usize> {
+        let _ = (w, h, d, format, ty);
+        None
+    }
+}
