@@ -1,4 +1,15 @@
 //! Pixel rectangles: pixel store, transfer and maps, DrawPixels, ReadPixels, CopyPixels,
 //! Bitmap (spec 3.6-3.7, 4.3). Owner: pixel.
+//!
+//! The storage and transfer state itself lives in `State` (`pack`, `unpack`, `pixel_transfer`,
+//! `pixel_maps`, owner: state); the types and their setters are defined here so that every
+//! command that moves pixels (including texture images) shares one implementation.
 
 mod cmds;
+pub mod format;
+pub mod store;
+pub mod transfer;
+
+pub use format::{PixelDesc, PixelFormat, PixelType};
+pub use store::{Layout, PixelStoreModes};
+pub use transfer::{PixelMaps, PixelTransferModes};

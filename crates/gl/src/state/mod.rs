@@ -4,7 +4,16 @@
 mod cmds;
 
 #[derive(Clone, Debug, Default)]
-pub struct State {}
+pub struct State {
+    /// glPixelStore PACK_* modes (spec 4.3.2, table 4.4). Added by pixel; type in `pixel`.
+    pub(crate) pack: crate::pixel::PixelStoreModes,
+    /// glPixelStore UNPACK_* modes (spec 3.6.1, table 3.1). Added by pixel.
+    pub(crate) unpack: crate::pixel::PixelStoreModes,
+    /// glPixelTransfer state (spec 3.6.3, table 3.2). Added by pixel.
+    pub(crate) pixel_transfer: crate::pixel::PixelTransferModes,
+    /// glPixelMap tables (spec 3.6.3, table 3.3). Added by pixel.
+    pub(crate) pixel_maps: crate::pixel::PixelMaps,
+}
 
 impl State {
     /// Sets viewport and scissor box to the window size (first make-current).
