@@ -90,11 +90,12 @@ impl Context {
         self.finish();
         if let Some(f) = &fb {
             if !self.ever_bound {
-                let (w, h) = {
+                let (w, h, double) = {
                     let g = f.lock().unwrap_or_else(|e| e.into_inner());
-                    (g.width(), g.height())
+                    (g.width(), g.height(), g.config().double_buffered)
                 };
                 self.state.set_window_size(w as i32, h as i32);
+                self.state.set_default_buffers(double);
                 self.ever_bound = true;
             }
         }
