@@ -6,10 +6,15 @@
 //! command that moves pixels (including texture images) shares one implementation.
 
 mod cmds;
+#[cfg(test)]
+mod codec_tests;
 pub mod format;
+pub mod pack;
 pub mod store;
 pub mod transfer;
+pub mod unpack;
 
 pub use format::{PixelDesc, PixelFormat, PixelType};
 pub use store::{Layout, PixelStoreModes};
 pub use transfer::{PixelMaps, PixelTransferModes};
+pub use unpack::Groups;
