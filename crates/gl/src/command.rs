@@ -713,6 +713,13 @@ pub enum Command {
     UnmapBuffer {
         target: u32,
     },
+    /// Not a GL command: the C ABI sends it just before UnmapBuffer with the contents of its
+    /// mapped copy (when the map's access allowed writing); it replaces the contents of the
+    /// buffer mapped on `target` (INVALID_OPERATION if none is mapped). Added by pixel.
+    WriteMappedBuffer {
+        target: u32,
+        data: Vec<u8>,
+    },
     GetBufferParameter {
         target: u32,
         pname: u32,
@@ -835,6 +842,7 @@ impl Command {
                 | Command::GetBufferSubData { .. }
                 | Command::MapBuffer { .. }
                 | Command::UnmapBuffer { .. }
+                | Command::WriteMappedBuffer { .. }
                 | Command::GetBufferParameter { .. }
                 | Command::GetBufferPointer { .. }
                 | Command::GenQueries { .. }
@@ -1065,6 +1073,7 @@ impl Command {
             Command::GetBufferSubData { .. } => "GetBufferSubData",
             Command::MapBuffer { .. } => "MapBuffer",
             Command::UnmapBuffer { .. } => "UnmapBuffer",
+            Command::WriteMappedBuffer { .. } => "WriteMappedBuffer",
             Command::GetBufferParameter { .. } => "GetBufferParameter",
             Command::GetBufferPointer { .. } => "GetBufferPointer",
             Command::GenQueries { .. } => "GenQueries",

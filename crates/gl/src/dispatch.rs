@@ -819,6 +819,10 @@ impl Context {
             } => self.cmd_get_buffer_sub_data(target, offset, size),
             Command::MapBuffer { target, access } => self.cmd_map_buffer(target, access),
             Command::UnmapBuffer { target } => self.cmd_unmap_buffer(target),
+            Command::WriteMappedBuffer { target, data } => {
+                self.cmd_write_mapped_buffer(target, data);
+                Reply::None
+            }
             Command::GetBufferParameter { target, pname } => {
                 self.cmd_get_buffer_parameter(target, pname)
             }

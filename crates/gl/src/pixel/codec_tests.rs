@@ -1,4 +1,5 @@
 //! Unpack/pack of formats x types against hand-computed bytes (spec 3.6.4, 4.3.2).
+#![allow(clippy::unusual_byte_groupings)] // literals grouped by packed bitfield
 
 use super::format::PixelDesc;
 use super::pack::pack;

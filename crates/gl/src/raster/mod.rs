@@ -49,9 +49,19 @@ pub struct Fragment {
 pub struct RenderState {}
 
 #[derive(Debug, Default)]
-pub struct Renderer {}
+pub struct Renderer {
+    /// Samples that passed the depth test since the renderer was created (spec 4.1.7; 1 per
+    /// fragment without multisampling). Added by pixel for occlusion queries: the fragment
+    /// stage adds to it as tiles are drawn (owner: raster).
+    pub(crate) samples_passed: u64,
+}
 
 impl Renderer {
+    /// The samples-passed count (see the field); complete after `Context::flush_rendering`.
+    pub(crate) fn samples_passed(&self) -> u64 {
+        self.samples_passed
+    }
+
     /// Bins a filled triangle (counter-clockwise or not: facing was decided by the vertex stage).
     pub(crate) fn triangle(
         &mut self,
