@@ -9,6 +9,7 @@ pub mod context;
 mod dispatch;
 pub mod enums;
 pub mod error;
+pub mod offscreen;
 pub mod types;
 
 pub mod eval;

@@ -1,0 +1,17 @@
+//! softgl's image tests: the C scenes of `tests/scenes` rendered through softgl's libOSMesa are
+//! compared with the references Mesa (llvmpipe) rendered from the same sources
+//! (`tests/refs/*.png`, made by `scripts/gen-refs.sh`).
+//!
+//! - [`image`]: RGBA8 images, PAM (what scenes write) and PNG (what references are) files.
+//! - [`compare`]: per-channel tolerance plus a cap on differing pixels, and the diff picture.
+//! - [`scenes`]: the table of scenes with their tolerances and expected failures.
+//! - [`harness`]: building a scene with `cc` against Mesa or softgl and running it.
+
+pub mod compare;
+pub mod harness;
+pub mod image;
+pub mod scenes;
+
+pub use compare::{Comparison, Tolerance};
+pub use image::Image;
+pub use scenes::{Expect, SceneSpec};

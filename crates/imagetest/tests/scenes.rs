@@ -1,0 +1,84 @@
+//! The image tests: every C scene of `tests/scenes` rendered on softgl (its libOSMesa in
+//! `build/lib`) against Mesa's reference in `tests/refs`, judged by the table in
+//! `crates/imagetest/src/scenes.rs`. Set `SCENES=name,name` to run only some.
+
+use imagetest::harness::{Repo, Target};
+use imagetest::scenes::{find, judge, SCENES};
+use imagetest::{compare::compare, Image};
+
+fn selected() -> Option<Vec<String>> {
+    std::env::var("SCENES")
+        .ok()
+        .map(|s| s.split(',').map(|n| n.trim().to_string()).collect())
+}
+
+fn wanted(name: &str) -> bool {
+    selected().is_none_or(|names| names.iter().any(|n| n == name))
+}
+
+#[test]
+fn every_scene_has_a_table_entry_and_a_reference() {
+    let repo = Repo::here();
+    let names = repo.scene_names();
+    assert!(names.len() >= 15, "only {} scenes found", names.len());
+    for name in &names {
+        assert!(
+            find(SCENES, name).is_some(),
+            "tests/scenes/{name}.c has no entry in crates/imagetest/src/scenes.rs"
+        );
+        assert!(
+            repo.reference(name).exists(),
+            "no reference for {name}: run scripts/gen-refs.sh {name}"
+        );
+    }
+    for spec in SCENES {
+        assert!(
+            names.iter().any(|n| n == spec.name),
+            "table entry {} has no tests/scenes/{}.c",
+            spec.name,
+            spec.name
+        );
+    }
+}
+
+/// The references are Mesa's output: rebuilding the scenes against Mesa must give them again,
+/// bit for bit (this checks the harness and that scenes are deterministic).
+#[test]
+fn mesa_reproduces_the_references() {
+    let repo = Repo::here();
+    let mut problems = Vec::new();
+    for name in repo.scene_names().iter().filter(|n| wanted(n)) {
+        let result = repo.render_scene(name, Target::Mesa).and_then(|img| {
+            let reference = Image::read_png(&repo.reference(name))?;
+            let c = compare(&reference, &img, 0);
+            if c.differing == 0 && !c.size_mismatch {
+                Ok(())
+            } else {
+                Err(c.summary(&reference, &img))
+            }
+        });
+        if let Err(e) = result {
+            problems.push(format!("{name}: {e}"));
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn softgl_matches_the_references() {
+    let repo = Repo::here();
+    let mut report = Vec::new();
+    let mut problems = Vec::new();
+    for spec in SCENES.iter().filter(|s| wanted(s.name)) {
+        let outcome = repo.check_scene(spec.name, spec.tolerance);
+        match judge(spec, &outcome) {
+            Ok(line) => report.push(line),
+            Err(problem) => {
+                report.push(problem.clone());
+                problems.push(problem);
+            }
+        }
+    }
+    println!("{}", report.join("\n"));
+    assert!(problems.is_empty(), "\n{}", problems.join("\n"));
+}
