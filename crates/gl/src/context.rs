@@ -73,6 +73,7 @@ impl Context {
         }
         if !cmd.allowed_in_begin_end() {
             self.render_state_dirty = true;
+            self.vertex.setup_dirty = true;
         }
         self.dispatch(cmd)
     }
@@ -101,6 +102,7 @@ impl Context {
         }
         self.fb = fb;
         self.render_state_dirty = true;
+        self.vertex.setup_dirty = true;
     }
 
     /// The bound framebuffer, if any.

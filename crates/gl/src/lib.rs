@@ -17,6 +17,7 @@ pub mod framebuffer;
 pub mod lists;
 pub mod objects;
 pub mod pixel;
+pub mod primitive;
 pub mod raster;
 pub mod state;
 pub mod texture;

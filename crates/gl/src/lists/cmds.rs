@@ -1,41 +1,97 @@
-//! The `lists` commands: entry points called by `Context::dispatch`.
+//! The display-list commands (spec 5.4): entry points called by `Context::dispatch`.
 
+use std::sync::Arc;
+
+use super::Item;
 use crate::context::Context;
-#[allow(unused_imports)]
+use crate::enums::*;
+use crate::error::GlError;
 use crate::types::*;
 
 impl Context {
     pub(crate) fn cmd_new_list(&mut self, list: u32, mode: u32) {
-        let _ = (list, mode);
-        // TODO(owner: lists)
+        if list == 0 {
+            return self.set_error(GlError::InvalidValue);
+        }
+        if mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE {
+            return self.set_error(GlError::InvalidEnum);
+        }
+        if self.lists.compiling.is_some() {
+            return self.set_error(GlError::InvalidOperation);
+        }
+        self.lists.compiling = Some((list, mode, Vec::new()));
     }
     pub(crate) fn cmd_end_list(&mut self) {
-        // TODO(owner: lists)
+        match self.lists.compiling.take() {
+            Some((name, _, items)) => {
+                let items: Arc<[Item]> = items.into();
+                self.lists.lists.insert(name, items);
+            }
+            None => self.set_error(GlError::InvalidOperation),
+        }
     }
     pub(crate) fn cmd_call_list(&mut self, list: u32) {
-        let _ = (list,);
-        // TODO(owner: lists)
+        self.call_list(list);
     }
     pub(crate) fn cmd_call_lists(&mut self, lists: Vec<u32>) {
-        let _ = (lists,);
-        // TODO(owner: lists)
+        let base = self.lists.base;
+        for l in lists {
+            self.call_list(base.wrapping_add(l));
+        }
     }
     pub(crate) fn cmd_list_base(&mut self, base: u32) {
-        let _ = (base,);
-        // TODO(owner: lists)
+        self.lists.base = base;
     }
     pub(crate) fn cmd_gen_lists(&mut self, range: i32) -> Reply {
-        let _ = (range,);
-        // TODO(owner: lists)
-        Reply::None
+        if range < 0 {
+            self.set_error(GlError::InvalidValue);
+            return Reply::Uint(0);
+        }
+        if range == 0 {
+            return Reply::Uint(0);
+        }
+        let range = range as u32;
+        // The first gap of `range` unused names, starting at 1.
+        let mut start: u32 = 1;
+        for &used in self.lists.lists.keys() {
+            if used >= start {
+                if used - start >= range {
+                    break;
+                }
+                start = match used.checked_add(1) {
+                    Some(s) => s,
+                    None => return Reply::Uint(0),
+                };
+            }
+        }
+        if start.checked_add(range - 1).is_none() {
+            return Reply::Uint(0);
+        }
+        let empty: Arc<[Item]> = Arc::from(Vec::new());
+        for name in start..=start + (range - 1) {
+            self.lists.lists.insert(name, empty.clone());
+        }
+        Reply::Uint(start)
     }
     pub(crate) fn cmd_delete_lists(&mut self, list: u32, range: i32) {
-        let _ = (list, range);
-        // TODO(owner: lists)
+        if range < 0 {
+            return self.set_error(GlError::InvalidValue);
+        }
+        if range == 0 {
+            return;
+        }
+        let last = list.saturating_add(range as u32 - 1);
+        let names: Vec<u32> = self
+            .lists
+            .lists
+            .range(list..=last)
+            .map(|(k, _)| *k)
+            .collect();
+        for n in names {
+            self.lists.lists.remove(&n);
+        }
     }
     pub(crate) fn cmd_is_list(&mut self, list: u32) -> Reply {
-        let _ = (list,);
-        // TODO(owner: lists)
-        Reply::None
+        Reply::Bool(self.lists.lists.contains_key(&list))
     }
 }

@@ -1,23 +1,128 @@
-//! Display lists (spec 5.4): stored sequences of commands. Owner: lists.
+//! Display lists (spec 5.4): named, stored sequences of commands. Owner: vertex.
+//!
+//! Commands are stored as the `Command` values the C ABI built (client memory already
+//! copied). Pixel-data commands also store the unpack state current at compile time, which
+//! is made current while they execute, so later glPixelStore calls do not change how their
+//! copied bytes are decoded (spec 5.4: client state applies when the command is compiled).
+//! Lists are shared `Arc` slices, so a list may delete or redefine itself while it runs.
 
 mod cmds;
+#[cfg(test)]
+mod tests;
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
 
 use crate::command::Command;
 use crate::context::Context;
+use crate::enums::*;
+use crate::pixel::PixelStoreModes;
 use crate::types::Reply;
 
+/// GL_MAX_LIST_NESTING (table 6.28): deeper glCallList calls are ignored.
+pub const MAX_LIST_NESTING: u32 = 64;
+
+/// One stored command.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum Item {
+    Cmd(Command),
+    /// A command reading pixel data, with the unpack modes of its compile time.
+    Pixel(Box<PixelStoreModes>, Command),
+}
+
 #[derive(Debug, Default)]
-pub struct Lists {}
+pub struct Lists {
+    /// Every name in use (glGenLists reserves names as empty lists).
+    lists: BTreeMap<u32, Arc<[Item]>>,
+    /// The list being defined: (name, GL_COMPILE or GL_COMPILE_AND_EXECUTE, commands).
+    compiling: Option<(u32, u32, Vec<Item>)>,
+    /// GL_LIST_BASE.
+    base: u32,
+    /// Current glCallList depth.
+    nesting: u32,
+}
 
 impl Lists {
     pub(crate) fn is_compiling(&self) -> bool {
-        false
+        self.compiling.is_some()
     }
+
+    /// GL_LIST_INDEX: the list being defined, 0 when none.
+    pub fn list_index(&self) -> u32 {
+        self.compiling.as_ref().map_or(0, |c| c.0)
+    }
+
+    /// GL_LIST_MODE: the mode of the list being defined, 0 when none.
+    pub fn list_mode(&self) -> u32 {
+        self.compiling.as_ref().map_or(0, |c| c.1)
+    }
+
+    /// GL_LIST_BASE.
+    pub fn list_base(&self) -> u32 {
+        self.base
+    }
+}
+
+/// True for the commands whose copied bytes are laid out by the unpack modes (spec 3.6.1).
+fn reads_pixels(cmd: &Command) -> bool {
+    matches!(
+        cmd,
+        Command::DrawPixels { .. }
+            | Command::Bitmap { .. }
+            | Command::TexImage { .. }
+            | Command::TexSubImage { .. }
+            | Command::PolygonStipple { .. }
+    )
 }
 
 impl Context {
     /// Stores `cmd` into the list being compiled (and executes it in COMPILE_AND_EXECUTE mode).
     pub(crate) fn compile(&mut self, cmd: Command) -> Reply {
-        self.execute_now(cmd)
+        let execute = self.lists.list_mode() == GL_COMPILE_AND_EXECUTE;
+        let item = if reads_pixels(&cmd) {
+            Item::Pixel(Box::new(self.state.unpack), cmd)
+        } else {
+            Item::Cmd(cmd)
+        };
+        let run = execute.then(|| item.clone());
+        if let Some((_, _, items)) = self.lists.compiling.as_mut() {
+            if items.try_reserve(1).is_err() {
+                self.set_error(crate::error::GlError::OutOfMemory);
+                return Reply::None;
+            }
+            items.push(item);
+        }
+        match run {
+            Some(item) => self.execute_item(item),
+            None => Reply::None,
+        }
+    }
+
+    /// Runs one stored command.
+    fn execute_item(&mut self, item: Item) -> Reply {
+        match item {
+            Item::Cmd(cmd) => self.execute_now(cmd),
+            Item::Pixel(unpack, cmd) => {
+                let saved = std::mem::replace(&mut self.state.unpack, *unpack);
+                let r = self.execute_now(cmd);
+                self.state.unpack = saved;
+                r
+            }
+        }
+    }
+
+    /// glCallList: executes list `list` (nothing if it is undefined or nested too deep).
+    pub(crate) fn call_list(&mut self, list: u32) {
+        if self.lists.nesting >= MAX_LIST_NESTING {
+            return;
+        }
+        let Some(items) = self.lists.lists.get(&list).cloned() else {
+            return;
+        };
+        self.lists.nesting += 1;
+        for item in items.iter() {
+            self.execute_item(item.clone());
+        }
+        self.lists.nesting -= 1;
     }
 }

@@ -1,56 +1,76 @@
-//! The `vertex` commands: entry points called by `Context::dispatch`.
+//! The `vertex` commands: entry points called by `Context::dispatch` (spec 2.6-2.10, 2.13,
+//! 5.2, 5.3).
 
+use super::setup_state::tex_unit;
 use crate::context::Context;
-#[allow(unused_imports)]
+use crate::enums::*;
+use crate::error::GlError;
+use crate::primitive::feedback::valid_kind;
+use crate::primitive::select::MAX_NAME_STACK_DEPTH;
 use crate::types::*;
 
 impl Context {
     pub(crate) fn cmd_begin(&mut self, mode: u32) {
-        let _ = (mode,);
-        // TODO(owner: vertex)
+        // Begin inside Begin/End is refused by `execute_now` (GL_INVALID_OPERATION).
+        if mode > GL_POLYGON {
+            self.set_error(GlError::InvalidEnum);
+            return;
+        }
+        self.refresh_setup();
+        self.begin_primitive(mode);
     }
     pub(crate) fn cmd_end(&mut self) {
-        // TODO(owner: vertex)
+        if !self.vertex.in_begin_end() {
+            self.set_error(GlError::InvalidOperation);
+            return;
+        }
+        self.end_primitive();
     }
     pub(crate) fn cmd_vertex(&mut self, v: [f32; 4]) {
-        let _ = (v,);
-        // TODO(owner: vertex)
+        // Outside Begin/End a vertex has no effect (spec 2.6.3 leaves it undefined).
+        if self.vertex.in_begin_end() {
+            self.emit_vertex(v);
+        }
     }
     pub(crate) fn cmd_color(&mut self, c: [f32; 4]) {
-        let _ = (c,);
-        // TODO(owner: vertex)
+        self.state.current.color = c;
     }
     pub(crate) fn cmd_secondary_color(&mut self, c: [f32; 3]) {
-        let _ = (c,);
-        // TODO(owner: vertex)
+        self.state.current.secondary_color = [c[0], c[1], c[2], 1.0];
     }
     pub(crate) fn cmd_normal(&mut self, n: [f32; 3]) {
-        let _ = (n,);
-        // TODO(owner: vertex)
+        self.state.current.normal = n;
     }
     pub(crate) fn cmd_tex_coord(&mut self, unit: u32, t: [f32; 4]) {
-        let _ = (unit, t);
-        // TODO(owner: vertex)
+        match self.state.current.tex_coords.get_mut(unit as usize) {
+            Some(tc) => *tc = t,
+            None => self.set_error(GlError::InvalidEnum),
+        }
     }
     pub(crate) fn cmd_multi_tex_coord(&mut self, target: u32, t: [f32; 4]) {
-        let _ = (target, t);
-        // TODO(owner: vertex)
+        match tex_unit(target) {
+            Some(u) => self.state.current.tex_coords[u] = t,
+            None => self.set_error(GlError::InvalidEnum),
+        }
     }
     pub(crate) fn cmd_fog_coord(&mut self, f: f32) {
-        let _ = (f,);
-        // TODO(owner: vertex)
+        self.state.current.fog_coord = f;
     }
     pub(crate) fn cmd_edge_flag(&mut self, flag: bool) {
-        let _ = (flag,);
-        // TODO(owner: vertex)
+        self.state.current.edge_flag = flag;
     }
     pub(crate) fn cmd_index(&mut self, i: f32) {
-        let _ = (i,);
-        // TODO(owner: vertex)
+        self.state.current.index = i;
     }
+    /// Spec 2.10: Rect is Begin(POLYGON), the four corners counter-clockwise, End.
     pub(crate) fn cmd_rect(&mut self, r: [f32; 4]) {
-        let _ = (r,);
-        // TODO(owner: vertex)
+        let [x1, y1, x2, y2] = r;
+        self.refresh_setup();
+        self.begin_primitive(GL_POLYGON);
+        for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
+            self.emit_vertex([x, y, 0.0, 1.0]);
+        }
+        self.end_primitive();
     }
     pub(crate) fn cmd_draw_arrays(
         &mut self,
@@ -59,8 +79,15 @@ impl Context {
         count: i32,
         arrays: ClientArrays,
     ) {
-        let _ = (mode, first, count, arrays);
-        // TODO(owner: vertex)
+        if count < 0 || first < 0 {
+            self.set_error(GlError::InvalidValue);
+            return;
+        }
+        if mode > GL_POLYGON {
+            self.set_error(GlError::InvalidEnum);
+            return;
+        }
+        self.draw_array_range(mode, (first..first + count).map(|i| i as u32), &arrays);
     }
     pub(crate) fn cmd_draw_elements(
         &mut self,
@@ -69,50 +96,146 @@ impl Context {
         indices: Indices,
         arrays: ClientArrays,
     ) {
-        let _ = (mode, count, indices, arrays);
-        // TODO(owner: vertex)
+        if count < 0 {
+            self.set_error(GlError::InvalidValue);
+            return;
+        }
+        if mode > GL_POLYGON {
+            self.set_error(GlError::InvalidEnum);
+            return;
+        }
+        match indices {
+            Indices::Client(idx) => {
+                let n = (count as usize).min(idx.len());
+                self.draw_array_range(mode, idx[..n].iter().copied(), &arrays);
+            }
+            Indices::Buffer { ty, offset } => {
+                let Some(idx) = self.element_buffer_indices(ty, offset, count as usize) else {
+                    return;
+                };
+                self.draw_array_range(mode, idx.into_iter(), &arrays);
+            }
+        }
     }
     pub(crate) fn cmd_array_element(&mut self, i: i32, arrays: ClientArrays) {
-        let _ = (i, arrays);
-        // TODO(owner: vertex)
+        if i < 0 {
+            self.set_error(GlError::InvalidValue);
+            return;
+        }
+        self.array_element(i as u32, &arrays);
     }
     pub(crate) fn cmd_raster_pos(&mut self, v: [f32; 4]) {
-        let _ = (v,);
-        // TODO(owner: vertex)
+        self.raster_pos(v);
     }
     pub(crate) fn cmd_window_pos(&mut self, v: [f32; 3]) {
-        let _ = (v,);
-        // TODO(owner: vertex)
+        self.window_pos(v);
     }
     pub(crate) fn cmd_render_mode(&mut self, mode: u32) -> Reply {
-        let _ = (mode,);
-        // TODO(owner: vertex)
-        Reply::None
+        if !matches!(mode, GL_RENDER | GL_SELECT | GL_FEEDBACK) {
+            self.set_error(GlError::InvalidEnum);
+            return Reply::Int(0);
+        }
+        if (mode == GL_SELECT && !self.vertex.select.set)
+            || (mode == GL_FEEDBACK && !self.vertex.feedback.set)
+        {
+            self.set_error(GlError::InvalidOperation);
+            return Reply::Int(0);
+        }
+        let v = &mut self.vertex;
+        let reply = match v.render_mode {
+            GL_SELECT => {
+                let (count, data) = v.select.end();
+                Reply::Select { count, data }
+            }
+            GL_FEEDBACK => {
+                let (count, data) = v.feedback.end();
+                Reply::Feedback { count, data }
+            }
+            _ => Reply::Int(0),
+        };
+        match mode {
+            GL_SELECT => v.select.begin(),
+            GL_FEEDBACK => v.feedback.begin(),
+            _ => {}
+        }
+        v.render_mode = mode;
+        reply
     }
     pub(crate) fn cmd_select_buffer(&mut self, size: i32) {
-        let _ = (size,);
-        // TODO(owner: vertex)
+        if self.vertex.render_mode == GL_SELECT {
+            self.set_error(GlError::InvalidOperation);
+            return;
+        }
+        if size < 0 {
+            self.set_error(GlError::InvalidValue);
+            return;
+        }
+        let s = &mut self.vertex.select;
+        s.set = true;
+        s.size = size as usize;
     }
     pub(crate) fn cmd_feedback_buffer(&mut self, size: i32, kind: u32) {
-        let _ = (size, kind);
-        // TODO(owner: vertex)
+        if self.vertex.render_mode == GL_FEEDBACK {
+            self.set_error(GlError::InvalidOperation);
+            return;
+        }
+        if !valid_kind(kind) {
+            self.set_error(GlError::InvalidEnum);
+            return;
+        }
+        if size < 0 {
+            self.set_error(GlError::InvalidValue);
+            return;
+        }
+        let f = &mut self.vertex.feedback;
+        f.set = true;
+        f.size = size as usize;
+        f.kind = kind;
     }
     pub(crate) fn cmd_init_names(&mut self) {
-        // TODO(owner: vertex)
+        if self.vertex.render_mode == GL_SELECT {
+            self.vertex.select.flush_hit();
+            self.vertex.select.names.clear();
+        }
     }
     pub(crate) fn cmd_load_name(&mut self, name: u32) {
-        let _ = (name,);
-        // TODO(owner: vertex)
+        if self.vertex.render_mode != GL_SELECT {
+            return;
+        }
+        let s = &mut self.vertex.select;
+        s.flush_hit();
+        match s.names.last_mut() {
+            Some(top) => *top = name,
+            None => self.set_error(GlError::InvalidOperation),
+        }
     }
     pub(crate) fn cmd_push_name(&mut self, name: u32) {
-        let _ = (name,);
-        // TODO(owner: vertex)
+        if self.vertex.render_mode != GL_SELECT {
+            return;
+        }
+        let s = &mut self.vertex.select;
+        s.flush_hit();
+        if s.names.len() >= MAX_NAME_STACK_DEPTH {
+            self.set_error(GlError::StackOverflow);
+        } else {
+            s.names.push(name);
+        }
     }
     pub(crate) fn cmd_pop_name(&mut self) {
-        // TODO(owner: vertex)
+        if self.vertex.render_mode != GL_SELECT {
+            return;
+        }
+        let s = &mut self.vertex.select;
+        s.flush_hit();
+        if s.names.pop().is_none() {
+            self.set_error(GlError::StackUnderflow);
+        }
     }
     pub(crate) fn cmd_pass_through(&mut self, token: f32) {
-        let _ = (token,);
-        // TODO(owner: vertex)
+        if self.vertex.render_mode == GL_FEEDBACK {
+            let f = &mut self.vertex.feedback;
+            f.token(GL_PASS_THROUGH_TOKEN);
+            f.value(token);
+        }
     }
 }

@@ -1,14 +1,94 @@
-//! The vertex stage: glBegin/glEnd batching, current values, vertex arrays, transformation,
-//! clipping and primitive assembly (spec 2.6-2.13). Owner: vertex.
+//! The vertex stage (spec 2.6-2.13): glBegin/glEnd batching of vertices with their current
+//! values, vertex arrays, the raster position, and the render mode (selection and feedback,
+//! spec 5.2-5.3). Batches are transformed, clipped and assembled by [`crate::primitive`].
+//! Owner: vertex.
 
+mod arrays;
+mod batch;
 mod cmds;
+mod flush;
+mod rasterpos;
+mod setup_state;
 
-#[derive(Debug, Default)]
-pub struct VertexStage {}
+#[cfg(test)]
+mod tests;
+
+pub use batch::Batch;
+pub(crate) use batch::VertexAttribs;
+
+use crate::enums::*;
+use crate::primitive::feedback::Feedback;
+use crate::primitive::select::Select;
+use crate::primitive::{Carry, Pipe, Setup};
+
+/// Vertices per batch before a partial flush; a multiple of 2, 3 and 4 so that independent
+/// primitives never straddle a flush.
+pub(crate) const BATCH_CAP: usize = 480;
+
+#[derive(Debug)]
+pub struct VertexStage {
+    /// The Begin mode between glBegin and glEnd.
+    pub(crate) begin_mode: Option<u32>,
+    pub(crate) batch: Batch,
+    pub(crate) pipe: Pipe,
+    pub(crate) carry: Carry,
+    /// Snapshot of the transformation state, rebuilt when `setup_dirty` is set.
+    pub(crate) setup: Setup,
+    pub(crate) setup_dirty: bool,
+    /// GL_RENDER, GL_SELECT or GL_FEEDBACK.
+    pub(crate) render_mode: u32,
+    pub(crate) feedback: Feedback,
+    pub(crate) select: Select,
+    /// DrawArrays/DrawElements: the decoded vertices, kept to avoid reallocating.
+    pub(crate) array_scratch: Vec<([f32; 4], VertexAttribs)>,
+    /// Records what reaches the renderer instead of rendering (unit tests).
+    #[cfg(test)]
+    pub(crate) probe: Option<crate::primitive::target::Probe>,
+}
+
+impl Default for VertexStage {
+    fn default() -> Self {
+        VertexStage {
+            begin_mode: None,
+            batch: Batch::default(),
+            pipe: Pipe::default(),
+            carry: Carry::default(),
+            setup: Setup::default(),
+            setup_dirty: true,
+            render_mode: GL_RENDER,
+            feedback: Feedback::default(),
+            select: Select::default(),
+            array_scratch: Vec::new(),
+            #[cfg(test)]
+            probe: None,
+        }
+    }
+}
 
 impl VertexStage {
     /// True between glBegin and glEnd.
     pub(crate) fn in_begin_end(&self) -> bool {
-        false
+        self.begin_mode.is_some()
+    }
+
+    /// The render mode (GL_RENDER, GL_SELECT or GL_FEEDBACK), for GL_RENDER_MODE queries and
+    /// for the pixel commands, which only draw in GL_RENDER.
+    pub fn render_mode(&self) -> u32 {
+        self.render_mode
+    }
+
+    /// The name stack depth (GL_NAME_STACK_DEPTH).
+    pub fn name_stack_depth(&self) -> usize {
+        self.select.names.len()
+    }
+
+    /// glFeedbackBuffer's size and type (GL_FEEDBACK_BUFFER_SIZE / _TYPE).
+    pub fn feedback_buffer(&self) -> (usize, u32) {
+        (self.feedback.size, self.feedback.kind)
+    }
+
+    /// glSelectBuffer's size (GL_SELECTION_BUFFER_SIZE).
+    pub fn select_buffer_size(&self) -> usize {
+        self.select.size
     }
 }

@@ -1,0 +1,163 @@
+//! Display-list tests: compile modes, nesting, deletion, names and stored unpack state.
+
+use crate::command::Command as C;
+use crate::enums::*;
+use crate::error::GlError;
+use crate::primitive::tests::{ctx, probe};
+use crate::types::Reply;
+
+fn point(x: f32) -> Vec<C> {
+    vec![
+        C::Begin { mode: GL_POINTS },
+        C::Vertex {
+            v: [x, 0.0, 0.0, 1.0],
+        },
+        C::End,
+    ]
+}
+
+fn define(c: &mut crate::Context, list: u32, mode: u32, cmds: Vec<C>) {
+    c.execute(C::NewList { list, mode });
+    for cmd in cmds {
+        c.execute(cmd);
+    }
+    c.execute(C::EndList);
+}
+
+#[test]
+fn compile_stores_and_compile_and_execute_runs_once() {
+    let mut c = ctx();
+    define(&mut c, 1, GL_COMPILE, point(0.0));
+    assert_eq!(probe(&c).points.len(), 0);
+    c.execute(C::CallList { list: 1 });
+    assert_eq!(probe(&c).points.len(), 1);
+    define(&mut c, 2, GL_COMPILE_AND_EXECUTE, point(0.5));
+    assert_eq!(
+        probe(&c).points.len(),
+        2,
+        "executed exactly once while compiling"
+    );
+    c.execute(C::CallList { list: 2 });
+    assert_eq!(probe(&c).points.len(), 3);
+    assert_eq!(probe(&c).points[2].win[0], 75.0);
+    // Queries are not compiled.
+    c.execute(C::NewList {
+        list: 3,
+        mode: GL_COMPILE,
+    });
+    assert_eq!(c.lists.list_index(), 3);
+    assert_eq!(c.lists.list_mode(), GL_COMPILE);
+    assert_eq!(c.execute(C::IsList { list: 1 }), Reply::Bool(true));
+    c.execute(C::EndList);
+    assert_eq!(c.execute(C::IsList { list: 3 }), Reply::Bool(true));
+    assert_eq!(c.lists.list_index(), 0);
+}
+
+#[test]
+fn list_errors() {
+    let mut c = ctx();
+    c.execute(C::NewList {
+        list: 0,
+        mode: GL_COMPILE,
+    });
+    assert_eq!(c.error.take(), Some(GlError::InvalidValue));
+    c.execute(C::NewList {
+        list: 1,
+        mode: GL_RENDER,
+    });
+    assert_eq!(c.error.take(), Some(GlError::InvalidEnum));
+    c.execute(C::EndList);
+    assert_eq!(c.error.take(), Some(GlError::InvalidOperation));
+    c.execute(C::NewList {
+        list: 1,
+        mode: GL_COMPILE,
+    });
+    c.execute(C::NewList {
+        list: 2,
+        mode: GL_COMPILE,
+    });
+    assert_eq!(c.error.take(), Some(GlError::InvalidOperation));
+    c.execute(C::EndList);
+    c.execute(C::GenLists { range: -1 });
+    assert_eq!(c.error.take(), Some(GlError::InvalidValue));
+    c.execute(C::DeleteLists { list: 1, range: -1 });
+    assert_eq!(c.error.take(), Some(GlError::InvalidValue));
+    // Errors of stored commands happen when the list executes.
+    define(&mut c, 5, GL_COMPILE, vec![C::End]);
+    assert_eq!(c.error.take(), None);
+    c.execute(C::CallList { list: 5 });
+    assert_eq!(c.error.take(), Some(GlError::InvalidOperation));
+}
+
+#[test]
+fn nesting_is_limited_and_self_calls_terminate() {
+    let mut c = ctx();
+    // List 1 draws a point and calls itself: 64 levels deep, then the call is ignored.
+    let mut cmds = point(0.0);
+    cmds.push(C::CallList { list: 1 });
+    define(&mut c, 1, GL_COMPILE, cmds);
+    c.execute(C::CallList { list: 1 });
+    assert_eq!(probe(&c).points.len(), 64);
+    // CallLists with a base, skipping undefined names.
+    define(&mut c, 11, GL_COMPILE, point(0.1));
+    define(&mut c, 13, GL_COMPILE, point(0.3));
+    c.execute(C::ListBase { base: 10 });
+    c.execute(C::CallLists {
+        lists: vec![1, 3, 2],
+    });
+    let p = &probe(&c).points;
+    assert_eq!(p.len(), 66);
+    assert!((p[64].win[0] - 55.0).abs() < 1e-4);
+    assert!((p[65].win[0] - 65.0).abs() < 1e-4);
+}
+
+#[test]
+fn gen_and_delete_lists() {
+    let mut c = ctx();
+    assert_eq!(c.execute(C::GenLists { range: 3 }), Reply::Uint(1));
+    assert_eq!(c.execute(C::GenLists { range: 0 }), Reply::Uint(0));
+    assert_eq!(c.execute(C::IsList { list: 3 }), Reply::Bool(true));
+    define(&mut c, 5, GL_COMPILE, point(0.0));
+    // 4 is free but 2 names are needed: the range starts after 5.
+    assert_eq!(c.execute(C::GenLists { range: 2 }), Reply::Uint(6));
+    assert_eq!(c.execute(C::GenLists { range: 1 }), Reply::Uint(4));
+    c.execute(C::DeleteLists { list: 2, range: 4 });
+    for (l, want) in [(1, true), (2, false), (5, false), (6, true)] {
+        assert_eq!(
+            c.execute(C::IsList { list: l }),
+            Reply::Bool(want),
+            "list {l}"
+        );
+    }
+    c.execute(C::CallList { list: 5 });
+    assert_eq!(probe(&c).points.len(), 0, "a deleted list does nothing");
+    // A list that deletes itself while running finishes its commands.
+    let mut cmds = vec![C::CallList { list: 9 }];
+    cmds.extend(point(0.0));
+    define(&mut c, 8, GL_COMPILE, cmds);
+    define(&mut c, 9, GL_COMPILE, vec![]);
+    c.execute(C::CallList { list: 8 });
+    assert_eq!(probe(&c).points.len(), 1);
+}
+
+#[test]
+fn pixel_commands_keep_the_unpack_state_of_compile_time() {
+    let mut c = ctx();
+    c.state.unpack.alignment = 1;
+    define(
+        &mut c,
+        1,
+        GL_COMPILE,
+        vec![C::PolygonStipple {
+            pattern: vec![0; 128],
+        }],
+    );
+    c.state.unpack.alignment = 8;
+    let items = c.lists.lists.get(&1).unwrap().clone();
+    match &items[0] {
+        super::Item::Pixel(u, C::PolygonStipple { .. }) => assert_eq!(u.alignment, 1),
+        other => panic!("unexpected {other:?}"),
+    }
+    c.execute(C::CallList { list: 1 });
+    assert_eq!(c.state.unpack.alignment, 8, "restored after the command");
+}

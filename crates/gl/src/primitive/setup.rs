@@ -1,0 +1,114 @@
+//! The snapshot of GL state the primitive pipeline reads (spec 2.11-2.13, 3.3-3.5), gathered
+//! once per state change instead of being looked up per vertex.
+
+use crate::enums::*;
+use crate::raster::MAX_TEXTURE_UNITS;
+
+/// Polygon offset (spec 3.5.5): factor, units and the per-mode enables.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Offset {
+    pub factor: f32,
+    pub units: f32,
+    pub fill: bool,
+    pub line: bool,
+    pub point: bool,
+}
+
+/// Point-size derivation (spec 3.3: glPointSize and the point parameters).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct PointParams {
+    pub size: f32,
+    pub min: f32,
+    pub max: f32,
+    /// Distance attenuation a, b, c; `None` when it is (1, 0, 0).
+    pub atten: Option<[f32; 3]>,
+}
+
+impl Default for PointParams {
+    fn default() -> Self {
+        PointParams {
+            size: 1.0,
+            min: 0.0,
+            max: f32::MAX,
+            atten: None,
+        }
+    }
+}
+
+impl PointParams {
+    /// The derived size for a vertex at eye-space distance `d` (spec 3.3 eq. 3.1).
+    pub fn derived(&self, d: f32) -> f32 {
+        match self.atten {
+            None => self.size,
+            Some([a, b, c]) => {
+                let den = a + b * d + c * d * d;
+                let s = if den > 0.0 {
+                    self.size * (1.0 / den).sqrt()
+                } else {
+                    self.size
+                };
+                s.clamp(self.min, self.max.max(self.min))
+            }
+        }
+    }
+}
+
+/// Everything the pipeline needs from the GL state. Matrices are column-major.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Setup {
+    pub modelview: [f32; 16],
+    pub projection: [f32; 16],
+    /// Texture matrix per unit; `None` when it is the identity.
+    pub tex_matrix: [Option<[f32; 16]>; MAX_TEXTURE_UNITS],
+    /// Enabled user clip planes in eye coordinates: (plane index, equation).
+    pub planes: Vec<(usize, [f32; 4])>,
+    /// Viewport x, y, width, height.
+    pub viewport: [f32; 4],
+    /// Depth range near, far.
+    pub depth_range: [f32; 2],
+    pub flat: bool,
+    /// glFrontFace(GL_CCW).
+    pub front_ccw: bool,
+    /// GL_CULL_FACE enabled: the face culled (GL_FRONT, GL_BACK, GL_FRONT_AND_BACK).
+    pub cull: Option<u32>,
+    /// Polygon mode of front and back faces (GL_FILL, GL_LINE, GL_POINT).
+    pub poly_mode: [u32; 2],
+    pub offset: Offset,
+    pub point: PointParams,
+    /// GL_FOG_COORDINATE_SOURCE is GL_FOG_COORDINATE (else the eye distance is used).
+    pub fog_coord_source: bool,
+    /// Resolution of the depth buffer for polygon offset units (spec 3.5.5: r).
+    pub depth_r: f32,
+}
+
+pub(crate) const IDENTITY: [f32; 16] = [
+    1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+];
+
+impl Default for Setup {
+    fn default() -> Self {
+        Setup {
+            modelview: IDENTITY,
+            projection: IDENTITY,
+            tex_matrix: [None; MAX_TEXTURE_UNITS],
+            planes: Vec::new(),
+            viewport: [0.0, 0.0, 1.0, 1.0],
+            depth_range: [0.0, 1.0],
+            flat: false,
+            front_ccw: true,
+            cull: None,
+            poly_mode: [GL_FILL, GL_FILL],
+            offset: Offset::default(),
+            point: PointParams::default(),
+            fog_coord_source: false,
+            depth_r: 1.0 / 16_777_216.0,
+        }
+    }
+}
+
+impl Setup {
+    /// True when both faces are filled without offset: triangles take the fast path.
+    pub fn plain_fill(&self) -> bool {
+        self.poly_mode == [GL_FILL, GL_FILL] && !self.offset.fill
+    }
+}

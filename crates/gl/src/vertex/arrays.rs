@@ -1,0 +1,315 @@
+//! Vertex arrays (spec 2.8): ArrayElement, DrawArrays and DrawElements decode each enabled
+//! array, of any size and type, from the client memory copied by the C ABI (`ClientArrays`,
+//! blocks starting at element `first`) or from a buffer object's data (spec 2.9). Colours
+//! and normals of integer types are normalized as table 2.9 says; other arrays are not.
+
+use super::VertexAttribs;
+use crate::context::Context;
+use crate::enums::*;
+use crate::error::GlError;
+use crate::raster::MAX_TEXTURE_UNITS;
+use crate::state::arrays::type_size;
+use crate::state::ArrayPointer;
+use crate::types::{ArrayKind, ClientArrays};
+
+/// One enabled array: its bytes and where element `i` lives in them.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Source<'a> {
+    bytes: &'a [u8],
+    /// Byte offset of element 0 (may be "negative" for client blocks starting at `first`:
+    /// then `first_elem` is subtracted instead).
+    offset: usize,
+    first_elem: u32,
+    stride: usize,
+    size: usize,
+    ty: u32,
+    normalize: bool,
+}
+
+/// Table 2.9: integer colour/normal components mapped to [-1,1] or [0,1].
+#[inline]
+fn component(b: &[u8], ty: u32, normalize: bool) -> f32 {
+    match ty {
+        GL_FLOAT => f32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
+        GL_DOUBLE => f64::from_ne_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]) as f32,
+        GL_UNSIGNED_BYTE => {
+            let v = b[0] as f32;
+            if normalize {
+                v / 255.0
+            } else {
+                v
+            }
+        }
+        GL_BYTE => {
+            let v = b[0] as i8 as f32;
+            if normalize {
+                (2.0 * v + 1.0) / 255.0
+            } else {
+                v
+            }
+        }
+        GL_UNSIGNED_SHORT => {
+            let v = u16::from_ne_bytes([b[0], b[1]]) as f32;
+            if normalize {
+                v / 65535.0
+            } else {
+                v
+            }
+        }
+        GL_SHORT => {
+            let v = i16::from_ne_bytes([b[0], b[1]]) as f32;
+            if normalize {
+                (2.0 * v + 1.0) / 65535.0
+            } else {
+                v
+            }
+        }
+        GL_UNSIGNED_INT => {
+            let v = u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as f64;
+            if normalize {
+                (v / 4_294_967_295.0) as f32
+            } else {
+                v as f32
+            }
+        }
+        GL_INT => {
+            let v = i32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as f64;
+            if normalize {
+                ((2.0 * v + 1.0) / 4_294_967_295.0) as f32
+            } else {
+                v as f32
+            }
+        }
+        _ => 0.0,
+    }
+}
+
+impl Source<'_> {
+    /// Element `i` with missing components from `default`; None when out of the data.
+    #[inline]
+    pub(crate) fn get(&self, i: u32, default: [f32; 4]) -> Option<[f32; 4]> {
+        let rel = i.checked_sub(self.first_elem)? as usize;
+        let start = self.offset.checked_add(rel.checked_mul(self.stride)?)?;
+        let cs = type_size(self.ty);
+        let len = self.size * cs;
+        let e = self.bytes.get(start..start.checked_add(len)?)?;
+        let mut out = default;
+        for (k, o) in out.iter_mut().enumerate().take(self.size.min(4)) {
+            *o = component(&e[k * cs..], self.ty, self.normalize);
+        }
+        Some(out)
+    }
+}
+
+/// The enabled arrays of a draw call.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Fetcher<'a> {
+    vertex: Option<Source<'a>>,
+    normal: Option<Source<'a>>,
+    color: Option<Source<'a>>,
+    secondary: Option<Source<'a>>,
+    index: Option<Source<'a>>,
+    fog: Option<Source<'a>>,
+    edge: Option<Source<'a>>,
+    tex: [Option<Source<'a>>; MAX_TEXTURE_UNITS],
+}
+
+impl Fetcher<'_> {
+    /// Applies element `i` of every enabled array to `a` (spec 2.8: like the gl* commands);
+    /// returns the vertex, if the vertex array is enabled, and the colour index.
+    #[inline]
+    pub(crate) fn element(
+        &self,
+        i: u32,
+        a: &mut VertexAttribs,
+        index: &mut f32,
+    ) -> Option<[f32; 4]> {
+        if let Some(s) = &self.normal {
+            if let Some(n) = s.get(i, [0.0, 0.0, 0.0, 1.0]) {
+                a.normal = [n[0], n[1], n[2]];
+            }
+        }
+        if let Some(s) = &self.color {
+            if let Some(c) = s.get(i, [0.0, 0.0, 0.0, 1.0]) {
+                a.color = c;
+            }
+        }
+        if let Some(s) = &self.secondary {
+            if let Some(c) = s.get(i, [0.0, 0.0, 0.0, 1.0]) {
+                a.secondary = [c[0], c[1], c[2], 1.0];
+            }
+        }
+        if let Some(s) = &self.index {
+            if let Some(c) = s.get(i, [0.0; 4]) {
+                *index = c[0];
+            }
+        }
+        if let Some(s) = &self.fog {
+            if let Some(c) = s.get(i, [0.0; 4]) {
+                a.fog = c[0];
+            }
+        }
+        if let Some(s) = &self.edge {
+            if let Some(c) = s.get(i, [0.0; 4]) {
+                a.edge = c[0] != 0.0;
+            }
+        }
+        for (u, s) in self.tex.iter().enumerate() {
+            if let Some(s) = s {
+                if let Some(t) = s.get(i, [0.0, 0.0, 0.0, 1.0]) {
+                    a.tex[u] = t;
+                }
+            }
+        }
+        self.vertex.as_ref()?.get(i, [0.0, 0.0, 0.0, 1.0])
+    }
+}
+
+impl Context {
+    /// The source of one enabled array: a buffer object's data or the copied client block.
+    fn array_source<'a>(
+        &'a self,
+        kind: ArrayKind,
+        p: &ArrayPointer,
+        arrays: &'a ClientArrays,
+    ) -> Option<Source<'a>> {
+        if !p.enabled {
+            return None;
+        }
+        let (size, ty) = if kind == ArrayKind::EdgeFlag {
+            (1, GL_UNSIGNED_BYTE)
+        } else {
+            (p.size.clamp(1, 4) as usize, p.ty)
+        };
+        if type_size(ty) == 0 {
+            return None;
+        }
+        let normalize = matches!(
+            kind,
+            ArrayKind::Color | ArrayKind::SecondaryColor | ArrayKind::Normal
+        );
+        let stride = if p.stride == 0 {
+            size * type_size(ty)
+        } else {
+            p.stride.max(0) as usize
+        };
+        let (bytes, offset, first_elem) = if p.buffer != 0 {
+            (self.buffer_data(p.buffer)?, p.ptr, 0)
+        } else {
+            (arrays.block(kind)?, 0, arrays.first.max(0) as u32)
+        };
+        Some(Source {
+            bytes,
+            offset,
+            first_elem,
+            stride,
+            size,
+            ty,
+            normalize,
+        })
+    }
+
+    /// The enabled arrays of a draw call.
+    pub(crate) fn array_fetcher<'a>(&'a self, arrays: &'a ClientArrays) -> Fetcher<'a> {
+        let st = &self.state.arrays;
+        Fetcher {
+            vertex: self.array_source(ArrayKind::Vertex, &st.vertex, arrays),
+            normal: self.array_source(ArrayKind::Normal, &st.normal, arrays),
+            color: self.array_source(ArrayKind::Color, &st.color, arrays),
+            secondary: self.array_source(ArrayKind::SecondaryColor, &st.secondary_color, arrays),
+            index: self.array_source(ArrayKind::Index, &st.index, arrays),
+            fog: self.array_source(ArrayKind::FogCoord, &st.fog_coord, arrays),
+            edge: self.array_source(ArrayKind::EdgeFlag, &st.edge_flag, arrays),
+            tex: std::array::from_fn(|u| {
+                self.array_source(ArrayKind::TexCoord(u as u8), &st.tex_coord[u], arrays)
+            }),
+        }
+    }
+
+    /// glArrayElement: sets the current values from the enabled arrays and, inside
+    /// Begin/End, specifies a vertex (spec 2.8).
+    pub(crate) fn array_element(&mut self, i: u32, arrays: &ClientArrays) {
+        let mut a = self.current_attribs();
+        let mut index = self.state.current.index;
+        let v = self.array_fetcher(arrays).element(i, &mut a, &mut index);
+        self.set_current_attribs(&a);
+        self.state.current.index = index;
+        if let Some(v) = v {
+            if self.vertex.in_begin_end() {
+                self.emit_vertex(v);
+            }
+        }
+    }
+
+    /// DrawArrays / DrawElements: Begin(mode), one ArrayElement per index, End. As in Mesa,
+    /// the current values are left as they were.
+    pub(crate) fn draw_array_range(
+        &mut self,
+        mode: u32,
+        idx: impl Iterator<Item = u32>,
+        arrays: &ClientArrays,
+    ) {
+        if !self.state.arrays.vertex.enabled {
+            return;
+        }
+        let mut verts = std::mem::take(&mut self.vertex.array_scratch);
+        verts.clear();
+        {
+            let f = self.array_fetcher(arrays);
+            let mut a = self.current_attribs();
+            let mut index = 0.0;
+            for i in idx {
+                if verts.try_reserve(1).is_err() {
+                    self.vertex.array_scratch = verts;
+                    return self.set_error(GlError::OutOfMemory);
+                }
+                if let Some(v) = f.element(i, &mut a, &mut index) {
+                    verts.push((v, a));
+                }
+            }
+        }
+        self.refresh_setup();
+        self.begin_primitive(mode);
+        for (v, a) in &verts {
+            self.emit_vertex_with(*v, a);
+        }
+        self.end_primitive();
+        self.vertex.array_scratch = verts;
+    }
+
+    /// The indices of a DrawElements call read from the bound element array buffer.
+    pub(crate) fn element_buffer_indices(
+        &mut self,
+        ty: u32,
+        offset: usize,
+        count: usize,
+    ) -> Option<Vec<u32>> {
+        let size = match ty {
+            GL_UNSIGNED_BYTE => 1,
+            GL_UNSIGNED_SHORT => 2,
+            GL_UNSIGNED_INT => 4,
+            _ => {
+                self.set_error(GlError::InvalidEnum);
+                return None;
+            }
+        };
+        let buf = self.state.arrays.element_array_buffer;
+        let len = self.buffer_data(buf).map_or(0, |d| d.len());
+        let n = count.min(len.saturating_sub(offset) / size);
+        let mut out = Vec::new();
+        if out.try_reserve(n).is_err() {
+            self.set_error(GlError::OutOfMemory);
+            return None;
+        }
+        let data = self.buffer_data(buf).unwrap_or(&[]);
+        for k in 0..n {
+            let b = &data[offset + k * size..];
+            out.push(match size {
+                1 => b[0] as u32,
+                2 => u16::from_ne_bytes([b[0], b[1]]) as u32,
+                _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
+            });
+        }
+        Some(out)
+    }
+}

@@ -1,0 +1,114 @@
+//! glBegin/glEnd batching (spec 2.6): appending vertices, and handing full batches (or the
+//! whole batch at glEnd) to the primitive pipeline, keeping the vertices that primitives
+//! still being assembled need (strips, fans, loops).
+
+use super::{VertexAttribs, BATCH_CAP};
+use crate::context::Context;
+use crate::enums::*;
+use crate::error::GlError;
+use crate::primitive::{Carry, Target};
+
+impl Context {
+    /// glBegin's work once the mode is known to be valid.
+    pub(crate) fn begin_primitive(&mut self, mode: u32) {
+        self.vertex.begin_mode = Some(mode);
+        self.vertex.batch.clear();
+        self.vertex.carry = Carry {
+            reset: true,
+            ..Carry::default()
+        };
+    }
+
+    /// Appends a vertex with the current values (between Begin and End).
+    #[inline]
+    pub(crate) fn emit_vertex(&mut self, v: [f32; 4]) {
+        let attribs = self.current_attribs();
+        self.emit_vertex_with(v, &attribs);
+    }
+
+    /// Appends a vertex with the given attributes (between Begin and End).
+    #[inline]
+    pub(crate) fn emit_vertex_with(&mut self, v: [f32; 4], attribs: &VertexAttribs) {
+        if !self.vertex.batch.reserve_one() {
+            self.set_error(GlError::OutOfMemory);
+            return;
+        }
+        self.vertex.batch.push(v, attribs);
+        if self.vertex.batch.len() >= BATCH_CAP {
+            self.flush_partial();
+        }
+    }
+
+    /// Draws what the full batch can already draw and keeps the vertices later primitives
+    /// of the same Begin/End pair share.
+    fn flush_partial(&mut self) {
+        let Some(mode) = self.vertex.begin_mode else {
+            return;
+        };
+        let n = self.vertex.batch.len();
+        if mode == GL_POLYGON {
+            return; // A polygon is drawn whole at glEnd.
+        }
+        self.draw_batch(false);
+        let v = &mut self.vertex;
+        match mode {
+            GL_LINE_STRIP => v.batch.keep(&[n - 1]),
+            GL_LINE_LOOP => {
+                v.batch.keep(&[0, n - 1]);
+                v.carry.loop_carried = true;
+            }
+            GL_TRIANGLE_STRIP => {
+                v.carry.odd ^= (n - 2) % 2 == 1;
+                v.batch.keep(&[n - 2, n - 1]);
+            }
+            GL_TRIANGLE_FAN => v.batch.keep(&[0, n - 1]),
+            GL_QUAD_STRIP => v.batch.keep(&[n - 2, n - 1]),
+            _ => v.batch.clear(),
+        }
+    }
+
+    /// glEnd's work: draws the rest of the batch.
+    pub(crate) fn end_primitive(&mut self) {
+        self.draw_batch(true);
+        self.vertex.batch.clear();
+        self.vertex.begin_mode = None;
+    }
+
+    /// Runs the batch through the primitive pipeline into the current render-mode target.
+    fn draw_batch(&mut self, last: bool) {
+        let Some(mode) = self.vertex.begin_mode else {
+            return;
+        };
+        if self.vertex.batch.len() == 0 {
+            return;
+        }
+        self.refresh_setup();
+        let st = (self.vertex.render_mode == GL_RENDER).then(|| self.render_state());
+        let v = &mut self.vertex;
+        let mut target = match (&st, v.render_mode) {
+            (_, GL_FEEDBACK) => Target::Feedback(&mut v.feedback),
+            (_, GL_SELECT) => Target::Select(&mut v.select),
+            (Some(st), _) => Target::Render {
+                r: &mut self.renderer,
+                st,
+            },
+            (None, _) => return,
+        };
+        #[cfg(test)]
+        if let Some(p) = v.probe.as_mut() {
+            if v.render_mode == GL_RENDER {
+                target = Target::Probe(p);
+            }
+        }
+        v.pipe
+            .run(&v.setup, &v.batch, mode, &mut v.carry, last, &mut target);
+    }
+
+    /// Rebuilds the pipeline's state snapshot if a state change may have touched it.
+    pub(crate) fn refresh_setup(&mut self) {
+        if self.vertex.setup_dirty {
+            self.vertex.setup = self.build_setup();
+            self.vertex.setup_dirty = false;
+        }
+    }
+}

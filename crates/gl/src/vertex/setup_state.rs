@@ -1,0 +1,102 @@
+//! Reading the GL state the vertex stage depends on: the pipeline's [`Setup`] snapshot
+//! (matrices, viewport, clip planes, polygon and point state) and the current values a
+//! vertex carries (spec 2.7, table 6.5).
+
+use super::VertexAttribs;
+use crate::context::Context;
+use crate::enums::*;
+use crate::primitive::setup::{Offset, PointParams, IDENTITY};
+use crate::primitive::Setup;
+use crate::raster::MAX_TEXTURE_UNITS;
+
+impl Context {
+    /// The pipeline snapshot of the current state.
+    pub(crate) fn build_setup(&self) -> Setup {
+        let st = &self.state;
+        let tex_matrix = std::array::from_fn(|u| {
+            let m = st.matrices.texture[u].top().0;
+            (m != IDENTITY).then_some(m)
+        });
+        let planes = (0..st.transform.clip_planes.len())
+            .filter(|&k| st.transform.clip_enabled[k])
+            .map(|k| (k, st.transform.clip_planes[k].map(|x| x as f32)))
+            .collect();
+        let vp = st.viewport.viewport;
+        let dr = st.viewport.depth_range;
+        let pg = &st.polygon;
+        let pt = &st.point;
+        let atten = pt.distance_attenuation;
+        let depth_bits = self
+            .fb
+            .as_ref()
+            .map(|f| {
+                f.lock()
+                    .unwrap_or_else(|e| e.into_inner())
+                    .config()
+                    .depth_bits
+            })
+            .filter(|&b| b > 0)
+            .unwrap_or(24)
+            .min(24);
+        Setup {
+            modelview: st.modelview().0,
+            projection: st.projection().0,
+            tex_matrix,
+            planes,
+            viewport: vp.map(|x| x as f32),
+            depth_range: [dr[0] as f32, dr[1] as f32],
+            flat: st.lighting.shade_model == GL_FLAT,
+            front_ccw: pg.front_face == GL_CCW,
+            cull: pg.cull.then_some(pg.cull_face),
+            poly_mode: pg.mode,
+            offset: Offset {
+                factor: pg.offset_factor,
+                units: pg.offset_units,
+                fill: pg.offset_fill,
+                line: pg.offset_line,
+                point: pg.offset_point,
+            },
+            point: PointParams {
+                size: pt.size,
+                min: pt.size_min,
+                max: pt.size_max,
+                atten: (atten != [1.0, 0.0, 0.0]).then_some(atten),
+            },
+            fog_coord_source: st.fog.coord_src == GL_FOG_COORDINATE,
+            depth_r: 1.0 / (1u32 << depth_bits) as f32,
+        }
+    }
+
+    /// The current values a vertex specified now carries.
+    #[inline]
+    pub(crate) fn current_attribs(&self) -> VertexAttribs {
+        let c = &self.state.current;
+        VertexAttribs {
+            color: c.color,
+            secondary: c.secondary_color,
+            normal: c.normal,
+            tex: c.tex_coords,
+            fog: c.fog_coord,
+            edge: c.edge_flag,
+        }
+    }
+}
+
+/// Texture unit of a glMultiTexCoord target, if valid.
+pub(crate) fn tex_unit(target: u32) -> Option<usize> {
+    let u = target.checked_sub(GL_TEXTURE0)? as usize;
+    (u < MAX_TEXTURE_UNITS).then_some(u)
+}
+
+impl Context {
+    /// Writes the current values (ArrayElement).
+    pub(crate) fn set_current_attribs(&mut self, a: &VertexAttribs) {
+        let c = &mut self.state.current;
+        c.color = a.color;
+        c.secondary_color = a.secondary;
+        c.normal = a.normal;
+        c.tex_coords = a.tex;
+        c.fog_coord = a.fog;
+        c.edge_flag = a.edge;
+    }
+}

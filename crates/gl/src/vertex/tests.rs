@@ -1,0 +1,403 @@
+//! Tests of vertex arrays, the raster position, feedback and selection.
+
+use crate::command::Command as C;
+use crate::enums::*;
+use crate::error::GlError;
+use crate::primitive::tests::{ctx, draw, probe};
+use crate::types::{ArrayKind, ClientArrays, Indices, Reply};
+
+fn f32_bytes(v: &[f32]) -> Vec<u8> {
+    v.iter().flat_map(|x| x.to_ne_bytes()).collect()
+}
+
+#[test]
+fn draw_arrays_decodes_types_and_normalizes_colours() {
+    let mut c = ctx();
+    let a = &mut c.state.arrays;
+    a.vertex.enabled = true;
+    a.vertex.size = 2;
+    a.vertex.ty = GL_SHORT;
+    a.color.enabled = true;
+    a.color.size = 3;
+    a.color.ty = GL_UNSIGNED_BYTE;
+    a.tex_coord[1].enabled = true;
+    a.tex_coord[1].size = 1;
+    a.tex_coord[1].ty = GL_DOUBLE;
+    // Elements 2, 3, 4 copied (first = 2): shorts (x, y).
+    let verts: Vec<u8> = [0i16, 0, 1, 0, 0, 1]
+        .iter()
+        .flat_map(|x| x.to_ne_bytes())
+        .collect();
+    let colors = vec![255u8, 0, 51, 0, 255, 0, 0, 0, 255];
+    let tex: Vec<u8> = [0.25f64, 0.5, 0.75]
+        .iter()
+        .flat_map(|x| x.to_ne_bytes())
+        .collect();
+    let arrays = ClientArrays {
+        first: 2,
+        count: 3,
+        blocks: vec![
+            (ArrayKind::Vertex, verts),
+            (ArrayKind::Color, colors),
+            (ArrayKind::TexCoord(1), tex),
+        ],
+    };
+    c.execute(C::Color {
+        c: [0.5, 0.5, 0.5, 0.5],
+    });
+    c.execute(C::DrawArrays {
+        mode: GL_POINTS,
+        first: 2,
+        count: 3,
+        arrays,
+    });
+    let p = &probe(&c).points;
+    assert_eq!(p.len(), 3);
+    assert_eq!(p[0].win[..2], [50.0, 50.0]);
+    assert_eq!(p[1].win[..2], [100.0, 50.0]);
+    assert_eq!(p[2].win[..2], [50.0, 100.0]);
+    assert_eq!(p[0].color, [1.0, 0.0, 0.2, 1.0]);
+    assert_eq!(p[2].color, [0.0, 0.0, 1.0, 1.0]);
+    assert_eq!(p[1].tex[1], [0.5, 0.0, 0.0, 1.0]);
+    // Current values are left as they were (as Mesa does).
+    assert_eq!(c.state.current.color, [0.5, 0.5, 0.5, 0.5]);
+}
+
+#[test]
+fn signed_colour_normalization_and_errors() {
+    let mut c = ctx();
+    let a = &mut c.state.arrays;
+    a.vertex.enabled = true;
+    a.vertex.size = 3;
+    a.color.enabled = true;
+    a.color.size = 4;
+    a.color.ty = GL_BYTE;
+    let arrays = ClientArrays {
+        first: 0,
+        count: 1,
+        blocks: vec![
+            (ArrayKind::Vertex, f32_bytes(&[0.0, 0.0, 0.0])),
+            (ArrayKind::Color, vec![127u8, 0x80, 0, 127]),
+        ],
+    };
+    c.execute(C::DrawElements {
+        mode: GL_POINTS,
+        count: 1,
+        indices: Indices::Client(vec![0]),
+        arrays: arrays.clone(),
+    });
+    let col = probe(&c).points[0].color;
+    assert_eq!(col[0], 1.0);
+    assert_eq!(col[1], 0.0); // -1 clamped
+    assert!((col[2] - 1.0 / 255.0).abs() < 1e-6);
+    c.execute(C::DrawArrays {
+        mode: GL_POINTS,
+        first: 0,
+        count: -1,
+        arrays: arrays.clone(),
+    });
+    assert_eq!(c.error.take(), Some(GlError::InvalidValue));
+    c.execute(C::DrawArrays {
+        mode: 0x77,
+        first: 0,
+        count: 1,
+        arrays: arrays.clone(),
+    });
+    assert_eq!(c.error.take(), Some(GlError::InvalidEnum));
+    c.execute(C::Begin { mode: GL_POINTS });
+    c.execute(C::DrawArrays {
+        mode: GL_POINTS,
+        first: 0,
+        count: 1,
+        arrays,
+    });
+    assert_eq!(c.error.take(), Some(GlError::InvalidOperation));
+}
+
+#[test]
+fn array_element_sets_current_values_and_appends_vertices() {
+    let mut c = ctx();
+    let a = &mut c.state.arrays;
+    a.vertex.enabled = true;
+    a.vertex.size = 2;
+    a.normal.enabled = true;
+    a.normal.ty = GL_SHORT;
+    a.edge_flag.enabled = true;
+    let arrays = |i: i32| ClientArrays {
+        first: i,
+        count: 1,
+        blocks: vec![
+            (ArrayKind::Vertex, f32_bytes(&[i as f32 * 0.1, 0.0])),
+            (
+                ArrayKind::Normal,
+                [0i16, 32767, 0]
+                    .iter()
+                    .flat_map(|x| x.to_ne_bytes())
+                    .collect(),
+            ),
+            (ArrayKind::EdgeFlag, vec![0]),
+        ],
+    };
+    c.execute(C::Begin { mode: GL_POINTS });
+    for i in 0..3 {
+        c.execute(C::ArrayElement {
+            i,
+            arrays: arrays(i),
+        });
+    }
+    c.execute(C::End);
+    let p = &probe(&c).points;
+    assert_eq!(p.len(), 3);
+    assert!((p[2].win[0] - 60.0).abs() < 1e-4);
+    // Table 2.9: a signed short c maps to (2c + 1) / (2^16 - 1).
+    let e = 1.0 / 65535.0;
+    assert_eq!(c.state.current.normal, [e, 1.0, e]);
+    assert!(!c.state.current.edge_flag);
+}
+
+#[test]
+fn raster_pos_transforms_clips_and_records_current_values() {
+    let mut c = ctx();
+    c.execute(C::Color {
+        c: [0.2, 0.4, 0.6, 2.0],
+    });
+    c.execute(C::TexCoord {
+        unit: 0,
+        t: [0.5, 0.25, 0.0, 1.0],
+    });
+    c.execute(C::RasterPos {
+        v: [0.5, 0.0, 0.0, 1.0],
+    });
+    let cur = &c.state.current;
+    assert!(cur.raster_valid);
+    assert_eq!(cur.raster_pos, [75.0, 50.0, 0.5, 1.0]);
+    assert_eq!(cur.raster_color, [0.2, 0.4, 0.6, 1.0]);
+    assert_eq!(cur.raster_tex_coords[0], [0.5, 0.25, 0.0, 1.0]);
+    assert_eq!(cur.raster_distance, 0.5);
+    c.execute(C::RasterPos {
+        v: [1.5, 0.0, 0.0, 1.0],
+    });
+    assert!(!c.state.current.raster_valid);
+    c.execute(C::WindowPos { v: [3.0, 4.0, 0.5] });
+    let cur = &c.state.current;
+    assert!(cur.raster_valid);
+    assert_eq!(cur.raster_pos, [3.0, 4.0, 0.5, 1.0]);
+}
+
+#[test]
+fn feedback_writes_tokens_and_vertices() {
+    let mut c = ctx();
+    c.execute(C::RenderMode { mode: GL_FEEDBACK });
+    assert_eq!(
+        c.error.take(),
+        Some(GlError::InvalidOperation),
+        "no buffer yet"
+    );
+    c.execute(C::FeedbackBuffer {
+        size: 100,
+        kind: GL_3D_COLOR,
+    });
+    assert_eq!(
+        c.execute(C::RenderMode { mode: GL_FEEDBACK }),
+        Reply::Int(0)
+    );
+    c.execute(C::Color {
+        c: [1.0, 0.0, 0.0, 1.0],
+    });
+    draw(
+        &mut c,
+        GL_TRIANGLES,
+        &[[-0.5, -0.5], [0.5, -0.5], [0.0, 0.5]],
+        None,
+    );
+    c.execute(C::PassThrough { token: 7.0 });
+    draw(
+        &mut c,
+        GL_LINE_STRIP,
+        &[[-1.0, 0.0], [0.0, 0.0], [1.0, 0.0]],
+        None,
+    );
+    let Reply::Feedback { count, data } = c.execute(C::RenderMode { mode: GL_RENDER }) else {
+        panic!("feedback reply expected");
+    };
+    let red = [1.0, 0.0, 0.0, 1.0];
+    let v = |x: f32, y: f32| [x, y, 0.5, red[0], red[1], red[2], red[3]];
+    let mut want = vec![GL_POLYGON_TOKEN as f32, 3.0];
+    want.extend(v(25.0, 25.0));
+    want.extend(v(75.0, 25.0));
+    want.extend(v(50.0, 75.0));
+    want.extend([GL_PASS_THROUGH_TOKEN as f32, 7.0]);
+    want.push(GL_LINE_RESET_TOKEN as f32);
+    want.extend(v(0.0, 50.0));
+    want.extend(v(50.0, 50.0));
+    want.push(GL_LINE_TOKEN as f32);
+    want.extend(v(50.0, 50.0));
+    want.extend(v(100.0, 50.0));
+    assert_eq!(data, want);
+    assert_eq!(count as usize, want.len());
+    assert!(probe(&c).triangles.is_empty(), "nothing rendered");
+
+    // Overflow: RenderMode returns -1, the buffer holds what fit.
+    c.execute(C::FeedbackBuffer {
+        size: 4,
+        kind: GL_4D_COLOR_TEXTURE,
+    });
+    c.execute(C::RenderMode { mode: GL_FEEDBACK });
+    c.execute(C::FeedbackBuffer {
+        size: 4,
+        kind: GL_2D,
+    });
+    assert_eq!(c.error.take(), Some(GlError::InvalidOperation));
+    draw(&mut c, GL_POINTS, &[[0.0, 0.0]], None);
+    let r = c.execute(C::RenderMode { mode: GL_RENDER });
+    assert_eq!(
+        r,
+        Reply::Feedback {
+            count: -1,
+            data: vec![GL_POINT_TOKEN as f32, 50.0, 50.0, 0.5]
+        }
+    );
+    c.execute(C::FeedbackBuffer { size: 4, kind: 0 });
+    assert_eq!(c.error.take(), Some(GlError::InvalidEnum));
+}
+
+#[test]
+fn selection_records_hits_with_depth_range_and_names() {
+    let mut c = ctx();
+    c.execute(C::SelectBuffer { size: 64 });
+    c.execute(C::RenderMode { mode: GL_SELECT });
+    c.execute(C::InitNames);
+    c.execute(C::PushName { name: 1 });
+    // A hit: a line from z=-1 to z=0 (window depth 0 to 0.5).
+    c.execute(C::Begin { mode: GL_LINES });
+    c.execute(C::Vertex {
+        v: [0.0, 0.0, -1.0, 1.0],
+    });
+    c.execute(C::Vertex {
+        v: [0.5, 0.0, 0.0, 1.0],
+    });
+    c.execute(C::End);
+    c.execute(C::LoadName { name: 2 });
+    // No hit: outside.
+    draw(&mut c, GL_POINTS, &[[3.0, 0.0]], None);
+    c.execute(C::PushName { name: 5 });
+    // A culled polygon gives no hit; an unculled one does (whatever the polygon mode).
+    c.state.polygon.cull = true;
+    c.state.polygon.mode = [GL_POINT, GL_POINT];
+    c.vertex.setup_dirty = true;
+    draw(
+        &mut c,
+        GL_TRIANGLES,
+        &[[-0.5, -0.5], [0.0, 0.5], [0.5, -0.5]],
+        None,
+    );
+    c.execute(C::PopName);
+    draw(
+        &mut c,
+        GL_TRIANGLES,
+        &[[-0.5, -0.5], [0.5, -0.5], [0.0, 0.5]],
+        None,
+    );
+    c.execute(C::PopName);
+    c.execute(C::PopName);
+    assert_eq!(c.error.take(), Some(GlError::StackUnderflow));
+    c.execute(C::LoadName { name: 9 });
+    assert_eq!(c.error.take(), Some(GlError::InvalidOperation));
+    let r = c.execute(C::RenderMode { mode: GL_RENDER });
+    let half = (0.5f64 * 4_294_967_295.0).round() as u32;
+    assert_eq!(
+        r,
+        Reply::Select {
+            count: 2,
+            data: vec![1, 0, half, 1, 1, half, half, 2]
+        }
+    );
+    // Overflow.
+    c.execute(C::SelectBuffer { size: 2 });
+    c.execute(C::RenderMode { mode: GL_SELECT });
+    c.execute(C::SelectBuffer { size: 2 });
+    assert_eq!(c.error.take(), Some(GlError::InvalidOperation));
+    c.execute(C::PushName { name: 3 });
+    draw(&mut c, GL_POINTS, &[[0.0, 0.0]], None);
+    let r = c.execute(C::RenderMode { mode: GL_RENDER });
+    assert_eq!(
+        r,
+        Reply::Select {
+            count: -1,
+            data: vec![1, half]
+        }
+    );
+    // Name stack commands outside selection mode have no effect and no error.
+    c.execute(C::PopName);
+    assert_eq!(c.error.take(), None);
+}
+
+#[test]
+fn name_stack_overflow() {
+    let mut c = ctx();
+    c.execute(C::SelectBuffer { size: 8 });
+    c.execute(C::RenderMode { mode: GL_SELECT });
+    for i in 0..64 {
+        c.execute(C::PushName { name: i });
+    }
+    assert_eq!(c.error.take(), None);
+    c.execute(C::PushName { name: 64 });
+    assert_eq!(c.error.take(), Some(GlError::StackOverflow));
+    assert_eq!(c.vertex.name_stack_depth(), 64);
+}
+
+#[test]
+fn arrays_and_indices_from_buffer_objects() {
+    let mut c = ctx();
+    c.execute(C::BindBuffer {
+        target: GL_ARRAY_BUFFER,
+        buffer: 7,
+    });
+    let mut data = vec![0u8; 8]; // 8 bytes of padding before the array
+    data.extend(f32_bytes(&[0.0, 0.0, 0.5, 0.0, 0.0, 0.5]));
+    c.execute(C::BufferData {
+        target: GL_ARRAY_BUFFER,
+        size: data.len() as isize,
+        data: Some(data),
+        usage: GL_STATIC_DRAW,
+    });
+    c.execute(C::BindBuffer {
+        target: GL_ELEMENT_ARRAY_BUFFER,
+        buffer: 8,
+    });
+    c.execute(C::BufferData {
+        target: GL_ELEMENT_ARRAY_BUFFER,
+        size: 6,
+        data: Some([2u16, 1, 0].iter().flat_map(|x| x.to_ne_bytes()).collect()),
+        usage: GL_STATIC_DRAW,
+    });
+    assert_eq!(c.error.take(), None);
+    let a = &mut c.state.arrays;
+    a.vertex.enabled = true;
+    a.vertex.size = 2;
+    a.vertex.buffer = 7;
+    a.vertex.ptr = 8;
+    a.element_array_buffer = 8;
+    c.execute(C::DrawElements {
+        mode: GL_POINTS,
+        count: 3,
+        indices: Indices::Buffer {
+            ty: GL_UNSIGNED_SHORT,
+            offset: 0,
+        },
+        arrays: ClientArrays::default(),
+    });
+    let p = &probe(&c).points;
+    let xs: Vec<[f32; 2]> = p.iter().map(|v| [v.win[0], v.win[1]]).collect();
+    assert_eq!(xs, vec![[50.0, 75.0], [75.0, 50.0], [50.0, 50.0]]);
+    c.execute(C::DrawElements {
+        mode: GL_POINTS,
+        count: 1,
+        indices: Indices::Buffer {
+            ty: GL_FLOAT,
+            offset: 0,
+        },
+        arrays: ClientArrays::default(),
+    });
+    assert_eq!(c.error.take(), Some(GlError::InvalidEnum));
+}
