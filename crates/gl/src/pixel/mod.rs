@@ -10,6 +10,7 @@ mod cmds;
 mod codec_tests;
 pub mod format;
 pub mod pack;
+pub mod pipeline;
 pub mod store;
 pub mod transfer;
 pub mod unpack;

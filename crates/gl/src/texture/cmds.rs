@@ -1,14 +1,294 @@
-//! The `texture` commands: entry points called by `Context::dispatch`.
+//! The `texture` commands (spec 3.8.1-3.8.12, 6.1.4): image specification, parameters,
+//! objects, queries, with the errors of their man pages.
 
+use super::format::{BaseFormat, Dims, ImageTarget, Kind};
+use super::image::TexImage;
+use super::TextureObject;
 use crate::context::Context;
-#[allow(unused_imports)]
+use crate::enums::*;
+use crate::error::{GlError, GlResult};
+use crate::pixel::format::{GroupKind, PixelDesc, PixelFormat};
+use crate::pixel::pack::pack;
+use crate::pixel::pipeline::transfer;
+use crate::pixel::store::Layout;
+use crate::pixel::Groups;
 use crate::types::*;
 
-impl Context {
-    pub(crate) fn cmd_tex_parameter(&mut self, target: u32, pname: u32, params: Params) {
-        let _ = (target, pname, params);
-        // TODO(owner: texture)
+/// Checks one dimension of a texture image (spec 3.8.1, eq. 3.13-3.15): 0, or 2^n + 2*border.
+fn check_size(s: i32, border: i32) -> GlResult {
+    if s < 0 {
+        return Err(GlError::InvalidValue);
     }
+    if s != 0 {
+        let inner = s - 2 * border;
+        if inner <= 0 || !(inner as u32).is_power_of_two() {
+            return Err(GlError::InvalidValue);
+        }
+    }
+    Ok(())
+}
+
+/// Stores unpacked, transferred groups into `img` at texel offset `off` (border included)
+/// for a w*h*d region.
+fn store_groups(img: &mut TexImage, off: [usize; 3], size: [usize; 3], g: &Groups) {
+    let mut n = 0;
+    for k in 0..size[2] {
+        for j in 0..size[1] {
+            for i in 0..size[0] {
+                let c = match g {
+                    Groups::Color(v) => v.get(n).copied().unwrap_or([0.0; 4]),
+                    Groups::Depth(v) => [v.get(n).copied().unwrap_or(0.0), 0.0, 0.0, 1.0],
+                    Groups::Index(v) => [v.get(n).copied().unwrap_or(0.0) as f32, 0.0, 0.0, 1.0],
+                };
+                img.store(off[0] + i, off[1] + j, off[2] + k, c);
+                n += 1;
+            }
+        }
+    }
+}
+
+impl Context {
+    fn texture_result<T>(&mut self, r: GlResult<T>) -> Option<T> {
+        r.map_err(|e| self.set_error(e)).ok()
+    }
+
+    /// The name bound to `kind` on the active unit.
+    fn active_binding(&self, kind: Kind) -> u32 {
+        self.state
+            .texture
+            .unit()
+            .binding(kind.target())
+            .unwrap_or(0)
+    }
+
+    /// The object an image command addresses: the proxy state or the bound object.
+    fn target_object(&mut self, it: ImageTarget) -> &mut TextureObject {
+        if it.proxy {
+            return &mut self.textures.proxies[it.kind as usize];
+        }
+        let name = self.active_binding(it.kind);
+        let t = &mut self.textures;
+        if name != 0 && t.objects.contains_key(&name) {
+            t.objects.get_mut(&name).expect("checked")
+        } else {
+            &mut t.defaults[it.kind as usize]
+        }
+    }
+
+    /// Validates target and level of an image command; proxies allowed when `proxy_ok`.
+    fn image_target(&self, target: u32, level: i32, proxy_ok: bool) -> GlResult<ImageTarget> {
+        let it = ImageTarget::of(target).ok_or(GlError::InvalidEnum)?;
+        if it.proxy && !proxy_ok {
+            return Err(GlError::InvalidEnum);
+        }
+        if level < 0 || level > it.kind.max_level() {
+            return Err(GlError::InvalidValue);
+        }
+        Ok(it)
+    }
+
+    /// Validates format/type of an image from client memory for a texture of `base`.
+    fn texture_desc(&self, format: u32, ty: u32, base: Option<BaseFormat>) -> GlResult<PixelDesc> {
+        let desc = PixelDesc::new(format, ty)?;
+        if desc.format == PixelFormat::StencilIndex {
+            return Err(GlError::InvalidEnum);
+        }
+        if let Some(b) = base {
+            if (b == BaseFormat::Depth) != (desc.format == PixelFormat::DepthComponent) {
+                return Err(GlError::InvalidOperation);
+            }
+        }
+        Ok(desc)
+    }
+
+    /// After an image of `level` changed: regenerate the mipmaps if GENERATE_MIPMAP is set
+    /// and `level` is the base level.
+    fn after_image_change(&mut self, it: ImageTarget, level: usize) {
+        let dims = it.kind.dims();
+        let obj = self.target_object(it);
+        if !it.proxy && obj.params.generate_mipmap && obj.params.base_level as usize == level {
+            obj.generate_mipmaps(it.face, level, dims);
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image(
+        &mut self,
+        target: u32,
+        level: i32,
+        internalformat: i32,
+        size: [i32; 3],
+        border: i32,
+        source: ImageSource,
+    ) -> GlResult {
+        let it = self.image_target(target, level, !matches!(source, ImageSource::Copy { .. }))?;
+        let base = BaseFormat::of(internalformat).ok_or(GlError::InvalidValue)?;
+        if !(0..=1).contains(&border) {
+            return Err(GlError::InvalidValue);
+        }
+        let desc = match &source {
+            ImageSource::Client { format, ty, .. } => {
+                Some(self.texture_desc(*format, *ty, Some(base))?)
+            }
+            ImageSource::Copy { .. } => None,
+        };
+        if base == BaseFormat::Depth && !matches!(it.kind, Kind::T1D | Kind::T2D) {
+            return Err(GlError::InvalidOperation);
+        }
+        let dims = it.kind.dims();
+        let used = match dims {
+            Dims::One => 1,
+            Dims::Two => 2,
+            Dims::Three => 3,
+        };
+        for (d, &s) in size.iter().enumerate() {
+            if d < used {
+                check_size(s, border)?;
+            } else if s != 1 {
+                return Err(GlError::InvalidValue);
+            }
+        }
+        if it.kind == Kind::Cube && size[0] != size[1] {
+            return Err(GlError::InvalidValue);
+        }
+        let limit = (it.kind.max_size() >> level).max(1) + 2 * border;
+        let too_big = size[..used].iter().any(|&s| s > limit);
+        let level_u = level as usize;
+        if too_big {
+            if it.proxy {
+                self.target_object(it).set_image(it.face, level_u, None);
+                return Ok(());
+            }
+            return Err(GlError::InvalidValue);
+        }
+        let dim = size.map(|s| s as usize);
+        let mut img = TexImage::new(dim, border as usize, internalformat, base, it.proxy)?;
+        if !it.proxy {
+            let groups = match source {
+                ImageSource::Client { data, .. } => {
+                    let desc = desc.expect("client images have a desc");
+                    match data {
+                        Some(bytes) => Some(
+                            self.unpack_transfer(desc, size, dims == Dims::Three, Some(&bytes))
+                                .ok_or(GlError::OutOfMemory)?,
+                        ),
+                        None => None,
+                    }
+                }
+                ImageSource::Copy { x, y } => Some(self.copy_groups(base, x, y, dim[0], dim[1])?),
+            };
+            if let Some(g) = groups {
+                store_groups(&mut img, [0; 3], dim, &g);
+            }
+        }
+        self.target_object(it)
+            .set_image(it.face, level_u, Some(img));
+        self.after_image_change(it, level_u);
+        Ok(())
+    }
+
+    /// Framebuffer groups for CopyTexImage/CopyTexSubImage, pixel transfer applied: depth
+    /// for depth textures, else colour.
+    fn copy_groups(
+        &mut self,
+        base: BaseFormat,
+        x: i32,
+        y: i32,
+        w: usize,
+        h: usize,
+    ) -> GlResult<Groups> {
+        let kind = if base == BaseFormat::Depth {
+            GroupKind::Depth
+        } else {
+            GroupKind::Color
+        };
+        let g = self.read_groups(kind, x, y, w, h)?;
+        Ok(transfer(
+            &self.state.pixel_transfer,
+            &self.state.pixel_maps,
+            kind,
+            g,
+        ))
+    }
+
+    fn tex_sub_image(
+        &mut self,
+        target: u32,
+        level: i32,
+        off: [i32; 3],
+        size: [i32; 3],
+        source: ImageSource,
+    ) -> GlResult {
+        let it = self.image_target(target, level, false)?;
+        let (base, dims_img, border) = {
+            let img = self
+                .target_object(it)
+                .image(it.face, level as usize)
+                .ok_or(GlError::InvalidOperation)?;
+            (
+                img.base,
+                [img.width, img.height, img.depth],
+                img.border as i32,
+            )
+        };
+        let desc = match &source {
+            ImageSource::Client { format, ty, .. } => {
+                Some(self.texture_desc(*format, *ty, Some(base))?)
+            }
+            ImageSource::Copy { .. } => None,
+        };
+        let used = match it.kind.dims() {
+            Dims::One => 1,
+            Dims::Two => 2,
+            Dims::Three => 3,
+        };
+        for d in 0..3 {
+            if size[d] < 0 {
+                return Err(GlError::InvalidValue);
+            }
+            let b = if d < used { border } else { 0 };
+            let end = off[d] as i64 + size[d] as i64;
+            if (off[d] as i64) < -(b as i64) || end > dims_img[d] as i64 - b as i64 {
+                return Err(GlError::InvalidValue);
+            }
+        }
+        let start: [usize; 3] = std::array::from_fn(|d| {
+            let b = if d < used { border } else { 0 };
+            (off[d] + b) as usize
+        });
+        let dim = size.map(|s| s as usize);
+        let groups = match source {
+            ImageSource::Client { data, .. } => self
+                .unpack_transfer(
+                    desc.expect("client images have a desc"),
+                    size,
+                    it.kind == Kind::T3D,
+                    data.as_deref(),
+                )
+                .ok_or(GlError::OutOfMemory)?,
+            ImageSource::Copy { x, y } => self.copy_groups(base, x, y, dim[0], dim[1])?,
+        };
+        if let Some(img) = self.target_object(it).image_mut(it.face, level as usize) {
+            store_groups(img, start, dim, &groups);
+        }
+        self.after_image_change(it, level as usize);
+        Ok(())
+    }
+
+    pub(crate) fn cmd_tex_parameter(&mut self, target: u32, pname: u32, params: Params) {
+        let r = (|| {
+            let kind = Kind::of_bind_target(target).ok_or(GlError::InvalidEnum)?;
+            let name = self.active_binding(kind);
+            let obj = self
+                .textures
+                .object_mut(kind, name)
+                .ok_or(GlError::InvalidOperation)?;
+            obj.params.set(pname, &params)
+        })();
+        self.texture_result(r);
+    }
+
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn cmd_tex_image(
         &mut self,
         target: u32,
@@ -22,20 +302,12 @@ impl Context {
         ty: u32,
         data: Option<Vec<u8>>,
     ) {
-        let _ = (
-            target,
-            level,
-            internalformat,
-            w,
-            h,
-            d,
-            border,
-            format,
-            ty,
-            data,
-        );
-        // TODO(owner: texture)
+        let src = ImageSource::Client { format, ty, data };
+        let r = self.tex_image(target, level, internalformat, [w, h, d], border, src);
+        self.texture_result(r);
     }
+
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn cmd_tex_sub_image(
         &mut self,
         target: u32,
@@ -50,9 +322,12 @@ impl Context {
         ty: u32,
         data: Option<Vec<u8>>,
     ) {
-        let _ = (target, level, x, y, z, w, h, d, format, ty, data);
-        // TODO(owner: texture)
+        let src = ImageSource::Client { format, ty, data };
+        let r = self.tex_sub_image(target, level, [x, y, z], [w, h, d], src);
+        self.texture_result(r);
     }
+
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn cmd_copy_tex_image(
         &mut self,
         target: u32,
@@ -64,9 +339,21 @@ impl Context {
         h: i32,
         border: i32,
     ) {
-        let _ = (target, level, internalformat, x, y, w, h, border);
-        // TODO(owner: texture)
+        let r = (|| {
+            if matches!(target, GL_TEXTURE_3D) {
+                return Err(GlError::InvalidEnum);
+            }
+            // CopyTexImage does not take the 1.0 component counts (spec 3.8.2).
+            if (1..=4).contains(&internalformat) {
+                return Err(GlError::InvalidValue);
+            }
+            let src = ImageSource::Copy { x, y };
+            self.tex_image(target, level, internalformat as i32, [w, h, 1], border, src)
+        })();
+        self.texture_result(r);
     }
+
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn cmd_copy_tex_sub_image(
         &mut self,
         target: u32,
@@ -79,9 +366,15 @@ impl Context {
         w: i32,
         h: i32,
     ) {
-        let _ = (target, level, xoff, yoff, zoff, x, y, w, h);
-        // TODO(owner: texture)
+        let src = ImageSource::Copy { x, y };
+        // The copied region is w*h*1 at depth zoff (3D) or a single row (1D: h is 1).
+        let r = self.tex_sub_image(target, level, [xoff, yoff, zoff], [w, h, 1], src);
+        self.texture_result(r);
     }
+
+    /// No specific compressed formats are supported (NUM_COMPRESSED_TEXTURE_FORMATS is 0), and
+    /// generic ones are not accepted here (spec 3.8.3): INVALID_ENUM.
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn cmd_compressed_tex_image(
         &mut self,
         target: u32,
@@ -93,9 +386,14 @@ impl Context {
         border: i32,
         data: Vec<u8>,
     ) {
-        let _ = (target, level, internalformat, w, h, d, border, data);
-        // TODO(owner: texture)
+        let _ = (internalformat, w, h, d, border, data);
+        let r = self
+            .image_target(target, level, true)
+            .and(Err::<(), _>(GlError::InvalidEnum));
+        self.texture_result(r);
     }
+
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn cmd_compressed_tex_sub_image(
         &mut self,
         target: u32,
@@ -109,66 +407,203 @@ impl Context {
         format: u32,
         data: Vec<u8>,
     ) {
-        let _ = (target, level, x, y, z, w, h, d, format, data);
-        // TODO(owner: texture)
+        let _ = (x, y, z, w, h, d, format, data);
+        let r = self
+            .image_target(target, level, false)
+            .and(Err::<(), _>(GlError::InvalidEnum));
+        self.texture_result(r);
     }
+
     pub(crate) fn cmd_bind_texture(&mut self, target: u32, texture: u32) {
-        let _ = (target, texture);
-        // TODO(owner: texture)
+        let Some(kind) = Kind::of_bind_target(target) else {
+            return self.set_error(GlError::InvalidEnum);
+        };
+        if texture != 0 {
+            let obj = self.textures.objects.entry(texture).or_default();
+            match obj.kind {
+                Some(k) if k != kind => return self.set_error(GlError::InvalidOperation),
+                _ => obj.kind = Some(kind),
+            }
+            self.textures.names.mark(texture);
+        }
+        if let Some(b) = self.state.texture.unit_mut().binding_mut(target) {
+            *b = texture;
+        }
     }
+
     pub(crate) fn cmd_gen_textures(&mut self, n: i32) -> Reply {
-        let _ = (n,);
-        // TODO(owner: texture)
-        Reply::None
+        let r = self.textures.names.generate(n);
+        self.texture_result(r).map_or(Reply::None, Reply::Uints)
     }
+
     pub(crate) fn cmd_delete_textures(&mut self, textures: Vec<u32>) {
-        let _ = (textures,);
-        // TODO(owner: texture)
+        for name in textures {
+            if name == 0 {
+                continue;
+            }
+            if self.textures.objects.remove(&name).is_some() {
+                // Spec 3.8.12: a bound texture that is deleted reverts to the default (0).
+                for u in self.state.texture.units.iter_mut() {
+                    for kind in [Kind::T1D, Kind::T2D, Kind::T3D, Kind::Cube] {
+                        if let Some(b) = u.binding_mut(kind.target()) {
+                            if *b == name {
+                                *b = 0;
+                            }
+                        }
+                    }
+                }
+            }
+            self.textures.names.release(name);
+        }
     }
+
     pub(crate) fn cmd_is_texture(&mut self, texture: u32) -> Reply {
-        let _ = (texture,);
-        // TODO(owner: texture)
-        Reply::None
+        let exists = self
+            .textures
+            .objects
+            .get(&texture)
+            .is_some_and(|o| o.kind.is_some());
+        Reply::Bool(exists)
     }
+
+    /// Every texture is resident: TRUE, unless a name is 0 or not a texture (INVALID_VALUE).
     pub(crate) fn cmd_are_textures_resident(&mut self, textures: Vec<u32>) -> Reply {
-        let _ = (textures,);
-        // TODO(owner: texture)
-        Reply::None
+        if textures
+            .iter()
+            .any(|t| *t == 0 || !self.textures.objects.contains_key(t))
+        {
+            self.set_error(GlError::InvalidValue);
+            return Reply::Bool(false);
+        }
+        Reply::Bool(true)
     }
+
     pub(crate) fn cmd_prioritize_textures(&mut self, textures: Vec<u32>, priorities: Vec<f32>) {
-        let _ = (textures, priorities);
-        // TODO(owner: texture)
+        for (name, p) in textures.iter().zip(priorities) {
+            if let Some(o) = self.textures.objects.get_mut(name) {
+                o.params.priority = p.clamp(0.0, 1.0);
+            }
+        }
     }
+
     pub(crate) fn cmd_get_tex_parameter(&mut self, target: u32, pname: u32) -> Reply {
-        let _ = (target, pname);
-        // TODO(owner: texture)
-        Reply::None
+        let r = (|| {
+            let kind = Kind::of_bind_target(target).ok_or(GlError::InvalidEnum)?;
+            let name = self.active_binding(kind);
+            let obj = self
+                .textures
+                .object(kind, name)
+                .ok_or(GlError::InvalidOperation)?;
+            obj.params.get(pname).ok_or(GlError::InvalidEnum)
+        })();
+        self.texture_result(r).map_or(Reply::None, Reply::Floats)
     }
+
     pub(crate) fn cmd_get_tex_level_parameter(
         &mut self,
         target: u32,
         level: i32,
         pname: u32,
     ) -> Reply {
-        let _ = (target, level, pname);
-        // TODO(owner: texture)
-        Reply::None
+        let r = (|| {
+            let it = self.image_target(target, level, true)?;
+            let img = self
+                .target_object(it)
+                .image(it.face, level as usize)
+                .cloned();
+            let sizes = img
+                .as_ref()
+                .map_or([0; 7], |i| i.base.sizes(i.internal_format));
+            Ok(match pname {
+                GL_TEXTURE_WIDTH => img.as_ref().map_or(0, |i| i.width as i32),
+                GL_TEXTURE_HEIGHT => img.as_ref().map_or(0, |i| i.height as i32),
+                GL_TEXTURE_DEPTH => img.as_ref().map_or(0, |i| i.depth as i32),
+                GL_TEXTURE_BORDER => img.as_ref().map_or(0, |i| i.border as i32),
+                GL_TEXTURE_INTERNAL_FORMAT => img.as_ref().map_or(1, |i| i.internal_format),
+                GL_TEXTURE_RED_SIZE => sizes[0],
+                GL_TEXTURE_GREEN_SIZE => sizes[1],
+                GL_TEXTURE_BLUE_SIZE => sizes[2],
+                GL_TEXTURE_ALPHA_SIZE => sizes[3],
+                GL_TEXTURE_LUMINANCE_SIZE => sizes[4],
+                GL_TEXTURE_INTENSITY_SIZE => sizes[5],
+                GL_TEXTURE_DEPTH_SIZE => sizes[6],
+                GL_TEXTURE_COMPRESSED => 0,
+                GL_TEXTURE_COMPRESSED_IMAGE_SIZE => return Err(GlError::InvalidOperation),
+                _ => return Err(GlError::InvalidEnum),
+            })
+        })();
+        self.texture_result(r).map_or(Reply::None, Reply::Int)
     }
+
     pub(crate) fn cmd_get_tex_image(
         &mut self,
         target: u32,
         level: i32,
         format: u32,
         ty: u32,
-        dest: Vec<u8>,
+        mut dest: Vec<u8>,
     ) -> Reply {
-        let _ = (target, level, format, ty, dest);
-        // TODO(owner: texture)
-        Reply::None
+        let r = (|| {
+            if target == GL_TEXTURE_CUBE_MAP {
+                return Err(GlError::InvalidEnum);
+            }
+            let it = self.image_target(target, level, false)?;
+            let desc = PixelDesc::new(format, ty)?;
+            if desc.format.kind() != GroupKind::Color {
+                return Err(GlError::InvalidEnum);
+            }
+            let pack_modes = self.state.pack;
+            let Some(img) = self.target_object(it).image(it.face, level as usize) else {
+                return Ok(());
+            };
+            if img.base == BaseFormat::Depth {
+                return Err(GlError::InvalidOperation);
+            }
+            let (w, h, d) = (img.width, img.height, img.depth);
+            let mut groups = Vec::new();
+            groups
+                .try_reserve_exact(w * h * d)
+                .map_err(|_| GlError::OutOfMemory)?;
+            for k in 0..d {
+                for j in 0..h {
+                    for i in 0..w {
+                        groups.push(img.fetch(i, j, k));
+                    }
+                }
+            }
+            let lay = Layout::new(
+                &pack_modes,
+                desc,
+                w as i32,
+                h as i32,
+                d as i32,
+                it.kind == Kind::T3D,
+            )
+            .ok_or(GlError::InvalidValue)?;
+            pack(&lay, &mut dest, &Groups::Color(groups));
+            Ok(())
+        })();
+        self.texture_result(r);
+        Reply::Bytes(dest)
     }
+
+    /// No image is ever stored compressed: INVALID_OPERATION after the target/level checks.
     pub(crate) fn cmd_get_compressed_tex_image(&mut self, target: u32, level: i32) -> Reply {
-        let _ = (target, level);
-        // TODO(owner: texture)
+        let r = self
+            .image_target(target, level, false)
+            .and(Err::<(), _>(GlError::InvalidOperation));
+        self.texture_result(r);
         Reply::None
     }
+}
+
+/// Where a texture image's texels come from.
+enum ImageSource {
+    Client {
+        format: u32,
+        ty: u32,
+        data: Option<Vec<u8>>,
+    },
+    /// The framebuffer rectangle at (x, y) (CopyTexImage, CopyTexSubImage).
+    Copy { x: i32, y: i32 },
 }

@@ -1,0 +1,140 @@
+//! The pixel paths shared by DrawPixels, ReadPixels, CopyPixels and the texture image commands:
+//! unpacking with the UNPACK modes followed by the pixel transfer operations (spec 3.6.4-3.6.5),
+//! and obtaining groups from the framebuffer (spec 4.3.2 "Obtaining Pixels from the
+//! Framebuffer", "Conversion of RGBA values", "Conversion of Depth values").
+
+use super::format::{GroupKind, PixelDesc};
+use super::store::Layout;
+use super::transfer::{index_to_rgba, transfer_color, transfer_depth, transfer_stencil};
+use super::transfer::{PixelMaps, PixelTransferModes};
+use super::unpack::{unpack, Groups};
+use crate::context::Context;
+use crate::enums::*;
+use crate::error::{GlError, GlResult};
+use crate::framebuffer::ColorBuffer;
+
+/// Applies the pixel transfer operations (spec 3.6.5) to groups of `kind`. Colour indices
+/// become RGBA (every user of this path needs RGBA groups: rasterization in RGBA mode and
+/// texture images); stencil indices stay indices (integral).
+pub fn transfer(t: &PixelTransferModes, maps: &PixelMaps, kind: GroupKind, g: Groups) -> Groups {
+    match (kind, g) {
+        (GroupKind::Color, Groups::Color(v)) => {
+            if t.color_is_identity() {
+                Groups::Color(v)
+            } else {
+                Groups::Color(v.into_iter().map(|c| transfer_color(t, maps, c)).collect())
+            }
+        }
+        (GroupKind::Depth, Groups::Depth(v)) => {
+            Groups::Depth(v.into_iter().map(|z| transfer_depth(t, z)).collect())
+        }
+        (GroupKind::Index, Groups::Index(v)) => {
+            Groups::Color(v.into_iter().map(|i| index_to_rgba(t, maps, i)).collect())
+        }
+        (GroupKind::Stencil, Groups::Index(v)) => Groups::Index(
+            v.into_iter()
+                .map(|s| transfer_stencil(t, maps, s) as f64)
+                .collect(),
+        ),
+        (_, g) => g,
+    }
+}
+
+impl Context {
+    /// Unpacks a w*h*d image from client memory with the UNPACK modes and applies pixel
+    /// transfer. `three_d` selects the 3D layout (SKIP_IMAGES, IMAGE_HEIGHT). A missing `data`
+    /// (null pointer) reads as zeros. None when the layout overflows (the caller reports
+    /// GL_OUT_OF_MEMORY or INVALID_VALUE).
+    pub(crate) fn unpack_transfer(
+        &self,
+        desc: PixelDesc,
+        size: [i32; 3],
+        three_d: bool,
+        data: Option<&[u8]>,
+    ) -> Option<Groups> {
+        let lay = Layout::new(&self.state.unpack, desc, size[0], size[1], size[2], three_d)?;
+        let g = unpack(&lay, data.unwrap_or(&[]));
+        Some(transfer(
+            &self.state.pixel_transfer,
+            &self.state.pixel_maps,
+            desc.format.kind(),
+            g,
+        ))
+    }
+
+    /// The colour buffer glReadBuffer selects.
+    pub(crate) fn read_color_buffer(&self) -> ColorBuffer {
+        match self.state.pixel_mode.read_buffer {
+            GL_BACK | GL_BACK_LEFT | GL_BACK_RIGHT => ColorBuffer::Back,
+            _ => ColorBuffer::Front,
+        }
+    }
+
+    /// Reads a w*h rectangle of the framebuffer as groups of `kind` (before pixel transfer),
+    /// rows bottom to top. Colour: RGBA in [0,1]; depth: [0,1]; stencil: indices. Pixels
+    /// outside the window read as zero. INVALID_OPERATION when the framebuffer has no such
+    /// buffer (or no framebuffer is bound).
+    pub(crate) fn read_groups(
+        &mut self,
+        kind: GroupKind,
+        x: i32,
+        y: i32,
+        w: usize,
+        h: usize,
+    ) -> GlResult<Groups> {
+        self.flush_rendering();
+        let buffer = self.read_color_buffer();
+        let fb = self.fb.as_ref().ok_or(GlError::InvalidOperation)?;
+        let fb = fb.lock().unwrap_or_else(|e| e.into_inner());
+        let n = w.checked_mul(h).ok_or(GlError::OutOfMemory)?;
+        let (wu, hu) = (w as u32, h as u32);
+        match kind {
+            GroupKind::Color | GroupKind::Index => {
+                let mut bytes = Vec::new();
+                bytes
+                    .try_reserve_exact(n.checked_mul(4).ok_or(GlError::OutOfMemory)?)
+                    .map_err(|_| GlError::OutOfMemory)?;
+                bytes.resize(n * 4, 0);
+                fb.read_rgba8(buffer, x, y, wu, hu, &mut bytes, w * 4);
+                let no_alpha = fb.config().alpha_bits == 0;
+                Ok(Groups::Color(
+                    bytes
+                        .chunks_exact(4)
+                        .map(|p| {
+                            let a = if no_alpha { 1.0 } else { p[3] as f32 / 255.0 };
+                            [
+                                p[0] as f32 / 255.0,
+                                p[1] as f32 / 255.0,
+                                p[2] as f32 / 255.0,
+                                a,
+                            ]
+                        })
+                        .collect(),
+                ))
+            }
+            GroupKind::Depth => {
+                if fb.config().depth_bits == 0 {
+                    return Err(GlError::InvalidOperation);
+                }
+                let mut d = Vec::new();
+                d.try_reserve_exact(n).map_err(|_| GlError::OutOfMemory)?;
+                d.resize(n, 0u32);
+                fb.read_depth_u32(x, y, wu, hu, &mut d);
+                Ok(Groups::Depth(
+                    d.into_iter()
+                        .map(|v| (v as f64 / u32::MAX as f64) as f32)
+                        .collect(),
+                ))
+            }
+            GroupKind::Stencil => {
+                if fb.config().stencil_bits == 0 {
+                    return Err(GlError::InvalidOperation);
+                }
+                // TODO(pixel): read through the framebuffer's stencil reader once raster
+                // lands it (Framebuffer has none on main yet).
+                let _ = (n, wu, hu, x, y);
+                Err(GlError::InvalidOperation)
+            }
+        }
+    }
+}

@@ -1,0 +1,722 @@
+//! Texture objects, images, parameters and their errors (spec 3.8, 6.1.4).
+
+use super::Kind;
+use crate::command::Command as C;
+use crate::context::Context;
+use crate::enums::*;
+use crate::error::GlError;
+use crate::types::{Params, Reply};
+
+fn err(ctx: &mut Context) -> Option<GlError> {
+    ctx.error.take()
+}
+
+#[allow(clippy::too_many_arguments)]
+fn tex_image(
+    ctx: &mut Context,
+    target: u32,
+    level: i32,
+    ifmt: u32,
+    w: i32,
+    h: i32,
+    d: i32,
+    border: i32,
+    format: u32,
+    ty: u32,
+    data: Option<Vec<u8>>,
+) {
+    ctx.execute(C::TexImage {
+        target,
+        level,
+        internalformat: ifmt as i32,
+        w,
+        h,
+        d,
+        border,
+        format,
+        ty,
+        data,
+    });
+}
+
+fn tex2d(ctx: &mut Context, ifmt: u32, w: i32, h: i32, format: u32, data: Vec<u8>) {
+    tex_image(
+        ctx,
+        GL_TEXTURE_2D,
+        0,
+        ifmt,
+        w,
+        h,
+        1,
+        0,
+        format,
+        GL_UNSIGNED_BYTE,
+        Some(data),
+    );
+}
+
+fn get_image(ctx: &mut Context, target: u32, level: i32, format: u32, n: usize) -> Vec<u8> {
+    let r = ctx.execute(C::GetTexImage {
+        target,
+        level,
+        format,
+        ty: GL_UNSIGNED_BYTE,
+        dest: vec![0xEE; n],
+    });
+    let Reply::Bytes(b) = r else { panic!("{r:?}") };
+    b
+}
+
+fn level_param(ctx: &mut Context, target: u32, level: i32, pname: u32) -> i32 {
+    ctx.execute(C::GetTexLevelParameter {
+        target,
+        level,
+        pname,
+    })
+    .as_int()
+}
+
+#[test]
+fn objects_bind_delete() {
+    let mut ctx = Context::new();
+    let Reply::Uints(n) = ctx.execute(C::GenTextures { n: 2 }) else {
+        panic!()
+    };
+    assert_eq!(n, vec![1, 2]);
+    assert_eq!(ctx.execute(C::IsTexture { texture: 1 }), Reply::Bool(false));
+    ctx.execute(C::BindTexture {
+        target: GL_TEXTURE_2D,
+        texture: 1,
+    });
+    assert_eq!(ctx.execute(C::IsTexture { texture: 1 }), Reply::Bool(true));
+    assert_eq!(ctx.state.texture.unit().binding_2d, 1);
+    ctx.execute(C::BindTexture {
+        target: GL_TEXTURE_1D,
+        texture: 1,
+    });
+    assert_eq!(
+        err(&mut ctx),
+        Some(GlError::InvalidOperation),
+        "target mismatch"
+    );
+    ctx.execute(C::BindTexture {
+        target: GL_TEXTURE_2D + 100,
+        texture: 1,
+    });
+    assert_eq!(err(&mut ctx), Some(GlError::InvalidEnum));
+    let resident = ctx.execute(C::AreTexturesResident { textures: vec![1] });
+    assert_eq!(resident, Reply::Bool(true));
+    ctx.execute(C::AreTexturesResident {
+        textures: vec![1, 2],
+    });
+    assert_eq!(
+        err(&mut ctx),
+        Some(GlError::InvalidValue),
+        "2 is not a texture yet"
+    );
+    ctx.execute(C::PrioritizeTextures {
+        textures: vec![1, 9],
+        priorities: vec![2.0, 0.5],
+    });
+    let p = ctx.execute(C::GetTexParameter {
+        target: GL_TEXTURE_2D,
+        pname: GL_TEXTURE_PRIORITY,
+    });
+    assert_eq!(p, Reply::Floats(vec![1.0]));
+    ctx.execute(C::DeleteTextures { textures: vec![1] });
+    assert_eq!(
+        ctx.state.texture.unit().binding_2d,
+        0,
+        "deleting a bound texture binds 0"
+    );
+    assert_eq!(ctx.execute(C::IsTexture { texture: 1 }), Reply::Bool(false));
+    assert_eq!(err(&mut ctx), None);
+}
+
+#[test]
+fn image_round_trip_and_level_parameters() {
+    let mut ctx = Context::new();
+    ctx.execute(C::BindTexture {
+        target: GL_TEXTURE_2D,
+        texture: 3,
+    });
+    let data: Vec<u8> = (0..2 * 2 * 4).map(|i| i as u8 * 10).collect();
+    tex2d(&mut ctx, GL_RGBA8, 2, 2, GL_RGBA, data.clone());
+    assert_eq!(err(&mut ctx), None);
+    assert_eq!(get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_RGBA, 16), data);
+    // BGR packing of the same texels.
+    let bgr = get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_BGR, 12);
+    assert_eq!(&bgr[..6], &[20, 10, 0, 60, 50, 40]);
+    let lp = |ctx: &mut Context, pname| level_param(ctx, GL_TEXTURE_2D, 0, pname);
+    assert_eq!(lp(&mut ctx, GL_TEXTURE_WIDTH), 2);
+    assert_eq!(lp(&mut ctx, GL_TEXTURE_HEIGHT), 2);
+    assert_eq!(lp(&mut ctx, GL_TEXTURE_DEPTH), 1);
+    assert_eq!(lp(&mut ctx, GL_TEXTURE_INTERNAL_FORMAT), GL_RGBA8 as i32);
+    assert_eq!(lp(&mut ctx, GL_TEXTURE_RED_SIZE), 8);
+    assert_eq!(lp(&mut ctx, GL_TEXTURE_LUMINANCE_SIZE), 0);
+    assert_eq!(lp(&mut ctx, GL_TEXTURE_COMPRESSED), 0);
+    assert_eq!(level_param(&mut ctx, GL_TEXTURE_2D, 1, GL_TEXTURE_WIDTH), 0);
+    assert_eq!(
+        level_param(&mut ctx, GL_TEXTURE_2D, 1, GL_TEXTURE_INTERNAL_FORMAT),
+        1
+    );
+    ctx.execute(C::GetTexLevelParameter {
+        target: GL_TEXTURE_2D,
+        level: 0,
+        pname: GL_TEXTURE_COMPRESSED_IMAGE_SIZE,
+    });
+    assert_eq!(err(&mut ctx), Some(GlError::InvalidOperation));
+    ctx.execute(C::GetTexLevelParameter {
+        target: GL_TEXTURE_CUBE_MAP,
+        level: 0,
+        pname: GL_TEXTURE_WIDTH,
+    });
+    assert_eq!(err(&mut ctx), Some(GlError::InvalidEnum));
+    // The sampler's view.
+    let obj = ctx.bound_texture(0, Kind::T2D);
+    assert_eq!(
+        obj.image(0, 0).unwrap().texel_rgba8(1, 1, 0),
+        [120, 130, 140, 150]
+    );
+}
+
+#[test]
+fn luminance_and_alpha_return_per_table_6_1() {
+    let mut ctx = Context::new();
+    tex2d(
+        &mut ctx,
+        GL_LUMINANCE,
+        1,
+        1,
+        GL_RGBA,
+        vec![100, 50, 25, 200],
+    );
+    assert_eq!(
+        get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_RGBA, 4),
+        vec![100, 0, 0, 255]
+    );
+    tex2d(&mut ctx, GL_ALPHA, 1, 1, GL_RGBA, vec![100, 50, 25, 200]);
+    assert_eq!(
+        get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_RGBA, 4),
+        vec![0, 0, 0, 200]
+    );
+    tex2d(&mut ctx, 2, 1, 1, GL_LUMINANCE_ALPHA, vec![7, 9]);
+    assert_eq!(
+        get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_RGBA, 4),
+        vec![7, 0, 0, 9]
+    );
+    assert_eq!(
+        level_param(&mut ctx, GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT),
+        2
+    );
+    assert_eq!(err(&mut ctx), None);
+}
+
+#[test]
+fn tex_image_errors() {
+    let mut ctx = Context::new();
+    let mut t = |target, level, ifmt, w, h, d, border, format, ty| {
+        tex_image(
+            &mut ctx, target, level, ifmt, w, h, d, border, format, ty, None,
+        );
+        ctx.error.take()
+    };
+    let (rgba, ub) = (GL_RGBA, GL_UNSIGNED_BYTE);
+    assert_eq!(
+        t(GL_TEXTURE_2D, 0, GL_RGBA, 3, 4, 1, 0, rgba, ub),
+        Some(GlError::InvalidValue),
+        "NPOT"
+    );
+    assert_eq!(
+        t(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 1, 2, rgba, ub),
+        Some(GlError::InvalidValue),
+        "border"
+    );
+    assert_eq!(
+        t(GL_TEXTURE_2D, 0, GL_RGBA, 6, 6, 1, 1, rgba, ub),
+        None,
+        "4 + 2 border"
+    );
+    assert_eq!(
+        t(GL_TEXTURE_2D, -1, GL_RGBA, 4, 4, 1, 0, rgba, ub),
+        Some(GlError::InvalidValue)
+    );
+    assert_eq!(
+        t(GL_TEXTURE_2D, 12, GL_RGBA, 1, 1, 1, 0, rgba, ub),
+        Some(GlError::InvalidValue)
+    );
+    assert_eq!(
+        t(GL_TEXTURE_2D, 0, 5, 4, 4, 1, 0, rgba, ub),
+        Some(GlError::InvalidValue),
+        "ifmt"
+    );
+    assert_eq!(
+        t(GL_TEXTURE_2D, 0, GL_RGBA, -4, 4, 1, 0, rgba, ub),
+        Some(GlError::InvalidValue)
+    );
+    assert_eq!(
+        t(GL_TEXTURE_2D, 0, GL_RGBA, 4096, 4, 1, 0, rgba, ub),
+        Some(GlError::InvalidValue)
+    );
+    assert_eq!(
+        t(GL_TEXTURE_CUBE_MAP, 0, GL_RGBA, 4, 4, 1, 0, rgba, ub),
+        Some(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        t(
+            GL_TEXTURE_CUBE_MAP_POSITIVE_Y,
+            0,
+            GL_RGBA,
+            4,
+            2,
+            1,
+            0,
+            rgba,
+            ub
+        ),
+        Some(GlError::InvalidValue)
+    );
+    assert_eq!(
+        t(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 1, 0, GL_STENCIL_INDEX, ub),
+        Some(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        t(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA,
+            4,
+            4,
+            1,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT
+        ),
+        Some(GlError::InvalidOperation)
+    );
+    assert_eq!(
+        t(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 4, 4, 1, 0, rgba, ub),
+        Some(GlError::InvalidOperation)
+    );
+    assert_eq!(
+        t(
+            GL_TEXTURE_3D,
+            0,
+            GL_DEPTH_COMPONENT,
+            4,
+            4,
+            4,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT
+        ),
+        Some(GlError::InvalidOperation)
+    );
+    assert_eq!(
+        t(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA,
+            4,
+            4,
+            1,
+            0,
+            rgba,
+            GL_UNSIGNED_SHORT_5_6_5
+        ),
+        Some(GlError::InvalidOperation)
+    );
+    assert_eq!(
+        t(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 1, 0, rgba, GL_BITMAP),
+        Some(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        t(
+            GL_TEXTURE_2D,
+            0,
+            GL_DEPTH_COMPONENT24,
+            4,
+            4,
+            1,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT
+        ),
+        None
+    );
+    assert_eq!(t(GL_TEXTURE_3D, 0, GL_RGB5, 4, 2, 8, 0, GL_RGB, ub), None);
+    assert_eq!(
+        t(GL_TEXTURE_3D, 0, GL_RGB5, 4, 2, 512, 0, GL_RGB, ub),
+        Some(GlError::InvalidValue)
+    );
+    assert_eq!(
+        t(GL_TEXTURE_1D, 0, GL_RGB, 0, 1, 1, 0, GL_RGB, ub),
+        None,
+        "null texture"
+    );
+    assert_eq!(
+        t(GL_TEXTURE_1D, 0, GL_RGB, 4, 2, 1, 0, GL_RGB, ub),
+        Some(GlError::InvalidValue),
+        "1D height"
+    );
+}
+
+#[test]
+fn proxies_check_size_without_errors() {
+    let mut ctx = Context::new();
+    tex_image(
+        &mut ctx,
+        GL_PROXY_TEXTURE_2D,
+        0,
+        GL_RGBA,
+        64,
+        32,
+        1,
+        0,
+        GL_RGBA,
+        GL_UNSIGNED_BYTE,
+        None,
+    );
+    assert_eq!(
+        level_param(&mut ctx, GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH),
+        64
+    );
+    assert_eq!(
+        level_param(&mut ctx, GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT),
+        32
+    );
+    assert_eq!(
+        level_param(&mut ctx, GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT),
+        GL_RGBA as i32
+    );
+    tex_image(
+        &mut ctx,
+        GL_PROXY_TEXTURE_2D,
+        0,
+        GL_RGBA,
+        8192,
+        32,
+        1,
+        0,
+        GL_RGBA,
+        GL_UNSIGNED_BYTE,
+        None,
+    );
+    assert_eq!(err(&mut ctx), None);
+    assert_eq!(
+        level_param(&mut ctx, GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH),
+        0
+    );
+    assert_eq!(
+        level_param(&mut ctx, GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_RED_SIZE),
+        0
+    );
+    tex_image(
+        &mut ctx,
+        GL_PROXY_TEXTURE_CUBE_MAP,
+        0,
+        GL_RGB,
+        16,
+        16,
+        1,
+        0,
+        GL_RGB,
+        GL_UNSIGNED_BYTE,
+        None,
+    );
+    assert_eq!(
+        level_param(&mut ctx, GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_TEXTURE_WIDTH),
+        16
+    );
+    // The real 2D texture is untouched by proxies.
+    assert_eq!(level_param(&mut ctx, GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 0);
+    ctx.execute(C::TexSubImage {
+        target: GL_PROXY_TEXTURE_2D,
+        level: 0,
+        x: 0,
+        y: 0,
+        z: 0,
+        w: 1,
+        h: 1,
+        d: 1,
+        format: GL_RGBA,
+        ty: GL_UNSIGNED_BYTE,
+        data: None,
+    });
+    assert_eq!(err(&mut ctx), Some(GlError::InvalidEnum));
+}
+
+#[test]
+fn sub_image_unpack_state_and_transfer() {
+    let mut ctx = Context::new();
+    tex2d(&mut ctx, GL_RGB, 4, 2, GL_RGB, vec![0; 4 * 2 * 3 + 8]);
+    // A 2x1 sub-image taken from a 3-pixel-wide luminance row with skip 1.
+    ctx.state.unpack.row_length = 3;
+    ctx.state.unpack.skip_pixels = 1;
+    ctx.execute(C::PixelTransfer {
+        pname: GL_RED_SCALE,
+        param: 0.5,
+    });
+    ctx.state.pixel_transfer.scale[0] = 0.5;
+    let sub = |ctx: &mut Context, x, y, w, h, data| {
+        ctx.execute(C::TexSubImage {
+            target: GL_TEXTURE_2D,
+            level: 0,
+            x,
+            y,
+            z: 0,
+            w,
+            h,
+            d: 1,
+            format: GL_LUMINANCE,
+            ty: GL_UNSIGNED_BYTE,
+            data,
+        });
+        ctx.error.take()
+    };
+    assert_eq!(sub(&mut ctx, 1, 1, 2, 1, Some(vec![9, 200, 100])), None);
+    ctx.state.unpack = Default::default();
+    ctx.state.pixel_transfer = Default::default();
+    let img = get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_RGB, 4 * 2 * 3);
+    // Row 1 starts at byte 12 (4 RGB texels, already 4-aligned).
+    assert_eq!(
+        &img[12..24],
+        &[0, 0, 0, 100, 200, 200, 50, 100, 100, 0, 0, 0]
+    );
+    assert_eq!(sub(&mut ctx, 3, 0, 2, 1, None), Some(GlError::InvalidValue));
+    assert_eq!(
+        sub(&mut ctx, -1, 0, 1, 1, None),
+        Some(GlError::InvalidValue)
+    );
+    assert_eq!(
+        sub(&mut ctx, 0, 0, -1, 1, None),
+        Some(GlError::InvalidValue)
+    );
+    ctx.execute(C::TexSubImage {
+        target: GL_TEXTURE_2D,
+        level: 3,
+        x: 0,
+        y: 0,
+        z: 0,
+        w: 1,
+        h: 1,
+        d: 1,
+        format: GL_RGB,
+        ty: GL_UNSIGNED_BYTE,
+        data: None,
+    });
+    assert_eq!(
+        err(&mut ctx),
+        Some(GlError::InvalidOperation),
+        "no image at level 3"
+    );
+}
+
+#[test]
+fn three_d_images_use_skip_images() {
+    let mut ctx = Context::new();
+    ctx.state.unpack.skip_images = 1;
+    ctx.state.unpack.alignment = 1;
+    // 2x1x2 luminance; the first image (2 bytes) is skipped.
+    tex_image(
+        &mut ctx,
+        GL_TEXTURE_3D,
+        0,
+        GL_LUMINANCE,
+        2,
+        1,
+        2,
+        0,
+        GL_LUMINANCE,
+        GL_UNSIGNED_BYTE,
+        Some(vec![1, 2, 3, 4, 5, 6]),
+    );
+    assert_eq!(err(&mut ctx), None);
+    ctx.state.unpack = Default::default();
+    ctx.state.pack.alignment = 1;
+    assert_eq!(
+        get_image(&mut ctx, GL_TEXTURE_3D, 0, GL_LUMINANCE, 4),
+        vec![3, 4, 5, 6]
+    );
+    assert_eq!(level_param(&mut ctx, GL_TEXTURE_3D, 0, GL_TEXTURE_DEPTH), 2);
+}
+
+#[test]
+fn parameters_and_errors() {
+    let mut ctx = Context::new();
+    let set = |ctx: &mut Context, pname, p| {
+        ctx.execute(C::TexParameter {
+            target: GL_TEXTURE_2D,
+            pname,
+            params: p,
+        });
+        ctx.error.take()
+    };
+    let get = |ctx: &mut Context, pname| {
+        ctx.execute(C::GetTexParameter {
+            target: GL_TEXTURE_2D,
+            pname,
+        })
+    };
+    let f = |v: f32| Params::F([v, 0.0, 0.0, 0.0]);
+    assert_eq!(
+        get(&mut ctx, GL_TEXTURE_MIN_FILTER),
+        Reply::Floats(vec![GL_NEAREST_MIPMAP_LINEAR as f32])
+    );
+    assert_eq!(
+        get(&mut ctx, GL_TEXTURE_WRAP_R),
+        Reply::Floats(vec![GL_REPEAT as f32])
+    );
+    assert_eq!(
+        set(&mut ctx, GL_TEXTURE_WRAP_S, f(GL_CLAMP_TO_EDGE as f32)),
+        None
+    );
+    assert_eq!(
+        get(&mut ctx, GL_TEXTURE_WRAP_S),
+        Reply::Floats(vec![GL_CLAMP_TO_EDGE as f32])
+    );
+    assert_eq!(
+        set(&mut ctx, GL_TEXTURE_WRAP_S, f(GL_NEAREST as f32)),
+        Some(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        set(
+            &mut ctx,
+            GL_TEXTURE_MAG_FILTER,
+            f(GL_LINEAR_MIPMAP_LINEAR as f32)
+        ),
+        Some(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        set(&mut ctx, GL_TEXTURE_BASE_LEVEL, f(-1.0)),
+        Some(GlError::InvalidValue)
+    );
+    assert_eq!(
+        set(
+            &mut ctx,
+            GL_TEXTURE_BORDER_COLOR,
+            Params::F([2.0, 0.5, -1.0, 1.0])
+        ),
+        None
+    );
+    assert_eq!(
+        get(&mut ctx, GL_TEXTURE_BORDER_COLOR),
+        Reply::Floats(vec![1.0, 0.5, 0.0, 1.0])
+    );
+    assert_eq!(
+        set(
+            &mut ctx,
+            GL_TEXTURE_BORDER_COLOR,
+            Params::I([i32::MAX, 0, 0, 0])
+        ),
+        None
+    );
+    assert_eq!(
+        get(&mut ctx, GL_TEXTURE_BORDER_COLOR),
+        // Table 2.9: (2c+1)/(2^32-1), so integer 0 is 1/(2^32-1).
+        Reply::Floats(vec![
+            1.0,
+            1.0 / 4294967295.0,
+            1.0 / 4294967295.0,
+            1.0 / 4294967295.0
+        ])
+    );
+    assert_eq!(
+        set(&mut ctx, GL_DEPTH_TEXTURE_MODE, f(GL_INTENSITY as f32)),
+        None
+    );
+    assert_eq!(
+        set(&mut ctx, GL_TEXTURE_COMPARE_FUNC, f(GL_GREATER as f32)),
+        None
+    );
+    assert_eq!(
+        set(&mut ctx, GL_TEXTURE_COMPARE_MODE, f(GL_RGBA as f32)),
+        Some(GlError::InvalidEnum)
+    );
+    assert_eq!(set(&mut ctx, GL_TEXTURE_MAX_LOD, f(3.5)), None);
+    assert_eq!(get(&mut ctx, GL_TEXTURE_MAX_LOD), Reply::Floats(vec![3.5]));
+    assert_eq!(get(&mut ctx, GL_TEXTURE_RESIDENT), Reply::Floats(vec![1.0]));
+    assert_eq!(
+        set(&mut ctx, GL_TEXTURE_ENV_MODE, f(1.0)),
+        Some(GlError::InvalidEnum)
+    );
+    ctx.execute(C::TexParameter {
+        target: GL_TEXTURE_CUBE_MAP_POSITIVE_X,
+        pname: GL_TEXTURE_WRAP_S,
+        params: f(GL_REPEAT as f32),
+    });
+    assert_eq!(err(&mut ctx), Some(GlError::InvalidEnum));
+    // Push/pop of bound objects' parameters (GL_TEXTURE_BIT).
+    let saved = ctx.textures.save_bound_params(&ctx.state.texture);
+    set(&mut ctx, GL_TEXTURE_WRAP_S, f(GL_REPEAT as f32));
+    ctx.textures.restore_bound_params(&saved);
+    assert_eq!(
+        get(&mut ctx, GL_TEXTURE_WRAP_S),
+        Reply::Floats(vec![GL_CLAMP_TO_EDGE as f32])
+    );
+}
+
+#[test]
+fn generate_mipmap_box_filters() {
+    let mut ctx = Context::new();
+    ctx.execute(C::TexParameter {
+        target: GL_TEXTURE_2D,
+        pname: GL_GENERATE_MIPMAP,
+        params: Params::I([1, 0, 0, 0]),
+    });
+    let lum: Vec<u8> = vec![0, 40, 100, 100, 80, 120, 100, 100, 0, 0, 0, 0, 0, 0, 0, 0];
+    tex2d(&mut ctx, GL_LUMINANCE, 4, 4, GL_LUMINANCE, lum);
+    assert_eq!(level_param(&mut ctx, GL_TEXTURE_2D, 1, GL_TEXTURE_WIDTH), 2);
+    assert_eq!(level_param(&mut ctx, GL_TEXTURE_2D, 2, GL_TEXTURE_WIDTH), 1);
+    assert_eq!(level_param(&mut ctx, GL_TEXTURE_2D, 3, GL_TEXTURE_WIDTH), 0);
+    ctx.state.pack.alignment = 1;
+    assert_eq!(
+        get_image(&mut ctx, GL_TEXTURE_2D, 1, GL_LUMINANCE, 4),
+        vec![60, 100, 0, 0]
+    );
+    assert_eq!(
+        get_image(&mut ctx, GL_TEXTURE_2D, 2, GL_LUMINANCE, 1),
+        vec![40]
+    );
+    assert_eq!(err(&mut ctx), None);
+}
+
+#[test]
+fn compressed_images_are_unsupported() {
+    let mut ctx = Context::new();
+    ctx.execute(C::CompressedTexImage {
+        target: GL_TEXTURE_2D,
+        level: 0,
+        internalformat: GL_COMPRESSED_RGB,
+        w: 4,
+        h: 4,
+        d: 1,
+        border: 0,
+        data: vec![0; 8],
+    });
+    assert_eq!(err(&mut ctx), Some(GlError::InvalidEnum));
+    ctx.execute(C::GetCompressedTexImage {
+        target: GL_TEXTURE_2D,
+        level: -1,
+    });
+    assert_eq!(err(&mut ctx), Some(GlError::InvalidValue));
+    ctx.execute(C::GetCompressedTexImage {
+        target: GL_TEXTURE_2D,
+        level: 0,
+    });
+    assert_eq!(err(&mut ctx), Some(GlError::InvalidOperation));
+    // Generic compressed internal formats store their base format uncompressed.
+    tex2d(
+        &mut ctx,
+        GL_COMPRESSED_RGBA,
+        1,
+        1,
+        GL_RGBA,
+        vec![1, 2, 3, 4],
+    );
+    assert_eq!(err(&mut ctx), None);
+    assert_eq!(
+        get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_RGBA, 4),
+        vec![1, 2, 3, 4]
+    );
+}
