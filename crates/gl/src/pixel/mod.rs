@@ -5,12 +5,15 @@
 //! `pixel_maps`, owner: state); the types and their setters are defined here so that every
 //! command that moves pixels (including texture images) shares one implementation.
 
+#[cfg(test)]
+mod cmd_tests;
 mod cmds;
 #[cfg(test)]
 mod codec_tests;
 pub mod format;
 pub mod pack;
 pub mod pipeline;
+pub mod rect;
 pub mod store;
 pub mod transfer;
 pub mod unpack;

@@ -137,4 +137,26 @@ impl Context {
             }
         }
     }
+
+    /// Writes stencil indices produced by DrawPixels/CopyPixels (spec 4.3.1): each pair passes
+    /// the pixel ownership (window bounds) and scissor tests only, and is written masked by
+    /// the stencil writemask. Index values are masked to the stencil bits (final conversion).
+    pub(crate) fn write_stencil_pixels(&mut self, writes: &[(i32, i32, i64)]) {
+        self.flush_rendering();
+        let sc = &self.state.scissor;
+        let (enabled, rect) = (sc.enabled, sc.rect);
+        let mask = (self.state.stencil.writemask & 0xff) as u8;
+        let Some(fb) = self.fb.as_ref() else { return };
+        let mut fb = fb.lock().unwrap_or_else(|e| e.into_inner());
+        for &(x, y, v) in writes {
+            if enabled
+                && !(x >= rect[0] && x < rect[0] + rect[2] && y >= rect[1] && y < rect[1] + rect[3])
+            {
+                continue;
+            }
+            // TODO(pixel): fb.write_stencil(x, y, 1, 1, &[(v & 0xff) as u8], mask) once raster
+            // lands the stencil writer on main.
+            let _ = (&mut fb, x, y, v, mask);
+        }
+    }
 }
