@@ -1,2 +1,41 @@
-//! The `softgl` command (owner: cli).
-fn main() {}
+//! The `softgl` command: `softgl demo` renders the classic OpenGL topics through the safe
+//! offscreen API into PNG files; `softgl run PROG` runs an unmodified GL program on softgl's
+//! drop-in libraries.
+mod demo;
+mod png_out;
+mod run;
+
+use std::process::ExitCode;
+
+const HELP: &str = "\
+softgl: a memory-safe OpenGL 1.5 implementation
+
+usage:
+  softgl demo [DIR] [--size N]   render the demo scenes into DIR (default demo-out/) as PNG
+  softgl run [-v] PROG [ARGS...] run PROG with LD_LIBRARY_PATH set to softgl's build/lib
+                                 (next to the softgl binary, or $SOFTGL_LIB); -v says what
+                                 it does
+  softgl --help                  this text
+
+The libraries in build/lib (libGL.so.1, libOpenGL.so.0, libOSMesa.so.8) are made by
+scripts/build-lib.sh.";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        None | Some("--help" | "-h" | "help") => {
+            println!("{HELP}");
+            Ok(ExitCode::SUCCESS)
+        }
+        Some("demo") => demo::main(&args[1..]),
+        Some("run") => run::main(&args[1..]),
+        Some(other) => Err(format!("unknown command '{other}'; try softgl --help")),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("softgl: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

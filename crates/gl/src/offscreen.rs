@@ -116,6 +116,79 @@ impl Offscreen {
     }
 }
 
+/// Shorthands for the commands demos and tests use most, named after their GL functions
+/// (`begin` is glBegin, `vertex3` is glVertex3f, ...). They only build the [`Command`].
+impl Offscreen {
+    pub fn begin(&mut self, mode: u32) {
+        self.exec(Command::Begin { mode });
+    }
+    pub fn end(&mut self) {
+        self.exec(Command::End);
+    }
+    pub fn vertex2(&mut self, x: f32, y: f32) {
+        self.vertex3(x, y, 0.0);
+    }
+    pub fn vertex3(&mut self, x: f32, y: f32, z: f32) {
+        self.exec(Command::Vertex { v: [x, y, z, 1.0] });
+    }
+    pub fn color3(&mut self, r: f32, g: f32, b: f32) {
+        self.exec(Command::Color { c: [r, g, b, 1.0] });
+    }
+    pub fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        self.exec(Command::ClearColor { c: [r, g, b, a] });
+    }
+    pub fn clear(&mut self, mask: u32) {
+        self.exec(Command::Clear { mask });
+    }
+    pub fn enable(&mut self, cap: u32) {
+        self.exec(Command::Enable { cap });
+    }
+    pub fn disable(&mut self, cap: u32) {
+        self.exec(Command::Disable { cap });
+    }
+    pub fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) {
+        self.exec(Command::Viewport { x, y, w, h });
+    }
+    /// glMatrixMode(GL_PROJECTION), glLoadIdentity, glOrtho(l, r, b, t, n, f), then
+    /// glMatrixMode(GL_MODELVIEW) and glLoadIdentity.
+    pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        self.projection(Command::Ortho { l, r, b, t, n, f });
+    }
+    /// Like [`Offscreen::ortho`] with glFrustum.
+    pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        self.projection(Command::Frustum { l, r, b, t, n, f });
+    }
+    fn projection(&mut self, cmd: Command) {
+        self.exec(Command::MatrixMode {
+            mode: crate::enums::GL_PROJECTION,
+        });
+        self.exec(Command::LoadIdentity);
+        self.exec(cmd);
+        self.exec(Command::MatrixMode {
+            mode: crate::enums::GL_MODELVIEW,
+        });
+        self.exec(Command::LoadIdentity);
+    }
+    pub fn translate(&mut self, x: f32, y: f32, z: f32) {
+        self.exec(Command::Translate { x, y, z });
+    }
+    pub fn rotate(&mut self, angle: f32, x: f32, y: f32, z: f32) {
+        self.exec(Command::Rotate { angle, x, y, z });
+    }
+    pub fn scale(&mut self, x: f32, y: f32, z: f32) {
+        self.exec(Command::Scale { x, y, z });
+    }
+    pub fn push_matrix(&mut self) {
+        self.exec(Command::PushMatrix);
+    }
+    pub fn pop_matrix(&mut self) {
+        self.exec(Command::PopMatrix);
+    }
+    pub fn shade_model(&mut self, mode: u32) {
+        self.exec(Command::ShadeModel { mode });
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

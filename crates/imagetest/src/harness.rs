@@ -191,20 +191,21 @@ impl Repo {
         self.run_scene(&exe, target)
     }
 
-    /// Compares `actual` (what softgl rendered for `name`) with the reference. On failure, writes
-    /// `tests/out/<name>-diff.png` (expected | diff | actual) and says where it is.
+    /// Compares `actual` with the reference of scene `reference`. On failure, writes
+    /// `tests/out/<label>-diff.png` (expected | diff | actual) and says where it is.
     pub fn check_image(
         &self,
-        name: &str,
+        reference: &str,
+        label: &str,
         actual: &Image,
         tol: Tolerance,
     ) -> Result<Comparison, String> {
-        let expected = Image::read_png(&self.reference(name))?;
+        let expected = Image::read_png(&self.reference(reference))?;
         let c = compare(&expected, actual, tol.channel);
         if c.passes(tol) {
             return Ok(c);
         }
-        let diff = self.out_dir().join(format!("{name}-diff.png"));
+        let diff = self.out_dir().join(format!("{label}-diff.png"));
         let written = diff_image(&expected, actual, tol.channel).write_png(&diff);
         Err(format!(
             "{} (allowed: {} levels, {:.2}% of pixels); {}",
@@ -221,6 +222,6 @@ impl Repo {
     /// Renders scene `name` on softgl and compares it with its reference.
     pub fn check_scene(&self, name: &str, tol: Tolerance) -> Result<Comparison, String> {
         let actual = self.render_scene(name, Target::Softgl)?;
-        self.check_image(name, &actual, tol)
+        self.check_image(name, name, &actual, tol)
     }
 }

@@ -1,0 +1,250 @@
+/* glbench: OpenGL workloads on OSMesa that time themselves.
+ *
+ * usage: glbench WORKLOAD [SECONDS]
+ * Renders frames of WORKLOAD (each: glClear, the draw calls, glFinish) for at least SECONDS
+ * (default 1) and 3 frames, after 2 warm-up frames, and prints one line:
+ *   WORKLOAD fps=<frames per second> prims=<primitives per frame> size=<W>x<H> renderer=<...>
+ * Workloads:
+ *   immediate      20000 smooth triangles per frame, glColor3f + glVertex2f (512x512)
+ *   drawarrays     the same triangles with glDrawArrays from client arrays
+ *   drawelements   a 100x100 grid, shared vertices, glDrawElements with GL_UNSIGNED_INT
+ *   fill_flat_z    8 full-screen quads back to front, flat shading, depth test (1024x768)
+ *   fill_smooth_z  the same with Gouraud shading
+ *   tri10          60000 triangles of 10 pixels each, smooth, depth test (1024x768)
+ * Build: cc -O2 glbench.c -lOSMesa -lGL; run on softgl with LD_LIBRARY_PATH=<softgl>/build/lib.
+ */
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static int W = 512, H = 512;
+static GLfloat *xy;   /* 2 floats per vertex */
+static GLubyte *rgba; /* 4 bytes per vertex */
+static GLuint *idx;
+static int nverts, nidx, prims;
+
+static double now(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+static void *alloc(size_t n) {
+    void *p = malloc(n);
+    if (!p) {
+        fprintf(stderr, "out of memory\n");
+        exit(1);
+    }
+    return p;
+}
+
+static void color_of(int i, GLubyte *c) {
+    c[0] = (GLubyte)(i * 37);
+    c[1] = (GLubyte)(i * 91 + 50);
+    c[2] = (GLubyte)(i * 13 + 100);
+    c[3] = 255;
+}
+
+/* n x n cells of two triangles each, covering the window, as independent triangles. */
+static void make_triangles(int n) {
+    nverts = n * n * 6;
+    prims = n * n * 2;
+    xy = alloc(sizeof(GLfloat) * 2 * nverts);
+    rgba = alloc(4 * (size_t)nverts);
+    int v = 0;
+    for (int j = 0; j < n; j++) {
+        for (int i = 0; i < n; i++) {
+            float x0 = (float)W * i / n, x1 = (float)W * (i + 1) / n;
+            float y0 = (float)H * j / n, y1 = (float)H * (j + 1) / n;
+            float c[6][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y0}, {x1, y1}, {x0, y1}};
+            for (int k = 0; k < 6; k++, v++) {
+                xy[2 * v] = c[k][0];
+                xy[2 * v + 1] = c[k][1];
+                color_of(v, rgba + 4 * v);
+            }
+        }
+    }
+}
+
+/* A grid of (n+1)^2 shared vertices and n*n*2 indexed triangles. */
+static void make_grid(int n) {
+    nverts = (n + 1) * (n + 1);
+    nidx = n * n * 6;
+    prims = n * n * 2;
+    xy = alloc(sizeof(GLfloat) * 2 * nverts);
+    rgba = alloc(4 * (size_t)nverts);
+    idx = alloc(sizeof(GLuint) * nidx);
+    for (int j = 0; j <= n; j++) {
+        for (int i = 0; i <= n; i++) {
+            int v = j * (n + 1) + i;
+            xy[2 * v] = (float)W * i / n;
+            xy[2 * v + 1] = (float)H * j / n;
+            color_of(v, rgba + 4 * v);
+        }
+    }
+    int k = 0;
+    for (int j = 0; j < n; j++) {
+        for (int i = 0; i < n; i++) {
+            GLuint a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+            GLuint t[6] = {a, b, c, a, c, d};
+            memcpy(idx + k, t, sizeof t);
+            k += 6;
+        }
+    }
+}
+
+/* Right triangles with legs of 4.47 pixels (area 10), packed over the window, with depth. */
+static void make_tri10(int count) {
+    nverts = count * 3;
+    prims = count;
+    xy = alloc(sizeof(GLfloat) * 2 * nverts);
+    rgba = alloc(4 * (size_t)nverts);
+    const float leg = 4.472136f;
+    int per_row = (int)(W / leg);
+    for (int t = 0; t < count; t++) {
+        int cell = t % (per_row * (int)(H / leg));
+        float x = (cell % per_row) * leg + 0.25f, y = (cell / per_row) * leg + 0.25f;
+        float c[3][2] = {{x, y}, {x + leg, y}, {x, y + leg}};
+        for (int k = 0; k < 3; k++) {
+            int v = 3 * t + k;
+            xy[2 * v] = c[k][0];
+            xy[2 * v + 1] = c[k][1];
+            color_of(v, rgba + 4 * v);
+        }
+    }
+}
+
+static void ortho(void) {
+    glViewport(0, 0, W, H);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, W, 0, H, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
+static void arrays_on(void) {
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, xy);
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba);
+}
+
+static void frame_immediate(void) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_TRIANGLES);
+    for (int v = 0; v < nverts; v++) {
+        glColor3f(rgba[4 * v] / 255.0f, rgba[4 * v + 1] / 255.0f, rgba[4 * v + 2] / 255.0f);
+        glVertex2f(xy[2 * v], xy[2 * v + 1]);
+    }
+    glEnd();
+}
+
+static void frame_drawarrays(void) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDrawArrays(GL_TRIANGLES, 0, nverts);
+}
+
+static void frame_drawelements(void) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDrawElements(GL_TRIANGLES, nidx, GL_UNSIGNED_INT, idx);
+}
+
+static void frame_fill(void) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    for (int q = 0; q < 8; q++) {
+        float z = 0.9f - q * 0.2f; /* back to front: every fragment passes */
+        glColor3f(1, q / 8.0f, 0);
+        glVertex3f(0, 0, -z);
+        glColor3f(0, 1, q / 8.0f);
+        glVertex3f(W, 0, -z);
+        glColor3f(q / 8.0f, 0, 1);
+        glVertex3f(W, H, -z);
+        glColor3f(1, 1, 1);
+        glVertex3f(0, H, -z);
+    }
+    glEnd();
+}
+
+static void frame_tri10(void) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDrawArrays(GL_TRIANGLES, 0, nverts);
+}
+
+int main(int argc, char **argv) {
+    if (argc < 2) {
+        fprintf(stderr, "usage: glbench WORKLOAD [SECONDS]\n");
+        return 2;
+    }
+    const char *name = argv[1];
+    double seconds = argc > 2 ? atof(argv[2]) : 1.0;
+    void (*frame)(void) = NULL;
+    int depth = 0;
+    if (!strcmp(name, "fill_flat_z") || !strcmp(name, "fill_smooth_z") || !strcmp(name, "tri10")) {
+        W = 1024;
+        H = 768;
+        depth = 1;
+    }
+    if (!strcmp(name, "immediate")) {
+        make_triangles(100);
+        frame = frame_immediate;
+    } else if (!strcmp(name, "drawarrays")) {
+        make_triangles(100);
+        frame = frame_drawarrays;
+    } else if (!strcmp(name, "drawelements")) {
+        make_grid(100);
+        frame = frame_drawelements;
+    } else if (!strcmp(name, "fill_flat_z") || !strcmp(name, "fill_smooth_z")) {
+        prims = 16;
+        frame = frame_fill;
+    } else if (!strcmp(name, "tri10")) {
+        make_tri10(60000);
+        frame = frame_tri10;
+    } else {
+        fprintf(stderr, "glbench: unknown workload %s\n", name);
+        return 2;
+    }
+
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    GLubyte *buf = alloc((size_t)W * H * 4);
+    if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) {
+        fprintf(stderr, "glbench: OSMesa setup failed\n");
+        return 1;
+    }
+    ortho();
+    glClearColor(0, 0, 0, 1);
+    glShadeModel(strcmp(name, "fill_flat_z") ? GL_SMOOTH : GL_FLAT);
+    if (depth) {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+    }
+    if (frame == frame_drawarrays || frame == frame_drawelements || frame == frame_tri10)
+        arrays_on();
+
+    for (int i = 0; i < 2; i++)
+        frame();
+    glFinish();
+    int frames = 0;
+    double start = now(), t;
+    do {
+        frame();
+        glFinish();
+        frames++;
+        t = now() - start;
+    } while (t < seconds || frames < 3);
+    GLenum err = glGetError();
+    if (err != GL_NO_ERROR) {
+        fprintf(stderr, "glbench: GL error 0x%04x\n", err);
+        return 3;
+    }
+    const char *renderer = (const char *)glGetString(GL_RENDERER);
+    printf("%s fps=%.2f prims=%d size=%dx%d renderer=%s\n", name, frames / t, prims, W, H,
+           renderer ? renderer : "?");
+    OSMesaDestroyContext(ctx);
+    free(buf);
+    return 0;
+}

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Benchmarks softgl against Mesa's llvmpipe in the same run: bench/glbench.c is built once
+# (linked against libOSMesa.so.8 / libGL.so.1) and each workload runs REPS times on each
+# implementation, alternating, with LD_LIBRARY_PATH=<repo>/build/lib for softgl and the system
+# libraries for llvmpipe (GALLIUM_DRIVER=llvmpipe, default thread count on both). The table
+# shows median frames per second and the ratio softgl / llvmpipe (> 1: softgl is faster).
+# With hyperfine installed and BENCH_HYPERFINE=1, hyperfine also times whole runs.
+#
+# usage: bench/run.sh [WORKLOAD...]   env: REPS (default 5), SECONDS_PER_RUN (default 1)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+reps=${REPS:-5}
+secs=${SECONDS_PER_RUN:-1}
+workloads=("$@")
+[ ${#workloads[@]} -gt 0 ] || workloads=(immediate drawarrays drawelements fill_flat_z fill_smooth_z tri10)
+
+lib=$root/build/lib
+if [ ! -e "$lib/libOSMesa.so.8" ]; then
+    echo "bench: $lib/libOSMesa.so.8 missing, building it" >&2
+    bash scripts/build-lib.sh || echo "bench: could not build softgl's libraries: softgl runs will fail" >&2
+fi
+out=${CARGO_TARGET_DIR:-$root/target}/bench
+mkdir -p "$out"
+cc -O2 -Wall -o "$out/glbench" bench/glbench.c -Wl,--no-as-needed -lOSMesa -lGL
+export GALLIUM_DRIVER=llvmpipe
+unset LP_NUM_THREADS
+
+# fps WORKLOAD softgl|mesa: one run's frames per second, or "fail" (also when the run was not
+# on the implementation asked for: GL_RENDERER is llvmpipe exactly when it ran on Mesa).
+fps() {
+    local line
+    if [ "$2" = softgl ]; then
+        line=$(LD_LIBRARY_PATH=$lib "$out/glbench" "$1" "$secs" 2>/dev/null) || { echo fail; return; }
+        case "$line" in *renderer=*llvmpipe*) echo fail; return ;; esac
+    else
+        line=$(env -u LD_LIBRARY_PATH "$out/glbench" "$1" "$secs" 2>/dev/null) || { echo fail; return; }
+        case "$line" in *renderer=*llvmpipe*) ;; *) echo fail; return ;; esac
+    fi
+    sed -n 's/.* fps=\([0-9.]*\).*/\1/p' <<<"$line"
+}
+
+median() { tr ' ' '\n' | { grep -v '^$' || true; } | sort -g | awk '{a[NR]=$1} END {if (NR==0) print "fail"; else if (NR%2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
+
+printf '%-16s %14s %14s %8s\n' workload "softgl fps" "llvmpipe fps" ratio
+for w in "${workloads[@]}"; do
+    s=() m=()
+    for ((i = 0; i < reps; i++)); do
+        r=$(fps "$w" softgl); [ "$r" = fail ] || s+=("$r")
+        r=$(fps "$w" mesa); [ "$r" = fail ] || m+=("$r")
+    done
+    sm=$(echo "${s[*]:-}" | median)
+    mm=$(echo "${m[*]:-}" | median)
+    if [ "$sm" = fail ] || [ "$mm" = fail ]; then
+        ratio=-
+    else
+        ratio=$(awk -v a="$sm" -v b="$mm" 'BEGIN {printf "%.2f", a / b}')
+    fi
+    printf '%-16s %14s %14s %8s\n' "$w" "$sm" "$mm" "$ratio"
+done
+
+if [ "${BENCH_HYPERFINE:-0}" = 1 ] && command -v hyperfine >/dev/null; then
+    for w in "${workloads[@]}"; do
+        hyperfine --runs "$reps" -N \
+            -n "softgl $w" "env LD_LIBRARY_PATH=$lib $out/glbench $w $secs" \
+            -n "llvmpipe $w" "env -u LD_LIBRARY_PATH $out/glbench $w $secs"
+    done
+fi
