@@ -32,22 +32,24 @@ fn clear_mask_scissor(off: &mut Offscreen) {
     off.clear_color(0.2, 0.4, 0.6, 1.0);
     off.clear(GL_COLOR_BUFFER_BIT);
     off.enable(GL_SCISSOR_TEST);
-    let clears: [((i32, i32, i32, i32), [bool; 4], [f32; 4]); 5] = [
-        ((16, 16, 100, 100), [true; 4], [1.0, 0.0, 0.0, 1.0]),
+    // (scissor box, colour mask, clear colour)
+    type Clear = ([i32; 4], [bool; 4], [f32; 4]);
+    let clears: [Clear; 5] = [
+        ([16, 16, 100, 100], [true; 4], [1.0, 0.0, 0.0, 1.0]),
         (
-            (64, 64, 128, 64),
+            [64, 64, 128, 64],
             [false, true, true, true],
             [1.0, 1.0, 0.0, 1.0],
         ),
-        ((200, 10, 40, 236), [true; 4], [0.0, 1.0, 0.0, 0.5]),
-        ((-20, 220, 80, 100), [true; 4], [1.0, 1.0, 1.0, 1.0]),
+        ([200, 10, 40, 236], [true; 4], [0.0, 1.0, 0.0, 0.5]),
+        ([-20, 220, 80, 100], [true; 4], [1.0, 1.0, 1.0, 1.0]),
         (
-            (10, 140, 60, 60),
+            [10, 140, 60, 60],
             [false, false, true, true],
             [0.9, 0.9, 0.1, 0.25],
         ),
     ];
-    for ((x, y, w, h), [r, g, b, a], c) in clears {
+    for ([x, y, w, h], [r, g, b, a], c) in clears {
         mask(off, r, g, b, a);
         scissor(off, x, y, w, h);
         off.clear_color(c[0], c[1], c[2], c[3]);
