@@ -59,6 +59,15 @@ impl Context {
     /// Executes one command: compiles it into the display list being defined (spec 5.4), or
     /// checks the Begin/End rule (spec 2.6.3) and runs it.
     pub fn execute(&mut self, cmd: Command) -> Reply {
+        // Fast path for the per-vertex commands (allowed everywhere, no state snapshot to
+        // invalidate): the same effect as `execute_now`, without its checks.
+        if !self.lists.is_compiling() {
+            match cmd {
+                Command::Vertex { v } => return self.cmd_vertex_fast(v),
+                Command::Color { c } => return self.cmd_color_fast(c),
+                _ => {}
+            }
+        }
         if self.lists.is_compiling() && cmd.is_compiled() {
             return self.compile(cmd);
         }
@@ -73,7 +82,7 @@ impl Context {
         }
         if !cmd.allowed_in_begin_end() {
             self.render_state_dirty = true;
-            self.vertex.setup_dirty = true;
+            self.vertex.setup_dirty |= !crate::vertex::keeps_setup(&cmd);
         }
         self.dispatch(cmd)
     }

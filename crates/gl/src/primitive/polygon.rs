@@ -105,7 +105,7 @@ impl Pipe {
     fn clip_vertex(&self, i: usize, edge: bool) -> ClipVertex {
         ClipVertex {
             clip: self.clip[i],
-            eye: self.eye[i],
+            eye: self.eye.get(i).copied().unwrap_or_default(),
             rv: self.rv[i],
             edge,
         }

@@ -58,6 +58,8 @@ impl PointParams {
 pub(crate) struct Setup {
     pub modelview: [f32; 16],
     pub projection: [f32; 16],
+    /// projection × modelview.
+    pub mvp: [f32; 16],
     /// Texture matrix per unit; `None` when it is the identity.
     pub tex_matrix: [Option<[f32; 16]>; MAX_TEXTURE_UNITS],
     /// Enabled user clip planes in eye coordinates: (plane index, equation).
@@ -77,6 +79,8 @@ pub(crate) struct Setup {
     pub point: PointParams,
     /// GL_FOG_COORDINATE_SOURCE is GL_FOG_COORDINATE (else the eye distance is used).
     pub fog_coord_source: bool,
+    /// GL_FOG is enabled (the eye distance is only computed then).
+    pub fog: bool,
     /// Resolution of the depth buffer for polygon offset units (spec 3.5.5: r).
     pub depth_r: f32,
 }
@@ -90,6 +94,7 @@ impl Default for Setup {
         Setup {
             modelview: IDENTITY,
             projection: IDENTITY,
+            mvp: IDENTITY,
             tex_matrix: [None; MAX_TEXTURE_UNITS],
             planes: Vec::new(),
             viewport: [0.0, 0.0, 1.0, 1.0],
@@ -101,12 +106,29 @@ impl Default for Setup {
             offset: Offset::default(),
             point: PointParams::default(),
             fog_coord_source: false,
+            fog: false,
             depth_r: 1.0 / 16_777_216.0,
         }
     }
 }
 
+/// a × b for column-major matrices.
+pub(crate) fn mat_mul4(a: &[f32; 16], b: &[f32; 16]) -> [f32; 16] {
+    std::array::from_fn(|k| {
+        let (c, r) = (k / 4, k % 4);
+        (0..4).map(|j| a[j * 4 + r] * b[c * 4 + j]).sum()
+    })
+}
+
 impl Setup {
+    /// Eye coordinates are needed: user clip planes, fog from the eye distance, or point
+    /// attenuation.
+    pub fn need_eye(&self) -> bool {
+        !self.planes.is_empty()
+            || (self.fog && !self.fog_coord_source)
+            || self.point.atten.is_some()
+    }
+
     /// True when both faces are filled without offset: triangles take the fast path.
     pub fn plain_fill(&self) -> bool {
         self.poly_mode == [GL_FILL, GL_FILL] && !self.offset.fill

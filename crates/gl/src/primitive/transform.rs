@@ -88,37 +88,45 @@ pub(crate) fn vertex_colors(b: &Batch, i: usize) -> ([f32; 4], [f32; 4]) {
 }
 
 impl Pipe {
-    /// Transforms the whole batch: eye and clip coordinates, clip codes, and a window-space
+    /// Transforms the whole batch in one pass: clip coordinates (object → clip with the
+    /// premultiplied projection × modelview unless eye coordinates are needed for user clip
+    /// planes, the fog distance or point attenuation), clip codes, and a window-space
     /// `RasterVertex` with all attributes for every vertex (window coordinates are only
     /// meaningful for vertices with code 0).
     pub(crate) fn transform(&mut self, s: &Setup, b: &Batch) {
         let n = b.obj.len();
-        self.eye.clear();
-        self.eye
-            .extend(b.obj.iter().map(|v| mat_mul(&s.modelview, v)));
         self.clip.clear();
-        self.clip
-            .extend(self.eye.iter().map(|e| mat_mul(&s.projection, e)));
         self.codes.clear();
-        if s.planes.is_empty() {
-            self.codes.extend(self.clip.iter().map(view_code));
-        } else {
-            self.codes.extend(
-                self.clip
-                    .iter()
-                    .zip(&self.eye)
-                    .map(|(c, e)| clip_code(s, c, e)),
-            );
-        }
         self.rv.clear();
+        self.eye.clear();
+        self.clip.reserve(n);
+        self.codes.reserve(n);
         self.rv.reserve(n);
+        let need_eye = s.need_eye();
+        if need_eye {
+            self.eye.reserve(n);
+        }
+        let any_tex_matrix = s.tex_matrix.iter().any(Option::is_some);
         for i in 0..n {
+            let obj = &b.obj[i];
+            let (clip, eye) = if need_eye {
+                let eye = mat_mul(&s.modelview, obj);
+                (mat_mul(&s.projection, &eye), eye)
+            } else {
+                (mat_mul(&s.mvp, obj), [0.0; 4])
+            };
+            let code = if s.planes.is_empty() {
+                view_code(&clip)
+            } else {
+                clip_code(s, &clip, &eye)
+            };
             let (color, secondary) = vertex_colors(b, i);
-            let eye = &self.eye[i];
             let mut tex = b.tex[i];
-            for (u, t) in tex.iter_mut().enumerate().take(MAX_TEXTURE_UNITS) {
-                if let Some(m) = &s.tex_matrix[u] {
-                    *t = mat_mul(m, t);
+            if any_tex_matrix {
+                for (u, t) in tex.iter_mut().enumerate().take(MAX_TEXTURE_UNITS) {
+                    if let Some(m) = &s.tex_matrix[u] {
+                        *t = mat_mul(m, t);
+                    }
                 }
             }
             let fog = if s.fog_coord_source {
@@ -132,11 +140,16 @@ impl Pipe {
             } else {
                 s.point.size
             };
-            let win = if self.codes[i] == 0 {
-                to_window(s, &self.clip[i])
+            let win = if code == 0 {
+                to_window(s, &clip)
             } else {
                 [0.0; 4]
             };
+            self.clip.push(clip);
+            self.codes.push(code);
+            if need_eye {
+                self.eye.push(eye);
+            }
             self.rv.push(RasterVertex {
                 win,
                 color,

@@ -26,12 +26,26 @@ impl Context {
         }
         self.end_primitive();
     }
+    #[inline]
     pub(crate) fn cmd_vertex(&mut self, v: [f32; 4]) {
         // Outside Begin/End a vertex has no effect (spec 2.6.3 leaves it undefined).
         if self.vertex.in_begin_end() {
             self.emit_vertex(v);
         }
     }
+    /// `Context::execute`'s fast path for glVertex.
+    #[inline]
+    pub(crate) fn cmd_vertex_fast(&mut self, v: [f32; 4]) -> Reply {
+        self.cmd_vertex(v);
+        Reply::None
+    }
+    /// `Context::execute`'s fast path for glColor.
+    #[inline]
+    pub(crate) fn cmd_color_fast(&mut self, c: [f32; 4]) -> Reply {
+        self.cmd_color(c);
+        Reply::None
+    }
+    #[inline]
     pub(crate) fn cmd_color(&mut self, c: [f32; 4]) {
         self.state.current.color = c;
     }

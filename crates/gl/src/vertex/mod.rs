@@ -25,6 +25,16 @@ use crate::primitive::{Carry, Pipe, Setup};
 /// primitives never straddle a flush.
 pub(crate) const BATCH_CAP: usize = 480;
 
+/// True for the commands outside Begin/End that never change the state the vertex stage's
+/// `Setup` snapshot is built from (drawing commands), so it need not be rebuilt after them.
+pub(crate) fn keeps_setup(cmd: &crate::command::Command) -> bool {
+    use crate::command::Command as C;
+    matches!(
+        cmd,
+        C::Begin { .. } | C::DrawArrays { .. } | C::DrawElements { .. } | C::Rect { .. }
+    )
+}
+
 #[derive(Debug)]
 pub struct VertexStage {
     /// The Begin mode between glBegin and glEnd.

@@ -5,7 +5,7 @@
 use super::VertexAttribs;
 use crate::context::Context;
 use crate::enums::*;
-use crate::primitive::setup::{Offset, PointParams, IDENTITY};
+use crate::primitive::setup::{mat_mul4, Offset, PointParams, IDENTITY};
 use crate::primitive::Setup;
 use crate::raster::MAX_TEXTURE_UNITS;
 
@@ -41,6 +41,7 @@ impl Context {
         Setup {
             modelview: st.modelview().0,
             projection: st.projection().0,
+            mvp: mat_mul4(&st.projection().0, &st.modelview().0),
             tex_matrix,
             planes,
             viewport: vp.map(|x| x as f32),
@@ -63,6 +64,7 @@ impl Context {
                 atten: (atten != [1.0, 0.0, 0.0]).then_some(atten),
             },
             fog_coord_source: st.fog.coord_src == GL_FOG_COORDINATE,
+            fog: st.fog.enabled,
             depth_r: 1.0 / (1u32 << depth_bits) as f32,
         }
     }
