@@ -19,8 +19,20 @@ pub struct ClientArrayInfo {
 impl Context {
     /// The enabled client-side arrays that draw calls must copy from client memory.
     /// (owner: state)
+    /// Arrays sourced from a buffer object (buffer binding non-zero) are read by the server.
     pub fn client_arrays(&self) -> Vec<ClientArrayInfo> {
-        Vec::new()
+        let arrays = &self.state.arrays;
+        crate::state::ArrayState::kinds()
+            .filter_map(|kind| {
+                let a = arrays.get(kind);
+                (a.enabled && a.buffer == 0).then(|| ClientArrayInfo {
+                    kind,
+                    ptr: a.ptr,
+                    stride: a.effective_stride(),
+                    element_size: a.element_size(),
+                })
+            })
+            .collect()
     }
 
     /// Bytes of client memory that an image of w*h*d pixels of `format`/`ty` occupies under the

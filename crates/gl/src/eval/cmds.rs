@@ -1,14 +1,60 @@
-//! The `eval` commands: entry points called by `Context::dispatch`.
+//! The `eval` commands (spec 5.1): map and grid definition with their errors, and glGetMap
+//! (spec 6.1.3). The maps live in `State::eval_maps`, enables and grids in `State::eval`.
+//!
+//! Evaluation itself (glEvalCoord, glEvalPoint, glEvalMesh producing vertices) comes in the
+//! evaluator milestone; these commands currently validate their arguments only.
+//!
+//! Contract with the C ABI: glMap1/glMap2 send the control points compacted (no stride), in
+//! the order the spec reads them (R_ij, i along u, j along v, for Map2). When a stride is
+//! smaller than the number of values in a control point the C ABI sends `points` empty,
+//! which this module reports as GL_INVALID_VALUE. glGetMap replies `Reply::Doubles`.
 
 use crate::context::Context;
-#[allow(unused_imports)]
+use crate::enums::*;
+use crate::error::{GlError, GlResult};
+use crate::state::eval::{MAP1_TARGETS, MAP2_TARGETS, MAP_COMPONENTS, MAX_EVAL_ORDER};
 use crate::types::*;
 
-impl Context {
-    pub(crate) fn cmd_map1(&mut self, target: u32, u1: f64, u2: f64, order: i32, points: Vec<f64>) {
-        let _ = (target, u1, u2, order, points);
-        // TODO(owner: eval)
+fn check_order(order: i32) -> GlResult {
+    if (1..=MAX_EVAL_ORDER).contains(&order) {
+        Ok(())
+    } else {
+        Err(GlError::InvalidValue)
     }
+}
+
+impl Context {
+    /// Map definitions address texture unit 0 only (spec 5.1).
+    fn check_map_unit(&self) -> GlResult {
+        if self.state.texture.active != 0 {
+            return Err(GlError::InvalidOperation);
+        }
+        Ok(())
+    }
+
+    pub(crate) fn cmd_map1(&mut self, target: u32, u1: f64, u2: f64, order: i32, points: Vec<f64>) {
+        self.run(|c| {
+            let i = MAP1_TARGETS
+                .iter()
+                .position(|&t| t == target)
+                .ok_or(GlError::InvalidEnum)?;
+            if u1 == u2 {
+                return Err(GlError::InvalidValue);
+            }
+            check_order(order)?;
+            if points.len() != order as usize * MAP_COMPONENTS[i] {
+                return Err(GlError::InvalidValue);
+            }
+            c.check_map_unit()?;
+            let m = &mut c.state.eval_maps.map1[i];
+            m.order = order;
+            m.domain = [u1, u2];
+            m.points = points;
+            Ok(())
+        })
+    }
+
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn cmd_map2(
         &mut self,
         target: u32,
@@ -20,44 +66,104 @@ impl Context {
         vorder: i32,
         points: Vec<f64>,
     ) {
-        let _ = (target, u1, u2, uorder, v1, v2, vorder, points);
-        // TODO(owner: eval)
+        self.run(|c| {
+            let i = MAP2_TARGETS
+                .iter()
+                .position(|&t| t == target)
+                .ok_or(GlError::InvalidEnum)?;
+            if u1 == u2 || v1 == v2 {
+                return Err(GlError::InvalidValue);
+            }
+            check_order(uorder)?;
+            check_order(vorder)?;
+            if points.len() != (uorder * vorder) as usize * MAP_COMPONENTS[i] {
+                return Err(GlError::InvalidValue);
+            }
+            c.check_map_unit()?;
+            let m = &mut c.state.eval_maps.map2[i];
+            m.order = [uorder, vorder];
+            m.domain = [u1, u2, v1, v2];
+            m.points = points;
+            Ok(())
+        })
     }
+
     pub(crate) fn cmd_map_grid1(&mut self, n: i32, u1: f64, u2: f64) {
-        let _ = (n, u1, u2);
-        // TODO(owner: eval)
+        if n <= 0 {
+            return self.set_error(GlError::InvalidValue);
+        }
+        self.state.eval.grid1_segments = n;
+        self.state.eval.grid1_domain = [u1, u2];
     }
+
     pub(crate) fn cmd_map_grid2(&mut self, un: i32, u1: f64, u2: f64, vn: i32, v1: f64, v2: f64) {
-        let _ = (un, u1, u2, vn, v1, v2);
-        // TODO(owner: eval)
+        if un <= 0 || vn <= 0 {
+            return self.set_error(GlError::InvalidValue);
+        }
+        self.state.eval.grid2_segments = [un, vn];
+        self.state.eval.grid2_domain = [u1, u2, v1, v2];
     }
+
+    /// No errors are defined; evaluation comes in the evaluator milestone.
     pub(crate) fn cmd_eval_coord1(&mut self, u: f64) {
-        let _ = (u,);
-        // TODO(owner: eval)
+        let _ = u;
     }
+    /// No errors are defined; evaluation comes in the evaluator milestone.
     pub(crate) fn cmd_eval_coord2(&mut self, u: f64, v: f64) {
         let _ = (u, v);
-        // TODO(owner: eval)
     }
+    /// No errors are defined; evaluation comes in the evaluator milestone.
     pub(crate) fn cmd_eval_point1(&mut self, i: i32) {
-        let _ = (i,);
-        // TODO(owner: eval)
+        let _ = i;
     }
+    /// No errors are defined; evaluation comes in the evaluator milestone.
     pub(crate) fn cmd_eval_point2(&mut self, i: i32, j: i32) {
         let _ = (i, j);
-        // TODO(owner: eval)
     }
+    /// Validates `mode` (GL_POINT or GL_LINE); rendering comes in the evaluator milestone.
     pub(crate) fn cmd_eval_mesh1(&mut self, mode: u32, i1: i32, i2: i32) {
-        let _ = (mode, i1, i2);
-        // TODO(owner: eval)
+        let _ = (i1, i2);
+        if !matches!(mode, GL_POINT | GL_LINE) {
+            self.set_error(GlError::InvalidEnum);
+        }
     }
+    /// Validates `mode` (GL_POINT, GL_LINE or GL_FILL); rendering comes in the evaluator
+    /// milestone.
     pub(crate) fn cmd_eval_mesh2(&mut self, mode: u32, i1: i32, i2: i32, j1: i32, j2: i32) {
-        let _ = (mode, i1, i2, j1, j2);
-        // TODO(owner: eval)
+        let _ = (i1, i2, j1, j2);
+        if !matches!(mode, GL_POINT | GL_LINE | GL_FILL) {
+            self.set_error(GlError::InvalidEnum);
+        }
     }
+
+    /// Spec 6.1.3: GL_ORDER, GL_COEFF or GL_DOMAIN of a map.
     pub(crate) fn cmd_get_map(&mut self, target: u32, query: u32) -> Reply {
-        let _ = (target, query);
-        // TODO(owner: eval)
-        Reply::None
+        let maps = &self.state.eval_maps;
+        let r = if let Some(i) = MAP1_TARGETS.iter().position(|&t| t == target) {
+            let m = &maps.map1[i];
+            match query {
+                GL_ORDER => Some(vec![m.order as f64]),
+                GL_COEFF => Some(m.points.clone()),
+                GL_DOMAIN => Some(m.domain.to_vec()),
+                _ => None,
+            }
+        } else if let Some(i) = MAP2_TARGETS.iter().position(|&t| t == target) {
+            let m = &maps.map2[i];
+            match query {
+                GL_ORDER => Some(m.order.map(|o| o as f64).to_vec()),
+                GL_COEFF => Some(m.points.clone()),
+                GL_DOMAIN => Some(m.domain.to_vec()),
+                _ => None,
+            }
+        } else {
+            None
+        };
+        match r {
+            Some(v) => Reply::Doubles(v),
+            None => {
+                self.set_error(GlError::InvalidEnum);
+                Reply::Doubles(Vec::new())
+            }
+        }
     }
 }

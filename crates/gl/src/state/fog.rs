@@ -1,4 +1,4 @@
-//! Fog (spec 3.10; table 6.10): the GL_FOG_BIT attribute group.
+//! Fog (spec 3.10; table 6.10) and the colour sum enable (spec 3.9): GL_FOG_BIT.
 
 use crate::enums::*;
 
@@ -20,6 +20,8 @@ pub struct FogState {
     pub mode: u32,
     /// GL_FOG_COORD_SRC (1.4 GL_FOG_COORDINATE_SOURCE): GL_FRAGMENT_DEPTH.
     pub coord_src: u32,
+    /// GL_COLOR_SUM (spec 3.9, table 6.10, pushed with GL_FOG_BIT): false.
+    pub color_sum: bool,
 }
 
 impl Default for FogState {
@@ -33,6 +35,7 @@ impl Default for FogState {
             end: 1.0,
             mode: GL_EXP,
             coord_src: GL_FRAGMENT_DEPTH,
+            color_sum: false,
         }
     }
 }

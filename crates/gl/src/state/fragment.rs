@@ -7,21 +7,12 @@
 use crate::enums::*;
 
 /// GL_SCISSOR_BIT.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct ScissorState {
     /// GL_SCISSOR_TEST: false.
     pub enabled: bool,
     /// GL_SCISSOR_BOX x, y, width, height: 0,0 and the window size at first make-current.
     pub rect: [i32; 4],
-}
-
-impl Default for ScissorState {
-    fn default() -> Self {
-        ScissorState {
-            enabled: false,
-            rect: [0, 0, 0, 0],
-        }
-    }
 }
 
 /// GL_STENCIL_BUFFER_BIT.

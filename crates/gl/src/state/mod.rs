@@ -6,7 +6,19 @@
 //! glPopAttrib save and restore whole structs (spec 6.1.14). State that no attribute bit
 //! saves (matrix stacks, evaluator control points) is kept apart.
 
+mod array_cmds;
+pub mod attrib;
 mod cmds;
+pub mod convert;
+mod enable;
+pub mod extensions;
+mod get;
+pub mod get_enum;
+mod lighting_cmds;
+pub mod limits;
+mod stipple;
+mod texenv_cmds;
+pub mod value;
 
 pub mod arrays;
 pub mod current;
@@ -25,11 +37,13 @@ pub mod viewport;
 pub use arrays::{ArrayPointer, ArrayState};
 pub use current::CurrentState;
 pub use eval::{EvalMaps, EvalState};
+pub use extensions::EXTENSIONS;
 pub use fog::FogState;
 pub use fragment::{ColorOpsState, DepthState, ScissorState, StencilState};
 pub use framebuffer_ctl::{AccumState, ColorBufferCtl};
 pub use hint::HintState;
 pub use lighting::{Light, LightingState, Material};
+pub use lighting_cmds::set_material;
 pub use pixel::PixelModeState;
 pub use raster::{LineState, MultisampleState, PointState, PolygonState, PolygonStipple};
 pub use texture_unit::{TexEnv, TexGen, TextureState, TextureUnit};
@@ -101,6 +115,10 @@ pub struct State {
     pub eval: EvalState,
     /// Evaluator control points (table 6.26), in no attribute group.
     pub eval_maps: EvalMaps,
+    /// The server attribute stack (table 6.32), GL_ATTRIB_STACK_DEPTH entries.
+    pub attrib_stack: Vec<attrib::AttribFrame>,
+    /// The client attribute stack, GL_CLIENT_ATTRIB_STACK_DEPTH entries.
+    pub client_attrib_stack: Vec<attrib::ClientAttribFrame>,
 }
 
 impl State {
@@ -145,3 +163,6 @@ impl State {
         self.matrices.projection.top()
     }
 }
+
+#[cfg(test)]
+mod tests;
