@@ -268,7 +268,11 @@ pub fn render_all(dir: &std::path::Path, size: u32) -> Result<Vec<PathBuf>, Stri
             eprintln!("softgl demo: {name} raised GL error 0x{err:04x}");
         }
         let path = dir.join(format!("{name}.png"));
-        write_rgba(&path, size, size, &off.read_rgba8())?;
+        let pixels = off.read_rgba8();
+        if pixels.chunks_exact(4).all(|p| p == &pixels[..4]) {
+            eprintln!("softgl demo: {name} is one flat colour: nothing was drawn");
+        }
+        write_rgba(&path, size, size, &pixels)?;
         written.push(path);
     }
     Ok(written)

@@ -130,10 +130,15 @@ impl Repo {
             .arg(self.scene_source(name));
         match target {
             Target::Mesa => cc.args(["-lOSMesa", "-lGL"]),
-            Target::Softgl => cc
-                .arg("-L")
-                .arg(self.ensure_softgl_lib()?)
-                .args(["-l:libOSMesa.so.8", "-l:libGL.so.1"]),
+            Target::Softgl => {
+                let lib = self.ensure_softgl_lib()?;
+                cc.arg("-L").arg(&lib).arg("-l:libOSMesa.so.8");
+                // GL entry points may live in libGL.so.1 rather than libOSMesa.so.8.
+                if lib.join("libGL.so.1").exists() {
+                    cc.arg("-l:libGL.so.1");
+                }
+                &mut cc
+            }
         };
         cc.arg("-lm");
         let out = cc.output().map_err(|e| format!("running cc: {e}"))?;
