@@ -82,3 +82,28 @@ fn softgl_matches_the_references() {
     println!("{}", report.join("\n"));
     assert!(problems.is_empty(), "\n{}", problems.join("\n"));
 }
+
+/// A wrong image fails with the numbers and leaves the expected | diff | actual picture where
+/// the message says; the right one passes.
+#[test]
+fn a_failed_comparison_writes_the_diff_picture() {
+    let repo = Repo::here();
+    let reference = Image::read_png(&repo.reference("smooth_triangle")).unwrap();
+    let tol = imagetest::Tolerance::DEFAULT;
+    assert!(repo
+        .check_image("smooth_triangle", "selftest-right", &reference, tol)
+        .is_ok());
+    let blank = Image::new(reference.width, reference.height);
+    let err = repo
+        .check_image("smooth_triangle", "selftest-wrong", &blank, tol)
+        .unwrap_err();
+    let diff = repo.out_dir().join("selftest-wrong-diff.png");
+    assert!(err.contains(&diff.display().to_string()), "{err}");
+    let picture = Image::read_png(&diff).unwrap();
+    assert_eq!(
+        (picture.width, picture.height),
+        (3 * reference.width, reference.height)
+    );
+    assert!(err.contains("pixels differ"), "{err}");
+    std::fs::remove_file(&diff).ok();
+}
