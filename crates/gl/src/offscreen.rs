@@ -208,6 +208,24 @@ mod tests {
     }
 
     #[test]
+    fn errors_are_reported_once() {
+        let mut off = Offscreen::new(2, 2);
+        assert_eq!(off.error(), 0);
+        off.enable(0xFFFF);
+        assert_eq!(off.error(), crate::enums::GL_INVALID_ENUM);
+        assert_eq!(off.error(), 0);
+    }
+
+    #[test]
+    fn viewport_starts_at_the_full_size() {
+        let mut off = Offscreen::new(7, 5);
+        let vp = off.exec(Command::GetIntegerv {
+            pname: crate::enums::GL_VIEWPORT,
+        });
+        assert_eq!(vp, Reply::Ints(vec![0, 0, 7, 5]));
+    }
+
+    #[test]
     fn config_is_kept() {
         let off = Offscreen::with_config(FramebufferConfig {
             width: 3,
