@@ -5,9 +5,9 @@
 //! mask; a pop copies back the group structs the mask names, so a group is always restored
 //! as a unit. GL_ENABLE_BIT restores every capability flag (they live in several groups).
 //!
-//! Not covered here: GL_LIST_BIT (the list base belongs to the display-list module) and the
-//! texture-object parameters GL_TEXTURE_BIT saves for the bound textures (they belong to
-//! `crate::texture::Textures`).
+//! Two groups are kept by other modules and saved through their accessors: GL_LIST_BIT (the
+//! list base, `crate::lists::Lists`) and the texture-object parameters that GL_TEXTURE_BIT
+//! saves for the textures bound on every unit (`crate::texture::Textures`).
 
 use super::enable::{cap_mut, cap_ref, global_caps};
 use super::{State, MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH};
@@ -21,6 +21,10 @@ use crate::pixel::PixelStoreModes;
 pub struct AttribFrame {
     pub mask: u32,
     pub saved: Box<State>,
+    /// GL_LIST_BASE at the push.
+    pub list_base: u32,
+    /// With GL_TEXTURE_BIT: the parameters of the bound texture objects.
+    pub tex_params: Option<crate::texture::SavedTexParams>,
 }
 
 /// One glPushClientAttrib.
@@ -149,13 +153,27 @@ impl Context {
         let saved = Box::new(s.clone());
         s.attrib_stack = stack;
         s.client_attrib_stack = client;
-        s.attrib_stack.push(AttribFrame { mask, saved });
+        let tex_params =
+            (mask & GL_TEXTURE_BIT != 0).then(|| self.textures.save_bound_params(&s.texture));
+        let frame = AttribFrame {
+            mask,
+            saved,
+            list_base: self.lists.list_base(),
+            tex_params,
+        };
+        self.state.attrib_stack.push(frame);
     }
 
     pub(crate) fn cmd_pop_attrib(&mut self) {
-        match self.state.attrib_stack.pop() {
-            Some(f) => restore(&mut self.state, *f.saved, f.mask),
-            None => self.set_error(GlError::StackUnderflow),
+        let Some(f) = self.state.attrib_stack.pop() else {
+            return self.set_error(GlError::StackUnderflow);
+        };
+        restore(&mut self.state, *f.saved, f.mask);
+        if let Some(p) = &f.tex_params {
+            self.textures.restore_bound_params(p);
+        }
+        if f.mask & GL_LIST_BIT != 0 {
+            self.cmd_list_base(f.list_base);
         }
     }
 

@@ -312,8 +312,23 @@ impl Context {
 
     /// Table 6.32 state kept by other modules (display lists, selection and feedback).
     fn other_owner_value(&self, pname: u32) -> Option<Vec<V>> {
-        let _ = pname;
-        None
+        let v = &self.vertex;
+        Some(match pname {
+            GL_LIST_BASE => i(self.lists.list_base() as i64),
+            GL_LIST_INDEX => i(self.lists.list_index() as i64),
+            GL_LIST_MODE => e(self.lists.list_mode()),
+            GL_NAME_STACK_DEPTH => i(v.name_stack_depth() as i64),
+            GL_RENDER_MODE => e(v.render_mode()),
+            GL_SELECTION_BUFFER_SIZE => i(v.select_buffer_size() as i64),
+            GL_FEEDBACK_BUFFER_SIZE => i(v.feedback_buffer().0 as i64),
+            // Before the first glFeedbackBuffer the vertex stage holds 0, which is no valid
+            // type; table 6.32's initial value is GL_2D.
+            GL_FEEDBACK_BUFFER_TYPE => match v.feedback_buffer().1 {
+                0 => e(GL_2D),
+                k => e(k),
+            },
+            _ => return None,
+        })
     }
 
     fn get_or_error(&mut self, pname: u32) -> Vec<V> {

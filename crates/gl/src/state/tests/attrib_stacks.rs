@@ -248,3 +248,50 @@ fn client_attrib_groups() {
     assert_eq!(ints(&mut c, GL_UNPACK_ALIGNMENT), [2]);
     no_error(&mut c);
 }
+
+#[test]
+fn list_bit_and_texture_object_parameters() {
+    let mut c = ctx();
+    run(&mut c, C::ListBase { base: 5 });
+    run(
+        &mut c,
+        C::BindTexture {
+            target: GL_TEXTURE_2D,
+            texture: 3,
+        },
+    );
+    let get = C::GetTexParameter {
+        target: GL_TEXTURE_2D,
+        pname: GL_TEXTURE_MIN_FILTER,
+    };
+    let before = run(&mut c, get.clone());
+    run(
+        &mut c,
+        C::PushAttrib {
+            mask: GL_LIST_BIT | GL_TEXTURE_BIT,
+        },
+    );
+    run(&mut c, C::ListBase { base: 9 });
+    let linear = Params::I([GL_LINEAR as i32, 0, 0, 0]);
+    run(
+        &mut c,
+        C::TexParameter {
+            target: GL_TEXTURE_2D,
+            pname: GL_TEXTURE_MIN_FILTER,
+            params: linear,
+        },
+    );
+    run(
+        &mut c,
+        C::BindTexture {
+            target: GL_TEXTURE_2D,
+            texture: 4,
+        },
+    );
+    assert_eq!(ints(&mut c, GL_LIST_BASE), [9]);
+    run(&mut c, C::PopAttrib);
+    assert_eq!(ints(&mut c, GL_LIST_BASE), [5]);
+    assert_eq!(ints(&mut c, GL_TEXTURE_BINDING_2D), [3]);
+    assert_eq!(run(&mut c, get), before);
+    no_error(&mut c);
+}

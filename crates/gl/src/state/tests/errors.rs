@@ -580,3 +580,58 @@ fn only_the_first_error_is_kept_and_failing_commands_change_nothing() {
     );
     assert_eq!(r, Reply::Floats(vec![1.0]));
 }
+
+#[test]
+fn state_commands_between_begin_and_end() {
+    let mut c = ctx();
+    run(&mut c, C::Begin { mode: GL_TRIANGLES });
+    for cmd in [
+        C::Enable { cap: GL_BLEND },
+        C::MatrixMode {
+            mode: GL_PROJECTION,
+        },
+        C::LoadIdentity,
+        C::PushAttrib {
+            mask: GL_ALL_ATTRIB_BITS,
+        },
+        C::LineWidth { width: 2.0 },
+        C::Light {
+            light: GL_LIGHT0,
+            pname: GL_AMBIENT,
+            params: pf([1.0; 4]),
+        },
+        C::Map1 {
+            target: GL_MAP1_INDEX,
+            u1: 0.0,
+            u2: 1.0,
+            order: 1,
+            points: vec![0.0],
+        },
+        C::GetIntegerv { pname: GL_BLEND },
+        C::GetError,
+    ] {
+        run(&mut c, cmd);
+    }
+    // glMaterial is allowed between Begin and End.
+    run(
+        &mut c,
+        C::Material {
+            face: GL_FRONT,
+            pname: GL_SHININESS,
+            params: pf([5.0; 4]),
+        },
+    );
+    run(&mut c, C::End);
+    assert_eq!(error(&mut c), O);
+    assert!(!enabled(&mut c, GL_BLEND));
+    assert_eq!(ints(&mut c, GL_ATTRIB_STACK_DEPTH), [0]);
+    let r = run(
+        &mut c,
+        C::GetMaterial {
+            face: GL_FRONT,
+            pname: GL_SHININESS,
+        },
+    );
+    assert_eq!(r, Reply::Floats(vec![5.0]));
+    no_error(&mut c);
+}

@@ -543,6 +543,16 @@ fn implementation_dependent_tables_6_28_to_6_32() {
         (GL_ACCUM_ALPHA_BITS, 16),
         (GL_ATTRIB_STACK_DEPTH, 0),
         (GL_CLIENT_ATTRIB_STACK_DEPTH, 0),
+        (GL_LIST_BASE, 0),
+        (GL_LIST_INDEX, 0),
+        (GL_LIST_MODE, 0),
+        (GL_NAME_STACK_DEPTH, 0),
+        (GL_RENDER_MODE, GL_RENDER as i32),
+        (GL_SELECTION_BUFFER_SIZE, 0),
+        (GL_FEEDBACK_BUFFER_SIZE, 0),
+        (GL_FEEDBACK_BUFFER_TYPE, GL_2D as i32),
+        (GL_MAX_ELEMENTS_INDICES, 3000),
+        (GL_MAX_ELEMENTS_VERTICES, 3000),
     ] {
         assert_eq!(ints(&mut c, pname), [v], "pname {pname:#x}");
     }
