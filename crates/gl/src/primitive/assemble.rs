@@ -21,79 +21,89 @@ pub(crate) struct Carry {
 
 impl Pipe {
     /// Transforms and draws the batch `b` of mode `mode`. `last` is set at glEnd (closes line
-    /// loops); otherwise the caller keeps the vertices later primitives still need.
+    /// loops); otherwise the caller keeps the vertices later primitives still need. With
+    /// `idx`, the primitives' vertices are `b`'s vertices at those indices (DrawElements),
+    /// each transformed once however often it is used.
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn run(
         &mut self,
         s: &Setup,
         b: &Batch,
+        idx: Option<&[u32]>,
         mode: u32,
         carry: &mut Carry,
         last: bool,
         t: &mut Target,
     ) {
-        let n = b.obj.len();
         self.transform(s, b);
+        let n = idx.map_or(b.obj.len(), <[u32]>::len);
+        let at = |k: usize| idx.map_or(k, |ix| ix[k] as usize);
         match mode {
             GL_POINTS => {
                 for i in 0..n {
-                    self.point(i, t);
+                    self.point(at(i), t);
                 }
             }
             GL_LINES => {
                 for k in 0..n / 2 {
-                    self.line(s, 2 * k, 2 * k + 1, true, t);
+                    self.line(s, at(2 * k), at(2 * k + 1), true, t);
                 }
             }
             GL_LINE_STRIP | GL_LINE_LOOP => {
                 let start = usize::from(mode == GL_LINE_LOOP && carry.loop_carried);
                 for i in start..n.saturating_sub(1) {
                     let reset = std::mem::take(&mut carry.reset);
-                    self.line(s, i, i + 1, reset, t);
+                    self.line(s, at(i), at(i + 1), reset, t);
                 }
                 if mode == GL_LINE_LOOP && last && n >= 2 {
                     let reset = std::mem::take(&mut carry.reset);
-                    self.line(s, n - 1, 0, reset, t);
+                    self.line(s, at(n - 1), at(0), reset, t);
                 }
             }
             GL_TRIANGLES => {
                 for k in 0..n / 3 {
                     let i = 3 * k;
-                    self.triangle(s, b, [i, i + 1, i + 2], true, i + 2, t);
+                    let tri = [at(i), at(i + 1), at(i + 2)];
+                    self.triangle(s, b, tri, true, tri[2], t);
                 }
             }
             GL_TRIANGLE_STRIP => {
                 for j in 0..n.saturating_sub(2) {
                     let tri = if (j % 2 == 1) != carry.odd {
-                        [j + 1, j, j + 2]
+                        [at(j + 1), at(j), at(j + 2)]
                     } else {
-                        [j, j + 1, j + 2]
+                        [at(j), at(j + 1), at(j + 2)]
                     };
-                    self.triangle(s, b, tri, false, j + 2, t);
+                    self.triangle(s, b, tri, false, tri[2], t);
                 }
             }
             GL_TRIANGLE_FAN => {
                 for j in 1..n.saturating_sub(1) {
-                    self.triangle(s, b, [0, j, j + 1], false, j + 1, t);
+                    let tri = [at(0), at(j), at(j + 1)];
+                    self.triangle(s, b, tri, false, tri[2], t);
                 }
             }
             GL_QUADS => {
                 for k in 0..n / 4 {
                     let i = 4 * k;
-                    self.polygon(s, b, &[i, i + 1, i + 2, i + 3], true, i + 3, t);
+                    let q = [at(i), at(i + 1), at(i + 2), at(i + 3)];
+                    self.polygon(s, b, &q, true, q[3], t);
                 }
             }
             GL_QUAD_STRIP => {
                 for k in 0..n.saturating_sub(2) / 2 {
                     let i = 2 * k;
-                    self.polygon(s, b, &[i, i + 1, i + 3, i + 2], false, i + 3, t);
+                    let q = [at(i), at(i + 1), at(i + 3), at(i + 2)];
+                    self.polygon(s, b, &q, false, q[2], t);
                 }
             }
             GL_POLYGON if n >= 3 => {
-                let mut idx = std::mem::take(&mut self.idx);
-                idx.clear();
-                idx.extend(0..n);
-                self.polygon(s, b, &idx, true, 0, t);
-                self.idx = idx;
+                let mut poly = std::mem::take(&mut self.idx);
+                poly.clear();
+                poly.extend((0..n).map(at));
+                let first = poly[0];
+                self.polygon(s, b, &poly, true, first, t);
+                self.idx = poly;
             }
             _ => {}
         }

@@ -3,7 +3,7 @@
 //! blocks starting at element `first`) or from a buffer object's data (spec 2.9). Colours
 //! and normals of integer types are normalized as table 2.9 says; other arrays are not.
 
-use super::VertexAttribs;
+use super::{VertexAttribs, BATCH_CAP};
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
@@ -242,39 +242,88 @@ impl Context {
     }
 
     /// DrawArrays / DrawElements: Begin(mode), one ArrayElement per index, End. As in Mesa,
-    /// the current values are left as they were.
+    /// the current values are left as they were. Elements are decoded a batch at a time.
     pub(crate) fn draw_array_range(
         &mut self,
         mode: u32,
-        idx: impl Iterator<Item = u32>,
+        mut idx: impl Iterator<Item = u32>,
         arrays: &ClientArrays,
     ) {
         if !self.state.arrays.vertex.enabled {
             return;
         }
         let mut verts = std::mem::take(&mut self.vertex.array_scratch);
-        verts.clear();
+        let mut a = self.current_attribs();
+        let mut index = 0.0;
+        self.refresh_setup();
+        self.begin_primitive(mode);
+        loop {
+            verts.clear();
+            {
+                let f = self.array_fetcher(arrays);
+                for i in idx.by_ref().take(BATCH_CAP) {
+                    if let Some(v) = f.element(i, &mut a, &mut index) {
+                        verts.push((v, a));
+                    }
+                }
+            }
+            if verts.is_empty() {
+                break;
+            }
+            for (v, a) in &verts {
+                self.emit_vertex_with(*v, a);
+            }
+        }
+        self.end_primitive();
+        self.vertex.array_scratch = verts;
+    }
+
+    /// DrawElements: decodes the vertices from the smallest to the largest index once and
+    /// draws them indexed, so shared vertices are transformed once. Sparse or huge index
+    /// ranges go through `draw_array_range` instead.
+    pub(crate) fn draw_elements_indexed(&mut self, mode: u32, idx: &[u32], arrays: &ClientArrays) {
+        if !self.state.arrays.vertex.enabled || idx.is_empty() {
+            return;
+        }
+        let (lo, hi) = idx
+            .iter()
+            .fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
+        let range = (hi - lo) as usize + 1;
+        if range > idx.len().saturating_mul(2).max(BATCH_CAP) || range > 1 << 20 {
+            return self.draw_array_range(mode, idx.iter().copied(), arrays);
+        }
+        let mut local = std::mem::take(&mut self.vertex.index_scratch);
+        local.clear();
+        if local.try_reserve(idx.len()).is_err() {
+            return self.set_error(GlError::OutOfMemory);
+        }
+        local.extend(idx.iter().map(|&i| i - lo));
+        self.refresh_setup();
+        self.begin_primitive(mode);
+        let mut batch = std::mem::take(&mut self.vertex.batch);
+        let mut ok = true;
         {
             let f = self.array_fetcher(arrays);
             let mut a = self.current_attribs();
             let mut index = 0.0;
-            for i in idx {
-                if verts.try_reserve(1).is_err() {
-                    self.vertex.array_scratch = verts;
-                    return self.set_error(GlError::OutOfMemory);
+            for i in lo..=hi {
+                if !batch.reserve_one() {
+                    ok = false;
+                    break;
                 }
-                if let Some(v) = f.element(i, &mut a, &mut index) {
-                    verts.push((v, a));
-                }
+                let v = f.element(i, &mut a, &mut index);
+                batch.push(v.unwrap_or([0.0, 0.0, 0.0, 1.0]), &a);
             }
         }
-        self.refresh_setup();
-        self.begin_primitive(mode);
-        for (v, a) in &verts {
-            self.emit_vertex_with(*v, a);
+        self.vertex.batch = batch;
+        if ok {
+            self.draw_indexed(&local);
+        } else {
+            self.vertex.batch.clear();
+            self.set_error(GlError::OutOfMemory);
         }
         self.end_primitive();
-        self.vertex.array_scratch = verts;
+        self.vertex.index_scratch = local;
     }
 
     /// The indices of a DrawElements call read from the bound element array buffer.

@@ -121,13 +121,13 @@ impl Context {
         match indices {
             Indices::Client(idx) => {
                 let n = (count as usize).min(idx.len());
-                self.draw_array_range(mode, idx[..n].iter().copied(), &arrays);
+                self.draw_elements_indexed(mode, &idx[..n], &arrays);
             }
             Indices::Buffer { ty, offset } => {
                 let Some(idx) = self.element_buffer_indices(ty, offset, count as usize) else {
                     return;
                 };
-                self.draw_array_range(mode, idx.into_iter(), &arrays);
+                self.draw_elements_indexed(mode, &idx, &arrays);
             }
         }
     }

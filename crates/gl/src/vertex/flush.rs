@@ -76,6 +76,18 @@ impl Context {
 
     /// Runs the batch through the primitive pipeline into the current render-mode target.
     fn draw_batch(&mut self, last: bool) {
+        self.draw_batch_indexed(None, last);
+    }
+
+    /// After `begin_primitive` and filling the batch directly: draws the primitives whose
+    /// vertices are the batch's vertices at `idx` (DrawElements), then ends the primitive.
+    pub(crate) fn draw_indexed(&mut self, idx: &[u32]) {
+        self.draw_batch_indexed(Some(idx), true);
+        self.vertex.batch.clear();
+        self.vertex.begin_mode = None;
+    }
+
+    fn draw_batch_indexed(&mut self, idx: Option<&[u32]>, last: bool) {
         let Some(mode) = self.vertex.begin_mode else {
             return;
         };
@@ -100,8 +112,15 @@ impl Context {
                 target = Target::Probe(p);
             }
         }
-        v.pipe
-            .run(&v.setup, &v.batch, mode, &mut v.carry, last, &mut target);
+        v.pipe.run(
+            &v.setup,
+            &v.batch,
+            idx,
+            mode,
+            &mut v.carry,
+            last,
+            &mut target,
+        );
     }
 
     /// Rebuilds the pipeline's state snapshot if a state change may have touched it.

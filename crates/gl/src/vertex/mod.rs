@@ -51,6 +51,8 @@ pub struct VertexStage {
     pub(crate) select: Select,
     /// DrawArrays/DrawElements: the decoded vertices, kept to avoid reallocating.
     pub(crate) array_scratch: Vec<([f32; 4], VertexAttribs)>,
+    /// DrawElements: the indices rebased to the smallest one.
+    pub(crate) index_scratch: Vec<u32>,
     /// Records what reaches the renderer instead of rendering (unit tests).
     #[cfg(test)]
     pub(crate) probe: Option<crate::primitive::target::Probe>,
@@ -69,6 +71,7 @@ impl Default for VertexStage {
             feedback: Feedback::default(),
             select: Select::default(),
             array_scratch: Vec::new(),
+            index_scratch: Vec::new(),
             #[cfg(test)]
             probe: None,
         }

@@ -401,3 +401,97 @@ fn arrays_and_indices_from_buffer_objects() {
     });
     assert_eq!(c.error.take(), Some(GlError::InvalidEnum));
 }
+
+/// A context drawing from a float vertex array of `pts` (x, y) and an RGBA float colour array.
+fn grid_ctx(pts: &[[f32; 2]]) -> (crate::Context, ClientArrays) {
+    let mut c = ctx();
+    let a = &mut c.state.arrays;
+    a.vertex.enabled = true;
+    a.vertex.size = 2;
+    a.color.enabled = true;
+    let xy: Vec<f32> = pts.iter().flatten().copied().collect();
+    let rgba: Vec<f32> = (0..pts.len())
+        .flat_map(|i| [i as f32 / 10.0, 0.0, 0.0, 1.0])
+        .collect();
+    let arrays = ClientArrays {
+        first: 0,
+        count: pts.len() as i32,
+        blocks: vec![
+            (ArrayKind::Vertex, f32_bytes(&xy)),
+            (ArrayKind::Color, f32_bytes(&rgba)),
+        ],
+    };
+    (c, arrays)
+}
+
+#[test]
+fn draw_elements_matches_the_same_vertices_drawn_in_order() {
+    // A 3x3 grid of shared vertices; every mode drawn indexed must produce exactly what
+    // drawing the dereferenced vertices with DrawArrays produces.
+    let pts: Vec<[f32; 2]> = (0..9)
+        .map(|i| [(i % 3) as f32 * 0.5 - 0.5, (i / 3) as f32 * 0.5 - 0.5])
+        .collect();
+    let idx: Vec<u32> = vec![4, 0, 1, 4, 1, 2, 4, 2, 5, 4, 5, 8, 4, 8, 7, 4];
+    for mode in GL_POINTS..=GL_POLYGON {
+        for flat in [false, true] {
+            let (mut c, arrays) = grid_ctx(&pts);
+            if flat {
+                c.state.lighting.shade_model = GL_FLAT;
+            }
+            c.execute(C::DrawElements {
+                mode,
+                count: idx.len() as i32,
+                indices: Indices::Client(idx.clone()),
+                arrays: arrays.clone(),
+            });
+            let got = probe(&c).clone();
+            let deref: Vec<[f32; 2]> = idx.iter().map(|&i| pts[i as usize]).collect();
+            let (mut d, arrays) = grid_ctx(&deref);
+            if flat {
+                d.state.lighting.shade_model = GL_FLAT;
+            }
+            d.execute(C::DrawArrays {
+                mode,
+                first: 0,
+                count: deref.len() as i32,
+                arrays,
+            });
+            let want = probe(&d);
+            assert_eq!(got.points.len(), want.points.len(), "mode {mode:#x}");
+            assert_eq!(got.lines.len(), want.lines.len(), "mode {mode:#x}");
+            assert_eq!(got.triangles.len(), want.triangles.len(), "mode {mode:#x}");
+            assert!(got.points.len() + got.lines.len() + got.triangles.len() > 0);
+            for (g, w) in got.triangles.iter().zip(&want.triangles) {
+                for k in 0..3 {
+                    assert_eq!(g[k].win, w[k].win, "mode {mode:#x}");
+                }
+            }
+            if flat {
+                // Colours differ (indexed colour i/10 vs position in the stream) but each
+                // primitive is uniformly coloured by its provoking vertex.
+                for t in &got.triangles {
+                    assert!(t.iter().all(|v| v.color == t[0].color));
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn draw_elements_with_sparse_indices() {
+    let mut pts = vec![[0.0, 0.0]; 5000];
+    pts[0] = [-0.5, -0.5];
+    pts[4000] = [0.5, -0.5];
+    pts[4999] = [0.0, 0.5];
+    let (mut c, arrays) = grid_ctx(&pts);
+    c.execute(C::DrawElements {
+        mode: GL_TRIANGLES,
+        count: 3,
+        indices: Indices::Client(vec![0, 4000, 4999]),
+        arrays,
+    });
+    let t = &probe(&c).triangles;
+    assert_eq!(t.len(), 1);
+    assert_eq!(t[0][1].win[..2], [75.0, 25.0]);
+    assert_eq!(t[0][2].color[0], 1.0);
+}
