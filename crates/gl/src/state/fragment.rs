@@ -15,6 +15,9 @@ pub struct ScissorState {
     pub rect: [i32; 4],
 }
 
+/// All ones in the stencil bits (drawables have 8 stencil bits or none).
+pub const STENCIL_ONES: u32 = 0xFF;
+
 /// GL_STENCIL_BUFFER_BIT.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StencilState {
@@ -22,7 +25,8 @@ pub struct StencilState {
     pub enabled: bool,
     /// GL_STENCIL_FUNC: GL_ALWAYS.
     pub func: u32,
-    /// GL_STENCIL_VALUE_MASK: all ones.
+    /// GL_STENCIL_VALUE_MASK: all ones — of the 8 stencil bits a drawable has at most, so
+    /// queries read 0xFF as Mesa's do.
     pub value_mask: u32,
     /// GL_STENCIL_REF: 0 (stored unclamped; clamped to [0, 2^s - 1] when used and queried).
     pub reference: i32,
@@ -32,7 +36,7 @@ pub struct StencilState {
     pub depth_fail: u32,
     /// GL_STENCIL_PASS_DEPTH_PASS: GL_KEEP.
     pub depth_pass: u32,
-    /// GL_STENCIL_WRITEMASK: all ones.
+    /// GL_STENCIL_WRITEMASK: all ones of the 8 stencil bits (0xFF, as Mesa).
     pub writemask: u32,
     /// GL_STENCIL_CLEAR_VALUE: 0 (masked to the stencil bits when used).
     pub clear: i32,
@@ -43,12 +47,12 @@ impl Default for StencilState {
         StencilState {
             enabled: false,
             func: GL_ALWAYS,
-            value_mask: u32::MAX,
+            value_mask: STENCIL_ONES,
             reference: 0,
             fail: GL_KEEP,
             depth_fail: GL_KEEP,
             depth_pass: GL_KEEP,
-            writemask: u32::MAX,
+            writemask: STENCIL_ONES,
             clear: 0,
         }
     }

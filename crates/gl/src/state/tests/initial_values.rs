@@ -365,7 +365,7 @@ fn pixel_operations_and_framebuffer_control_tables_6_19_and_6_20() {
     assert_eq!(floats(&mut c, GL_ALPHA_TEST_REF), [0.0]);
     assert!(!enabled(&mut c, GL_STENCIL_TEST));
     assert_eq!(ints(&mut c, GL_STENCIL_FUNC), [GL_ALWAYS as i32]);
-    assert_eq!(ints(&mut c, GL_STENCIL_VALUE_MASK), [-1]);
+    assert_eq!(ints(&mut c, GL_STENCIL_VALUE_MASK), [0xFF]);
     assert_eq!(ints(&mut c, GL_STENCIL_REF), [0]);
     assert_eq!(ints(&mut c, GL_STENCIL_FAIL), [GL_KEEP as i32]);
     assert_eq!(ints(&mut c, GL_STENCIL_PASS_DEPTH_FAIL), [GL_KEEP as i32]);
@@ -391,7 +391,7 @@ fn pixel_operations_and_framebuffer_control_tables_6_19_and_6_20() {
     assert_eq!(ints(&mut c, GL_INDEX_WRITEMASK), [-1]);
     assert_eq!(bools(&mut c, GL_COLOR_WRITEMASK), [true; 4]);
     assert_eq!(bools(&mut c, GL_DEPTH_WRITEMASK), [true]);
-    assert_eq!(ints(&mut c, GL_STENCIL_WRITEMASK), [-1]);
+    assert_eq!(ints(&mut c, GL_STENCIL_WRITEMASK), [0xFF]);
     assert_eq!(floats(&mut c, GL_COLOR_CLEAR_VALUE), [0.0; 4]);
     assert_eq!(floats(&mut c, GL_INDEX_CLEAR_VALUE), [0.0]);
     assert_eq!(doubles(&mut c, GL_DEPTH_CLEAR_VALUE), [1.0]);
