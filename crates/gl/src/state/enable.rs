@@ -136,7 +136,10 @@ impl Context {
     fn set_cap(&mut self, cap: u32, on: bool) {
         match cap_mut(&mut self.state, cap) {
             Some(f) => *f = on,
-            None => self.set_error(GlError::InvalidEnum),
+            None => return self.set_error(GlError::InvalidEnum),
+        }
+        if cap == GL_COLOR_MATERIAL {
+            self.state.track_color_material();
         }
     }
     pub(crate) fn cmd_enable(&mut self, cap: u32) {

@@ -137,6 +137,7 @@ impl Context {
             }
             c.state.lighting.color_material_face = face;
             c.state.lighting.color_material_mode = mode;
+            c.state.track_color_material();
             Ok(())
         })
     }

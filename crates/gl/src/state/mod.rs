@@ -153,6 +153,36 @@ impl State {
         }
     }
 
+    /// GL_COLOR_MATERIAL tracking (spec 2.14.3): while it is enabled, the material parameters
+    /// named by glColorMaterial follow the current colour. Runs on glEnable(GL_COLOR_MATERIAL)
+    /// and glColorMaterial; the vertex stage calls it when glColor changes the current colour
+    /// (or reads the current colour in place of those parameters, which is equivalent).
+    pub fn track_color_material(&mut self) {
+        let l = &mut self.lighting;
+        if !l.color_material {
+            return;
+        }
+        let c = self.current.color;
+        let faces: &[usize] = match l.color_material_face {
+            GL_FRONT => &[0],
+            GL_BACK => &[1],
+            _ => &[0, 1],
+        };
+        for &f in faces {
+            let m = &mut l.materials[f];
+            match l.color_material_mode {
+                GL_EMISSION => m.emission = c,
+                GL_AMBIENT => m.ambient = c,
+                GL_DIFFUSE => m.diffuse = c,
+                GL_SPECULAR => m.specular = c,
+                _ => {
+                    m.ambient = c;
+                    m.diffuse = c;
+                }
+            }
+        }
+    }
+
     /// The current modelview matrix.
     pub fn modelview(&self) -> &Mat4 {
         self.matrices.modelview.top()

@@ -688,3 +688,57 @@ fn strings_and_error_flag() {
     assert!(!ext.contains("GL_ARB_imaging"));
     no_error(&mut c);
 }
+
+#[test]
+fn color_material_tracks_the_current_colour() {
+    let mut c = ctx();
+    run(
+        &mut c,
+        C::Color {
+            c: [0.25, 0.5, 0.75, 1.0],
+        },
+    );
+    run(
+        &mut c,
+        C::ColorMaterial {
+            face: GL_BACK,
+            mode: GL_EMISSION,
+        },
+    );
+    let back = C::GetMaterial {
+        face: GL_BACK,
+        pname: GL_EMISSION,
+    };
+    assert_eq!(
+        run(&mut c, back.clone()),
+        Reply::Floats(vec![0.0, 0.0, 0.0, 1.0])
+    );
+    run(
+        &mut c,
+        C::Enable {
+            cap: GL_COLOR_MATERIAL,
+        },
+    );
+    assert_eq!(run(&mut c, back), Reply::Floats(vec![0.25, 0.5, 0.75, 1.0]));
+    let front = C::GetMaterial {
+        face: GL_FRONT,
+        pname: GL_EMISSION,
+    };
+    assert_eq!(run(&mut c, front), Reply::Floats(vec![0.0, 0.0, 0.0, 1.0]));
+    run(
+        &mut c,
+        C::ColorMaterial {
+            face: GL_FRONT_AND_BACK,
+            mode: GL_AMBIENT_AND_DIFFUSE,
+        },
+    );
+    let diffuse = C::GetMaterial {
+        face: GL_FRONT,
+        pname: GL_DIFFUSE,
+    };
+    assert_eq!(
+        run(&mut c, diffuse),
+        Reply::Floats(vec![0.25, 0.5, 0.75, 1.0])
+    );
+    no_error(&mut c);
+}
