@@ -220,6 +220,9 @@ impl Context {
             if self.fb.is_none() || w == 0 || h == 0 {
                 return Ok(());
             }
+            if self.read_rgba8_direct(&lay, x, y, &mut dest) {
+                return Ok(());
+            }
             let g = self.read_groups(kind, x, y, w as usize, h as usize)?;
             let g = transfer(&self.state.pixel_transfer, &self.state.pixel_maps, kind, g);
             pack(&lay, &mut dest, &g);

@@ -159,4 +159,47 @@ impl Context {
             let _ = (&mut fb, x, y, v, mask);
         }
     }
+
+    /// ReadPixels fast path: GL_RGBA / GL_UNSIGNED_BYTE with no pixel transfer is a row copy
+    /// of the RGBA8 colour buffer (the general path gives the same bytes). Returns false when
+    /// the path does not apply.
+    pub(crate) fn read_rgba8_direct(
+        &mut self,
+        lay: &Layout,
+        x: i32,
+        y: i32,
+        dest: &mut [u8],
+    ) -> bool {
+        use super::format::{PixelFormat, PixelType};
+        if lay.desc.format != PixelFormat::Rgba
+            || lay.desc.ty != PixelType::U8
+            || !self.state.pixel_transfer.color_is_identity()
+            || lay.size() > dest.len()
+        {
+            return false;
+        }
+        self.flush_rendering();
+        let buffer = self.read_color_buffer();
+        let Some(fb) = self.fb.as_ref() else {
+            return false;
+        };
+        let fb = fb.lock().unwrap_or_else(|e| e.into_inner());
+        if fb.config().alpha_bits == 0 {
+            return false;
+        }
+        let row = lay.w * 4;
+        for j in 0..lay.h {
+            let off = lay.group_offset(0, j, 0);
+            fb.read_rgba8(
+                buffer,
+                x,
+                y + j as i32,
+                lay.w as u32,
+                1,
+                &mut dest[off..off + row],
+                row,
+            );
+        }
+        true
+    }
 }

@@ -5,13 +5,6 @@
 
 use crate::enums::*;
 
-/// GL_MAX_TEXTURE_SIZE (1D and 2D).
-pub const MAX_TEXTURE_SIZE: i32 = 2048;
-/// GL_MAX_3D_TEXTURE_SIZE.
-pub const MAX_3D_TEXTURE_SIZE: i32 = 256;
-/// GL_MAX_CUBE_MAP_TEXTURE_SIZE.
-pub const MAX_CUBE_MAP_TEXTURE_SIZE: i32 = 2048;
-
 /// A base internal format (table 3.15).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum BaseFormat {
@@ -149,6 +142,7 @@ impl Kind {
 
     /// GL_MAX_TEXTURE_SIZE / GL_MAX_3D_TEXTURE_SIZE / GL_MAX_CUBE_MAP_TEXTURE_SIZE.
     pub fn max_size(self) -> i32 {
+        use crate::state::limits::*;
         match self {
             Kind::T1D | Kind::T2D => MAX_TEXTURE_SIZE,
             Kind::T3D => MAX_3D_TEXTURE_SIZE,
