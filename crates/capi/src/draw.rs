@@ -1,0 +1,241 @@
+//! Vertex array draws (spec 2.8): glArrayElement, glDrawArrays, glDrawElements,
+//! glDrawRangeElements, glMultiDrawArrays, glMultiDrawElements. Each enabled client-side array
+//! (as `Context::client_arrays` lists them) is copied for the range of elements the draw uses:
+//! [first, first+count) for DrawArrays, [min, max] of the indices for the element draws.
+//! Arrays in buffer objects, and indices in an ELEMENT_ARRAY_BUFFER, are read by the server.
+#![allow(non_snake_case)]
+
+use std::ffi::c_void;
+
+use gl::enums::*;
+use gl::{ClientArrays, Command, GlError, Indices, Reply};
+
+use crate::convert::{copy_bytes, read_slice};
+use crate::current::{with_current, CapiContext};
+
+/// Copies elements [first, first+count) of every enabled client array.
+///
+/// # Safety
+/// The application's arrays hold those elements.
+unsafe fn copy_arrays(cx: &mut CapiContext, first: i32, count: i32) -> Result<ClientArrays, GlError> {
+    let mut out = ClientArrays { first, count, blocks: Vec::new() };
+    if first < 0 || count <= 0 {
+        return Ok(out);
+    }
+    for a in cx.gl.client_arrays() {
+        if a.ptr == 0 {
+            continue;
+        }
+        let len = (count as usize - 1)
+            .checked_mul(a.stride)
+            .and_then(|x| x.checked_add(a.element_size))
+            .ok_or(GlError::OutOfMemory)?;
+        let start = (first as usize)
+            .checked_mul(a.stride)
+            .and_then(|x| x.checked_add(a.ptr))
+            .ok_or(GlError::OutOfMemory)?;
+        // SAFETY: the array holds these elements (caller's contract).
+        let bytes = unsafe { copy_bytes(start as *const u8, len) }?;
+        out.blocks.push((a.kind, bytes));
+    }
+    Ok(out)
+}
+
+/// Bytes per index of an index type (None: GL_INVALID_ENUM).
+fn index_size(ty: u32) -> Option<usize> {
+    match ty {
+        GL_UNSIGNED_BYTE => Some(1),
+        GL_UNSIGNED_SHORT => Some(2),
+        GL_UNSIGNED_INT => Some(4),
+        _ => None,
+    }
+}
+
+/// Widens packed indices to u32.
+fn decode_indices(bytes: &[u8], size: usize) -> Vec<u32> {
+    bytes
+        .chunks_exact(size)
+        .map(|c| match size {
+            1 => c[0] as u32,
+            2 => u16::from_ne_bytes([c[0], c[1]]) as u32,
+            _ => u32::from_ne_bytes([c[0], c[1], c[2], c[3]]),
+        })
+        .collect()
+}
+
+/// The client arrays for the elements the indices refer to.
+///
+/// # Safety
+/// The application's arrays hold those elements.
+unsafe fn arrays_for(cx: &mut CapiContext, idx: &[u32]) -> Result<ClientArrays, GlError> {
+    let (Some(lo), Some(hi)) = (idx.iter().min(), idx.iter().max()) else {
+        return Ok(ClientArrays::default());
+    };
+    if *hi > i32::MAX as u32 {
+        return Err(GlError::OutOfMemory);
+    }
+    // SAFETY: caller's contract.
+    unsafe { copy_arrays(cx, *lo as i32, (*hi - *lo + 1) as i32) }
+}
+
+/// # Safety
+/// `indices` is an offset into the bound ELEMENT_ARRAY_BUFFER or points to `count` indices.
+unsafe fn draw_elements(cx: &mut CapiContext, mode: u32, count: i32, ty: u32, indices: *const c_void) {
+    let Some(size) = index_size(ty) else {
+        return cx.error(GlError::InvalidEnum);
+    };
+    let n = count.max(0) as usize;
+    let result = if cx.get_int(GL_ELEMENT_ARRAY_BUFFER_BINDING) != 0 {
+        let offset = indices as usize;
+        let mut arrays = Ok(ClientArrays::default());
+        if n > 0 && !cx.gl.client_arrays().is_empty() {
+            let r = cx.gl.execute(Command::GetBufferSubData {
+                target: GL_ELEMENT_ARRAY_BUFFER,
+                offset: offset as isize,
+                size: (n * size) as isize,
+            });
+            if let Reply::Bytes(b) = r {
+                // SAFETY: caller's contract.
+                arrays = unsafe { arrays_for(cx, &decode_indices(&b, size)) };
+            }
+        }
+        arrays.map(|a| (Indices::Buffer { ty, offset }, a))
+    } else {
+        if n > 0 && indices.is_null() {
+            return cx.null_pointer();
+        }
+        // SAFETY: count indices at `indices` (caller's contract).
+        match unsafe { read_slice(indices as *const u8, n * size) } {
+            None => Err(GlError::OutOfMemory),
+            Some(b) => {
+                let idx = decode_indices(&b, size);
+                // SAFETY: caller's contract.
+                unsafe { arrays_for(cx, &idx) }.map(|a| (Indices::Client(idx), a))
+            }
+        }
+    };
+    match result {
+        Ok((indices, arrays)) => {
+            cx.execute(Command::DrawElements { mode, count, indices, arrays });
+        }
+        Err(e) => cx.error(e),
+    }
+}
+
+/// Reads element `i` of the arrays given to gl*Pointer (their contract: they stay valid).
+#[no_mangle]
+pub extern "C" fn glArrayElement(i: i32) {
+    with_current((), |cx| {
+        // SAFETY: gl*Pointer's contract: the arrays hold the elements drawn.
+        match unsafe { copy_arrays(cx, i, 1) } {
+            Ok(arrays) => {
+                cx.execute(Command::ArrayElement { i, arrays });
+            }
+            Err(e) => cx.error(e),
+        }
+    })
+}
+
+/// Reads elements [first, first+count) of the arrays given to gl*Pointer.
+#[no_mangle]
+pub extern "C" fn glDrawArrays(mode: u32, first: i32, count: i32) {
+    with_current((), |cx| {
+        // SAFETY: gl*Pointer's contract: the arrays hold the elements drawn.
+        match unsafe { copy_arrays(cx, first, count) } {
+            Ok(arrays) => {
+                cx.execute(Command::DrawArrays { mode, first, count, arrays });
+            }
+            Err(e) => cx.error(e),
+        }
+    })
+}
+
+/// # Safety
+/// `indices` points to `count` indices (or is an offset into the ELEMENT_ARRAY_BUFFER), and
+/// the enabled client arrays hold the elements they refer to.
+#[no_mangle]
+pub unsafe extern "C" fn glDrawElements(mode: u32, count: i32, ty: u32, indices: *const c_void) {
+    // SAFETY: caller's contract.
+    with_current((), |cx| unsafe { draw_elements(cx, mode, count, ty, indices) })
+}
+
+/// The range is checked (end < start is GL_INVALID_VALUE) but the copy uses the indices'
+/// actual range, so indices outside [start, end] never read outside the arrays.
+///
+/// # Safety
+/// As glDrawElements.
+#[no_mangle]
+pub unsafe extern "C" fn glDrawRangeElements(
+    mode: u32,
+    start: u32,
+    end: u32,
+    count: i32,
+    ty: u32,
+    indices: *const c_void,
+) {
+    with_current((), |cx| {
+        if end < start {
+            return cx.error(GlError::InvalidValue);
+        }
+        // SAFETY: caller's contract.
+        unsafe { draw_elements(cx, mode, count, ty, indices) }
+    })
+}
+
+/// # Safety
+/// `first` and `count` hold `primcount` values; the arrays hold every range.
+#[no_mangle]
+pub unsafe extern "C" fn glMultiDrawArrays(
+    mode: u32,
+    first: *const i32,
+    count: *const i32,
+    primcount: i32,
+) {
+    with_current((), |cx| {
+        if primcount < 0 {
+            return cx.error(GlError::InvalidValue);
+        }
+        let n = primcount as usize;
+        // SAFETY: primcount values each (caller's contract).
+        let (Some(firsts), Some(counts)) = (unsafe { (read_slice(first, n), read_slice(count, n)) })
+        else {
+            return cx.null_pointer();
+        };
+        for (f, c) in firsts.into_iter().zip(counts) {
+            // SAFETY: caller's contract.
+            match unsafe { copy_arrays(cx, f, c) } {
+                Ok(arrays) => {
+                    cx.execute(Command::DrawArrays { mode, first: f, count: c, arrays });
+                }
+                Err(e) => return cx.error(e),
+            }
+        }
+    })
+}
+
+/// # Safety
+/// `count` and `indices` hold `primcount` values; each index list as glDrawElements.
+#[no_mangle]
+pub unsafe extern "C" fn glMultiDrawElements(
+    mode: u32,
+    count: *const i32,
+    ty: u32,
+    indices: *const *const c_void,
+    primcount: i32,
+) {
+    with_current((), |cx| {
+        if primcount < 0 {
+            return cx.error(GlError::InvalidValue);
+        }
+        let n = primcount as usize;
+        // SAFETY: primcount values each (caller's contract).
+        let (Some(counts), Some(lists)) = (unsafe { (read_slice(count, n), read_slice(indices, n)) })
+        else {
+            return cx.null_pointer();
+        };
+        for (c, i) in counts.into_iter().zip(lists) {
+            // SAFETY: caller's contract.
+            unsafe { draw_elements(cx, mode, c, ty, i) };
+        }
+    })
+}

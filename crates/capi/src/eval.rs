@@ -1,0 +1,168 @@
+//! Evaluator maps (spec 5.1): glMap1/glMap2 copy `order` control points of k values each out
+//! of client memory, `stride` values apart, into a packed array for the server. k depends on
+//! the target (table 5.1). A stride smaller than k is GL_INVALID_VALUE, checked here since the
+//! server only sees packed points; other errors are the server's.
+#![allow(non_snake_case, clippy::too_many_arguments)]
+
+use gl::enums::*;
+use gl::{Command, GlError};
+
+use crate::current::{with_current, CapiContext};
+
+/// Values per control point of a map target (0: not a target).
+pub fn map_components(target: u32) -> usize {
+    match target {
+        GL_MAP1_INDEX | GL_MAP2_INDEX | GL_MAP1_TEXTURE_COORD_1 | GL_MAP2_TEXTURE_COORD_1 => 1,
+        GL_MAP1_TEXTURE_COORD_2 | GL_MAP2_TEXTURE_COORD_2 => 2,
+        GL_MAP1_VERTEX_3 | GL_MAP2_VERTEX_3 | GL_MAP1_NORMAL | GL_MAP2_NORMAL
+        | GL_MAP1_TEXTURE_COORD_3 | GL_MAP2_TEXTURE_COORD_3 => 3,
+        GL_MAP1_VERTEX_4 | GL_MAP2_VERTEX_4 | GL_MAP1_COLOR_4 | GL_MAP2_COLOR_4
+        | GL_MAP1_TEXTURE_COORD_4 | GL_MAP2_TEXTURE_COORD_4 => 4,
+        _ => 0,
+    }
+}
+
+/// Orders above this are rejected by every implementation (GL_MAX_EVAL_ORDER is at least 8;
+/// Mesa's is 30): such maps are passed on without copying for the server to reject.
+const ORDER_LIMIT: i32 = 1024;
+
+/// Copies a grid of control points: `vorder` rows of `uorder` points (`ustride`/`vstride`
+/// values apart), each of `k` values.
+///
+/// # Safety
+/// `points` addresses every value the strides and orders reach.
+unsafe fn gather<T: Copy + Into<f64>>(
+    cx: &mut CapiContext,
+    points: *const T,
+    k: usize,
+    (ustride, uorder): (i32, i32),
+    (vstride, vorder): (i32, i32),
+) -> Option<Vec<f64>> {
+    if k == 0 || !(1..=ORDER_LIMIT).contains(&uorder) || !(1..=ORDER_LIMIT).contains(&vorder) {
+        return Some(Vec::new());
+    }
+    if (ustride as usize) < k || (vorder > 1 && (vstride as usize) < k) || ustride < 0 {
+        cx.error(GlError::InvalidValue);
+        return None;
+    }
+    if points.is_null() {
+        cx.null_pointer();
+        return None;
+    }
+    let mut out = Vec::with_capacity(k * (uorder * vorder) as usize);
+    for j in 0..vorder as usize {
+        for i in 0..uorder as usize {
+            let base = j * vstride.max(0) as usize + i * ustride as usize;
+            for c in 0..k {
+                // SAFETY: the application's array covers every point (caller's contract).
+                out.push(unsafe { points.add(base + c).read_unaligned() }.into());
+            }
+        }
+    }
+    Some(out)
+}
+
+/// # Safety
+/// `points` holds `order` points `stride` values apart.
+#[no_mangle]
+pub unsafe extern "C" fn glMap1d(
+    target: u32,
+    u1: f64,
+    u2: f64,
+    stride: i32,
+    order: i32,
+    points: *const f64,
+) {
+    with_current((), |cx| {
+        let k = map_components(target);
+        // SAFETY: caller's contract.
+        let Some(points) = (unsafe { gather(cx, points, k, (stride, order), (0, 1)) }) else {
+            return;
+        };
+        cx.execute(Command::Map1 { target, u1, u2, order, points });
+    })
+}
+
+/// # Safety
+/// `points` holds `order` points `stride` values apart.
+#[no_mangle]
+pub unsafe extern "C" fn glMap1f(
+    target: u32,
+    u1: f32,
+    u2: f32,
+    stride: i32,
+    order: i32,
+    points: *const f32,
+) {
+    with_current((), |cx| {
+        let k = map_components(target);
+        // SAFETY: caller's contract.
+        let Some(points) = (unsafe { gather(cx, points, k, (stride, order), (0, 1)) }) else {
+            return;
+        };
+        cx.execute(Command::Map1 { target, u1: u1 as f64, u2: u2 as f64, order, points });
+    })
+}
+
+/// # Safety
+/// `points` holds `uorder` x `vorder` points at the given strides.
+#[no_mangle]
+pub unsafe extern "C" fn glMap2d(
+    target: u32,
+    u1: f64,
+    u2: f64,
+    ustride: i32,
+    uorder: i32,
+    v1: f64,
+    v2: f64,
+    vstride: i32,
+    vorder: i32,
+    points: *const f64,
+) {
+    with_current((), |cx| {
+        let k = map_components(target);
+        // SAFETY: caller's contract.
+        let Some(points) =
+            (unsafe { gather(cx, points, k, (ustride, uorder), (vstride, vorder)) })
+        else {
+            return;
+        };
+        cx.execute(Command::Map2 { target, u1, u2, uorder, v1, v2, vorder, points });
+    })
+}
+
+/// # Safety
+/// `points` holds `uorder` x `vorder` points at the given strides.
+#[no_mangle]
+pub unsafe extern "C" fn glMap2f(
+    target: u32,
+    u1: f32,
+    u2: f32,
+    ustride: i32,
+    uorder: i32,
+    v1: f32,
+    v2: f32,
+    vstride: i32,
+    vorder: i32,
+    points: *const f32,
+) {
+    with_current((), |cx| {
+        let k = map_components(target);
+        // SAFETY: caller's contract.
+        let Some(points) =
+            (unsafe { gather(cx, points, k, (ustride, uorder), (vstride, vorder)) })
+        else {
+            return;
+        };
+        cx.execute(Command::Map2 {
+            target,
+            u1: u1 as f64,
+            u2: u2 as f64,
+            uorder,
+            v1: v1 as f64,
+            v2: v2 as f64,
+            vorder,
+            points,
+        });
+    })
+}

@@ -1,0 +1,5 @@
+//! Output of `tools/gen_capi.py` (from gl.xml), checked in so that building needs no Python.
+
+pub mod aliases;
+pub mod entry_points;
+pub mod proc_table;

@@ -1,0 +1,106 @@
+//! Client memory of pixel images (spec 3.6.4 unpacking, 4.3.2 packing): how many bytes an
+//! image command reads from or writes to the application, as the server computes them from
+//! the pixel-store state (`unpack_image_size` / `pack_image_size`).
+
+use std::ffi::c_void;
+
+use gl::{GlError, Reply};
+
+use crate::convert::copy_bytes;
+use crate::current::CapiContext;
+
+/// The command failed and its error is already recorded.
+#[derive(Debug)]
+pub struct Recorded;
+
+/// The bytes an unpacked image reads: None (no data) for a null pointer, a negative size or an
+/// invalid format/type (the server then reports the error); Err after recording an error.
+///
+/// # Safety
+/// `p` is null or points to the image as the unpack state lays it out.
+pub unsafe fn image_in(
+    cx: &mut CapiContext,
+    (w, h, d): (i32, i32, i32),
+    format: u32,
+    ty: u32,
+    p: *const c_void,
+) -> Result<Option<Vec<u8>>, Recorded> {
+    if p.is_null() || w < 0 || h < 0 || d < 0 {
+        return Ok(None);
+    }
+    let Some(n) = cx.gl.unpack_image_size(w, h, d, format, ty) else {
+        return Ok(None);
+    };
+    // SAFETY: the image covers n bytes (caller's contract).
+    match unsafe { copy_bytes(p as *const u8, n) } {
+        Ok(v) => Ok(Some(v)),
+        Err(e) => {
+            cx.error(e);
+            Err(Recorded)
+        }
+    }
+}
+
+/// The destination bytes a packed image writes, copied in so that bytes the pack state skips
+/// keep their values. Empty when the size is invalid (the server reports the error); Err after
+/// recording an error (null destination, no memory).
+///
+/// # Safety
+/// `p` is null or points to the destination as the pack state lays it out.
+pub unsafe fn image_out(
+    cx: &mut CapiContext,
+    (w, h, d): (i32, i32, i32),
+    format: u32,
+    ty: u32,
+    p: *mut c_void,
+) -> Result<Vec<u8>, Recorded> {
+    if w < 0 || h < 0 || d < 0 {
+        return Ok(Vec::new());
+    }
+    let Some(n) = cx.gl.pack_image_size(w, h, d, format, ty) else {
+        return Ok(Vec::new());
+    };
+    if n > 0 && p.is_null() {
+        cx.null_pointer();
+        return Err(Recorded);
+    }
+    // SAFETY: the destination covers n bytes (caller's contract).
+    unsafe { copy_bytes(p as *const u8, n) }.map_err(|e| {
+        cx.error(e);
+        Recorded
+    })
+}
+
+/// Copies the server's packed bytes back to the destination (at most `room` bytes).
+///
+/// # Safety
+/// `p` has room for `room` bytes.
+pub unsafe fn reply_out(r: &Reply, p: *mut c_void, room: usize) {
+    if let Reply::Bytes(b) = r {
+        let n = b.len().min(room);
+        if n > 0 && !p.is_null() {
+            // SAFETY: room bytes at p (caller's contract), n <= room.
+            unsafe { std::ptr::copy_nonoverlapping(b.as_ptr(), p as *mut u8, n) };
+        }
+    }
+}
+
+/// A compressed image of `size` bytes (glCompressedTex*): a negative size is
+/// GL_INVALID_VALUE, recorded here.
+///
+/// # Safety
+/// `p` points to `size` bytes.
+pub unsafe fn compressed_in(cx: &mut CapiContext, size: i32, p: *const c_void) -> Option<Vec<u8>> {
+    if size < 0 {
+        cx.error(GlError::InvalidValue);
+        return None;
+    }
+    if size > 0 && p.is_null() {
+        cx.null_pointer();
+        return None;
+    }
+    // SAFETY: size bytes at p (caller's contract).
+    unsafe { copy_bytes(p as *const u8, size as usize) }
+        .map_err(|e| cx.error(e))
+        .ok()
+}

@@ -1,0 +1,386 @@
+//! The OSMesa API (ABI of Mesa's `GL/osmesa.h`): off-screen contexts rendering into a buffer
+//! the application owns. Errors behave as Mesa's: NULL or GL_FALSE returns, and GL errors for
+//! OSMesaPixelStore / OSMesaGetIntegerv. Context handles are registry ids (see `current`), so a
+//! bad handle from C is rejected, never dereferenced.
+//!
+//! Not done yet: sharing display lists and objects with a share context (a valid share context
+//! is accepted, but nothing is shared); OSMesaColorClamp has no effect (softgl's colour buffers
+//! are 8-bit fixed point, which always clamps).
+#![allow(non_snake_case)]
+
+use std::ffi::{c_char, c_void, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr::null_mut;
+
+use gl::enums::*;
+use gl::{Framebuffer, FramebufferConfig, GlError};
+
+use crate::current::{self, guarded, lock, register, CapiContext};
+use crate::osmesa_buffer::{bytes_per_pixel, OsmesaBinding, OSMESA_RGB_565};
+use crate::procaddr::{lookup_proc, ProcFn};
+
+pub const OSMESA_ROW_LENGTH: i32 = 0x10;
+pub const OSMESA_Y_UP: i32 = 0x11;
+pub const OSMESA_WIDTH: i32 = 0x20;
+pub const OSMESA_HEIGHT: i32 = 0x21;
+pub const OSMESA_FORMAT: i32 = 0x22;
+pub const OSMESA_TYPE: i32 = 0x23;
+pub const OSMESA_MAX_WIDTH: i32 = 0x24;
+pub const OSMESA_MAX_HEIGHT: i32 = 0x25;
+pub const OSMESA_DEPTH_BITS: i32 = 0x30;
+pub const OSMESA_STENCIL_BITS: i32 = 0x31;
+pub const OSMESA_ACCUM_BITS: i32 = 0x32;
+pub const OSMESA_PROFILE: i32 = 0x33;
+pub const OSMESA_CORE_PROFILE: i32 = 0x34;
+pub const OSMESA_COMPAT_PROFILE: i32 = 0x35;
+pub const OSMESA_CONTEXT_MAJOR_VERSION: i32 = 0x36;
+pub const OSMESA_CONTEXT_MINOR_VERSION: i32 = 0x37;
+
+/// Largest drawable (llvmpipe's maximum 2D texture size, what Mesa reports).
+pub const MAX_SIZE: i32 = 16384;
+
+/// Runs `f` with panics contained (OSMesa calls must not unwind into C either).
+fn contain<R>(default: R, f: impl FnOnce() -> R) -> R {
+    catch_unwind(AssertUnwindSafe(f)).unwrap_or(default)
+}
+
+fn handle(id: usize) -> *mut c_void {
+    id as *mut c_void
+}
+
+/// Rounds requested buffer depths to what softgl's framebuffer has.
+fn depth_bits(bits: i32) -> u8 {
+    match bits {
+        i32::MIN..=0 => 0,
+        1..=16 => 16,
+        17..=24 => 24,
+        _ => 32,
+    }
+}
+
+fn create(format: u32, depth: i32, stencil: i32, accum: i32, share: *mut c_void) -> *mut c_void {
+    if bytes_per_pixel(format).is_none() {
+        return null_mut();
+    }
+    if !share.is_null() && current::lookup(share as usize).is_none() {
+        return null_mut();
+    }
+    let ctx = CapiContext::new(
+        format,
+        depth_bits(depth),
+        if stencil > 0 { 8 } else { 0 },
+        if accum > 0 { 16 } else { 0 },
+    );
+    handle(register(ctx))
+}
+
+#[no_mangle]
+pub extern "C" fn OSMesaCreateContext(format: u32, sharelist: *mut c_void) -> *mut c_void {
+    contain(null_mut(), || create(format, 24, 8, 0, sharelist))
+}
+
+#[no_mangle]
+pub extern "C" fn OSMesaCreateContextExt(
+    format: u32,
+    depth_bits: i32,
+    stencil_bits: i32,
+    accum_bits: i32,
+    sharelist: *mut c_void,
+) -> *mut c_void {
+    contain(null_mut(), || {
+        create(format, depth_bits, stencil_bits, accum_bits, sharelist)
+    })
+}
+
+/// Attribute list: (name, value) pairs ended by 0. Only the compatibility profile of versions
+/// up to 1.5 can be created; Mesa returns NULL for versions it cannot provide, so does softgl
+/// for 2.0 and later (and for the core profile, which needs 3.1).
+///
+/// # Safety
+/// `attribs` is null or a 0-terminated list of pairs.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaCreateContextAttribs(
+    attribs: *const i32,
+    sharelist: *mut c_void,
+) -> *mut c_void {
+    contain(null_mut(), || {
+        let (mut format, mut depth, mut stencil, mut accum) = (GL_RGBA, 24, 8, 0);
+        let (mut major, mut minor) = (1, 0);
+        let mut i = 0;
+        while !attribs.is_null() {
+            // SAFETY: the list is 0-terminated pairs (caller's contract).
+            let name = unsafe { attribs.add(i).read() };
+            if name == 0 {
+                break;
+            }
+            // SAFETY: as above, a value follows every name.
+            let value = unsafe { attribs.add(i + 1).read() };
+            match name {
+                OSMESA_FORMAT => format = value as u32,
+                OSMESA_DEPTH_BITS => depth = value,
+                OSMESA_STENCIL_BITS => stencil = value,
+                OSMESA_ACCUM_BITS => accum = value,
+                OSMESA_PROFILE if value == OSMESA_COMPAT_PROFILE => {}
+                OSMESA_PROFILE => return null_mut(),
+                OSMESA_CONTEXT_MAJOR_VERSION => major = value,
+                OSMESA_CONTEXT_MINOR_VERSION => minor = value,
+                _ => return null_mut(),
+            }
+            i += 2;
+        }
+        if major < 1 || minor < 0 || (major, minor) > (1, 5) {
+            return null_mut();
+        }
+        create(format, depth, stencil, accum, sharelist)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn OSMesaDestroyContext(ctx: *mut c_void) {
+    contain((), || {
+        let id = ctx as usize;
+        if current::current().is_some_and(|(cur, _)| cur == id) {
+            current::set_current(None);
+        }
+        current::registry().remove(&id);
+    })
+}
+
+/// Binds `ctx` to this thread, rendering into `buffer` (width x height pixels of the context's
+/// format, `ty` GL_UNSIGNED_BYTE, or GL_UNSIGNED_SHORT_5_6_5 for OSMESA_RGB_565).
+/// OSMesaMakeCurrent(NULL, NULL, ..) releases the current context.
+///
+/// # Safety
+/// `buffer` stays valid for width * height pixels (or ROW_LENGTH * height) while bound.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaMakeCurrent(
+    ctx: *mut c_void,
+    buffer: *mut c_void,
+    ty: u32,
+    width: i32,
+    height: i32,
+) -> u8 {
+    contain(GL_FALSE as u8, || {
+        if let Some((_, old)) = current::current() {
+            let mut g = lock(&old);
+            guarded(&mut g, (), |c| c.copy_out());
+        }
+        if ctx.is_null() && buffer.is_null() {
+            current::set_current(None);
+            return GL_TRUE as u8;
+        }
+        let Some(new) = current::lookup(ctx as usize) else {
+            return GL_FALSE as u8;
+        };
+        if buffer.is_null() || !(1..=MAX_SIZE).contains(&width) || !(1..=MAX_SIZE).contains(&height)
+        {
+            return GL_FALSE as u8;
+        }
+        {
+            let mut g = lock(&new);
+            let want_ty = if g.osmesa_format == OSMESA_RGB_565 {
+                GL_UNSIGNED_SHORT_5_6_5
+            } else {
+                GL_UNSIGNED_BYTE
+            };
+            if ty != want_ty {
+                return GL_FALSE as u8;
+            }
+            let ok = guarded(&mut g, false, |c| {
+                bind(c, buffer as usize, ty, width, height);
+                true
+            });
+            if !ok {
+                return GL_FALSE as u8;
+            }
+        }
+        current::set_current(Some((ctx as usize, new)));
+        GL_TRUE as u8
+    })
+}
+
+/// Points the context at the application's buffer, (re)creating its framebuffer on a size
+/// change, and loads the buffer's contents.
+fn bind(c: &mut CapiContext, buffer: usize, ty: u32, width: i32, height: i32) {
+    let reuse = c
+        .osmesa
+        .as_ref()
+        .filter(|b| b.width == width && b.height == height)
+        .map(|b| b.fb.clone());
+    let fb = reuse.unwrap_or_else(|| {
+        Framebuffer::shared(FramebufferConfig {
+            width: width as u32,
+            height: height as u32,
+            depth_bits: c.depth_bits,
+            stencil_bits: c.stencil_bits,
+            accum_bits: c.accum_bits,
+            alpha_bits: 8,
+            double_buffered: false,
+        })
+    });
+    let (row_length, y_up) = c.osmesa.as_ref().map_or((0, true), |b| (b.row_length, b.y_up));
+    c.osmesa = Some(OsmesaBinding {
+        buffer,
+        ty,
+        width,
+        height,
+        row_length,
+        y_up,
+        fb: fb.clone(),
+        depth: Vec::new(),
+    });
+    c.copy_in();
+    c.gl.make_current(Some(fb));
+}
+
+#[no_mangle]
+pub extern "C" fn OSMesaGetCurrentContext() -> *mut c_void {
+    contain(null_mut(), || {
+        current::current().map_or(null_mut(), |(id, _)| handle(id))
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn OSMesaPixelStore(pname: i32, value: i32) {
+    current::with_current((), |c| match pname {
+        OSMESA_ROW_LENGTH if value < 0 => c.error(GlError::InvalidValue),
+        OSMESA_ROW_LENGTH | OSMESA_Y_UP => {
+            // A current context always has a binding (only OSMesaMakeCurrent makes one current).
+            if let Some(b) = c.osmesa.as_mut() {
+                if pname == OSMESA_ROW_LENGTH {
+                    b.row_length = value;
+                } else {
+                    b.y_up = value != 0;
+                }
+            }
+        }
+        _ => c.error(GlError::InvalidEnum),
+    })
+}
+
+/// # Safety
+/// `value` is null or points to one writable GLint.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetIntegerv(pname: i32, value: *mut i32) {
+    current::with_current((), |c| {
+        let b = c.osmesa.as_ref();
+        let v = match pname {
+            OSMESA_WIDTH => b.map_or(0, |b| b.width),
+            OSMESA_HEIGHT => b.map_or(0, |b| b.height),
+            OSMESA_FORMAT => c.osmesa_format as i32,
+            OSMESA_TYPE => b.map_or(0, |b| b.ty as i32),
+            OSMESA_ROW_LENGTH => b.map_or(0, |b| b.row_length),
+            OSMESA_Y_UP => b.map_or(1, |b| b.y_up as i32),
+            OSMESA_MAX_WIDTH | OSMESA_MAX_HEIGHT => MAX_SIZE,
+            _ => return c.error(GlError::InvalidEnum),
+        };
+        if value.is_null() {
+            return c.null_pointer();
+        }
+        // SAFETY: non-null, one writable GLint (caller's contract).
+        unsafe { value.write_unaligned(v) };
+    })
+}
+
+/// Writes each (pointer, value) pair whose pointer is non-null.
+///
+/// # Safety
+/// Every non-null pointer is writable.
+unsafe fn out4(w: *mut i32, h: *mut i32, third: *mut i32, buf: *mut *mut c_void, v: [usize; 4]) {
+    // SAFETY: non-null pointers are writable (caller's contract).
+    unsafe {
+        if !w.is_null() {
+            w.write_unaligned(v[0] as i32);
+        }
+        if !h.is_null() {
+            h.write_unaligned(v[1] as i32);
+        }
+        if !third.is_null() {
+            third.write_unaligned(v[2] as i32);
+        }
+        if !buf.is_null() {
+            buf.write_unaligned(v[3] as *mut c_void);
+        }
+    }
+}
+
+/// The context's depth buffer as 32-bit unsigned values (the full range is [0, 1]), bottom
+/// row first, as of the last glFlush/glFinish (it is refreshed here too).
+///
+/// # Safety
+/// Every non-null pointer is writable.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetDepthBuffer(
+    c: *mut c_void,
+    width: *mut i32,
+    height: *mut i32,
+    bytes_per_value: *mut i32,
+    buffer: *mut *mut c_void,
+) -> u8 {
+    let v = contain([0; 4], || {
+        let Some(ctx) = current::lookup(c as usize) else {
+            return [0; 4];
+        };
+        let mut g = lock(&ctx);
+        guarded(&mut g, [0; 4], |c| {
+            if c.depth_bits == 0 || c.osmesa.as_ref().is_none_or(|b| b.buffer == 0) {
+                return [0; 4];
+            }
+            c.copy_out();
+            let b = c.osmesa.as_ref().expect("checked above");
+            [b.width as usize, b.height as usize, 4, b.depth.as_ptr() as usize]
+        })
+    });
+    // SAFETY: caller's contract.
+    unsafe { out4(width, height, bytes_per_value, buffer, v) };
+    (v[3] != 0) as u8
+}
+
+/// The application's colour buffer, brought up to date first.
+///
+/// # Safety
+/// Every non-null pointer is writable.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetColorBuffer(
+    c: *mut c_void,
+    width: *mut i32,
+    height: *mut i32,
+    format: *mut i32,
+    buffer: *mut *mut c_void,
+) -> u8 {
+    let v = contain([0; 4], || {
+        let Some(ctx) = current::lookup(c as usize) else {
+            return [0; 4];
+        };
+        let mut g = lock(&ctx);
+        guarded(&mut g, [0; 4], |c| {
+            let Some(buffer) = c.osmesa.as_ref().map(|b| b.buffer).filter(|b| *b != 0) else {
+                return [0; 4];
+            };
+            c.copy_out();
+            let b = c.osmesa.as_ref().expect("checked above");
+            [b.width as usize, b.height as usize, c.osmesa_format as usize, buffer]
+        })
+    });
+    // SAFETY: caller's contract.
+    unsafe { out4(width, height, format, buffer, v) };
+    (v[3] != 0) as u8
+}
+
+/// # Safety
+/// `name` is null or a NUL-terminated string.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetProcAddress(name: *const c_char) -> Option<ProcFn> {
+    if name.is_null() {
+        return None;
+    }
+    // SAFETY: NUL-terminated (caller's contract).
+    let name = unsafe { CStr::from_ptr(name) };
+    contain(None, || lookup_proc(name.to_bytes()))
+}
+
+/// Whether fragment colours are clamped: always, in softgl's 8-bit colour buffers.
+#[no_mangle]
+pub extern "C" fn OSMesaColorClamp(enable: u8) {
+    let _ = enable;
+}

@@ -1,0 +1,186 @@
+//! The application's OSMesa colour buffer. softgl renders into its own `gl::Framebuffer`; the
+//! application's memory (OSMesaMakeCurrent) is copied into it when the context is made current
+//! and copied back, converted to the context's OSMESA_* format and honouring
+//! OSMESA_ROW_LENGTH / OSMESA_Y_UP, after glFlush and glFinish, at OSMesaMakeCurrent and at
+//! OSMesaGetColorBuffer. The depth buffer is kept as 32-bit values (OSMesaGetDepthBuffer).
+
+use gl::framebuffer::ColorBuffer;
+use gl::SharedFramebuffer;
+
+use crate::current::CapiContext;
+
+pub const OSMESA_RGBA: u32 = 0x1908;
+pub const OSMESA_BGRA: u32 = 0x1;
+pub const OSMESA_ARGB: u32 = 0x2;
+pub const OSMESA_RGB: u32 = 0x1907;
+pub const OSMESA_BGR: u32 = 0x4;
+pub const OSMESA_RGB_565: u32 = 0x5;
+
+/// Bytes per pixel of an OSMesa format, None for formats softgl does not render to.
+pub fn bytes_per_pixel(format: u32) -> Option<usize> {
+    match format {
+        OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB => Some(4),
+        OSMESA_RGB | OSMESA_BGR => Some(3),
+        OSMESA_RGB_565 => Some(2),
+        _ => None,
+    }
+}
+
+/// What OSMesaMakeCurrent bound: the caller's buffer and how to lay pixels out in it.
+pub struct OsmesaBinding {
+    pub buffer: usize,
+    pub ty: u32,
+    pub width: i32,
+    pub height: i32,
+    /// OSMESA_ROW_LENGTH in pixels (0: the width), copied from the context.
+    pub row_length: i32,
+    /// OSMESA_Y_UP (row 0 of the buffer is the bottom row), copied from the context.
+    pub y_up: bool,
+    pub fb: SharedFramebuffer,
+    /// Depth values (full 32-bit range), bottom row first, refreshed by `copy_out`.
+    pub depth: Vec<u32>,
+}
+
+impl OsmesaBinding {
+    fn row_pixels(&self) -> usize {
+        if self.row_length > 0 {
+            self.row_length as usize
+        } else {
+            self.width as usize
+        }
+    }
+
+    /// The buffer's row holding GL row `y` (rows count from the bottom in GL).
+    fn buffer_row(&self, y: usize) -> usize {
+        if self.y_up {
+            y
+        } else {
+            self.height as usize - 1 - y
+        }
+    }
+}
+
+/// Converts one RGBA8 pixel to the bytes of `format`.
+fn pack(format: u32, p: &[u8], out: &mut [u8]) {
+    match format {
+        OSMESA_RGBA => out.copy_from_slice(&p[..4]),
+        OSMESA_BGRA => out.copy_from_slice(&[p[2], p[1], p[0], p[3]]),
+        OSMESA_ARGB => out.copy_from_slice(&[p[3], p[0], p[1], p[2]]),
+        OSMESA_RGB => out.copy_from_slice(&p[..3]),
+        OSMESA_BGR => out.copy_from_slice(&[p[2], p[1], p[0]]),
+        _ => {
+            let v = ((p[0] as u16 >> 3) << 11) | ((p[1] as u16 >> 2) << 5) | (p[2] as u16 >> 3);
+            out.copy_from_slice(&v.to_ne_bytes());
+        }
+    }
+}
+
+/// Converts the bytes of one pixel of `format` to RGBA8.
+fn unpack(format: u32, p: &[u8]) -> [u8; 4] {
+    match format {
+        OSMESA_RGBA => [p[0], p[1], p[2], p[3]],
+        OSMESA_BGRA => [p[2], p[1], p[0], p[3]],
+        OSMESA_ARGB => [p[1], p[2], p[3], p[0]],
+        OSMESA_RGB => [p[0], p[1], p[2], 255],
+        OSMESA_BGR => [p[2], p[1], p[0], 255],
+        _ => {
+            let v = u16::from_ne_bytes([p[0], p[1]]);
+            let r = ((v >> 11) & 31) as u32;
+            let g = ((v >> 5) & 63) as u32;
+            let b = (v & 31) as u32;
+            [(r * 255 / 31) as u8, (g * 255 / 63) as u8, (b * 255 / 31) as u8, 255]
+        }
+    }
+}
+
+impl CapiContext {
+    /// The application's buffer as a byte slice.
+    ///
+    /// # Safety
+    /// OSMesaMakeCurrent's contract: `buffer` holds `row_length * height` pixels, and nothing
+    /// else accesses it while the slice lives.
+    unsafe fn app_buffer<'a>(b: &OsmesaBinding, bpp: usize) -> &'a mut [u8] {
+        let len = b.row_pixels() * b.height as usize * bpp;
+        // SAFETY: guaranteed by the caller (see above); the buffer is not otherwise borrowed.
+        unsafe { std::slice::from_raw_parts_mut(b.buffer as *mut u8, len) }
+    }
+
+    /// Copies the application's buffer into the framebuffer (at OSMesaMakeCurrent: the
+    /// buffer's contents are the initial contents of the drawable, as with Mesa).
+    pub fn copy_in(&mut self) {
+        let format = self.osmesa_format;
+        let Some(b) = &self.osmesa else { return };
+        let Some(bpp) = bytes_per_pixel(format) else { return };
+        let (w, h) = (b.width as usize, b.height as usize);
+        // SAFETY: OSMesaMakeCurrent's contract (see app_buffer).
+        let app = unsafe { Self::app_buffer(b, bpp) };
+        let mut rgba = vec![0u8; w * h * 4];
+        for y in 0..h {
+            let row = &app[b.buffer_row(y) * b.row_pixels() * bpp..];
+            for x in 0..w {
+                let px = unpack(format, &row[x * bpp..x * bpp + bpp]);
+                rgba[(y * w + x) * 4..(y * w + x) * 4 + 4].copy_from_slice(&px);
+            }
+        }
+        let mut fb = b.fb.lock().unwrap_or_else(|e| e.into_inner());
+        fb.write_rgba8(ColorBuffer::Front, 0, 0, w as u32, h as u32, &rgba, w * 4);
+    }
+
+    /// Finishes rendering and copies the framebuffer out into the application's buffer and
+    /// the depth copy.
+    pub fn copy_out(&mut self) {
+        let format = self.osmesa_format;
+        if self.osmesa.is_none() {
+            return;
+        }
+        self.gl.finish();
+        let depth_bits = self.depth_bits;
+        let Some(b) = &mut self.osmesa else { return };
+        let Some(bpp) = bytes_per_pixel(format) else { return };
+        let (w, h) = (b.width as usize, b.height as usize);
+        let mut rgba = vec![0u8; w * h * 4];
+        {
+            let fb = b.fb.lock().unwrap_or_else(|e| e.into_inner());
+            fb.read_rgba8(ColorBuffer::Front, 0, 0, w as u32, h as u32, &mut rgba, w * 4);
+            if depth_bits > 0 {
+                b.depth.resize(w * h, 0);
+                fb.read_depth_u32(0, 0, w as u32, h as u32, &mut b.depth);
+            }
+        }
+        // SAFETY: OSMesaMakeCurrent's contract (see app_buffer).
+        let app = unsafe { Self::app_buffer(b, bpp) };
+        for y in 0..h {
+            let start = b.buffer_row(y) * b.row_pixels() * bpp;
+            let row = &mut app[start..start + w * bpp];
+            for x in 0..w {
+                pack(format, &rgba[(y * w + x) * 4..], &mut row[x * bpp..x * bpp + bpp]);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn formats_round_trip() {
+        let px = [10u8, 200, 30, 128];
+        for f in [OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB] {
+            let mut out = [0u8; 4];
+            pack(f, &px, &mut out);
+            assert_eq!(unpack(f, &out), px, "format {f:#x}");
+        }
+        let mut out = [0u8; 4];
+        pack(OSMESA_ARGB, &px, &mut out);
+        assert_eq!(out, [128, 10, 200, 30]);
+        let mut rgb = [0u8; 3];
+        pack(OSMESA_BGR, &px, &mut rgb);
+        assert_eq!(rgb, [30, 200, 10]);
+        assert_eq!(unpack(OSMESA_BGR, &rgb), [10, 200, 30, 255]);
+        let mut p565 = [0u8; 2];
+        pack(OSMESA_RGB_565, &[255, 0, 255, 255], &mut p565);
+        assert_eq!(u16::from_ne_bytes(p565), 0xf81f);
+        assert_eq!(unpack(OSMESA_RGB_565, &p565), [255, 0, 255, 255]);
+    }
+}
