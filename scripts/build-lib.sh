@@ -17,8 +17,8 @@ target_dir=${CARGO_TARGET_DIR:-$root/target}
 lib="$root/build/lib"
 mkdir -p "$lib"
 # Copy to a temporary name and rename, so programs running from build/lib keep their copy.
-cp "$target_dir/$profile/libsoftgl.so" "$lib/libsoftgl.so.tmp"
-mv -f "$lib/libsoftgl.so.tmp" "$lib/libsoftgl.so"
+cp "$target_dir/$profile/libsoftgl.so" "$lib/libsoftgl.so.tmp$$"
+mv -f "$lib/libsoftgl.so.tmp$$" "$lib/libsoftgl.so"
 for name in libGL.so.1 libGL.so libOpenGL.so.0 libOpenGL.so libOSMesa.so.8 libOSMesa.so; do
     ln -sfn libsoftgl.so "$lib/$name"
 done

@@ -14,7 +14,12 @@ use crate::current::with_current;
 pub extern "C" fn glVertexPointer(size: i32, ty: u32, stride: i32, pointer: *const c_void) {
     let ptr = pointer as usize;
     with_current((), |cx| {
-        cx.execute(Command::VertexPointer { size, ty, stride, ptr });
+        cx.execute(Command::VertexPointer {
+            size,
+            ty,
+            stride,
+            ptr,
+        });
     })
 }
 
@@ -30,20 +35,25 @@ pub extern "C" fn glNormalPointer(ty: u32, stride: i32, pointer: *const c_void) 
 pub extern "C" fn glColorPointer(size: i32, ty: u32, stride: i32, pointer: *const c_void) {
     let ptr = pointer as usize;
     with_current((), |cx| {
-        cx.execute(Command::ColorPointer { size, ty, stride, ptr });
+        cx.execute(Command::ColorPointer {
+            size,
+            ty,
+            stride,
+            ptr,
+        });
     })
 }
 
 #[no_mangle]
-pub extern "C" fn glSecondaryColorPointer(
-    size: i32,
-    ty: u32,
-    stride: i32,
-    pointer: *const c_void,
-) {
+pub extern "C" fn glSecondaryColorPointer(size: i32, ty: u32, stride: i32, pointer: *const c_void) {
     let ptr = pointer as usize;
     with_current((), |cx| {
-        cx.execute(Command::SecondaryColorPointer { size, ty, stride, ptr });
+        cx.execute(Command::SecondaryColorPointer {
+            size,
+            ty,
+            stride,
+            ptr,
+        });
     })
 }
 
@@ -59,7 +69,12 @@ pub extern "C" fn glIndexPointer(ty: u32, stride: i32, pointer: *const c_void) {
 pub extern "C" fn glTexCoordPointer(size: i32, ty: u32, stride: i32, pointer: *const c_void) {
     let ptr = pointer as usize;
     with_current((), |cx| {
-        cx.execute(Command::TexCoordPointer { size, ty, stride, ptr });
+        cx.execute(Command::TexCoordPointer {
+            size,
+            ty,
+            stride,
+            ptr,
+        });
     })
 }
 
@@ -83,7 +98,11 @@ pub extern "C" fn glEdgeFlagPointer(stride: i32, pointer: *const c_void) {
 pub extern "C" fn glInterleavedArrays(format: u32, stride: i32, pointer: *const c_void) {
     let ptr = pointer as usize;
     with_current((), |cx| {
-        cx.execute(Command::InterleavedArrays { format, stride, ptr });
+        cx.execute(Command::InterleavedArrays {
+            format,
+            stride,
+            ptr,
+        });
     })
 }
 

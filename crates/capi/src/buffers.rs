@@ -1,8 +1,8 @@
 //! Buffer objects (spec 2.9): data upload/download and mapping. The server owns the buffer
 //! store; glMapBuffer gives the application a Rust-owned copy of the contents (one per mapped
-//! buffer, kept until unmapped) and glUnmapBuffer writes it back with glBufferSubData when the
-//! access allows writing. Contract with the server: MapBuffer replies `Reply::Bytes(contents)`
-//! on success (anything else is a failure), UnmapBuffer replies `Reply::Bool`.
+//! buffer, kept until unmapped) and glUnmapBuffer writes it back (`Command::WriteMappedBuffer`)
+//! when the access allows writing, then unmaps. The server's MapBuffer replies
+//! `Reply::Bytes(contents)` on success, UnmapBuffer `Reply::Bool`.
 #![allow(non_snake_case)]
 
 use std::ffi::c_void;
@@ -42,7 +42,12 @@ pub unsafe extern "C" fn glBufferData(target: u32, size: isize, data: *const c_v
         // Respecifying a mapped buffer's store unmaps it (spec 2.9.1).
         let name = bound_buffer(cx, target);
         cx.mapped.remove(&name);
-        cx.execute(Command::BufferData { target, size, data: bytes, usage });
+        cx.execute(Command::BufferData {
+            target,
+            size,
+            data: bytes,
+            usage,
+        });
     })
 }
 
@@ -65,7 +70,11 @@ pub unsafe extern "C" fn glBufferSubData(
         // SAFETY: size bytes at data (caller's contract).
         match unsafe { copy_bytes(data as *const u8, size as usize) } {
             Ok(data) => {
-                cx.execute(Command::BufferSubData { target, offset, data });
+                cx.execute(Command::BufferSubData {
+                    target,
+                    offset,
+                    data,
+                });
             }
             Err(e) => cx.error(e),
         }
@@ -85,7 +94,11 @@ pub unsafe extern "C" fn glGetBufferSubData(
         if size > 0 && data.is_null() {
             return cx.null_pointer();
         }
-        let r = cx.execute(Command::GetBufferSubData { target, offset, size });
+        let r = cx.execute(Command::GetBufferSubData {
+            target,
+            offset,
+            size,
+        });
         // SAFETY: room for size bytes (caller's contract).
         unsafe { reply_out(&r, data, size.max(0) as usize) };
     })
@@ -99,8 +112,16 @@ pub extern "C" fn glMapBuffer(target: u32, access: u32) -> *mut c_void {
         let Reply::Bytes(data) = cx.execute(Command::MapBuffer { target, access }) else {
             return std::ptr::null_mut();
         };
-        let m = cx.mapped.entry(name).or_insert(Mapping { target, access, data: Vec::new() });
-        *m = Mapping { target, access, data };
+        let m = cx.mapped.entry(name).or_insert(Mapping {
+            target,
+            access,
+            data: Vec::new(),
+        });
+        *m = Mapping {
+            target,
+            access,
+            data,
+        };
         if m.data.is_empty() {
             // A zero-sized store still maps to a non-NULL address.
             return std::ptr::NonNull::<u8>::dangling().as_ptr() as *mut c_void;
@@ -113,14 +134,15 @@ pub extern "C" fn glMapBuffer(target: u32, access: u32) -> *mut c_void {
 pub extern "C" fn glUnmapBuffer(target: u32) -> u8 {
     with_current(0, |cx| {
         let name = bound_buffer(cx, target);
-        let r = cx.execute(Command::UnmapBuffer { target });
-        let ok = matches!(r, Reply::Bool(true)) || r.as_int() != 0;
         if let Some(m) = cx.mapped.remove(&name) {
-            if ok && m.access != GL_READ_ONLY && m.target == target && !m.data.is_empty() {
-                cx.execute(Command::BufferSubData { target, offset: 0, data: m.data });
+            if m.access != GL_READ_ONLY && m.target == target {
+                cx.execute(Command::WriteMappedBuffer {
+                    target,
+                    data: m.data,
+                });
             }
         }
-        ok as u8
+        cx.execute(Command::UnmapBuffer { target }).as_int() as u8
     })
 }
 

@@ -47,6 +47,9 @@ pub struct CapiContext {
     /// Test hook: every command executed, in order.
     #[cfg(test)]
     pub log: Vec<Command>,
+    /// Test hook: every error the C ABI itself recorded, in order.
+    #[cfg(test)]
+    pub errors: Vec<GlError>,
     /// Test hook: the next `execute` panics.
     #[cfg(test)]
     pub panic_next: bool,
@@ -67,6 +70,8 @@ impl CapiContext {
             accum_bits,
             #[cfg(test)]
             log: Vec::new(),
+            #[cfg(test)]
+            errors: Vec::new(),
             #[cfg(test)]
             panic_next: false,
         }
@@ -92,10 +97,12 @@ impl CapiContext {
 
     /// A pointer the spec requires was null: GL_INVALID_VALUE, nothing dereferenced.
     pub fn null_pointer(&mut self) {
-        self.gl.set_error(GlError::InvalidValue);
+        self.error(GlError::InvalidValue);
     }
 
     pub fn error(&mut self, e: GlError) {
+        #[cfg(test)]
+        self.errors.push(e);
         self.gl.set_error(e);
     }
 
@@ -162,7 +169,7 @@ pub fn guarded<R>(ctx: &mut CapiContext, default: R, f: impl FnOnce(&mut CapiCon
     match catch_unwind(AssertUnwindSafe(|| f(ctx))) {
         Ok(r) => r,
         Err(_) => {
-            ctx.gl.set_error(GlError::OutOfMemory);
+            ctx.error(GlError::OutOfMemory);
             default
         }
     }

@@ -17,8 +17,16 @@ use crate::current::{with_current, CapiContext};
 ///
 /// # Safety
 /// The application's arrays hold those elements.
-unsafe fn copy_arrays(cx: &mut CapiContext, first: i32, count: i32) -> Result<ClientArrays, GlError> {
-    let mut out = ClientArrays { first, count, blocks: Vec::new() };
+unsafe fn copy_arrays(
+    cx: &mut CapiContext,
+    first: i32,
+    count: i32,
+) -> Result<ClientArrays, GlError> {
+    let mut out = ClientArrays {
+        first,
+        count,
+        blocks: Vec::new(),
+    };
     if first < 0 || count <= 0 {
         return Ok(out);
     }
@@ -80,7 +88,13 @@ unsafe fn arrays_for(cx: &mut CapiContext, idx: &[u32]) -> Result<ClientArrays, 
 
 /// # Safety
 /// `indices` is an offset into the bound ELEMENT_ARRAY_BUFFER or points to `count` indices.
-unsafe fn draw_elements(cx: &mut CapiContext, mode: u32, count: i32, ty: u32, indices: *const c_void) {
+unsafe fn draw_elements(
+    cx: &mut CapiContext,
+    mode: u32,
+    count: i32,
+    ty: u32,
+    indices: *const c_void,
+) {
     let Some(size) = index_size(ty) else {
         return cx.error(GlError::InvalidEnum);
     };
@@ -116,7 +130,12 @@ unsafe fn draw_elements(cx: &mut CapiContext, mode: u32, count: i32, ty: u32, in
     };
     match result {
         Ok((indices, arrays)) => {
-            cx.execute(Command::DrawElements { mode, count, indices, arrays });
+            cx.execute(Command::DrawElements {
+                mode,
+                count,
+                indices,
+                arrays,
+            });
         }
         Err(e) => cx.error(e),
     }
@@ -143,7 +162,12 @@ pub extern "C" fn glDrawArrays(mode: u32, first: i32, count: i32) {
         // SAFETY: gl*Pointer's contract: the arrays hold the elements drawn.
         match unsafe { copy_arrays(cx, first, count) } {
             Ok(arrays) => {
-                cx.execute(Command::DrawArrays { mode, first, count, arrays });
+                cx.execute(Command::DrawArrays {
+                    mode,
+                    first,
+                    count,
+                    arrays,
+                });
             }
             Err(e) => cx.error(e),
         }
@@ -156,7 +180,9 @@ pub extern "C" fn glDrawArrays(mode: u32, first: i32, count: i32) {
 #[no_mangle]
 pub unsafe extern "C" fn glDrawElements(mode: u32, count: i32, ty: u32, indices: *const c_void) {
     // SAFETY: caller's contract.
-    with_current((), |cx| unsafe { draw_elements(cx, mode, count, ty, indices) })
+    with_current((), |cx| unsafe {
+        draw_elements(cx, mode, count, ty, indices)
+    })
 }
 
 /// The range is checked (end < start is GL_INVALID_VALUE) but the copy uses the indices'
@@ -197,7 +223,8 @@ pub unsafe extern "C" fn glMultiDrawArrays(
         }
         let n = primcount as usize;
         // SAFETY: primcount values each (caller's contract).
-        let (Some(firsts), Some(counts)) = (unsafe { (read_slice(first, n), read_slice(count, n)) })
+        let (Some(firsts), Some(counts)) =
+            (unsafe { (read_slice(first, n), read_slice(count, n)) })
         else {
             return cx.null_pointer();
         };
@@ -205,7 +232,12 @@ pub unsafe extern "C" fn glMultiDrawArrays(
             // SAFETY: caller's contract.
             match unsafe { copy_arrays(cx, f, c) } {
                 Ok(arrays) => {
-                    cx.execute(Command::DrawArrays { mode, first: f, count: c, arrays });
+                    cx.execute(Command::DrawArrays {
+                        mode,
+                        first: f,
+                        count: c,
+                        arrays,
+                    });
                 }
                 Err(e) => return cx.error(e),
             }
@@ -229,7 +261,8 @@ pub unsafe extern "C" fn glMultiDrawElements(
         }
         let n = primcount as usize;
         // SAFETY: primcount values each (caller's contract).
-        let (Some(counts), Some(lists)) = (unsafe { (read_slice(count, n), read_slice(indices, n)) })
+        let (Some(counts), Some(lists)) =
+            (unsafe { (read_slice(count, n), read_slice(indices, n)) })
         else {
             return cx.null_pointer();
         };

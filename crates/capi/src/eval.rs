@@ -1,7 +1,9 @@
 //! Evaluator maps (spec 5.1): glMap1/glMap2 copy `order` control points of k values each out
 //! of client memory, `stride` values apart, into a packed array for the server. k depends on
 //! the target (table 5.1). A stride smaller than k is GL_INVALID_VALUE, checked here since the
-//! server only sees packed points; other errors are the server's.
+//! server only sees packed points; other errors are the server's. Map2's packed points are
+//! row-major as glGetMap(GL_COEFF) returns them: point (i, j) (u index i, v index j) starts at
+//! `(j * uorder + i) * k`.
 #![allow(non_snake_case, clippy::too_many_arguments)]
 
 use gl::enums::*;
@@ -14,10 +16,18 @@ pub fn map_components(target: u32) -> usize {
     match target {
         GL_MAP1_INDEX | GL_MAP2_INDEX | GL_MAP1_TEXTURE_COORD_1 | GL_MAP2_TEXTURE_COORD_1 => 1,
         GL_MAP1_TEXTURE_COORD_2 | GL_MAP2_TEXTURE_COORD_2 => 2,
-        GL_MAP1_VERTEX_3 | GL_MAP2_VERTEX_3 | GL_MAP1_NORMAL | GL_MAP2_NORMAL
-        | GL_MAP1_TEXTURE_COORD_3 | GL_MAP2_TEXTURE_COORD_3 => 3,
-        GL_MAP1_VERTEX_4 | GL_MAP2_VERTEX_4 | GL_MAP1_COLOR_4 | GL_MAP2_COLOR_4
-        | GL_MAP1_TEXTURE_COORD_4 | GL_MAP2_TEXTURE_COORD_4 => 4,
+        GL_MAP1_VERTEX_3
+        | GL_MAP2_VERTEX_3
+        | GL_MAP1_NORMAL
+        | GL_MAP2_NORMAL
+        | GL_MAP1_TEXTURE_COORD_3
+        | GL_MAP2_TEXTURE_COORD_3 => 3,
+        GL_MAP1_VERTEX_4
+        | GL_MAP2_VERTEX_4
+        | GL_MAP1_COLOR_4
+        | GL_MAP2_COLOR_4
+        | GL_MAP1_TEXTURE_COORD_4
+        | GL_MAP2_TEXTURE_COORD_4 => 4,
         _ => 0,
     }
 }
@@ -79,7 +89,13 @@ pub unsafe extern "C" fn glMap1d(
         let Some(points) = (unsafe { gather(cx, points, k, (stride, order), (0, 1)) }) else {
             return;
         };
-        cx.execute(Command::Map1 { target, u1, u2, order, points });
+        cx.execute(Command::Map1 {
+            target,
+            u1,
+            u2,
+            order,
+            points,
+        });
     })
 }
 
@@ -100,7 +116,13 @@ pub unsafe extern "C" fn glMap1f(
         let Some(points) = (unsafe { gather(cx, points, k, (stride, order), (0, 1)) }) else {
             return;
         };
-        cx.execute(Command::Map1 { target, u1: u1 as f64, u2: u2 as f64, order, points });
+        cx.execute(Command::Map1 {
+            target,
+            u1: u1 as f64,
+            u2: u2 as f64,
+            order,
+            points,
+        });
     })
 }
 
@@ -122,12 +144,20 @@ pub unsafe extern "C" fn glMap2d(
     with_current((), |cx| {
         let k = map_components(target);
         // SAFETY: caller's contract.
-        let Some(points) =
-            (unsafe { gather(cx, points, k, (ustride, uorder), (vstride, vorder)) })
+        let Some(points) = (unsafe { gather(cx, points, k, (ustride, uorder), (vstride, vorder)) })
         else {
             return;
         };
-        cx.execute(Command::Map2 { target, u1, u2, uorder, v1, v2, vorder, points });
+        cx.execute(Command::Map2 {
+            target,
+            u1,
+            u2,
+            uorder,
+            v1,
+            v2,
+            vorder,
+            points,
+        });
     })
 }
 
@@ -149,8 +179,7 @@ pub unsafe extern "C" fn glMap2f(
     with_current((), |cx| {
         let k = map_components(target);
         // SAFETY: caller's contract.
-        let Some(points) =
-            (unsafe { gather(cx, points, k, (ustride, uorder), (vstride, vorder)) })
+        let Some(points) = (unsafe { gather(cx, points, k, (ustride, uorder), (vstride, vorder)) })
         else {
             return;
         };

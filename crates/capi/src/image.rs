@@ -13,6 +13,14 @@ use crate::current::CapiContext;
 #[derive(Debug)]
 pub struct Recorded;
 
+/// Which pixel-store layout an image uses: 3D images (glTexImage3D, ...) honour
+/// SKIP_IMAGES / IMAGE_HEIGHT.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Layout {
+    Flat,
+    Volume,
+}
+
 /// The bytes an unpacked image reads: None (no data) for a null pointer, a negative size or an
 /// invalid format/type (the server then reports the error); Err after recording an error.
 ///
@@ -20,6 +28,7 @@ pub struct Recorded;
 /// `p` is null or points to the image as the unpack state lays it out.
 pub unsafe fn image_in(
     cx: &mut CapiContext,
+    layout: Layout,
     (w, h, d): (i32, i32, i32),
     format: u32,
     ty: u32,
@@ -28,7 +37,11 @@ pub unsafe fn image_in(
     if p.is_null() || w < 0 || h < 0 || d < 0 {
         return Ok(None);
     }
-    let Some(n) = cx.gl.unpack_image_size(w, h, d, format, ty) else {
+    let size = match layout {
+        Layout::Flat => cx.gl.unpack_image_size(w, h, d, format, ty),
+        Layout::Volume => cx.gl.unpack_image_size_3d(w, h, d, format, ty),
+    };
+    let Some(n) = size else {
         return Ok(None);
     };
     // SAFETY: the image covers n bytes (caller's contract).
@@ -41,6 +54,29 @@ pub unsafe fn image_in(
     }
 }
 
+/// The bytes of a bitmap (glBitmap, glPolygonStipple): format GL_COLOR_INDEX, type GL_BITMAP.
+///
+/// # Safety
+/// As [`image_in`].
+pub unsafe fn bitmap_in(
+    cx: &mut CapiContext,
+    dims: (i32, i32, i32),
+    p: *const u8,
+) -> Result<Option<Vec<u8>>, Recorded> {
+    use gl::enums::{GL_BITMAP, GL_COLOR_INDEX};
+    // SAFETY: caller's contract.
+    unsafe {
+        image_in(
+            cx,
+            Layout::Flat,
+            dims,
+            GL_COLOR_INDEX,
+            GL_BITMAP,
+            p as *const c_void,
+        )
+    }
+}
+
 /// The destination bytes a packed image writes, copied in so that bytes the pack state skips
 /// keep their values. Empty when the size is invalid (the server reports the error); Err after
 /// recording an error (null destination, no memory).
@@ -49,6 +85,7 @@ pub unsafe fn image_in(
 /// `p` is null or points to the destination as the pack state lays it out.
 pub unsafe fn image_out(
     cx: &mut CapiContext,
+    layout: Layout,
     (w, h, d): (i32, i32, i32),
     format: u32,
     ty: u32,
@@ -57,7 +94,11 @@ pub unsafe fn image_out(
     if w < 0 || h < 0 || d < 0 {
         return Ok(Vec::new());
     }
-    let Some(n) = cx.gl.pack_image_size(w, h, d, format, ty) else {
+    let size = match layout {
+        Layout::Flat => cx.gl.pack_image_size(w, h, d, format, ty),
+        Layout::Volume => cx.gl.pack_image_size_3d(w, h, d, format, ty),
+    };
+    let Some(n) = size else {
         return Ok(Vec::new());
     };
     if n > 0 && p.is_null() {

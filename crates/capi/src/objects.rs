@@ -142,7 +142,11 @@ pub unsafe extern "C" fn glAreTexturesResident(
 /// # Safety
 /// `textures` and `priorities` hold `n` values.
 #[no_mangle]
-pub unsafe extern "C" fn glPrioritizeTextures(n: i32, textures: *const u32, priorities: *const f32) {
+pub unsafe extern "C" fn glPrioritizeTextures(
+    n: i32,
+    textures: *const u32,
+    priorities: *const f32,
+) {
     with_current((), |cx| {
         // SAFETY: caller's contract.
         let Some(textures) = (unsafe { names(cx, n, textures) }) else {
@@ -152,6 +156,9 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: i32, textures: *const u32, prio
         let Some(priorities) = (unsafe { read_slice(priorities, n as usize) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::PrioritizeTextures { textures, priorities });
+        cx.execute(Command::PrioritizeTextures {
+            textures,
+            priorities,
+        });
     })
 }

@@ -218,7 +218,10 @@ fn bind(c: &mut CapiContext, buffer: usize, ty: u32, width: i32, height: i32) {
             double_buffered: false,
         })
     });
-    let (row_length, y_up) = c.osmesa.as_ref().map_or((0, true), |b| (b.row_length, b.y_up));
+    let (row_length, y_up) = c
+        .osmesa
+        .as_ref()
+        .map_or((0, true), |b| (b.row_length, b.y_up));
     c.osmesa = Some(OsmesaBinding {
         buffer,
         ty,
@@ -328,7 +331,12 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
             }
             c.copy_out();
             let b = c.osmesa.as_ref().expect("checked above");
-            [b.width as usize, b.height as usize, 4, b.depth.as_ptr() as usize]
+            [
+                b.width as usize,
+                b.height as usize,
+                4,
+                b.depth.as_ptr() as usize,
+            ]
         })
     });
     // SAFETY: caller's contract.
@@ -359,7 +367,12 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
             };
             c.copy_out();
             let b = c.osmesa.as_ref().expect("checked above");
-            [b.width as usize, b.height as usize, c.osmesa_format as usize, buffer]
+            [
+                b.width as usize,
+                b.height as usize,
+                c.osmesa_format as usize,
+                buffer,
+            ]
         })
     });
     // SAFETY: caller's contract.

@@ -88,7 +88,12 @@ fn unpack(format: u32, p: &[u8]) -> [u8; 4] {
             let r = ((v >> 11) & 31) as u32;
             let g = ((v >> 5) & 63) as u32;
             let b = (v & 31) as u32;
-            [(r * 255 / 31) as u8, (g * 255 / 63) as u8, (b * 255 / 31) as u8, 255]
+            [
+                (r * 255 / 31) as u8,
+                (g * 255 / 63) as u8,
+                (b * 255 / 31) as u8,
+                255,
+            ]
         }
     }
 }
@@ -110,7 +115,9 @@ impl CapiContext {
     pub fn copy_in(&mut self) {
         let format = self.osmesa_format;
         let Some(b) = &self.osmesa else { return };
-        let Some(bpp) = bytes_per_pixel(format) else { return };
+        let Some(bpp) = bytes_per_pixel(format) else {
+            return;
+        };
         let (w, h) = (b.width as usize, b.height as usize);
         // SAFETY: OSMesaMakeCurrent's contract (see app_buffer).
         let app = unsafe { Self::app_buffer(b, bpp) };
@@ -136,12 +143,22 @@ impl CapiContext {
         self.gl.finish();
         let depth_bits = self.depth_bits;
         let Some(b) = &mut self.osmesa else { return };
-        let Some(bpp) = bytes_per_pixel(format) else { return };
+        let Some(bpp) = bytes_per_pixel(format) else {
+            return;
+        };
         let (w, h) = (b.width as usize, b.height as usize);
         let mut rgba = vec![0u8; w * h * 4];
         {
             let fb = b.fb.lock().unwrap_or_else(|e| e.into_inner());
-            fb.read_rgba8(ColorBuffer::Front, 0, 0, w as u32, h as u32, &mut rgba, w * 4);
+            fb.read_rgba8(
+                ColorBuffer::Front,
+                0,
+                0,
+                w as u32,
+                h as u32,
+                &mut rgba,
+                w * 4,
+            );
             if depth_bits > 0 {
                 b.depth.resize(w * h, 0);
                 fb.read_depth_u32(0, 0, w as u32, h as u32, &mut b.depth);
@@ -153,7 +170,11 @@ impl CapiContext {
             let start = b.buffer_row(y) * b.row_pixels() * bpp;
             let row = &mut app[start..start + w * bpp];
             for x in 0..w {
-                pack(format, &rgba[(y * w + x) * 4..], &mut row[x * bpp..x * bpp + bpp]);
+                pack(
+                    format,
+                    &rgba[(y * w + x) * 4..],
+                    &mut row[x * bpp..x * bpp + bpp],
+                );
             }
         }
     }

@@ -10,7 +10,7 @@ use gl::{Command, GlError, Reply};
 use crate::convert::read_slice;
 use crate::current::with_current;
 use crate::gets::write_out;
-use crate::image::{image_in, image_out, reply_out};
+use crate::image::{bitmap_in, image_in, image_out, reply_out, Layout};
 
 /// # Safety
 /// `pixels` is null or holds the image as the unpack state lays it out.
@@ -24,10 +24,18 @@ pub unsafe extern "C" fn glDrawPixels(
 ) {
     with_current((), |cx| {
         // SAFETY: caller's contract.
-        let Ok(data) = (unsafe { image_in(cx, (width, height, 1), format, ty, pixels) }) else {
+        let Ok(data) =
+            (unsafe { image_in(cx, Layout::Flat, (width, height, 1), format, ty, pixels) })
+        else {
             return;
         };
-        cx.execute(Command::DrawPixels { w: width, h: height, format, ty, data });
+        cx.execute(Command::DrawPixels {
+            w: width,
+            h: height,
+            format,
+            ty,
+            data,
+        });
     })
 }
 
@@ -46,12 +54,18 @@ pub unsafe extern "C" fn glBitmap(
     with_current((), |cx| {
         let dims = (width, height, 1);
         // SAFETY: caller's contract.
-        let Ok(data) =
-            (unsafe { image_in(cx, dims, GL_COLOR_INDEX, GL_BITMAP, bitmap as *const c_void) })
-        else {
+        let Ok(data) = (unsafe { bitmap_in(cx, dims, bitmap) }) else {
             return;
         };
-        cx.execute(Command::Bitmap { w: width, h: height, xorig, yorig, xmove, ymove, data });
+        cx.execute(Command::Bitmap {
+            w: width,
+            h: height,
+            xorig,
+            yorig,
+            xmove,
+            ymove,
+            data,
+        });
     })
 }
 
@@ -65,12 +79,12 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const u8) {
         }
         let dims = (32, 32, 1);
         // SAFETY: caller's contract.
-        let Ok(data) =
-            (unsafe { image_in(cx, dims, GL_COLOR_INDEX, GL_BITMAP, mask as *const c_void) })
-        else {
+        let Ok(data) = (unsafe { bitmap_in(cx, dims, mask) }) else {
             return;
         };
-        cx.execute(Command::PolygonStipple { pattern: data.unwrap_or_default() });
+        cx.execute(Command::PolygonStipple {
+            pattern: data.unwrap_or_default(),
+        });
     })
 }
 
@@ -88,11 +102,21 @@ pub unsafe extern "C" fn glReadPixels(
 ) {
     with_current((), |cx| {
         // SAFETY: caller's contract.
-        let Ok(dest) = (unsafe { image_out(cx, (width, height, 1), format, ty, pixels) }) else {
+        let Ok(dest) =
+            (unsafe { image_out(cx, Layout::Flat, (width, height, 1), format, ty, pixels) })
+        else {
             return;
         };
         let room = dest.len();
-        let r = cx.execute(Command::ReadPixels { x, y, w: width, h: height, format, ty, dest });
+        let r = cx.execute(Command::ReadPixels {
+            x,
+            y,
+            w: width,
+            h: height,
+            format,
+            ty,
+            dest,
+        });
         // SAFETY: room bytes at pixels (caller's contract).
         unsafe { reply_out(&r, pixels, room) };
     })
@@ -105,7 +129,8 @@ pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut u8) {
     with_current((), |cx| {
         let p = mask as *mut c_void;
         // SAFETY: caller's contract.
-        let Ok(dest) = (unsafe { image_out(cx, (32, 32, 1), GL_COLOR_INDEX, GL_BITMAP, p) })
+        let Ok(dest) =
+            (unsafe { image_out(cx, Layout::Flat, (32, 32, 1), GL_COLOR_INDEX, GL_BITMAP, p) })
         else {
             return;
         };

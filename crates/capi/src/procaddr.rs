@@ -14,30 +14,59 @@ pub type ProcFn = unsafe extern "C" fn();
 /// The OSMesa and GLX functions, also found by name (as Mesa's OSMesaGetProcAddress does).
 static WINDOW_SYSTEM: [(&str, Proc); 14] = [
     ("OSMesaColorClamp", Proc(OSMesaColorClamp as *const ())),
-    ("OSMesaCreateContext", Proc(OSMesaCreateContext as *const ())),
-    ("OSMesaCreateContextAttribs", Proc(OSMesaCreateContextAttribs as *const ())),
-    ("OSMesaCreateContextExt", Proc(OSMesaCreateContextExt as *const ())),
-    ("OSMesaDestroyContext", Proc(OSMesaDestroyContext as *const ())),
-    ("OSMesaGetColorBuffer", Proc(OSMesaGetColorBuffer as *const ())),
-    ("OSMesaGetCurrentContext", Proc(OSMesaGetCurrentContext as *const ())),
-    ("OSMesaGetDepthBuffer", Proc(OSMesaGetDepthBuffer as *const ())),
+    (
+        "OSMesaCreateContext",
+        Proc(OSMesaCreateContext as *const ()),
+    ),
+    (
+        "OSMesaCreateContextAttribs",
+        Proc(OSMesaCreateContextAttribs as *const ()),
+    ),
+    (
+        "OSMesaCreateContextExt",
+        Proc(OSMesaCreateContextExt as *const ()),
+    ),
+    (
+        "OSMesaDestroyContext",
+        Proc(OSMesaDestroyContext as *const ()),
+    ),
+    (
+        "OSMesaGetColorBuffer",
+        Proc(OSMesaGetColorBuffer as *const ()),
+    ),
+    (
+        "OSMesaGetCurrentContext",
+        Proc(OSMesaGetCurrentContext as *const ()),
+    ),
+    (
+        "OSMesaGetDepthBuffer",
+        Proc(OSMesaGetDepthBuffer as *const ()),
+    ),
     ("OSMesaGetIntegerv", Proc(OSMesaGetIntegerv as *const ())),
-    ("OSMesaGetProcAddress", Proc(OSMesaGetProcAddress as *const ())),
+    (
+        "OSMesaGetProcAddress",
+        Proc(OSMesaGetProcAddress as *const ()),
+    ),
     ("OSMesaMakeCurrent", Proc(OSMesaMakeCurrent as *const ())),
     ("OSMesaPixelStore", Proc(OSMesaPixelStore as *const ())),
     ("glXGetProcAddress", Proc(glXGetProcAddress as *const ())),
-    ("glXGetProcAddressARB", Proc(glXGetProcAddressARB as *const ())),
+    (
+        "glXGetProcAddressARB",
+        Proc(glXGetProcAddressARB as *const ()),
+    ),
 ];
 
 /// The address of the entry point called `name`.
 pub fn lookup_proc(name: &[u8]) -> Option<ProcFn> {
     let p = match PROCS.binary_search_by(|(n, _)| n.as_bytes().cmp(name)) {
         Ok(i) => PROCS[i].1 .0,
-        Err(_) => WINDOW_SYSTEM
-            .iter()
-            .find(|(n, _)| n.as_bytes() == name)?
-            .1
-             .0,
+        Err(_) => {
+            WINDOW_SYSTEM
+                .iter()
+                .find(|(n, _)| n.as_bytes() == name)?
+                .1
+                 .0
+        }
     };
     // SAFETY: `p` is the address of one of softgl's extern "C" functions; C casts it back to
     // the function's real type before calling it, as GetProcAddress's contract says.

@@ -8,11 +8,12 @@ use gl::enums::*;
 use gl::{Command, Reply};
 
 use crate::current::{with_current, CapiContext};
-use crate::image::{compressed_in, image_in, image_out, reply_out};
+use crate::image::{compressed_in, image_in, image_out, reply_out, Layout};
 
 /// # Safety
 /// `pixels` is null or holds the image as the unpack state lays it out.
 unsafe fn tex_image(
+    layout: Layout,
     (target, level, internalformat): (u32, i32, i32),
     (w, h, d): (i32, i32, i32),
     border: i32,
@@ -22,7 +23,7 @@ unsafe fn tex_image(
 ) {
     with_current((), |cx| {
         // SAFETY: caller's contract.
-        let Ok(data) = (unsafe { image_in(cx, (w, h, d), format, ty, pixels) }) else {
+        let Ok(data) = (unsafe { image_in(cx, layout, (w, h, d), format, ty, pixels) }) else {
             return;
         };
         cx.execute(Command::TexImage {
@@ -43,6 +44,7 @@ unsafe fn tex_image(
 /// # Safety
 /// `pixels` holds the image as the unpack state lays it out.
 unsafe fn tex_sub_image(
+    layout: Layout,
     (target, level): (u32, i32),
     (x, y, z): (i32, i32, i32),
     (w, h, d): (i32, i32, i32),
@@ -52,10 +54,22 @@ unsafe fn tex_sub_image(
 ) {
     with_current((), |cx| {
         // SAFETY: caller's contract.
-        let Ok(data) = (unsafe { image_in(cx, (w, h, d), format, ty, pixels) }) else {
+        let Ok(data) = (unsafe { image_in(cx, layout, (w, h, d), format, ty, pixels) }) else {
             return;
         };
-        cx.execute(Command::TexSubImage { target, level, x, y, z, w, h, d, format, ty, data });
+        cx.execute(Command::TexSubImage {
+            target,
+            level,
+            x,
+            y,
+            z,
+            w,
+            h,
+            d,
+            format,
+            ty,
+            data,
+        });
     })
 }
 
@@ -74,7 +88,7 @@ pub unsafe extern "C" fn glTexImage1D(
 ) {
     let t = (target, level, internalformat);
     // SAFETY: caller's contract.
-    unsafe { tex_image(t, (width, 1, 1), border, format, ty, pixels) }
+    unsafe { tex_image(Layout::Flat, t, (width, 1, 1), border, format, ty, pixels) }
 }
 
 /// # Safety
@@ -93,7 +107,17 @@ pub unsafe extern "C" fn glTexImage2D(
 ) {
     let t = (target, level, internalformat);
     // SAFETY: caller's contract.
-    unsafe { tex_image(t, (width, height, 1), border, format, ty, pixels) }
+    unsafe {
+        tex_image(
+            Layout::Flat,
+            t,
+            (width, height, 1),
+            border,
+            format,
+            ty,
+            pixels,
+        )
+    }
 }
 
 /// # Safety
@@ -113,7 +137,17 @@ pub unsafe extern "C" fn glTexImage3D(
 ) {
     let t = (target, level, internalformat);
     // SAFETY: caller's contract.
-    unsafe { tex_image(t, (width, height, depth), border, format, ty, pixels) }
+    unsafe {
+        tex_image(
+            Layout::Volume,
+            t,
+            (width, height, depth),
+            border,
+            format,
+            ty,
+            pixels,
+        )
+    }
 }
 
 /// # Safety
@@ -130,7 +164,7 @@ pub unsafe extern "C" fn glTexSubImage1D(
 ) {
     let (o, s) = ((xoffset, 0, 0), (width, 1, 1));
     // SAFETY: caller's contract.
-    unsafe { tex_sub_image((target, level), o, s, format, ty, pixels) }
+    unsafe { tex_sub_image(Layout::Flat, (target, level), o, s, format, ty, pixels) }
 }
 
 /// # Safety
@@ -149,7 +183,7 @@ pub unsafe extern "C" fn glTexSubImage2D(
 ) {
     let (o, s) = ((xoffset, yoffset, 0), (width, height, 1));
     // SAFETY: caller's contract.
-    unsafe { tex_sub_image((target, level), o, s, format, ty, pixels) }
+    unsafe { tex_sub_image(Layout::Flat, (target, level), o, s, format, ty, pixels) }
 }
 
 /// # Safety
@@ -170,7 +204,7 @@ pub unsafe extern "C" fn glTexSubImage3D(
 ) {
     let (o, s) = ((xoffset, yoffset, zoffset), (width, height, depth));
     // SAFETY: caller's contract.
-    unsafe { tex_sub_image((target, level), o, s, format, ty, pixels) }
+    unsafe { tex_sub_image(Layout::Volume, (target, level), o, s, format, ty, pixels) }
 }
 
 /// # Safety
@@ -187,7 +221,16 @@ unsafe fn compressed_image(
         let Some(data) = (unsafe { compressed_in(cx, image_size, data) }) else {
             return;
         };
-        let cmd = Command::CompressedTexImage { target, level, internalformat, w, h, d, border, data };
+        let cmd = Command::CompressedTexImage {
+            target,
+            level,
+            internalformat,
+            w,
+            h,
+            d,
+            border,
+            data,
+        };
         cx.execute(cmd);
     })
 }
@@ -207,7 +250,18 @@ unsafe fn compressed_sub_image(
         let Some(data) = (unsafe { compressed_in(cx, image_size, data) }) else {
             return;
         };
-        let cmd = Command::CompressedTexSubImage { target, level, x, y, z, w, h, d, format, data };
+        let cmd = Command::CompressedTexSubImage {
+            target,
+            level,
+            x,
+            y,
+            z,
+            w,
+            h,
+            d,
+            format,
+            data,
+        };
         cx.execute(cmd);
     })
 }
@@ -325,12 +379,20 @@ pub unsafe extern "C" fn glCompressedTexSubImage3D(
 
 /// The size of a texture level (0 when the level has no image or the query fails).
 fn level_size(cx: &mut CapiContext, target: u32, level: i32) -> (i32, i32, i32) {
-    let mut q = |pname| match cx.gl.execute(Command::GetTexLevelParameter { target, level, pname }) {
+    let mut q = |pname| match cx.gl.execute(Command::GetTexLevelParameter {
+        target,
+        level,
+        pname,
+    }) {
         Reply::Ints(v) => v.first().copied().unwrap_or(0),
         Reply::Floats(v) => v.first().map_or(0, |f| *f as i32),
         r => r.as_int(),
     };
-    let (w, h, d) = (q(GL_TEXTURE_WIDTH), q(GL_TEXTURE_HEIGHT), q(GL_TEXTURE_DEPTH));
+    let (w, h, d) = (
+        q(GL_TEXTURE_WIDTH),
+        q(GL_TEXTURE_HEIGHT),
+        q(GL_TEXTURE_DEPTH),
+    );
     (w, h.max(1), d.max(1))
 }
 
@@ -346,12 +408,23 @@ pub unsafe extern "C" fn glGetTexImage(
 ) {
     with_current((), |cx| {
         let size = level_size(cx, target, level);
+        let layout = if target == GL_TEXTURE_3D {
+            Layout::Volume
+        } else {
+            Layout::Flat
+        };
         // SAFETY: caller's contract.
-        let Ok(dest) = (unsafe { image_out(cx, size, format, ty, pixels) }) else {
+        let Ok(dest) = (unsafe { image_out(cx, layout, size, format, ty, pixels) }) else {
             return;
         };
         let room = dest.len();
-        let r = cx.execute(Command::GetTexImage { target, level, format, ty, dest });
+        let r = cx.execute(Command::GetTexImage {
+            target,
+            level,
+            format,
+            ty,
+            dest,
+        });
         // SAFETY: room bytes at pixels (caller's contract).
         unsafe { reply_out(&r, pixels, room) };
     })

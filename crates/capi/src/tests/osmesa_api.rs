@@ -1,0 +1,209 @@
+//! OSMesa semantics (Mesa's osmesa.h): creation rules, make-current errors, queries, pixel
+//! store, buffer access.
+
+use std::ffi::c_void;
+use std::ptr::{null, null_mut};
+
+use gl::enums::*;
+use gl::{Command, GlError};
+
+use super::{take_errors, take_log, TestCtx};
+use crate::osmesa_buffer::*;
+use crate::*;
+
+fn attribs(list: &[i32]) -> *mut c_void {
+    // SAFETY: 0-terminated pair list.
+    unsafe { OSMesaCreateContextAttribs(list.as_ptr(), null_mut()) }
+}
+
+#[test]
+fn creation_accepts_compat_up_to_1_5_only() {
+    assert!(OSMesaCreateContext(GL_COLOR_INDEX, null_mut()).is_null());
+    assert!(OSMesaCreateContextExt(0x1234, 16, 0, 0, null_mut()).is_null());
+    let bogus_share = 0xdead_beef_usize as *mut c_void;
+    assert!(OSMesaCreateContext(OSMESA_RGBA, bogus_share).is_null());
+    let ok = attribs(&[
+        OSMESA_FORMAT,
+        OSMESA_BGRA as i32,
+        OSMESA_DEPTH_BITS,
+        16,
+        OSMESA_PROFILE,
+        OSMESA_COMPAT_PROFILE,
+        OSMESA_CONTEXT_MAJOR_VERSION,
+        1,
+        OSMESA_CONTEXT_MINOR_VERSION,
+        5,
+        0,
+    ]);
+    assert!(!ok.is_null());
+    let shared = OSMesaCreateContext(OSMESA_RGB, ok);
+    assert!(!shared.is_null());
+    assert!(attribs(&[OSMESA_CONTEXT_MAJOR_VERSION, 2, 0]).is_null());
+    assert!(attribs(&[OSMESA_PROFILE, OSMESA_CORE_PROFILE, 0]).is_null());
+    assert!(attribs(&[0x99, 1, 0]).is_null());
+    // SAFETY: null list means defaults.
+    let d = unsafe { OSMesaCreateContextAttribs(null(), null_mut()) };
+    assert!(!d.is_null());
+    for c in [ok, shared, d] {
+        OSMesaDestroyContext(c);
+    }
+    // Destroyed handles are unknown afterwards.
+    let mut buf = [0u8; 16];
+    // SAFETY: buf is 2x2 RGBA.
+    let r = unsafe { OSMesaMakeCurrent(ok, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 2, 2) };
+    assert_eq!(r, 0);
+}
+
+#[test]
+fn make_current_rejects_bad_arguments_like_mesa() {
+    let ctx = OSMesaCreateContext(OSMESA_RGBA, null_mut());
+    let c565 = OSMesaCreateContext(OSMESA_RGB_565, null_mut());
+    let mut buf = vec![0u8; 64];
+    let p = buf.as_mut_ptr() as *mut c_void;
+    // SAFETY: buf holds 4x4 RGBA (and 4x4 565) pixels; released before buf drops.
+    unsafe {
+        assert_eq!(OSMesaMakeCurrent(ctx, p, GL_FLOAT, 4, 4), 0);
+        assert_eq!(OSMesaMakeCurrent(ctx, p, GL_UNSIGNED_BYTE, 0, 4), 0);
+        assert_eq!(
+            OSMesaMakeCurrent(ctx, null_mut(), GL_UNSIGNED_BYTE, 4, 4),
+            0
+        );
+        assert_eq!(OSMesaMakeCurrent(c565, p, GL_UNSIGNED_BYTE, 4, 4), 0);
+        assert!(OSMesaGetCurrentContext().is_null());
+        assert_eq!(OSMesaMakeCurrent(c565, p, GL_UNSIGNED_SHORT_5_6_5, 4, 4), 1);
+        assert_eq!(OSMesaGetCurrentContext(), c565);
+        assert_eq!(OSMesaMakeCurrent(ctx, p, GL_UNSIGNED_BYTE, 4, 4), 1);
+        assert_eq!(OSMesaGetCurrentContext(), ctx);
+        assert_eq!(OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0), 1);
+    }
+    assert!(OSMesaGetCurrentContext().is_null());
+    OSMesaDestroyContext(ctx);
+    OSMesaDestroyContext(c565);
+}
+
+fn get(pname: i32) -> i32 {
+    let mut v = -7;
+    // SAFETY: one GLint.
+    unsafe { OSMesaGetIntegerv(pname, &mut v) };
+    v
+}
+
+#[test]
+fn queries_and_pixel_store() {
+    let c = TestCtx::new(3, 2);
+    assert_eq!(get(OSMESA_WIDTH), 3);
+    assert_eq!(get(OSMESA_HEIGHT), 2);
+    assert_eq!(get(OSMESA_FORMAT), OSMESA_RGBA as i32);
+    assert_eq!(get(OSMESA_TYPE), GL_UNSIGNED_BYTE as i32);
+    assert_eq!(get(OSMESA_ROW_LENGTH), 0);
+    assert_eq!(get(OSMESA_Y_UP), 1);
+    assert_eq!(get(OSMESA_MAX_WIDTH), 16384);
+    assert_eq!(get(OSMESA_MAX_HEIGHT), 16384);
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, 4);
+    assert_eq!(get(OSMESA_Y_UP), 0);
+    assert_eq!(get(OSMESA_ROW_LENGTH), 4);
+    assert!(take_errors().is_empty());
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, -1);
+    OSMesaPixelStore(0x77, 1);
+    assert_eq!(get(0x77), -7);
+    assert_eq!(
+        take_errors(),
+        vec![
+            GlError::InvalidValue,
+            GlError::InvalidEnum,
+            GlError::InvalidEnum
+        ]
+    );
+    let (mut w, mut h, mut f, mut b) = (0, 0, 0, null_mut());
+    // SAFETY: all out-pointers valid.
+    let ok = unsafe { OSMesaGetColorBuffer(c.id, &mut w, &mut h, &mut f, &mut b) };
+    assert_eq!((ok, w, h, f), (1, 3, 2, OSMESA_RGBA as i32));
+    assert_eq!(b as *const u8, c.buf.as_ptr());
+    let (mut bpv, mut db) = (0, null_mut());
+    // SAFETY: all out-pointers valid.
+    let ok = unsafe { OSMesaGetDepthBuffer(c.id, &mut w, &mut h, &mut bpv, &mut db) };
+    assert_eq!((ok, w, h, bpv), (1, 3, 2, 4));
+    assert!(!db.is_null());
+}
+
+#[test]
+fn no_depth_buffer_and_unknown_handles_give_false() {
+    let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, null_mut());
+    let mut buf = vec![0u8; 16];
+    // SAFETY: 2x2 RGBA buffer, released below.
+    unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 2, 2) };
+    let (mut w, mut h, mut bpv, mut db) = (9, 9, 9, std::ptr::dangling_mut::<c_void>());
+    // SAFETY: valid out-pointers.
+    let ok = unsafe { OSMesaGetDepthBuffer(ctx, &mut w, &mut h, &mut bpv, &mut db) };
+    assert_eq!((ok, w, h, bpv, db.is_null()), (0, 0, 0, 0, true));
+    let bogus = 0x5555_usize as *mut c_void;
+    let (mut f, mut cb) = (9, std::ptr::dangling_mut::<c_void>());
+    // SAFETY: valid out-pointers.
+    let ok = unsafe { OSMesaGetColorBuffer(bogus, &mut w, &mut h, &mut f, &mut cb) };
+    assert_eq!((ok, f, cb.is_null()), (0, 0, true));
+    // SAFETY: release.
+    unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) };
+    OSMesaDestroyContext(ctx);
+}
+
+#[test]
+fn pixel_commands_copy_exactly_the_image_bytes() {
+    let _c = TestCtx::new(2, 2);
+    let src: Vec<u8> = (0..24).collect();
+    // SAFETY: 3x2 RGBA bytes (rows are aligned under any UNPACK_ALIGNMENT).
+    unsafe { glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, src.as_ptr().cast()) };
+    // SAFETY: a null image means "no data".
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            2,
+            2,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            null(),
+        )
+    };
+    let mut dst = [7u8; 8];
+    // SAFETY: 2x1 RGBA destination.
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            2,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            dst.as_mut_ptr().cast(),
+        )
+    };
+    let log = take_log();
+    assert_eq!(
+        log[0],
+        Command::DrawPixels {
+            w: 3,
+            h: 2,
+            format: GL_RGBA,
+            ty: GL_UNSIGNED_BYTE,
+            data: Some(src)
+        }
+    );
+    assert!(matches!(
+        &log[1],
+        Command::TexImage {
+            data: None,
+            w: 2,
+            h: 2,
+            d: 1,
+            ..
+        }
+    ));
+    assert!(
+        matches!(&log[2], Command::ReadPixels { dest, w: 2, h: 1, .. } if dest == &vec![7u8; 8]),
+        "{:?}",
+        log
+    );
+}

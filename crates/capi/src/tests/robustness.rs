@@ -1,0 +1,89 @@
+//! Panics never cross into C, and calls without a current context do nothing.
+
+use gl::enums::*;
+use gl::{Command, GlError};
+
+use super::{take_errors, take_log, TestCtx};
+use crate::current::with_current;
+use crate::*;
+
+#[test]
+fn a_panic_records_out_of_memory_and_the_context_stays_usable() {
+    let _c = TestCtx::new(2, 2);
+    with_current((), |c| c.panic_next = true);
+    glClearColor(1.0, 0.0, 0.0, 1.0);
+    assert_eq!(take_errors(), vec![GlError::OutOfMemory]);
+    with_current((), |c| c.panic_next = true);
+    assert_eq!(glIsEnabled(GL_DEPTH_TEST), 0);
+    assert_eq!(take_errors(), vec![GlError::OutOfMemory]);
+    glClearColor(0.0, 1.0, 0.0, 1.0);
+    assert!(OSMesaGetCurrentContext() == _c.id);
+    assert_eq!(
+        take_log(),
+        vec![
+            Command::ClearColor {
+                c: [1.0, 0.0, 0.0, 1.0]
+            },
+            Command::IsEnabled { cap: GL_DEPTH_TEST },
+            Command::ClearColor {
+                c: [0.0, 1.0, 0.0, 1.0]
+            },
+        ]
+    );
+    assert!(take_errors().is_empty());
+}
+
+#[test]
+fn without_a_current_context_calls_do_nothing() {
+    assert!(OSMesaGetCurrentContext().is_null());
+    glClearColor(1.0, 0.0, 0.0, 1.0);
+    assert_eq!(glGetError(), 0);
+    assert!(glGetString(GL_VENDOR).is_null());
+    assert!(glMapBuffer(GL_ARRAY_BUFFER, GL_READ_ONLY).is_null());
+    // SAFETY: with no context nothing is dereferenced.
+    unsafe {
+        glColor3fv(std::ptr::null());
+        glGetIntegerv(GL_VIEWPORT, std::ptr::null_mut());
+    }
+    assert_eq!(glRenderMode(GL_RENDER), 0);
+}
+
+#[test]
+fn null_destinations_and_negative_counts_are_errors() {
+    let _c = TestCtx::new(2, 2);
+    let ids = [1u32, 2];
+    // SAFETY: every pointer is null or valid for its count.
+    unsafe {
+        glGenTextures(2, std::ptr::null_mut());
+        glDeleteTextures(-1, ids.as_ptr());
+        glDeleteBuffers(2, std::ptr::null());
+        glMultiDrawArrays(GL_POINTS, std::ptr::null(), std::ptr::null(), -1);
+        glDrawElements(GL_POINTS, 1, GL_FLOAT, ids.as_ptr().cast());
+        glDrawRangeElements(GL_POINTS, 5, 1, 1, GL_UNSIGNED_INT, ids.as_ptr().cast());
+        glBufferSubData(GL_ARRAY_BUFFER, 0, -4, ids.as_ptr().cast());
+        glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 4, 4, 0, -1, ids.as_ptr().cast());
+    }
+    assert!(take_log().is_empty());
+    use GlError::*;
+    assert_eq!(
+        take_errors(),
+        vec![
+            InvalidValue,
+            InvalidValue,
+            InvalidValue,
+            InvalidValue,
+            InvalidEnum,
+            InvalidValue,
+            InvalidValue,
+            InvalidValue
+        ]
+    );
+    // SAFETY: valid pointers.
+    unsafe { glDeleteTextures(2, ids.as_ptr()) };
+    assert_eq!(
+        take_log(),
+        vec![Command::DeleteTextures {
+            textures: vec![1, 2]
+        }]
+    );
+}
