@@ -24,7 +24,7 @@ impl Context {
     pub(crate) fn cmd_end_list(&mut self) {
         match self.lists.compiling.take() {
             Some((name, _, items)) => {
-                let items: Arc<[Item]> = items.into();
+                let items: Arc<[Item]> = super::prebatch::prebatch(items).into();
                 self.lists.lists.insert(name, items);
             }
             None => self.set_error(GlError::InvalidOperation),

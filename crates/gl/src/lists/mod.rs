@@ -7,6 +7,7 @@
 //! Lists are shared `Arc` slices, so a list may delete or redefine itself while it runs.
 
 mod cmds;
+mod prebatch;
 #[cfg(test)]
 mod tests;
 
@@ -17,17 +18,24 @@ use crate::command::Command;
 use crate::context::Context;
 use crate::enums::*;
 use crate::pixel::PixelStoreModes;
+use crate::state::ArrayState;
 use crate::types::Reply;
+use prebatch::PrimRun;
 
 /// GL_MAX_LIST_NESTING (table 6.28): deeper glCallList calls are ignored.
 pub const MAX_LIST_NESTING: u32 = 64;
 
 /// One stored command.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub(crate) enum Item {
     Cmd(Command),
     /// A command reading pixel data, with the unpack modes of its compile time.
     Pixel(Box<PixelStoreModes>, Command),
+    /// A vertex-array draw command, with the array layout of its compile time (its copied
+    /// client memory is laid out that way).
+    Arrays(Box<ArrayState>, Command),
+    /// A Begin/End pair of plain vertex commands, pre-batched at EndList.
+    Prim(Box<PrimRun>),
 }
 
 #[derive(Debug, Default)]
@@ -75,12 +83,22 @@ fn reads_pixels(cmd: &Command) -> bool {
     )
 }
 
+/// True for the commands that decode copied client arrays with the array state (spec 2.8).
+fn reads_arrays(cmd: &Command) -> bool {
+    matches!(
+        cmd,
+        Command::DrawArrays { .. } | Command::DrawElements { .. } | Command::ArrayElement { .. }
+    )
+}
+
 impl Context {
     /// Stores `cmd` into the list being compiled (and executes it in COMPILE_AND_EXECUTE mode).
     pub(crate) fn compile(&mut self, cmd: Command) -> Reply {
         let execute = self.lists.list_mode() == GL_COMPILE_AND_EXECUTE;
         let item = if reads_pixels(&cmd) {
             Item::Pixel(Box::new(self.state.unpack), cmd)
+        } else if reads_arrays(&cmd) {
+            Item::Arrays(Box::new(self.state.arrays.clone()), cmd)
         } else {
             Item::Cmd(cmd)
         };
@@ -93,20 +111,30 @@ impl Context {
             items.push(item);
         }
         match run {
-            Some(item) => self.execute_item(item),
+            Some(item) => self.execute_item(&item),
             None => Reply::None,
         }
     }
 
     /// Runs one stored command.
-    fn execute_item(&mut self, item: Item) -> Reply {
+    fn execute_item(&mut self, item: &Item) -> Reply {
         match item {
-            Item::Cmd(cmd) => self.execute_now(cmd),
+            Item::Cmd(cmd) => self.execute_now(cmd.clone()),
             Item::Pixel(unpack, cmd) => {
-                let saved = std::mem::replace(&mut self.state.unpack, *unpack);
-                let r = self.execute_now(cmd);
+                let saved = std::mem::replace(&mut self.state.unpack, **unpack);
+                let r = self.execute_now(cmd.clone());
                 self.state.unpack = saved;
                 r
+            }
+            Item::Arrays(arrays, cmd) => {
+                let saved = std::mem::replace(&mut self.state.arrays, (**arrays).clone());
+                let r = self.execute_now(cmd.clone());
+                self.state.arrays = saved;
+                r
+            }
+            Item::Prim(run) => {
+                self.replay_prim(run);
+                Reply::None
             }
         }
     }
@@ -121,7 +149,7 @@ impl Context {
         };
         self.lists.nesting += 1;
         for item in items.iter() {
-            self.execute_item(item.clone());
+            self.execute_item(item);
         }
         self.lists.nesting -= 1;
     }

@@ -161,3 +161,94 @@ fn pixel_commands_keep_the_unpack_state_of_compile_time() {
     c.execute(C::CallList { list: 1 });
     assert_eq!(c.state.unpack.alignment, 8, "restored after the command");
 }
+
+#[test]
+fn prebatched_runs_use_current_values_at_replay_and_leave_theirs_current() {
+    let red = [1.0, 0.0, 0.0, 1.0];
+    let green = [0.0, 1.0, 0.0, 1.0];
+    let mut c = ctx();
+    define(
+        &mut c,
+        1,
+        GL_COMPILE,
+        vec![
+            C::Begin { mode: GL_POINTS },
+            C::Vertex {
+                v: [0.0, 0.0, 0.0, 1.0],
+            },
+            C::Color { c: red },
+            C::Vertex {
+                v: [0.5, 0.0, 0.0, 1.0],
+            },
+            C::Normal { n: [1.0, 0.0, 0.0] },
+            C::MultiTexCoord {
+                target: GL_TEXTURE1,
+                t: [0.5, 0.5, 0.0, 1.0],
+            },
+            C::Vertex {
+                v: [-0.5, 0.0, 0.0, 1.0],
+            },
+            C::End,
+        ],
+    );
+    assert!(matches!(
+        c.lists.lists.get(&1).unwrap()[0],
+        super::Item::Prim(_)
+    ));
+    c.execute(C::Color { c: green });
+    c.execute(C::TexCoord {
+        unit: 0,
+        t: [0.25, 0.0, 0.0, 1.0],
+    });
+    c.execute(C::CallList { list: 1 });
+    let p = &probe(&c).points;
+    assert_eq!(p.len(), 3);
+    assert_eq!(p[0].color, green);
+    assert_eq!(p[1].color, red);
+    assert_eq!(p[2].color, red);
+    assert_eq!(p[2].win[0], 25.0);
+    assert_eq!(p[1].tex[1], [0.0, 0.0, 0.0, 1.0]);
+    assert_eq!(p[2].tex[1], [0.5, 0.5, 0.0, 1.0]);
+    assert!(p.iter().all(|v| v.tex[0] == [0.25, 0.0, 0.0, 1.0]));
+    let cur = &c.state.current;
+    assert_eq!(cur.color, red);
+    assert_eq!(cur.normal, [1.0, 0.0, 0.0]);
+    assert_eq!(cur.tex_coords[0], [0.25, 0.0, 0.0, 1.0]);
+    assert_eq!(cur.tex_coords[1], [0.5, 0.5, 0.0, 1.0]);
+    // Called inside Begin/End the run's Begin is an error, its vertices join the outer pair.
+    c.execute(C::Begin { mode: GL_POINTS });
+    c.execute(C::CallList { list: 1 });
+    assert_eq!(c.error.take(), Some(GlError::InvalidOperation));
+    assert_eq!(c.error.take(), None);
+}
+
+#[test]
+fn array_draws_keep_the_array_layout_of_compile_time() {
+    use crate::types::{ArrayKind, ClientArrays};
+    let mut c = ctx();
+    c.state.arrays.vertex.enabled = true;
+    c.state.arrays.vertex.size = 2;
+    let bytes: Vec<u8> = [0.5f32, 0.5].iter().flat_map(|x| x.to_ne_bytes()).collect();
+    define(
+        &mut c,
+        1,
+        GL_COMPILE,
+        vec![C::DrawArrays {
+            mode: GL_POINTS,
+            first: 0,
+            count: 1,
+            arrays: ClientArrays {
+                first: 0,
+                count: 1,
+                blocks: vec![(ArrayKind::Vertex, bytes)],
+            },
+        }],
+    );
+    c.state.arrays.vertex.size = 4;
+    c.state.arrays.vertex.ty = GL_SHORT;
+    c.execute(C::CallList { list: 1 });
+    let p = &probe(&c).points;
+    assert_eq!(p.len(), 1);
+    assert_eq!(p[0].win[..2], [75.0, 75.0]);
+    assert_eq!(c.state.arrays.vertex.ty, GL_SHORT, "restored");
+}

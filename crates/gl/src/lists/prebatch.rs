@@ -1,0 +1,197 @@
+//! Pre-batching of display lists (spec 5.4 allows any storage that executes the same): at
+//! glEndList each run `Begin(mode) {Vertex, Color, Normal, TexCoord, ...} End` becomes a
+//! ready-made vertex batch, so replaying it costs one copy instead of one command dispatch
+//! per call. Values a run uses before setting them come from the current state at replay
+//! time; the values it sets become current afterwards, exactly as the commands would do.
+
+use super::Item;
+use crate::command::Command;
+use crate::context::Context;
+use crate::enums::*;
+use crate::raster::MAX_TEXTURE_UNITS;
+use crate::vertex::{Batch, VertexAttribs, BATCH_CAP};
+
+/// Attribute slots tracked per run: colour, secondary colour, normal, fog, edge flag, then
+/// one per texture unit.
+const SLOTS: usize = 5 + MAX_TEXTURE_UNITS;
+const COLOR: usize = 0;
+const SECONDARY: usize = 1;
+const NORMAL: usize = 2;
+const FOG: usize = 3;
+const EDGE: usize = 4;
+const TEX0: usize = 5;
+
+/// A pre-batched Begin/End pair.
+#[derive(Clone, Debug)]
+pub(crate) struct PrimRun {
+    mode: u32,
+    batch: Batch,
+    /// Per slot: the first vertex specified after the run set it (`usize::MAX`: never set);
+    /// earlier vertices take the current value at replay.
+    first_set: [usize; SLOTS],
+    /// The values current at the run's End (for the slots it set).
+    last: VertexAttribs,
+    /// The last colour index set in the run.
+    index: Option<f32>,
+    /// The original commands, replayed instead when the run is called inside Begin/End
+    /// (where its Begin is an error).
+    cmds: Vec<Command>,
+}
+
+/// Converts the Begin/End runs of `items` into `Item::Prim`.
+pub(crate) fn prebatch(items: Vec<Item>) -> Vec<Item> {
+    let mut out = Vec::with_capacity(items.len());
+    let mut i = 0;
+    while i < items.len() {
+        if let Some((run, used)) = build_run(&items[i..]) {
+            out.push(Item::Prim(Box::new(run)));
+            i += used;
+        } else {
+            out.push(items[i].clone());
+            i += 1;
+        }
+    }
+    out
+}
+
+/// A run starting at `items[0]`, with the number of items it covers.
+fn build_run(items: &[Item]) -> Option<(PrimRun, usize)> {
+    let Some(Item::Cmd(Command::Begin { mode })) = items.first() else {
+        return None;
+    };
+    if *mode > GL_POLYGON {
+        return None;
+    }
+    let mut run = PrimRun {
+        mode: *mode,
+        batch: Batch::default(),
+        first_set: [usize::MAX; SLOTS],
+        last: VertexAttribs::default(),
+        index: None,
+        cmds: vec![Command::Begin { mode: *mode }],
+    };
+    for (k, item) in items.iter().enumerate().skip(1) {
+        let Item::Cmd(cmd) = item else {
+            return None;
+        };
+        run.cmds.push(cmd.clone());
+        let n = run.batch.len();
+        let a = &mut run.last;
+        let slot = match *cmd {
+            Command::End => return Some((run, k + 1)),
+            Command::Vertex { v } => {
+                run.batch.push(v, a);
+                continue;
+            }
+            Command::Color { c } => {
+                a.color = c;
+                COLOR
+            }
+            Command::SecondaryColor { c } => {
+                a.secondary = [c[0], c[1], c[2], 1.0];
+                SECONDARY
+            }
+            Command::Normal { n } => {
+                a.normal = n;
+                NORMAL
+            }
+            Command::FogCoord { f } => {
+                a.fog = f;
+                FOG
+            }
+            Command::EdgeFlag { flag } => {
+                a.edge = flag;
+                EDGE
+            }
+            Command::TexCoord { unit, t } if (unit as usize) < MAX_TEXTURE_UNITS => {
+                a.tex[unit as usize] = t;
+                TEX0 + unit as usize
+            }
+            Command::MultiTexCoord { target, t }
+                if (GL_TEXTURE0..GL_TEXTURE0 + MAX_TEXTURE_UNITS as u32).contains(&target) =>
+            {
+                let u = (target - GL_TEXTURE0) as usize;
+                a.tex[u] = t;
+                TEX0 + u
+            }
+            Command::Index { i } => {
+                run.index = Some(i);
+                continue;
+            }
+            _ => return None,
+        };
+        run.first_set[slot] = run.first_set[slot].min(n);
+    }
+    None
+}
+
+/// Fills `v[..n]` with `x`.
+fn fill<T: Copy>(v: &mut [T], n: usize, x: T) {
+    let n = n.min(v.len());
+    v[..n].fill(x);
+}
+
+impl Context {
+    /// Executes a pre-batched run: Begin, its vertices, End.
+    pub(crate) fn replay_prim(&mut self, run: &PrimRun) {
+        if self.vertex.in_begin_end() || run.batch.len() > BATCH_CAP {
+            for cmd in &run.cmds {
+                self.execute_now(cmd.clone());
+            }
+            return;
+        }
+        self.refresh_setup();
+        self.begin_primitive(run.mode);
+        let cur = self.current_attribs();
+        let b = &mut self.vertex.batch;
+        let src = &run.batch;
+        b.obj.extend_from_slice(&src.obj);
+        b.color.extend_from_slice(&src.color);
+        b.secondary.extend_from_slice(&src.secondary);
+        b.normal.extend_from_slice(&src.normal);
+        b.tex.extend_from_slice(&src.tex);
+        b.fog.extend_from_slice(&src.fog);
+        b.edge.extend_from_slice(&src.edge);
+        let f = &run.first_set;
+        fill(&mut b.color, f[COLOR], cur.color);
+        fill(&mut b.secondary, f[SECONDARY], cur.secondary);
+        fill(&mut b.normal, f[NORMAL], cur.normal);
+        fill(&mut b.fog, f[FOG], cur.fog);
+        fill(&mut b.edge, f[EDGE], cur.edge);
+        for u in 0..MAX_TEXTURE_UNITS {
+            let n = f[TEX0 + u].min(b.tex.len());
+            for t in &mut b.tex[..n] {
+                t[u] = cur.tex[u];
+            }
+        }
+        self.end_primitive();
+        // The values the run set are current after it.
+        let mut a = cur;
+        let l = &run.last;
+        let set = |k: usize| f[k] != usize::MAX;
+        if set(COLOR) {
+            a.color = l.color;
+        }
+        if set(SECONDARY) {
+            a.secondary = l.secondary;
+        }
+        if set(NORMAL) {
+            a.normal = l.normal;
+        }
+        if set(FOG) {
+            a.fog = l.fog;
+        }
+        if set(EDGE) {
+            a.edge = l.edge;
+        }
+        for u in 0..MAX_TEXTURE_UNITS {
+            if set(TEX0 + u) {
+                a.tex[u] = l.tex[u];
+            }
+        }
+        self.set_current_attribs(&a);
+        if let Some(i) = run.index {
+            self.state.current.index = i;
+        }
+    }
+}
