@@ -742,3 +742,133 @@ fn color_material_tracks_the_current_colour() {
     );
     no_error(&mut c);
 }
+
+#[test]
+fn interleaved_arrays_table_2_5() {
+    // (format, tex size, colour (size, type, offset), normal offset, vertex (size, offset), stride)
+    let ub = GL_UNSIGNED_BYTE;
+    let fl = GL_FLOAT;
+    type Row = (
+        u32,
+        Option<i32>,
+        Option<(i32, u32, usize)>,
+        Option<usize>,
+        (i32, usize),
+        i32,
+    );
+    let rows: [Row; 14] = [
+        (GL_V2F, None, None, None, (2, 0), 8),
+        (GL_V3F, None, None, None, (3, 0), 12),
+        (GL_C4UB_V2F, None, Some((4, ub, 0)), None, (2, 4), 12),
+        (GL_C4UB_V3F, None, Some((4, ub, 0)), None, (3, 4), 16),
+        (GL_C3F_V3F, None, Some((3, fl, 0)), None, (3, 12), 24),
+        (GL_N3F_V3F, None, None, Some(0), (3, 12), 24),
+        (
+            GL_C4F_N3F_V3F,
+            None,
+            Some((4, fl, 0)),
+            Some(16),
+            (3, 28),
+            40,
+        ),
+        (GL_T2F_V3F, Some(2), None, None, (3, 8), 20),
+        (GL_T4F_V4F, Some(4), None, None, (4, 16), 32),
+        (
+            GL_T2F_C4UB_V3F,
+            Some(2),
+            Some((4, ub, 8)),
+            None,
+            (3, 12),
+            24,
+        ),
+        (GL_T2F_C3F_V3F, Some(2), Some((3, fl, 8)), None, (3, 20), 32),
+        (GL_T2F_N3F_V3F, Some(2), None, Some(8), (3, 20), 32),
+        (
+            GL_T2F_C4F_N3F_V3F,
+            Some(2),
+            Some((4, fl, 8)),
+            Some(24),
+            (3, 36),
+            48,
+        ),
+        (
+            GL_T4F_C4F_N3F_V4F,
+            Some(4),
+            Some((4, fl, 16)),
+            Some(32),
+            (4, 44),
+            60,
+        ),
+    ];
+    let base = 4096usize;
+    for (format, tex, color, normal, (vsize, voff), stride) in rows {
+        for given in [0, 100] {
+            let mut c = ctx();
+            for array in [
+                GL_EDGE_FLAG_ARRAY,
+                GL_INDEX_ARRAY,
+                GL_FOG_COORD_ARRAY,
+                GL_SECONDARY_COLOR_ARRAY,
+                GL_NORMAL_ARRAY,
+                GL_COLOR_ARRAY,
+                GL_TEXTURE_COORD_ARRAY,
+            ] {
+                run(&mut c, C::EnableClientState { array });
+            }
+            run(
+                &mut c,
+                C::InterleavedArrays {
+                    format,
+                    stride: given,
+                    ptr: base,
+                },
+            );
+            no_error(&mut c);
+            let want_stride = if given == 0 { stride } else { given };
+            let ptr = |c: &mut Context, pname| match run(c, C::GetPointerv { pname }) {
+                Reply::Pointer(p) => p,
+                r => panic!("{r:?}"),
+            };
+            for array in [
+                GL_EDGE_FLAG_ARRAY,
+                GL_INDEX_ARRAY,
+                GL_FOG_COORD_ARRAY,
+                GL_SECONDARY_COLOR_ARRAY,
+            ] {
+                assert!(!enabled(&mut c, array), "{format:#x}");
+            }
+            assert!(enabled(&mut c, GL_VERTEX_ARRAY));
+            assert_eq!(ints(&mut c, GL_VERTEX_ARRAY_SIZE), [vsize]);
+            assert_eq!(ints(&mut c, GL_VERTEX_ARRAY_STRIDE), [want_stride]);
+            assert_eq!(
+                ptr(&mut c, GL_VERTEX_ARRAY_POINTER),
+                base + voff,
+                "{format:#x}"
+            );
+            assert_eq!(enabled(&mut c, GL_TEXTURE_COORD_ARRAY), tex.is_some());
+            if let Some(st) = tex {
+                assert_eq!(ints(&mut c, GL_TEXTURE_COORD_ARRAY_SIZE), [st]);
+                assert_eq!(ptr(&mut c, GL_TEXTURE_COORD_ARRAY_POINTER), base);
+            }
+            assert_eq!(enabled(&mut c, GL_COLOR_ARRAY), color.is_some());
+            if let Some((sc, ty, off)) = color {
+                assert_eq!(ints(&mut c, GL_COLOR_ARRAY_SIZE), [sc]);
+                assert_eq!(ints(&mut c, GL_COLOR_ARRAY_TYPE), [ty as i32]);
+                assert_eq!(ints(&mut c, GL_COLOR_ARRAY_STRIDE), [want_stride]);
+                assert_eq!(
+                    ptr(&mut c, GL_COLOR_ARRAY_POINTER),
+                    base + off,
+                    "{format:#x}"
+                );
+            }
+            assert_eq!(enabled(&mut c, GL_NORMAL_ARRAY), normal.is_some());
+            if let Some(off) = normal {
+                assert_eq!(
+                    ptr(&mut c, GL_NORMAL_ARRAY_POINTER),
+                    base + off,
+                    "{format:#x}"
+                );
+            }
+        }
+    }
+}
