@@ -6,7 +6,8 @@
 pub enum V {
     B(bool),
     I(i64),
-    /// A bit mask: GetIntegerv returns its bits unchanged (all ones is -1).
+    /// A bit mask, kept as a GLint like Mesa does: its bits are returned unchanged by
+    /// GetIntegerv (all ones is -1) and the floating-point queries return that integer.
     U(u32),
     /// An enumerant.
     E(u32),
@@ -39,7 +40,8 @@ impl V {
         match self {
             V::B(b) => b as i32 as f64,
             V::I(i) => i as f64,
-            V::U(u) | V::E(u) => u as f64,
+            V::U(u) => u as i32 as f64,
+            V::E(u) => u as f64,
             V::F(f) | V::N(f) => f,
         }
     }
@@ -78,7 +80,8 @@ mod tests {
         assert_eq!(V::F(-2.4).to_int(), -2);
         assert_eq!(V::F(1e20).to_int(), i32::MAX);
         assert_eq!(V::U(u32::MAX).to_int(), -1);
-        assert_eq!(V::U(u32::MAX).to_float(), 4294967295.0);
+        assert_eq!(V::U(u32::MAX).to_float(), -1.0);
+        assert_eq!(V::U(0xFF).to_double(), 255.0);
         assert!(!V::F(0.0).to_bool());
         assert!(V::F(0.1).to_bool());
         assert_eq!(V::B(true).to_float(), 1.0);

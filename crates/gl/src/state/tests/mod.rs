@@ -3,6 +3,7 @@
 mod attrib_stacks;
 mod errors;
 mod initial_values;
+mod mesa_initial;
 mod queries;
 mod random_commands;
 
