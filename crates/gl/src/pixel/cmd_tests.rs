@@ -279,3 +279,20 @@ fn client_sizes_follow_the_store_state() {
         Some(16 + 4)
     );
 }
+
+#[test]
+fn absurd_sizes_give_out_of_memory_not_a_crash() {
+    let mut ctx = ctx_with(small());
+    ctx.execute(C::DrawPixels {
+        w: 1 << 22,
+        h: 1 << 22,
+        format: GL_RGBA,
+        ty: GL_FLOAT,
+        data: None,
+    });
+    assert_eq!(err(&mut ctx), Some(GlError::OutOfMemory));
+    assert_eq!(
+        ctx.unpack_image_size(i32::MAX, i32::MAX, i32::MAX, GL_RGBA, GL_FLOAT),
+        None
+    );
+}

@@ -101,16 +101,19 @@ impl Context {
                 let y0 = (pos[1] - yorig).floor() as i64;
                 let base = raster_fragment(self);
                 let mut frags = Vec::new();
-                for j in 0..lay.h {
+                // Only the part of the bitmap inside the window makes fragments.
+                let span = |o: i64, n: usize, lim: i32| {
+                    (
+                        (-o).clamp(0, n as i64) as usize,
+                        (lim as i64 - o).clamp(0, n as i64) as usize,
+                    )
+                };
+                let (i0, i1) = span(x0, lay.w, ww);
+                let (j0, j1) = span(y0, lay.h, wh);
+                for j in j0..j1 {
                     let y = y0 + j as i64;
-                    if y < 0 || y >= wh as i64 {
-                        continue;
-                    }
-                    for i in 0..lay.w {
+                    for i in i0..i1 {
                         let x = x0 + i as i64;
-                        if x < 0 || x >= ww as i64 {
-                            continue;
-                        }
                         let (byte, mask) = lay.bit(i, j, 0);
                         if bits.get(byte).is_some_and(|b| b & mask != 0) {
                             frags.push(Fragment {

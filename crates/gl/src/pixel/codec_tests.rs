@@ -20,7 +20,7 @@ fn lay(m: &PixelStoreModes, f: u32, t: u32, w: i32, h: i32) -> Layout {
 
 fn colors(f: u32, t: u32, data: &[u8]) -> Vec<[f32; 4]> {
     let l = lay(&modes1(), f, t, 1, 1);
-    match unpack(&l, data) {
+    match unpack(&l, data).unwrap() {
         Groups::Color(c) => c,
         g => panic!("{g:?}"),
     }
@@ -151,32 +151,19 @@ fn unpack_swap_bytes_and_scalar_groups() {
         ..modes1()
     };
     let l = lay(&m, GL_RED, GL_UNSIGNED_SHORT, 1, 1);
-    let g = unpack(
-        &l,
-        &0x00FFu16
-            .to_be_bytes()
-            .map(|b| b)
-            .iter()
-            .rev()
-            .copied()
-            .collect::<Vec<_>>(),
-    );
-    // Bytes in memory are [0xFF, 0x00] swapped from native-little order: value 0xFF00.
-    let Groups::Color(c) = g else { panic!() };
-    let expect = if cfg!(target_endian = "little") {
-        0xFF00
-    } else {
-        0x00FF
-    } as f32
-        / 65535.0;
+    // Memory holds [0xFF, 0x00]; with SWAP_BYTES the element is read from [0x00, 0xFF].
+    let Some(Groups::Color(c)) = unpack(&l, &[0xFF, 0x00]) else {
+        panic!()
+    };
+    let expect = u16::from_ne_bytes([0x00, 0xFF]) as f32 / 65535.0;
     assert_eq!(c[0][0], expect);
     let l = lay(&modes1(), GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 2, 1);
     let data = [u32::MAX.to_ne_bytes(), 0u32.to_ne_bytes()].concat();
-    assert_eq!(unpack(&l, &data), Groups::Depth(vec![1.0, 0.0]));
+    assert_eq!(unpack(&l, &data), Some(Groups::Depth(vec![1.0, 0.0])));
     let l = lay(&modes1(), GL_STENCIL_INDEX, GL_BYTE, 2, 1);
-    assert_eq!(unpack(&l, &[0xFF, 7]), Groups::Index(vec![-1.0, 7.0]));
+    assert_eq!(unpack(&l, &[0xFF, 7]), Some(Groups::Index(vec![-1.0, 7.0])));
     let l = lay(&modes1(), GL_COLOR_INDEX, GL_BITMAP, 10, 1);
-    let Groups::Index(b) = unpack(&l, &[0b1010_0000, 0b0100_0000]) else {
+    let Groups::Index(b) = unpack(&l, &[0b1010_0000, 0b0100_0000]).unwrap() else {
         panic!()
     };
     assert_eq!(b, vec![1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
@@ -298,7 +285,7 @@ fn pack_unpack_round_trip_every_valid_pair() {
                     .collect();
                 let mut buf = vec![0u8; l.size()];
                 pack(&l, &mut buf, &Groups::Color(src.clone()));
-                let Groups::Color(back) = unpack(&l, &buf) else {
+                let Groups::Color(back) = unpack(&l, &buf).unwrap() else {
                     panic!()
                 };
                 for (s, b) in src.iter().zip(&back) {

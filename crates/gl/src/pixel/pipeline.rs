@@ -43,8 +43,8 @@ pub fn transfer(t: &PixelTransferModes, maps: &PixelMaps, kind: GroupKind, g: Gr
 impl Context {
     /// Unpacks a w*h*d image from client memory with the UNPACK modes and applies pixel
     /// transfer. `three_d` selects the 3D layout (SKIP_IMAGES, IMAGE_HEIGHT). A missing `data`
-    /// (null pointer) reads as zeros. None when the layout overflows (the caller reports
-    /// GL_OUT_OF_MEMORY or INVALID_VALUE).
+    /// (null pointer) reads as zeros. None when the layout overflows or the groups cannot be
+    /// allocated (the caller reports GL_OUT_OF_MEMORY).
     pub(crate) fn unpack_transfer(
         &self,
         desc: PixelDesc,
@@ -53,7 +53,7 @@ impl Context {
         data: Option<&[u8]>,
     ) -> Option<Groups> {
         let lay = Layout::new(&self.state.unpack, desc, size[0], size[1], size[2], three_d)?;
-        let g = unpack(&lay, data.unwrap_or(&[]));
+        let g = unpack(&lay, data.unwrap_or(&[]))?;
         Some(transfer(
             &self.state.pixel_transfer,
             &self.state.pixel_maps,

@@ -112,18 +112,19 @@ pub(crate) fn expand_rgba(channels: &[u8], comps: &[f32; 4]) -> [f32; 4] {
     rgba
 }
 
-/// Unpacks every group of the image described by `lay` from `data` (spec 3.6.4).
-pub fn unpack(lay: &Layout, data: &[u8]) -> Groups {
-    let count = lay.w * lay.h * lay.d;
+/// Unpacks every group of the image described by `lay` from `data` (spec 3.6.4). None when
+/// the groups cannot be allocated (the caller reports GL_OUT_OF_MEMORY).
+pub fn unpack(lay: &Layout, data: &[u8]) -> Option<Groups> {
+    let count = lay.w.checked_mul(lay.h)?.checked_mul(lay.d)?;
     let kind = lay.desc.format.kind();
     let bitmap = lay.desc.ty == PixelType::Bitmap;
     let elem = lay.desc.ty.element_size();
     let mut colors = Vec::new();
     let mut scalars = Vec::new();
     if kind == GroupKind::Color {
-        colors.reserve_exact(count);
+        colors.try_reserve_exact(count).ok()?;
     } else {
-        scalars.reserve_exact(count);
+        scalars.try_reserve_exact(count).ok()?;
     }
     let channels = lay.desc.format.channels();
     for z in 0..lay.d {
@@ -154,9 +155,9 @@ pub fn unpack(lay: &Layout, data: &[u8]) -> Groups {
             }
         }
     }
-    match kind {
+    Some(match kind {
         GroupKind::Color => Groups::Color(colors),
         GroupKind::Depth => Groups::Depth(scalars.into_iter().map(|v| v as f32).collect()),
         _ => Groups::Index(scalars),
-    }
+    })
 }
