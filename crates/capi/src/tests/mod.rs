@@ -4,6 +4,7 @@ mod conversions;
 mod osmesa_api;
 mod procs;
 mod robustness;
+mod server;
 
 use std::ffi::c_void;
 use std::ptr::null_mut;

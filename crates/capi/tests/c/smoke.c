@@ -53,15 +53,66 @@ int main(void) {
     CHECK(OSMesaGetProcAddress("OSMesaMakeCurrent") != NULL);
     CHECK(OSMesaGetProcAddress("glNoSuchFunction") == NULL);
 
-    /* Calls go through without crashing; GLU runs on top of libOpenGL.so.0. */
-    glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    gluPerspective(90.0, 1.0, 1.0, 3.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    gluLookAt(0, 0, 5, 0, 0, 0, 0, 1, 0);
+    /* Strings and errors. */
+    {
+        const char *version = (const char *)glGetString(GL_VERSION);
+        CHECK(version != NULL && strncmp(version, "1.5", 3) == 0);
+        CHECK(glGetString(0x1234) == NULL);
+        CHECK(glGetError() == GL_INVALID_ENUM);
+        CHECK(glGetError() == GL_NO_ERROR);
+        glEnable(0x1234);
+        CHECK(glGetError() == GL_INVALID_ENUM);
+        glBegin(GL_POINTS);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glEnd();
+        CHECK(glGetError() == GL_INVALID_OPERATION);
+    }
+
+    /* State round trips through the C types. */
+    {
+        GLfloat c[4];
+        GLint vp[4];
+        GLboolean b;
+        glClearColor(1.0f, 0.5f, 0.25f, 1.0f);
+        glGetFloatv(GL_COLOR_CLEAR_VALUE, c);
+        CHECK(c[0] == 1.0f && c[1] == 0.5f && c[2] == 0.25f && c[3] == 1.0f);
+        glGetIntegerv(GL_VIEWPORT, vp);
+        CHECK(vp[0] == 0 && vp[1] == 0 && vp[2] == W && vp[3] == H);
+        glEnable(GL_DEPTH_TEST);
+        glGetBooleanv(GL_DEPTH_TEST, &b);
+        CHECK(b == GL_TRUE && glIsEnabled(GL_DEPTH_TEST) == GL_TRUE);
+        glColor4ub(255, 0, 0, 255);
+        glGetFloatv(GL_CURRENT_COLOR, c);
+        CHECK(c[0] == 1.0f && c[1] == 0.0f && c[3] == 1.0f);
+    }
+
+    /* GLU (linked to libOpenGL.so.0) on top of softgl. */
+    {
+        GLdouble m[16];
+        unsigned char tex[4 * 4 * 4];
+        GLint w = -1;
+        GLuint name = 0;
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        gluPerspective(90.0, 1.0, 1.0, 3.0);
+        glGetDoublev(GL_PROJECTION_MATRIX, m);
+        /* f = cot(45 deg) = 1; m[10] = (far+near)/(near-far) = -2; m[14] = 2*far*near/(near-far) = -3 */
+        CHECK(fabs(m[0] - 1.0) < 1e-6 && fabs(m[5] - 1.0) < 1e-6);
+        CHECK(fabs(m[10] + 2.0) < 1e-6 && fabs(m[11] + 1.0) < 1e-6 && fabs(m[14] + 3.0) < 1e-6);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        gluLookAt(0, 0, 5, 0, 0, 0, 0, 1, 0);
+        glGetDoublev(GL_MODELVIEW_MATRIX, m);
+        CHECK(fabs(m[0] - 1.0) < 1e-6 && fabs(m[14] + 5.0) < 1e-6);
+        glGenTextures(1, &name);
+        CHECK(name != 0);
+        glBindTexture(GL_TEXTURE_2D, name);
+        memset(tex, 200, sizeof tex);
+        CHECK(gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGBA, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, tex) == 0);
+        glGetTexLevelParameteriv(GL_TEXTURE_2D, 2, GL_TEXTURE_WIDTH, &w);
+        CHECK(w == 1);
+        CHECK(glGetError() == GL_NO_ERROR);
+    }
     glFinish();
 
     CHECK(OSMesaMakeCurrent(NULL, NULL, 0, 0, 0) == GL_TRUE);

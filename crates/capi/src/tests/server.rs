@@ -1,0 +1,188 @@
+//! Entry points that return data or read client memory, against the real server: replies
+//! written into the caller's arrays, strings, buffer mapping, selection buffers, and the
+//! client-array ranges copied by draw calls.
+
+use std::ffi::CStr;
+
+use gl::enums::*;
+use gl::{ArrayKind, ClientArrays, Command, Indices};
+
+use super::{take_log, TestCtx};
+use crate::*;
+
+#[test]
+fn queries_write_the_callers_arrays() {
+    let _c = TestCtx::new(6, 5);
+    let mut vp = [0i32; 4];
+    let mut d = [0f64; 4];
+    let mut b = [9u8; 1];
+    // SAFETY: each array has room for its query's values.
+    unsafe {
+        glGetIntegerv(GL_VIEWPORT, vp.as_mut_ptr());
+        glGetDoublev(GL_VIEWPORT, d.as_mut_ptr());
+        glGetBooleanv(GL_DEPTH_TEST, b.as_mut_ptr());
+    }
+    assert_eq!(vp, [0, 0, 6, 5]);
+    assert_eq!(d, [0.0, 0.0, 6.0, 5.0]);
+    assert_eq!(b, [0]);
+    let mut diffuse = [0i32; 4];
+    let mut pos = [0i32; 4];
+    let mut fdiffuse = [0f32; 4];
+    // SAFETY: 4 values each.
+    unsafe {
+        glGetLightiv(GL_LIGHT0, GL_DIFFUSE, diffuse.as_mut_ptr());
+        glGetLightiv(GL_LIGHT0, GL_POSITION, pos.as_mut_ptr());
+        glGetLightfv(GL_LIGHT0, GL_DIFFUSE, fdiffuse.as_mut_ptr());
+    }
+    assert_eq!(fdiffuse, [1.0; 4]);
+    assert_eq!(diffuse, [i32::MAX; 4]);
+    assert_eq!(pos, [0, 0, 1, 0]);
+    // A failing query writes nothing.
+    let mut untouched = [-5i32; 4];
+    // SAFETY: room for 4.
+    unsafe { glGetIntegerv(0x1234, untouched.as_mut_ptr()) };
+    assert_eq!(untouched, [-5; 4]);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+}
+
+#[test]
+fn strings_are_cached_per_context() {
+    let _c = TestCtx::new(2, 2);
+    let a = glGetString(GL_VENDOR);
+    let b = glGetString(GL_VENDOR);
+    assert!(!a.is_null());
+    assert_eq!(a, b);
+    // SAFETY: a NUL-terminated string owned by the context.
+    let s = unsafe { CStr::from_ptr(a.cast()) };
+    assert_eq!(s.to_str().unwrap(), "softgl");
+    // SAFETY: as above.
+    let ext = unsafe { CStr::from_ptr(glGetString(GL_EXTENSIONS).cast()) };
+    assert!(ext.to_str().unwrap().contains("GL_ARB_multitexture"));
+    assert!(glGetString(0x1234).is_null());
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+}
+
+#[test]
+fn map_buffer_round_trip() {
+    let _c = TestCtx::new(2, 2);
+    let mut name = 0u32;
+    let init = [1u8, 2, 3, 4];
+    // SAFETY: valid pointers for the sizes given.
+    unsafe {
+        glGenBuffersARB(1, &mut name);
+        glBindBuffer(GL_ARRAY_BUFFER, name);
+        glBufferData(GL_ARRAY_BUFFER, 4, init.as_ptr().cast(), GL_STATIC_DRAW);
+    }
+    let p = glMapBuffer(GL_ARRAY_BUFFER, GL_READ_WRITE) as *mut u8;
+    assert!(!p.is_null());
+    let mut q = std::ptr::null_mut();
+    // SAFETY: the mapping holds 4 bytes; q is one pointer.
+    unsafe {
+        assert_eq!(std::slice::from_raw_parts(p, 4), &init);
+        *p.add(2) = 42;
+        glGetBufferPointerv(GL_ARRAY_BUFFER, GL_BUFFER_MAP_POINTER, &mut q);
+    }
+    assert_eq!(q as *mut u8, p);
+    assert!(glMapBuffer(GL_ARRAY_BUFFER, GL_READ_WRITE).is_null());
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    assert_eq!(glUnmapBuffer(GL_ARRAY_BUFFER), 1);
+    let mut out = [0u8; 4];
+    // SAFETY: room for 4 bytes; q is one pointer.
+    unsafe {
+        glGetBufferSubData(GL_ARRAY_BUFFER, 0, 4, out.as_mut_ptr().cast());
+        glGetBufferPointerv(GL_ARRAY_BUFFER, GL_BUFFER_MAP_POINTER, &mut q);
+    }
+    assert_eq!(out, [1, 2, 42, 4]);
+    assert!(q.is_null());
+    assert_eq!(glUnmapBuffer(GL_ARRAY_BUFFER), 0);
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    // A read-only map is not written back.
+    let p = glMapBufferARB(GL_ARRAY_BUFFER, GL_READ_ONLY) as *mut u8;
+    // SAFETY: the mapping holds 4 bytes.
+    unsafe { *p = 99 };
+    assert_eq!(glUnmapBufferARB(GL_ARRAY_BUFFER), 1);
+    // SAFETY: room for 1 byte.
+    unsafe { glGetBufferSubData(GL_ARRAY_BUFFER, 0, 1, out.as_mut_ptr().cast()) };
+    assert_eq!(out[0], 1);
+}
+
+#[test]
+fn selection_hits_land_in_the_select_buffer() {
+    let _c = TestCtx::new(4, 4);
+    let mut buf = [0u32; 8];
+    // SAFETY: buf outlives the selection (RenderMode below leaves GL_SELECT).
+    unsafe { glSelectBuffer(8, buf.as_mut_ptr()) };
+    let mut p = std::ptr::null_mut();
+    // SAFETY: one pointer.
+    unsafe { glGetPointerv(GL_SELECTION_BUFFER_POINTER, &mut p) };
+    assert_eq!(p as *mut u32, buf.as_mut_ptr());
+    assert_eq!(glRenderMode(GL_SELECT), 0);
+    glInitNames();
+    glPushName(7);
+    glBegin(GL_POINTS);
+    glVertex2f(0.0, 0.0);
+    glEnd();
+    assert_eq!(glRenderMode(GL_RENDER), 1);
+    assert_eq!(buf[0], 1);
+    assert_eq!(buf[3], 7);
+}
+
+#[test]
+fn draws_copy_the_referenced_client_array_range() {
+    let _c = TestCtx::new(4, 4);
+    // Interleaved xyz floats: stride 12 bytes, element 8 bytes (size 2).
+    let data: Vec<f32> = (0..15).map(|i| i as f32).collect();
+    glVertexPointer(2, GL_FLOAT, 12, data.as_ptr().cast());
+    glEnableClientState(GL_VERTEX_ARRAY);
+    let bytes = |from: usize, to: usize| -> Vec<u8> {
+        data[from..to]
+            .iter()
+            .flat_map(|f| f.to_ne_bytes())
+            .collect()
+    };
+    take_log();
+    glDrawArrays(GL_POINTS, 1, 2);
+    let idx = [3u16, 1, 2];
+    // SAFETY: 3 indices.
+    unsafe { glDrawElements(GL_POINTS, 3, GL_UNSIGNED_SHORT, idx.as_ptr().cast()) };
+    glArrayElement(4);
+    let log = take_log();
+    assert_eq!(
+        log[0],
+        Command::DrawArrays {
+            mode: GL_POINTS,
+            first: 1,
+            count: 2,
+            arrays: ClientArrays {
+                first: 1,
+                count: 2,
+                blocks: vec![(ArrayKind::Vertex, bytes(3, 8))]
+            }
+        }
+    );
+    assert_eq!(
+        log[1],
+        Command::DrawElements {
+            mode: GL_POINTS,
+            count: 3,
+            indices: Indices::Client(vec![3, 1, 2]),
+            arrays: ClientArrays {
+                first: 1,
+                count: 3,
+                blocks: vec![(ArrayKind::Vertex, bytes(3, 11))]
+            }
+        }
+    );
+    assert_eq!(
+        log[2],
+        Command::ArrayElement {
+            i: 4,
+            arrays: ClientArrays {
+                first: 4,
+                count: 1,
+                blocks: vec![(ArrayKind::Vertex, bytes(12, 14))]
+            }
+        }
+    );
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
