@@ -42,12 +42,10 @@ pub struct OsmesaBinding {
 }
 
 impl OsmesaBinding {
+    /// Pixels from one row of the buffer to the next: OSMESA_ROW_LENGTH, or the width when
+    /// that is 0 (or smaller than the width, which would overlap rows).
     fn row_pixels(&self) -> usize {
-        if self.row_length > 0 {
-            self.row_length as usize
-        } else {
-            self.width as usize
-        }
+        self.row_length.max(self.width) as usize
     }
 
     /// The buffer's row holding GL row `y` (rows count from the bottom in GL).

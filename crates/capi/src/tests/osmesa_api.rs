@@ -104,6 +104,8 @@ fn queries_and_pixel_store() {
     assert_eq!(get(OSMESA_Y_UP), 0);
     assert_eq!(get(OSMESA_ROW_LENGTH), 4);
     assert!(take_errors().is_empty());
+    // Back to the buffer's real layout (3 pixels a row) before anything is copied out.
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, 0);
     OSMesaPixelStore(OSMESA_ROW_LENGTH, -1);
     OSMesaPixelStore(0x77, 1);
     assert_eq!(get(0x77), -7);
