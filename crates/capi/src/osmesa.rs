@@ -1,6 +1,10 @@
 //! The OSMesa API (ABI of Mesa's `GL/osmesa.h`): off-screen contexts rendering into a buffer
-//! the application owns. Errors behave as Mesa's: NULL or GL_FALSE returns, and GL errors for
-//! OSMesaPixelStore / OSMesaGetIntegerv. Context handles are registry ids (see `current`), so a
+//! the application owns. Errors behave as Mesa 22's (checked against it): NULL or GL_FALSE
+//! returns; a bad OSMesaPixelStore / OSMesaGetIntegerv argument is ignored without a GL error;
+//! failing OSMesaGetDepthBuffer / OSMesaGetColorBuffer leave the out-parameters untouched.
+//! Unlike Mesa, softgl renders only to GL_UNSIGNED_BYTE buffers (GL_UNSIGNED_SHORT_5_6_5 for
+//! OSMESA_RGB_565), has no colour-index contexts, and creates no context for versions above
+//! 1.5 or the core profile (Mesa, a 4.5 implementation, refuses what it cannot provide too). Context handles are registry ids (see `current`), so a
 //! bad handle from C is rejected, never dereferenced.
 //!
 //! Not done yet: sharing display lists and objects with a share context (a valid share context
@@ -13,7 +17,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::null_mut;
 
 use gl::enums::*;
-use gl::{Framebuffer, FramebufferConfig, GlError};
+use gl::{Framebuffer, FramebufferConfig};
 
 use crate::current::{self, guarded, lock, register, CapiContext};
 use crate::osmesa_buffer::{bytes_per_pixel, OsmesaBinding, OSMESA_RGB_565};
@@ -48,13 +52,12 @@ fn handle(id: usize) -> *mut c_void {
     id as *mut c_void
 }
 
-/// Rounds requested buffer depths to what softgl's framebuffer has.
+/// Rounds requested depth bits as Mesa does: 16 or 24 (32-bit requests get 24).
 fn depth_bits(bits: i32) -> u8 {
     match bits {
         i32::MIN..=0 => 0,
         1..=16 => 16,
-        17..=24 => 24,
-        _ => 32,
+        _ => 24,
     }
 }
 
@@ -246,7 +249,7 @@ pub extern "C" fn OSMesaGetCurrentContext() -> *mut c_void {
 #[no_mangle]
 pub extern "C" fn OSMesaPixelStore(pname: i32, value: i32) {
     current::with_current((), |c| match pname {
-        OSMESA_ROW_LENGTH if value < 0 => c.error(GlError::InvalidValue),
+        OSMESA_ROW_LENGTH if value < 0 => {}
         OSMESA_ROW_LENGTH | OSMESA_Y_UP => {
             // A current context always has a binding (only OSMesaMakeCurrent makes one current).
             if let Some(b) = c.osmesa.as_mut() {
@@ -257,7 +260,7 @@ pub extern "C" fn OSMesaPixelStore(pname: i32, value: i32) {
                 }
             }
         }
-        _ => c.error(GlError::InvalidEnum),
+        _ => {}
     })
 }
 
@@ -275,7 +278,7 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: i32, value: *mut i32) {
             OSMESA_ROW_LENGTH => b.map_or(0, |b| b.row_length),
             OSMESA_Y_UP => b.map_or(1, |b| b.y_up as i32),
             OSMESA_MAX_WIDTH | OSMESA_MAX_HEIGHT => MAX_SIZE,
-            _ => return c.error(GlError::InvalidEnum),
+            _ => return,
         };
         if value.is_null() {
             return c.null_pointer();
@@ -307,8 +310,9 @@ unsafe fn out4(w: *mut i32, h: *mut i32, third: *mut i32, buf: *mut *mut c_void,
     }
 }
 
-/// The context's depth buffer as 32-bit unsigned values (the full range is [0, 1]), bottom
-/// row first, as of the last glFlush/glFinish (it is refreshed here too).
+/// The context's depth buffer as Mesa lays it out: 16-bit values (2 bytes each) for a 16-bit
+/// depth buffer, else 24-bit values in the low bits of 4-byte words; bottom row first,
+/// refreshed here and at glFlush/glFinish.
 ///
 /// # Safety
 /// Every non-null pointer is writable.
@@ -339,9 +343,12 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
             ]
         })
     });
+    if v[3] == 0 {
+        return GL_FALSE as u8;
+    }
     // SAFETY: caller's contract.
     unsafe { out4(width, height, bytes_per_value, buffer, v) };
-    (v[3] != 0) as u8
+    GL_TRUE as u8
 }
 
 /// The application's colour buffer, brought up to date first.
@@ -375,9 +382,12 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
             ]
         })
     });
+    if v[3] == 0 {
+        return GL_FALSE as u8;
+    }
     // SAFETY: caller's contract.
     unsafe { out4(width, height, format, buffer, v) };
-    (v[3] != 0) as u8
+    GL_TRUE as u8
 }
 
 /// # Safety

@@ -2,7 +2,7 @@
 //! application's memory (OSMesaMakeCurrent) is copied into it when the context is made current
 //! and copied back, converted to the context's OSMESA_* format and honouring
 //! OSMESA_ROW_LENGTH / OSMESA_Y_UP, after glFlush and glFinish, at OSMesaMakeCurrent and at
-//! OSMesaGetColorBuffer. The depth buffer is kept as 32-bit values (OSMesaGetDepthBuffer).
+//! OSMesaGetColorBuffer. A copy of the depth buffer is kept for OSMesaGetDepthBuffer.
 
 use gl::framebuffer::ColorBuffer;
 use gl::SharedFramebuffer;
@@ -37,8 +37,9 @@ pub struct OsmesaBinding {
     /// OSMESA_Y_UP (row 0 of the buffer is the bottom row), copied from the context.
     pub y_up: bool,
     pub fb: SharedFramebuffer,
-    /// Depth values (full 32-bit range), bottom row first, refreshed by `copy_out`.
-    pub depth: Vec<u32>,
+    /// Depth values as OSMesaGetDepthBuffer returns them (u16 for 16-bit depth, else u32
+    /// holding 24 bits), bottom row first, refreshed by `copy_out`.
+    pub depth: Vec<u8>,
 }
 
 impl OsmesaBinding {
@@ -158,8 +159,15 @@ impl CapiContext {
                 w * 4,
             );
             if depth_bits > 0 {
-                b.depth.resize(w * h, 0);
-                fb.read_depth_u32(0, 0, w as u32, h as u32, &mut b.depth);
+                let mut full = vec![0u32; w * h];
+                fb.read_depth_u32(0, 0, w as u32, h as u32, &mut full);
+                b.depth = if depth_bits == 16 {
+                    full.iter()
+                        .flat_map(|v| ((v >> 16) as u16).to_ne_bytes())
+                        .collect()
+                } else {
+                    full.iter().flat_map(|v| (v >> 8).to_ne_bytes()).collect()
+                };
             }
         }
         // SAFETY: OSMesaMakeCurrent's contract (see app_buffer).

@@ -5,7 +5,7 @@ use std::ffi::c_void;
 use std::ptr::{null, null_mut};
 
 use gl::enums::*;
-use gl::{Command, GlError};
+use gl::Command;
 
 use super::{take_errors, take_log, TestCtx};
 use crate::osmesa_buffer::*;
@@ -106,17 +106,13 @@ fn queries_and_pixel_store() {
     assert!(take_errors().is_empty());
     // Back to the buffer's real layout (3 pixels a row) before anything is copied out.
     OSMesaPixelStore(OSMESA_ROW_LENGTH, 0);
+    // Bad arguments are ignored without a GL error, as Mesa does.
     OSMesaPixelStore(OSMESA_ROW_LENGTH, -1);
     OSMesaPixelStore(0x77, 1);
     assert_eq!(get(0x77), -7);
-    assert_eq!(
-        take_errors(),
-        vec![
-            GlError::InvalidValue,
-            GlError::InvalidEnum,
-            GlError::InvalidEnum
-        ]
-    );
+    assert_eq!(get(OSMESA_ROW_LENGTH), 0);
+    assert!(take_errors().is_empty());
+    assert_eq!(glGetError(), GL_NO_ERROR);
     let (mut w, mut h, mut f, mut b) = (0, 0, 0, null_mut());
     // SAFETY: all out-pointers valid.
     let ok = unsafe { OSMesaGetColorBuffer(c.id, &mut w, &mut h, &mut f, &mut b) };
@@ -138,12 +134,15 @@ fn no_depth_buffer_and_unknown_handles_give_false() {
     let (mut w, mut h, mut bpv, mut db) = (9, 9, 9, std::ptr::dangling_mut::<c_void>());
     // SAFETY: valid out-pointers.
     let ok = unsafe { OSMesaGetDepthBuffer(ctx, &mut w, &mut h, &mut bpv, &mut db) };
-    assert_eq!((ok, w, h, bpv, db.is_null()), (0, 0, 0, 0, true));
+    assert_eq!(
+        (ok, w, h, bpv, db),
+        (0, 9, 9, 9, std::ptr::dangling_mut::<c_void>())
+    );
     let bogus = 0x5555_usize as *mut c_void;
     let (mut f, mut cb) = (9, std::ptr::dangling_mut::<c_void>());
     // SAFETY: valid out-pointers.
     let ok = unsafe { OSMesaGetColorBuffer(bogus, &mut w, &mut h, &mut f, &mut cb) };
-    assert_eq!((ok, f, cb.is_null()), (0, 0, true));
+    assert_eq!((ok, f, cb), (0, 9, std::ptr::dangling_mut::<c_void>()));
     // SAFETY: release.
     unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) };
     OSMesaDestroyContext(ctx);
