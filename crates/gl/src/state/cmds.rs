@@ -389,8 +389,10 @@ impl Context {
     pub(crate) fn cmd_clear_stencil(&mut self, s: i32) {
         self.state.stencil.clear = s;
     }
+    /// Spec 4.2.3: the index is converted to fixed point with unspecified fractional
+    /// precision; like Mesa, softgl keeps no fraction (and, with no index buffer, no mask).
     pub(crate) fn cmd_clear_index(&mut self, i: f32) {
-        self.state.color_buffer.clear_index = i;
+        self.state.color_buffer.clear_index = if i.is_finite() { i.trunc() } else { 0.0 };
     }
     pub(crate) fn cmd_clear_accum(&mut self, c: [f32; 4]) {
         self.state.accum.clear = clamp4(c, -1.0, 1.0);

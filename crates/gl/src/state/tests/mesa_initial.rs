@@ -1,11 +1,12 @@
 //! Every initial value softgl's glGet answers, compared with what Mesa (OSMesa, llvmpipe)
-//! reports for the same drawable (`mesa_initial.txt`, written by `mesa_initial.c`).
+//! reports for the same drawable (section "== initial" of `mesa_state.txt`, written by
+//! `mesa_state.c`).
 //! Implementation-dependent values where softgl chose differently are listed in `DIFFERENT`.
 
 use super::*;
 
 /// pnames whose values are implementation-dependent (tables 6.28-6.31) and differ by choice.
-const DIFFERENT: &[&str] = &[
+pub(super) const DIFFERENT: &[&str] = &[
     "GL_MAX_TEXTURE_SIZE",
     "GL_MAX_3D_TEXTURE_SIZE",
     "GL_MAX_CUBE_MAP_TEXTURE_SIZE",
@@ -15,9 +16,19 @@ const DIFFERENT: &[&str] = &[
     "GL_COMPRESSED_TEXTURE_FORMATS",
 ];
 
+/// The lines of section `name` of `mesa_state.txt`.
+pub(super) fn mesa_section(name: &str) -> Vec<&'static str> {
+    let text = include_str!("mesa_state.txt");
+    let head = format!("== {name}\n");
+    let start = text.find(&head).map_or(text.len(), |i| i + head.len());
+    let rest = &text[start..];
+    let end = rest.find("\n== ").map_or(rest.len(), |i| i + 1);
+    rest[..end].lines().collect()
+}
+
 fn mesa_values() -> Vec<(&'static str, Vec<f64>)> {
-    include_str!("mesa_initial.txt")
-        .lines()
+    mesa_section("initial")
+        .into_iter()
         .map(|l| {
             let mut it = l.split_whitespace();
             let name = it.next().unwrap_or("");
@@ -29,7 +40,7 @@ fn mesa_values() -> Vec<(&'static str, Vec<f64>)> {
         .collect()
 }
 
-fn enum_value(name: &str) -> Option<u32> {
+pub(super) fn enum_value(name: &str) -> Option<u32> {
     let src = include_str!("../../enums.rs");
     let key = format!("pub const {name}: u32 = ");
     let start = src.find(&key)? + key.len();
@@ -43,13 +54,7 @@ fn enum_value(name: &str) -> Option<u32> {
 
 #[test]
 fn initial_values_match_mesa() {
-    let mut c = Context::new();
-    let cfg = FramebufferConfig {
-        width: 64,
-        height: 32,
-        ..FramebufferConfig::default()
-    };
-    c.make_current(Some(Framebuffer::shared(cfg)));
+    let mut c = single_buffered_ctx();
     let mut bad = Vec::new();
     let values = mesa_values();
     assert!(values.len() > 250);

@@ -4,6 +4,7 @@ mod attrib_stacks;
 mod errors;
 mod initial_values;
 mod mesa_initial;
+mod mesa_script;
 mod queries;
 mod random_commands;
 
@@ -20,6 +21,18 @@ pub(super) fn ctx() -> Context {
         width: 64,
         height: 32,
         double_buffered: true,
+        ..FramebufferConfig::default()
+    };
+    c.make_current(Some(Framebuffer::shared(cfg)));
+    c
+}
+
+/// A context bound to a 64x32 single-buffered framebuffer (what the Mesa dumps use).
+pub(super) fn single_buffered_ctx() -> Context {
+    let mut c = Context::new();
+    let cfg = FramebufferConfig {
+        width: 64,
+        height: 32,
         ..FramebufferConfig::default()
     };
     c.make_current(Some(Framebuffer::shared(cfg)));
@@ -86,4 +99,9 @@ pub(super) fn expect_error(c: &mut Context, cmd: Command, err: u32) {
 /// Asserts that no error is pending.
 pub(super) fn no_error(c: &mut Context) {
     assert_eq!(error(c), GL_NO_ERROR);
+}
+
+/// Equal within float precision (Mesa's dumps print 9 significant digits).
+pub(super) fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 2e-6 * b.abs().max(1.0)
 }

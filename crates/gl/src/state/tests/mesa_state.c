@@ -1,26 +1,42 @@
-/* Dumps the initial value of every glGet pname softgl's state module answers, as Mesa's
- * OSMesa (llvmpipe) reports them, into mesa_initial.txt (see mesa_initial.rs):
- *   cc mesa_initial.c -o /tmp/mesa_initial -lOSMesa -lGL && /tmp/mesa_initial > mesa_initial.txt
+/* Prints, as Mesa's OSMesa (llvmpipe) reports them, every glGet value softgl's state module
+ * answers in the initial state (section "== initial", see mesa_initial.rs); then runs a script
+ * of state commands (the same as `mesa_script.rs`), printing the error after each step, and
+ * prints every glGet value and the enumerated queries again:
+ *   cc mesa_state.c -o /tmp/mesa_state -lOSMesa -lGL && /tmp/mesa_state > mesa_state.txt
  * Drawable: 64x32 RGBA, 24 depth, 8 stencil, 16 accum bits, single-buffered. */
+#define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <limits.h>
 #include <stdio.h>
 
-static void dump(const char *name, GLenum pname) {
-    GLdouble v[32];
-    for (int i = 0; i < 32; i++) v[i] = -123456.0;
-    glGetDoublev(pname, v);
-    if (glGetError() != GL_NO_ERROR) { printf("%s error\n", name); return; }
+static int step = 0;
+static void check(void) { printf("step %d error 0x%x\n", step++, glGetError()); }
+
+static void vals(const char *name, const double *v, int n) {
     printf("%s", name);
-    for (int i = 0; i < 32 && v[i] != -123456.0; i++) printf(" %.9g", v[i]);
+    for (int i = 0; i < n; i++) printf(" %.9g", v[i]);
     printf("\n");
 }
 
-int main(void) {
-    static unsigned char buf[64 * 32 * 4];
-    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, NULL);
-    if (!c || !OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 64, 32)) return 1;
+static void dump(const char *name, GLenum pname) {
+    GLdouble v[32];
+    int n = 0;
+    for (int i = 0; i < 32; i++) v[i] = -123456.0;
+    glGetDoublev(pname, v);
+    if (glGetError() != GL_NO_ERROR) { printf("%s error\n", name); return; }
+    while (n < 32 && v[n] != -123456.0) n++;
+    vals(name, v, n);
+}
+
+static void fv(const char *name, const GLfloat *f, int n) {
+    double d[16];
+    for (int i = 0; i < n; i++) d[i] = f[i];
+    vals(name, d, n);
+}
+
+static void dump_all(void) {
     dump("GL_CURRENT_COLOR", GL_CURRENT_COLOR);
     dump("GL_CURRENT_SECONDARY_COLOR", GL_CURRENT_SECONDARY_COLOR);
     dump("GL_CURRENT_INDEX", GL_CURRENT_INDEX);
@@ -325,5 +341,181 @@ int main(void) {
     dump("GL_PIXEL_MAP_G_TO_G_SIZE", GL_PIXEL_MAP_G_TO_G_SIZE);
     dump("GL_PIXEL_MAP_B_TO_B_SIZE", GL_PIXEL_MAP_B_TO_B_SIZE);
     dump("GL_PIXEL_MAP_A_TO_A_SIZE", GL_PIXEL_MAP_A_TO_A_SIZE);
+}
+
+int main(void) {
+    static unsigned char buf[64 * 32 * 4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, NULL);
+    if (!c || !OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 64, 32)) return 1;
+    printf("== initial\n");
+    dump_all();
+    printf("== script\n");
+    const GLfloat pos[4] = {1, 2, 3, 1}, dir[4] = {0, 0, -1, 0}, plane4[4] = {1, 2, 3, 4};
+    const GLdouble eq[4] = {1, 2, 3, 4};
+    const GLint icol[4] = {INT_MAX, INT_MAX / 2, 0, -INT_MAX};
+    const GLint iamb[4] = {INT_MAX / 4, 0, INT_MAX, INT_MAX};
+    const GLfloat att[3] = {1, 2, 3};
+    const GLfloat map3[6] = {1, 2, 3, 4, 5, 6};
+    const GLfloat pmap[3] = {0, 0.5f, 1};
+
+    glTranslatef(1, 2, 3); glRotatef(30, 0, 1, 0); check();
+    glLightfv(GL_LIGHT1, GL_POSITION, pos); check();
+    glLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, dir); check();
+    glLightiv(GL_LIGHT1, GL_DIFFUSE, icol); check();
+    glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 45); check();
+    glLightf(GL_LIGHT1, GL_SPOT_EXPONENT, 129); check();
+    glClipPlane(GL_CLIP_PLANE2, eq); check();
+    glTexGenfv(GL_S, GL_EYE_PLANE, plane4); check();
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP); check();
+    glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP); check();
+    glMaterialiv(GL_FRONT, GL_AMBIENT, iamb); check();
+    glMaterialf(GL_BACK, GL_SHININESS, 200); check();
+    glMaterialf(GL_BACK, GL_SHININESS, 20); check();
+    glFogi(GL_FOG_MODE, GL_LINEAR); check();
+    glFogiv(GL_FOG_COLOR, icol); check();
+    glFogf(GL_FOG_DENSITY, -1); check();
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR); check();
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 5); check();
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE); check();
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGBA); check();
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_DOT3_RGB); check();
+    glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 3); check();
+    glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, 4); check();
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_ALPHA, GL_PRIMARY_COLOR); check();
+    glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_ONE_MINUS_SRC_COLOR); check();
+    glTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, iamb); check();
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 2.5f); check();
+    glLineStipple(0, 0xAAAA); check();
+    glLineWidth(0); check();
+    glPointSize(-1); check();
+    glDepthRange(-1, 0.5); check();
+    glClearDepth(3); check();
+    glAlphaFunc(GL_GREATER, -1); check();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 3); check();
+    glPixelStoref(GL_PACK_ROW_LENGTH, 2.6f); check();
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, pmap); check();
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 3, pmap); check();
+    glPixelTransferf(GL_INDEX_SHIFT, 2.4f); check();
+    glPixelZoom(2, -3); check();
+    glBlendFunc(GL_SRC_ALPHA_SATURATE, GL_ONE); check();
+    glBlendFunc(GL_ONE, GL_SRC_ALPHA_SATURATE); check();
+    glBlendEquation(GL_MIN); check();
+    glBlendColor(2, 0.5f, -1, 0.25f); check();
+    glStencilFunc(GL_LEQUAL, -5, 0x0F); check();
+    glStencilOp(GL_INCR_WRAP, GL_DECR, GL_INVERT); check();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT); check();
+    glPolygonMode(GL_BACK, GL_LINE); check();
+    glCullFace(GL_FRONT_AND_BACK); check();
+    glFrontFace(GL_CW); check();
+    glPolygonOffset(1.5f, -2); check();
+    glViewport(1, 2, 100000, -1); check();
+    glViewport(1, 2, 100000, 7); check();
+    glScissor(-1, -2, 3, 4); check();
+    glColor4f(0.1f, 0.2f, 0.3f, 0.4f); check();
+    glColorMaterial(GL_BACK, GL_SPECULAR); check();
+    glEnable(GL_COLOR_MATERIAL); check();
+    glPointParameterf(GL_POINT_SIZE_MIN, -1); check();
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, att); check();
+    glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, 3); check();
+    glFrustum(-1, 1, -1, 1, 0, 1); check();
+    glOrtho(0, 1, 0, 1, 2, 2); check();
+    glMatrixMode(GL_PROJECTION); glFrustum(-1, 1, -2, 2, 1, 10); check();
+    glPopMatrix(); check();
+    glMatrixMode(GL_TEXTURE); glScalef(2, 3, 4); check();
+    glMatrixMode(GL_MODELVIEW); check();
+    glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 2, map3); check();
+    glMap1f(GL_MAP1_VERTEX_3, 0, 1, 2, 2, map3); check();
+    glMapGrid1f(0, 0, 1); check();
+    glMapGrid2f(3, 0, 1, 4, -1, 1); check();
+    glSampleCoverage(2, GL_TRUE); check();
+    glHint(GL_FOG_HINT, GL_NICEST); check();
+    glHint(GL_GENERATE_MIPMAP_HINT, GL_FASTEST); check();
+    glClientActiveTexture(GL_TEXTURE1); check();
+    glTexCoordPointer(2, GL_SHORT, 4, 0); check();
+    glTexCoordPointer(2, GL_UNSIGNED_BYTE, 4, 0); check();
+    glInterleavedArrays(GL_T2F_N3F_V3F, 0, 0); check();
+    glClientActiveTexture(GL_TEXTURE0); check();
+    glColorPointer(2, GL_FLOAT, 0, 0); check();
+    glEnableClientState(GL_FOG_COORD_ARRAY); check();
+    glFogCoordPointer(GL_DOUBLE, 16, 0); check();
+    glDrawBuffer(GL_FRONT_AND_BACK); check();
+    glReadBuffer(GL_FRONT_LEFT); check();
+    glLogicOp(GL_NAND); check();
+    glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE); check();
+    glClearColor(0.25f, 2, -1, 0.5f); check();
+    glClearAccum(-2, 0.5f, 2, 0); check();
+    glClearStencil(7); check();
+    glClearIndex(3.6f); check();
+    glEnable(GL_LIGHT1); glEnable(GL_NORMALIZE); glEnable(GL_CLIP_PLANE5); check();
+    glEnable(GL_TEXTURE_GEN_Q); glEnable(GL_MAP2_TEXTURE_COORD_2); check();
+    glPushAttrib(GL_ENABLE_BIT | GL_FOG_BIT); check();
+    glDisable(GL_LIGHT1); glFogf(GL_FOG_START, 5); glShadeModel(GL_FLAT); check();
+    glPushAttrib(GL_POLYGON_BIT); glPolygonMode(GL_FRONT, GL_FILL); check();
+    glPopAttrib(); check();
+    glPopAttrib(); check();
+    glPopAttrib(); check();
+    glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT); glPixelStorei(GL_PACK_ALIGNMENT, 1); check();
+    glPopClientAttrib(); check();
+
+    dump_all();
+
+    static const GLenum lp[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION,
+        GL_SPOT_EXPONENT, GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION,
+        GL_QUADRATIC_ATTENUATION};
+    static const int ln[] = {4, 4, 4, 4, 3, 1, 1, 1, 1, 1};
+    for (int l = 0; l < 2; l++)
+        for (int i = 0; i < 10; i++) {
+            GLfloat f[4];
+            char name[32];
+            glGetLightfv(GL_LIGHT0 + l, lp[i], f);
+            snprintf(name, sizeof name, "light%d.%d", l, i);
+            fv(name, f, ln[i]);
+        }
+    static const GLenum mp[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS};
+    static const int mn[] = {4, 4, 4, 4, 1};
+    for (int face = 0; face < 2; face++)
+        for (int i = 0; i < 5; i++) {
+            GLfloat f[4];
+            char name[32];
+            glGetMaterialfv(face ? GL_BACK : GL_FRONT, mp[i], f);
+            snprintf(name, sizeof name, "material%d.%d", face, i);
+            fv(name, f, mn[i]);
+        }
+    GLdouble cp[4];
+    glGetClipPlane(GL_CLIP_PLANE2, cp);
+    vals("clip2", cp, 4);
+    for (int k = 0; k < 4; k++) {
+        GLfloat f[4];
+        char name[32];
+        glGetTexGenfv(GL_S + k, GL_EYE_PLANE, f);
+        snprintf(name, sizeof name, "eyeplane%d", k);
+        fv(name, f, 4);
+        glGetTexGenfv(GL_S + k, GL_TEXTURE_GEN_MODE, f);
+        snprintf(name, sizeof name, "genmode%d", k);
+        fv(name, f, 1);
+    }
+    static const GLenum ep[] = {GL_TEXTURE_ENV_MODE, GL_COMBINE_RGB, GL_COMBINE_ALPHA, GL_RGB_SCALE,
+        GL_ALPHA_SCALE, GL_SOURCE0_RGB, GL_SOURCE1_RGB, GL_SOURCE2_RGB, GL_SOURCE0_ALPHA,
+        GL_SOURCE1_ALPHA, GL_SOURCE2_ALPHA, GL_OPERAND0_RGB, GL_OPERAND1_RGB, GL_OPERAND2_RGB,
+        GL_OPERAND0_ALPHA, GL_OPERAND1_ALPHA, GL_OPERAND2_ALPHA, GL_TEXTURE_ENV_COLOR};
+    for (int i = 0; i < 18; i++) {
+        GLfloat f[4];
+        char name[32];
+        glGetTexEnvfv(GL_TEXTURE_ENV, ep[i], f);
+        snprintf(name, sizeof name, "env%d", i);
+        fv(name, f, i == 17 ? 4 : 1);
+    }
+    GLfloat bias;
+    glGetTexEnvfv(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, &bias);
+    fv("lodbias", &bias, 1);
+    GLdouble coeff[6];
+    glGetMapdv(GL_MAP1_VERTEX_3, GL_COEFF, coeff);
+    vals("map1coeff", coeff, 6);
+    GLint li[4];
+    glGetLightiv(GL_LIGHT1, GL_DIFFUSE, li);
+    printf("light1.diffuse.iv %d %d %d %d\n", li[0], li[1], li[2], li[3]);
+    glGetLightiv(GL_LIGHT1, GL_POSITION, li);
+    printf("light1.position.iv %d %d %d %d\n", li[0], li[1], li[2], li[3]);
+    printf("final error 0x%x\n", glGetError());
     return 0;
 }
