@@ -88,7 +88,10 @@ pub fn judge(spec: &SceneSpec, outcome: &Result<Comparison, String>) -> Result<S
             spec.name, c.differing
         )),
         (Expect::Pass, Err(e)) => Err(format!("FAILED {}: {e}", spec.name)),
-        (Expect::Fail(why), Err(_)) => Ok(format!("xfail  {} ({why})", spec.name)),
+        (Expect::Fail(why), Err(e)) => {
+            let first_line = e.lines().next().unwrap_or("");
+            Ok(format!("xfail  {} ({why}): {first_line}", spec.name))
+        }
         (Expect::Fail(_), Ok(_)) => Err(format!(
             "PASSES {}: it is listed as an expected failure but now matches its reference; \
              move it to Expect::Pass in crates/imagetest/src/scenes.rs",
