@@ -3,7 +3,8 @@
  * usage: glbench WORKLOAD [SECONDS]
  * Renders frames of WORKLOAD (each: glClear, the draw calls, glFinish) for at least SECONDS
  * (default 1) and 3 frames, after 2 warm-up frames, and prints one line:
- *   WORKLOAD fps=<frames per second> prims=<primitives per frame> size=<W>x<H> renderer=<...>
+ *   WORKLOAD fps=<frames per second> prims=<primitives per frame> size=<W>x<H>
+ *            covered=<pixels of the last frame that are not black> renderer=<GL_RENDERER>
  * Workloads:
  *   immediate      20000 smooth triangles per frame, glColor3f + glVertex2f (512x512)
  *   drawarrays     the same triangles with glDrawArrays from client arrays
@@ -241,9 +242,13 @@ int main(int argc, char **argv) {
         fprintf(stderr, "glbench: GL error 0x%04x\n", err);
         return 3;
     }
+    /* How many pixels the last frame covered: lets run.sh see a run that drew nothing. */
+    long covered = 0;
+    for (long i = 0; i < (long)W * H; i++)
+        covered += (buf[4 * i] | buf[4 * i + 1] | buf[4 * i + 2]) != 0;
     const char *renderer = (const char *)glGetString(GL_RENDERER);
-    printf("%s fps=%.2f prims=%d size=%dx%d renderer=%s\n", name, frames / t, prims, W, H,
-           renderer ? renderer : "?");
+    printf("%s fps=%.2f prims=%d size=%dx%d covered=%ld renderer=%s\n", name, frames / t, prims,
+           W, H, covered, renderer ? renderer : "?");
     OSMesaDestroyContext(ctx);
     free(buf);
     return 0;

@@ -3,7 +3,9 @@
 # (linked against libOSMesa.so.8 / libGL.so.1) and each workload runs REPS times on each
 # implementation, alternating, with LD_LIBRARY_PATH=<repo>/build/lib for softgl and the system
 # libraries for llvmpipe (GALLIUM_DRIVER=llvmpipe, default thread count on both). The table
-# shows median frames per second and the ratio softgl / llvmpipe (> 1: softgl is faster).
+# shows median frames per second and the ratio softgl / llvmpipe (> 1: softgl is faster); when
+# softgl's last frame did not cover the same pixels as llvmpipe's (within 1%), the ratio column
+# says "wrong" instead, since a frame that draws something else is not comparable.
 # With hyperfine installed and BENCH_HYPERFINE=1, hyperfine also times whole runs.
 #
 # usage: bench/run.sh [WORKLOAD...]   env: REPS (default 5), SECONDS_PER_RUN (default 1)
@@ -37,22 +39,27 @@ fps() {
         line=$(env -u LD_LIBRARY_PATH "$out/glbench" "$1" "$secs" 2>/dev/null) || { echo fail; return; }
         case "$line" in *renderer=*llvmpipe*) ;; *) echo fail; return ;; esac
     fi
-    sed -n 's/.* fps=\([0-9.]*\).*/\1/p' <<<"$line"
+    sed -n 's/.* fps=\([0-9.]*\).* covered=\([0-9]*\).*/\1 \2/p' <<<"$line"
 }
 
 median() { tr ' ' '\n' | { grep -v '^$' || true; } | sort -g | awk '{a[NR]=$1} END {if (NR==0) print "fail"; else if (NR%2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
 
 printf '%-16s %14s %14s %8s\n' workload "softgl fps" "llvmpipe fps" ratio
 for w in "${workloads[@]}"; do
-    s=() m=()
+    s=() m=() sc=0 mc=0
     for ((i = 0; i < reps; i++)); do
-        r=$(fps "$w" softgl); [ "$r" = fail ] || s+=("$r")
-        r=$(fps "$w" mesa); [ "$r" = fail ] || m+=("$r")
+        r=$(fps "$w" softgl)
+        [ "$r" = fail ] || { s+=("${r% *}"); sc=${r#* }; }
+        r=$(fps "$w" mesa)
+        [ "$r" = fail ] || { m+=("${r% *}"); mc=${r#* }; }
     done
     sm=$(echo "${s[*]:-}" | median)
     mm=$(echo "${m[*]:-}" | median)
     if [ "$sm" = fail ] || [ "$mm" = fail ]; then
         ratio=-
+    elif awk -v a="$sc" -v b="$mc" 'BEGIN {d = a - b; exit !(d * d > (0.01 * b) * (0.01 * b))}'; then
+        # The frames did not cover the same pixels (within 1%): the speed is not comparable.
+        ratio="wrong ($sc vs $mc px)"
     else
         ratio=$(awk -v a="$sm" -v b="$mm" 'BEGIN {printf "%.2f", a / b}')
     fi
