@@ -37,15 +37,32 @@ capi = read_tree("crates/capi/src", (".rs",))
 server = read_tree("crates/gl/src", (".rs",))
 scenes = read_tree("tests/scenes", (".c",))
 
-def body_of(name):
-    pat = re.compile(r'extern "C" fn ' + re.escape(name) + r'\s*\(')
+def fn_body(name):
+    pat = re.compile(r'fn ' + re.escape(name) + r'\s*[(<]')
     for p, s in capi.items():
         m = pat.search(s)
         if m:
-            # body: up to the next '\n}\n' at column 0
             end = s.find("\n}\n", m.end())
             return p, s[m.end(): end if end > 0 else len(s)]
     return None, None
+
+def body_of(name):
+    """The entry point's source, followed one level into the helpers it calls (or the
+    macro invocation that defines it)."""
+    path, body = fn_body(name)
+    if path is None:
+        for p, s in capi.items():
+            m = re.search(r'^\w+!\(\s*(\w+\s+)?' + re.escape(name) + r'\b', s, re.M)
+            if m:
+                end = s.find(");", m.end())
+                return p, s[m.start(): end]
+        return None, None
+    if "Command::" not in body:
+        for callee in set(re.findall(r'\b([a-z_][a-z0-9_]*)\s*\(', body)):
+            _, b = fn_body(callee)
+            if b:
+                body += b
+    return path, body
 
 def snake(n):
     return re.sub(r'(?<!^)(?=[A-Z])', '_', n).lower().replace("1_d", "1d").replace("2_d", "2d").replace("3_d", "3d")
