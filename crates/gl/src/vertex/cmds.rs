@@ -48,6 +48,7 @@ impl Context {
     #[inline]
     pub(crate) fn cmd_color(&mut self, c: [f32; 4]) {
         self.state.current.color = c;
+        self.state.track_color_material();
     }
     pub(crate) fn cmd_secondary_color(&mut self, c: [f32; 3]) {
         self.state.current.secondary_color = [c[0], c[1], c[2], 1.0];

@@ -100,5 +100,6 @@ impl Context {
         c.tex_coords = a.tex;
         c.fog_coord = a.fog;
         c.edge_flag = a.edge;
+        self.state.track_color_material();
     }
 }
