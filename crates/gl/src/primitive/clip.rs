@@ -36,6 +36,10 @@ pub(crate) fn interpolate(a: &ClipVertex, b: &ClipVertex, t: f32) -> ClipVertex 
             point_size: a.rv.point_size + (b.rv.point_size - a.rv.point_size) * t,
         },
         edge: a.edge,
+        back: [
+            lerp4(&a.back[0], &b.back[0], t),
+            lerp4(&a.back[1], &b.back[1], t),
+        ],
     }
 }
 

@@ -10,6 +10,7 @@
 mod assemble;
 mod clip;
 pub(crate) mod feedback;
+pub(crate) mod lighting;
 mod polygon;
 pub(crate) mod select;
 pub(crate) mod setup;
@@ -36,6 +37,8 @@ pub(crate) struct ClipVertex {
     pub rv: RasterVertex,
     /// Edge flag: the edge starting at this vertex is a boundary edge (spec 2.6.2).
     pub edge: bool,
+    /// Back-face primary and secondary colours (two-sided lighting).
+    pub back: [[f32; 4]; 2],
 }
 
 /// Scratch buffers of the primitive pipeline, kept between batches so that steady-state
@@ -46,10 +49,13 @@ pub(crate) struct Pipe {
     pub(crate) clip: Vec<[f32; 4]>,
     pub(crate) codes: Vec<u32>,
     pub(crate) rv: Vec<RasterVertex>,
+    /// Back-face colours per vertex, with two-sided lighting only.
+    pub(crate) back: Vec<[[f32; 4]; 2]>,
     poly_a: Vec<ClipVertex>,
     poly_b: Vec<ClipVertex>,
     win: Vec<RasterVertex>,
     win_edges: Vec<bool>,
+    win_back: Vec<[[f32; 4]; 2]>,
     idx: Vec<usize>,
     /// Line-stipple counter carried along a strip across batch flushes (spec 3.4.2).
     pub(crate) stipple: u32,

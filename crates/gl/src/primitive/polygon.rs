@@ -108,7 +108,18 @@ impl Pipe {
             eye: self.eye.get(i).copied().unwrap_or_default(),
             rv: self.rv[i],
             edge,
+            back: self.back.get(i).copied().unwrap_or_default(),
         }
+    }
+
+    /// Vertex `i` with its back-face colours.
+    fn back_rv(&self, i: usize) -> RasterVertex {
+        let mut v = self.rv[i];
+        if let Some([p, q]) = self.back.get(i) {
+            v.color = *p;
+            v.secondary = *q;
+        }
+        v
     }
 
     /// The triangle a-b-c of batch vertices (provoking vertex `prov`); edge flags from the
@@ -127,15 +138,27 @@ impl Pipe {
             let (va, vb, vc) = (&self.rv[a], &self.rv[b], &self.rv[c]);
             let area2 = (vb.win[0] - va.win[0]) * (vc.win[1] - va.win[1])
                 - (vc.win[0] - va.win[0]) * (vb.win[1] - va.win[1]);
-            if culled(s, is_front(s, area2)) {
+            let front = is_front(s, area2);
+            if culled(s, front) {
                 return;
             }
-            if s.flat {
-                let p = &self.rv[prov];
-                let (mut fa, mut fb, mut fc) = (*va, *vb, *vc);
-                flat_from(&mut fa, p);
-                flat_from(&mut fb, p);
-                flat_from(&mut fc, p);
+            let use_back = !front && s.two_sided();
+            if s.flat || use_back {
+                let (mut fa, mut fb, mut fc) = if use_back {
+                    (self.back_rv(a), self.back_rv(b), self.back_rv(c))
+                } else {
+                    (*va, *vb, *vc)
+                };
+                if s.flat {
+                    let p = if use_back {
+                        self.back_rv(prov)
+                    } else {
+                        self.rv[prov]
+                    };
+                    flat_from(&mut fa, &p);
+                    flat_from(&mut fb, &p);
+                    flat_from(&mut fc, &p);
+                }
                 t.triangle(&fa, &fb, &fc);
             } else {
                 t.triangle(va, vb, vc);
@@ -171,8 +194,10 @@ impl Pipe {
         }
         if s.flat {
             let p = self.rv[prov];
+            let pb = self.back.get(prov).copied().unwrap_or_default();
             for v in poly.iter_mut() {
                 flat_from(&mut v.rv, &p);
+                v.back = pb;
             }
         }
         if or != 0 {
@@ -183,9 +208,11 @@ impl Pipe {
         }
         self.win.clear();
         self.win_edges.clear();
+        self.win_back.clear();
         for v in &poly {
             self.win.push(v.rv);
             self.win_edges.push(v.edge);
+            self.win_back.push(v.back);
         }
         self.poly_a = poly;
         if self.win.len() >= 3 {
@@ -198,6 +225,12 @@ impl Pipe {
         let front = is_front(s, signed_area2(&self.win));
         if culled(s, front) {
             return;
+        }
+        if !front && s.two_sided() {
+            for (v, [p, q]) in self.win.iter_mut().zip(&self.win_back) {
+                v.color = *p;
+                v.secondary = *q;
+            }
         }
         if t.is_select() {
             // Selection sees the polygon itself, whatever the polygon mode (spec 5.2).

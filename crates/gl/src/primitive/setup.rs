@@ -81,6 +81,8 @@ pub(crate) struct Setup {
     pub fog_coord_source: bool,
     /// GL_FOG is enabled (the eye distance is only computed then).
     pub fog: bool,
+    /// GL_LIGHTING enabled: the lighting snapshot.
+    pub lighting: Option<Box<super::lighting::Lighting>>,
     /// Resolution of the depth buffer for polygon offset units (spec 3.5.5: r).
     pub depth_r: f32,
 }
@@ -108,6 +110,7 @@ impl Default for Setup {
             fog_coord_source: false,
             fog: false,
             depth_r: 1.0 / 16_777_216.0,
+            lighting: None,
         }
     }
 }
@@ -121,12 +124,18 @@ pub(crate) fn mat_mul4(a: &[f32; 16], b: &[f32; 16]) -> [f32; 16] {
 }
 
 impl Setup {
+    /// Two-sided lighting: back faces take the back colours.
+    pub fn two_sided(&self) -> bool {
+        self.lighting.as_ref().is_some_and(|l| l.two_side)
+    }
+
     /// Eye coordinates are needed: user clip planes, fog from the eye distance, or point
     /// attenuation.
     pub fn need_eye(&self) -> bool {
         !self.planes.is_empty()
             || (self.fog && !self.fog_coord_source)
             || self.point.atten.is_some()
+            || self.lighting.is_some()
     }
 
     /// True when both faces are filled without offset: triangles take the fast path.

@@ -489,3 +489,135 @@ fn rect_is_a_polygon() {
     assert_eq!(t[1][2].win[..2], [25.0, 75.0]);
     assert_eq!(t[0][0].color, [0.0, 1.0, 0.0, 1.0]);
 }
+
+fn lit_point(c: &mut Context, n: [f32; 3], pos: [f32; 4]) -> ([f32; 4], [f32; 4]) {
+    c.execute(C::Normal { n });
+    c.execute(C::Begin { mode: GL_POINTS });
+    c.execute(C::Vertex { v: pos });
+    c.execute(C::End);
+    let v = *probe(c).points.last().unwrap();
+    (v.color, v.secondary)
+}
+
+fn assert_rgb(c: [f32; 4], want: [f32; 3]) {
+    for k in 0..3 {
+        assert_close(c[k], want[k]);
+    }
+}
+
+#[test]
+fn lighting_diffuse_ambient_specular_and_attenuation() {
+    let mut c = ctx();
+    c.state.lighting.enabled = true;
+    c.state.lighting.lights[0].enabled = true;
+    let origin = [0.0, 0.0, 0.0, 1.0];
+    // Model ambient 0.2 * material ambient 0.2 + diffuse 0.8 * (n . l).
+    let (col, sec) = lit_point(&mut c, [0.0, 0.0, 1.0], origin);
+    assert_rgb(col, [0.84, 0.84, 0.84]);
+    assert_eq!(col[3], 1.0);
+    assert_eq!(sec, [0.0, 0.0, 0.0, 1.0]);
+    let s = 3.0f32.sqrt() / 2.0;
+    let (col, _) = lit_point(&mut c, [s, 0.0, 0.5], origin);
+    assert_rgb(col, [0.44, 0.44, 0.44]);
+    // Facing away: ambient only.
+    let (col, _) = lit_point(&mut c, [0.0, 0.0, -1.0], origin);
+    assert_rgb(col, [0.04, 0.04, 0.04]);
+    // Separate specular with shininess 0: the specular term is 1 where n . l > 0.
+    c.state.lighting.color_control = GL_SEPARATE_SPECULAR_COLOR;
+    c.state.lighting.materials[0].specular = [1.0, 0.5, 0.25, 1.0];
+    c.vertex.setup_dirty = true;
+    let (col, sec) = lit_point(&mut c, [0.0, 0.0, 1.0], origin);
+    assert_rgb(col, [0.84, 0.84, 0.84]);
+    assert_rgb(sec, [1.0, 0.5, 0.25]);
+    // Single colour: specular added to the primary colour, clamped.
+    c.state.lighting.color_control = GL_SINGLE_COLOR;
+    c.vertex.setup_dirty = true;
+    let (col, sec) = lit_point(&mut c, [0.0, 0.0, 1.0], origin);
+    assert_rgb(col, [1.0, 1.0, 1.0]);
+    assert_rgb(sec, [0.0, 0.0, 0.0]);
+    c.state.lighting.materials[0].specular = [0.0, 0.0, 0.0, 1.0];
+    // A positional light at distance 2 with linear attenuation 1: diffuse halved.
+    let l = &mut c.state.lighting.lights[0];
+    l.position = [0.0, 0.0, 2.0, 1.0];
+    l.constant_attenuation = 0.0;
+    l.linear_attenuation = 1.0;
+    c.vertex.setup_dirty = true;
+    let (col, _) = lit_point(&mut c, [0.0, 0.0, 1.0], origin);
+    assert_rgb(col, [0.44, 0.44, 0.44]);
+    // A spot light pointing away: only the global ambient term.
+    let l = &mut c.state.lighting.lights[0];
+    l.spot_cutoff = 30.0;
+    l.spot_direction = [0.0, 0.0, 1.0];
+    c.vertex.setup_dirty = true;
+    let (col, _) = lit_point(&mut c, [0.0, 0.0, 1.0], origin);
+    assert_rgb(col, [0.04, 0.04, 0.04]);
+}
+
+#[test]
+fn color_material_and_two_sided_lighting() {
+    let mut c = ctx();
+    c.state.lighting.enabled = true;
+    c.state.lighting.lights[0].enabled = true;
+    c.state.lighting.color_material = true;
+    c.execute(C::Color {
+        c: [0.5, 0.0, 0.25, 0.5],
+    });
+    // Ambient and diffuse follow the colour: 0.2 * 0.5 + 0.5 = 0.6 for red; alpha 0.5.
+    let (col, _) = lit_point(&mut c, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 1.0]);
+    assert_rgb(col, [0.6, 0.0, 0.3]);
+    assert_close(col[3], 0.5);
+    assert_eq!(c.state.lighting.materials[0].diffuse, [0.5, 0.0, 0.25, 0.5]);
+
+    let mut c = ctx();
+    c.state.lighting.enabled = true;
+    c.state.lighting.lights[0].enabled = true;
+    c.state.lighting.two_side = true;
+    c.state.lighting.materials[1].emission = [0.0, 0.0, 0.5, 1.0];
+    c.execute(C::Normal { n: [0.0, 0.0, 1.0] });
+    // A clockwise (back-facing) triangle: the back colour uses the reversed normal and the
+    // back material; a front-facing one the front colour.
+    for (tri, want) in [
+        ([[-0.5, -0.5], [0.0, 0.5], [0.5, -0.5]], [0.04, 0.04, 0.54]),
+        ([[-0.5, -0.5], [0.5, -0.5], [0.0, 0.5]], [0.84, 0.84, 0.84]),
+    ] {
+        for flat in [false, true] {
+            c.state.lighting.shade_model = if flat { GL_FLAT } else { GL_SMOOTH };
+            c.vertex.setup_dirty = true;
+            c.vertex.probe = Some(Probe::default());
+            draw(&mut c, GL_TRIANGLES, &tri, None);
+            let t = &probe(&c).triangles;
+            assert_eq!(t.len(), 1);
+            for v in &t[0] {
+                assert_rgb(v.color, want);
+            }
+        }
+    }
+    // Clipped back faces too.
+    c.vertex.probe = Some(Probe::default());
+    draw(
+        &mut c,
+        GL_TRIANGLES,
+        &[[-0.5, -0.5], [0.0, 0.5], [2.0, -0.5]],
+        None,
+    );
+    let t = &probe(&c).triangles;
+    assert!(!t.is_empty());
+    for v in t.iter().flatten() {
+        assert_rgb(v.color, [0.04, 0.04, 0.54]);
+    }
+}
+
+#[test]
+fn normals_are_transformed_by_the_inverse_transpose() {
+    let mut c = ctx();
+    c.state.lighting.enabled = true;
+    c.state.lighting.lights[0].enabled = true;
+    // Scale x by 2: the normal (1, 0, 1)/sqrt2 becomes (0.5, 0, 1) unnormalized...
+    c.state.matrices.modelview.top_mut().0[0] = 2.0;
+    c.state.transform.normalize = true;
+    c.vertex.setup_dirty = true;
+    let (col, _) = lit_point(&mut c, [1.0, 0.0, 1.0], [0.0, 0.0, 0.0, 1.0]);
+    // ... normalized: n . l = 1 / sqrt(1.25).
+    let d = 0.8 / 1.25f32.sqrt() + 0.04;
+    assert_rgb(col, [d, d, d]);
+}

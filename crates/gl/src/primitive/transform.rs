@@ -80,8 +80,8 @@ pub(crate) fn to_window(s: &Setup, c: &[f32; 4]) -> [f32; 4] {
     ]
 }
 
-/// The colours a vertex carries into rasterization: (primary, secondary). Without lighting
-/// these are the current colours (spec 2.14: lighting disabled); lighting plugs in here.
+/// The colours a vertex carries into rasterization without lighting: (primary, secondary),
+/// the current colours (spec 2.14); with lighting `Pipe::transform` uses `Lighting::shade`.
 #[inline(always)]
 pub(crate) fn vertex_colors(b: &Batch, i: usize) -> ([f32; 4], [f32; 4]) {
     (clamp01(b.color[i]), clamp01(b.secondary[i]))
@@ -99,6 +99,8 @@ impl Pipe {
         self.codes.clear();
         self.rv.clear();
         self.eye.clear();
+        self.back.clear();
+        let lit = s.lighting.as_deref();
         self.clip.reserve(n);
         self.codes.reserve(n);
         self.rv.reserve(n);
@@ -120,7 +122,17 @@ impl Pipe {
             } else {
                 clip_code(s, &clip, &eye)
             };
-            let (color, secondary) = vertex_colors(b, i);
+            let (color, secondary) = match lit {
+                None => vertex_colors(b, i),
+                Some(l) => {
+                    let n = l.eye_normal(&b.normal[i]);
+                    if l.two_side {
+                        let (p, q) = l.shade(&eye, &n, &b.color[i], 1);
+                        self.back.push([p, q]);
+                    }
+                    l.shade(&eye, &n, &b.color[i], 0)
+                }
+            };
             let mut tex = b.tex[i];
             if any_tex_matrix {
                 for (u, t) in tex.iter_mut().enumerate().take(MAX_TEXTURE_UNITS) {

@@ -29,7 +29,12 @@ impl Context {
         } else {
             (eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]).sqrt()
         };
-        self.set_raster([win[0], win[1], win[2], clip[3]], tex, distance);
+        let cur = &self.state.current;
+        let colors = match s.lighting.as_deref() {
+            Some(l) => l.shade(&eye, &l.eye_normal(&cur.normal), &cur.color, 0),
+            None => (clamp01(cur.color), clamp01(cur.secondary_color)),
+        };
+        self.set_raster([win[0], win[1], win[2], clip[3]], tex, distance, colors);
     }
 
     pub(crate) fn window_pos(&mut self, v: [f32; 3]) {
@@ -40,17 +45,25 @@ impl Context {
         } else {
             0.0
         };
-        let tex = self.state.current.tex_coords;
-        self.set_raster([v[0], v[1], z, 1.0], tex, distance);
+        let cur = &self.state.current;
+        let tex = cur.tex_coords;
+        let colors = (clamp01(cur.color), clamp01(cur.secondary_color));
+        self.set_raster([v[0], v[1], z, 1.0], tex, distance, colors);
     }
 
-    /// A valid raster position with the current colours (lighting plugs in here).
-    fn set_raster(&mut self, pos: [f32; 4], tex: [[f32; 4]; MAX_TEXTURE_UNITS], distance: f32) {
+    /// A valid raster position with its (primary, secondary) colours.
+    fn set_raster(
+        &mut self,
+        pos: [f32; 4],
+        tex: [[f32; 4]; MAX_TEXTURE_UNITS],
+        distance: f32,
+        (color, secondary): ([f32; 4], [f32; 4]),
+    ) {
         let c = &mut self.state.current;
         c.raster_pos = pos;
         c.raster_valid = true;
-        c.raster_color = clamp01(c.color);
-        c.raster_secondary_color = clamp01(c.secondary_color);
+        c.raster_color = color;
+        c.raster_secondary_color = secondary;
         c.raster_index = c.index;
         c.raster_tex_coords = tex;
         c.raster_distance = distance;

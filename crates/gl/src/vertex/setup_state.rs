@@ -5,6 +5,7 @@
 use super::VertexAttribs;
 use crate::context::Context;
 use crate::enums::*;
+use crate::primitive::lighting::Lighting;
 use crate::primitive::setup::{mat_mul4, Offset, PointParams, IDENTITY};
 use crate::primitive::Setup;
 use crate::raster::MAX_TEXTURE_UNITS;
@@ -66,6 +67,14 @@ impl Context {
             fog_coord_source: st.fog.coord_src == GL_FOG_COORDINATE,
             fog: st.fog.enabled,
             depth_r: 1.0 / (1u32 << depth_bits) as f32,
+            lighting: st.lighting.enabled.then(|| {
+                Box::new(Lighting::new(
+                    &st.lighting,
+                    st.modelview().normal_matrix(),
+                    st.transform.normalize,
+                    st.transform.rescale_normal,
+                ))
+            }),
         }
     }
 
