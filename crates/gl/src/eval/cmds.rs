@@ -4,10 +4,12 @@
 //! Evaluation itself (glEvalCoord, glEvalPoint, glEvalMesh producing vertices) comes in the
 //! evaluator milestone; these commands currently validate their arguments only.
 //!
-//! Contract with the C ABI: glMap1/glMap2 send the control points compacted (no stride), in
-//! the order the spec reads them (R_ij, i along u, j along v, for Map2). When a stride is
-//! smaller than the number of values in a control point the C ABI sends `points` empty,
-//! which this module reports as GL_INVALID_VALUE. glGetMap replies `Reply::Doubles`.
+//! Contract with the C ABI: glMap1/glMap2 send the control points compacted (no stride); for
+//! Map2, control point R_ij (i along u, j along v) starts at `(j * uorder + i) * k` (what
+//! `crates/capi` packs). The server stores Map2 points u-major, R_ij at `(i * vorder + j) * k`,
+//! which is the order Mesa's glGetMap(GL_COEFF) returns. A stride smaller than the number of
+//! values in a control point is the C ABI's GL_INVALID_VALUE; `points` of the wrong length are
+//! GL_INVALID_VALUE here. glGetMap replies `Reply::Doubles`.
 
 use crate::context::Context;
 use crate::enums::*;
@@ -80,10 +82,18 @@ impl Context {
                 return Err(GlError::InvalidValue);
             }
             c.check_map_unit()?;
+            let (k, uo, vo) = (MAP_COMPONENTS[i], uorder as usize, vorder as usize);
+            let mut stored = Vec::with_capacity(points.len());
+            for iu in 0..uo {
+                for jv in 0..vo {
+                    let at = (jv * uo + iu) * k;
+                    stored.extend_from_slice(&points[at..at + k]);
+                }
+            }
             let m = &mut c.state.eval_maps.map2[i];
             m.order = [uorder, vorder];
             m.domain = [u1, u2, v1, v2];
-            m.points = points;
+            m.points = stored;
             Ok(())
         })
     }

@@ -872,3 +872,46 @@ fn interleaved_arrays_table_2_5() {
         }
     }
 }
+
+#[test]
+fn map2_points_are_stored_u_major_like_mesa() {
+    let mut c = ctx();
+    // uorder 2, vorder 3, one value per point: R_ij = 10 i + j, packed j-major by the C ABI.
+    let mut points = vec![0.0; 6];
+    for i in 0..2 {
+        for j in 0..3 {
+            points[j * 2 + i] = (10 * i + j) as f64;
+        }
+    }
+    run(
+        &mut c,
+        C::Map2 {
+            target: GL_MAP2_INDEX,
+            u1: 0.0,
+            u2: 1.0,
+            uorder: 2,
+            v1: 0.0,
+            v2: 1.0,
+            vorder: 3,
+            points,
+        },
+    );
+    let r = run(
+        &mut c,
+        C::GetMap {
+            target: GL_MAP2_INDEX,
+            query: GL_COEFF,
+        },
+    );
+    // What Mesa's glGetMapfv returns for the same glMap2f call.
+    assert_eq!(r, Reply::Doubles(vec![0.0, 1.0, 2.0, 10.0, 11.0, 12.0]));
+    let r = run(
+        &mut c,
+        C::GetMap {
+            target: GL_MAP2_INDEX,
+            query: GL_ORDER,
+        },
+    );
+    assert_eq!(r, Reply::Doubles(vec![2.0, 3.0]));
+    no_error(&mut c);
+}
