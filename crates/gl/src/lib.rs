@@ -13,6 +13,7 @@ pub mod offscreen;
 pub mod types;
 
 pub mod eval;
+pub mod fragment;
 pub mod framebuffer;
 pub mod lists;
 pub mod objects;

@@ -1,5 +1,21 @@
 //! The framebuffer (spec 4): colour buffers (front/back, RGBA8), depth, stencil and
-//! accumulation buffers. Owner: raster. Stored in tiles so that tile workers own disjoint memory.
+//! accumulation buffers. Owner: raster.
+//!
+//! Why tiles: the renderer's workers each own one [`Tile`] (64x64 pixels of every buffer), so
+//! they draw in parallel into disjoint memory with no locking and no unsafe code. Pixel
+//! ownership (spec 4.1.1) is "every pixel inside the framebuffer".
+//!
+//! Storage: colour is packed RGBA8 in a `u32` (R in the low byte); depth is an unsigned
+//! integer of `depth_bits` bits (spec 2.11.1: window z in [0,1] maps to [0, 2^n - 1]);
+//! stencil is 8 bits; accumulation is signed 16 bits per channel holding values in [-1,1]
+//! (spec 4.2.4). Coordinates are GL window coordinates: (0,0) is the lower-left pixel.
+
+pub mod access;
+pub mod accum;
+pub mod clear;
+mod tile;
+
+pub use tile::{Tile, TILE_SIZE};
 
 use std::sync::{Arc, Mutex};
 
@@ -36,6 +52,17 @@ impl Default for FramebufferConfig {
     }
 }
 
+impl FramebufferConfig {
+    /// The largest depth value: 2^depth_bits - 1 (0 without a depth buffer).
+    pub fn depth_max(&self) -> u32 {
+        match self.depth_bits {
+            0 => 0,
+            b if b >= 32 => u32::MAX,
+            b => (1u32 << b) - 1,
+        }
+    }
+}
+
 /// Which colour buffer of a framebuffer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ColorBuffer {
@@ -43,14 +70,43 @@ pub enum ColorBuffer {
     Back,
 }
 
-#[derive(Debug)]
+impl ColorBuffer {
+    /// Index into [`Tile::color`].
+    pub fn index(self) -> usize {
+        match self {
+            ColorBuffer::Front => 0,
+            ColorBuffer::Back => 1,
+        }
+    }
+}
+
 pub struct Framebuffer {
     config: FramebufferConfig,
+    tiles_x: u32,
+    tiles_y: u32,
+    tiles: Vec<Tile>,
+}
+
+impl std::fmt::Debug for Framebuffer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Framebuffer")
+            .field("config", &self.config)
+            .finish_non_exhaustive()
+    }
 }
 
 impl Framebuffer {
+    /// A framebuffer with every buffer cleared to zero. Sizes are clamped to at least 1x1
+    /// (and at most 16384x16384, GL_MAX_VIEWPORT_DIMS).
     pub fn new(config: FramebufferConfig) -> Self {
-        Framebuffer { config }
+        let mut fb = Framebuffer {
+            config,
+            tiles_x: 0,
+            tiles_y: 0,
+            tiles: Vec::new(),
+        };
+        fb.resize(config.width, config.height);
+        fb
     }
 
     pub fn shared(config: FramebufferConfig) -> SharedFramebuffer {
@@ -69,47 +125,61 @@ impl Framebuffer {
         self.config.height
     }
 
+    /// Tiles across and down.
+    pub fn tile_grid(&self) -> (u32, u32) {
+        (self.tiles_x, self.tiles_y)
+    }
+
+    /// The tiles, row by row from the bottom.
+    pub fn tiles(&self) -> &[Tile] {
+        &self.tiles
+    }
+
+    /// The tiles, for the renderer's workers.
+    pub fn tiles_mut(&mut self) -> &mut [Tile] {
+        &mut self.tiles
+    }
+
     /// Changes the size; contents become undefined (they are cleared to zero).
     pub fn resize(&mut self, width: u32, height: u32) {
+        let width = width.clamp(1, 16384);
+        let height = height.clamp(1, 16384);
         self.config.width = width;
         self.config.height = height;
+        let ts = TILE_SIZE as u32;
+        self.tiles_x = width.div_ceil(ts);
+        self.tiles_y = height.div_ceil(ts);
+        let mut tiles = Vec::with_capacity((self.tiles_x * self.tiles_y) as usize);
+        for ty in 0..self.tiles_y {
+            for tx in 0..self.tiles_x {
+                let x0 = tx * ts;
+                let y0 = ty * ts;
+                tiles.push(Tile::new(
+                    &self.config,
+                    x0 as i32,
+                    y0 as i32,
+                    (width - x0).min(ts),
+                    (height - y0).min(ts),
+                ));
+            }
+        }
+        self.tiles = tiles;
     }
 
-    /// Copies a rectangle of `buffer` as RGBA8, rows bottom-to-top (GL order), into `out` with
-    /// `stride` bytes between rows. Pixels outside the framebuffer are left untouched.
-    pub fn read_rgba8(
-        &self,
-        buffer: ColorBuffer,
-        x: i32,
-        y: i32,
-        w: u32,
-        h: u32,
-        out: &mut [u8],
-        stride: usize,
-    ) {
-        let _ = (buffer, x, y, w, h, out, stride);
+    /// Whether `buffer` exists (the back buffer only when double-buffered).
+    pub fn has_buffer(&self, buffer: ColorBuffer) -> bool {
+        buffer == ColorBuffer::Front || self.config.double_buffered
     }
 
-    /// Writes a rectangle of RGBA8 (rows bottom-to-top) into `buffer` (used by window systems
-    /// that render into a caller's memory, e.g. OSMesa's buffer at make-current).
-    pub fn write_rgba8(
-        &mut self,
-        buffer: ColorBuffer,
-        x: i32,
-        y: i32,
-        w: u32,
-        h: u32,
-        data: &[u8],
-        stride: usize,
-    ) {
-        let _ = (buffer, x, y, w, h, data, stride);
+    /// glXSwapBuffers: the back buffer's contents become the front buffer's. The back buffer
+    /// keeps its contents (undefined after a swap per GLX; keeping them is what Mesa does).
+    pub fn swap_buffers(&mut self) {
+        if !self.config.double_buffered {
+            return;
+        }
+        for t in &mut self.tiles {
+            let (front, back) = t.color.split_at_mut(1);
+            front[0].copy_from_slice(&back[0]);
+        }
     }
-
-    /// Reads depth values as 32-bit unsigned integers scaled to the full range (rows bottom-to-top).
-    pub fn read_depth_u32(&self, x: i32, y: i32, w: u32, h: u32, out: &mut [u32]) {
-        let _ = (x, y, w, h, out);
-    }
-
-    /// glXSwapBuffers: the back buffer's contents become the front buffer's.
-    pub fn swap_buffers(&mut self) {}
 }

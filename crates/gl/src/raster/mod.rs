@@ -5,9 +5,33 @@
 //! primitives arrive already clipped, culled, offset (polygon offset is added to z), with flat
 //! shading applied (all vertices carry the provoking vertex's colours), in window coordinates.
 //! The renderer bins them; `Context::flush_rendering` (cmd_flush / cmd_finish / reads) draws them.
+//!
+//! Why binning: primitives are set up once on the calling thread and recorded in the bin of
+//! every 64x64 tile they touch, each with its `Arc<RenderState>`. A flush then draws all tiles
+//! in parallel (rayon), each tile running its bin in submission order, so the image is the
+//! same for any number of threads. The scene flushes itself when it grows large; readers of
+//! the framebuffer (glReadPixels, glCopyPixels, occlusion query results, swaps) must call
+//! `Context::flush_rendering` first.
 
 mod cmds;
+mod frags;
+mod kernel;
+mod line;
+mod point;
+pub mod setup;
+mod state;
+mod tile_tri;
 
+#[cfg(test)]
+mod tests;
+
+pub use state::{BlendState, FogState, RenderState, StencilState, TextureStage};
+
+use crate::fragment::Attrs;
+use crate::framebuffer::{SharedFramebuffer, TILE_SIZE};
+use frags::{FragBatch, FragRec, FragSink};
+use rayon::prelude::*;
+use setup::TriSetup;
 use std::sync::Arc;
 
 /// Texture units the context exposes (GL_MAX_TEXTURE_UNITS).
@@ -43,67 +67,245 @@ pub struct Fragment {
     pub fog: f32,
 }
 
-/// Snapshot of everything rasterization and the fragment stage read from GL state. Built from
-/// `State` when `Context::render_state_dirty` is set; shared by all binned primitives.
-#[derive(Clone, Debug, Default)]
-pub struct RenderState {}
+/// What a tile's bin holds for one primitive.
+#[derive(Debug)]
+enum BinKind {
+    Tri(u32),
+    Frags(FragBatch),
+}
+
+#[derive(Debug)]
+struct BinEntry {
+    state: u32,
+    kind: BinKind,
+}
+
+/// Primitives binned since the last flush.
+#[derive(Debug, Default)]
+struct Scene {
+    fb: Option<SharedFramebuffer>,
+    tiles_x: u32,
+    tiles_y: u32,
+    states: Vec<Arc<RenderState>>,
+    tris: Vec<TriSetup>,
+    bins: Vec<Vec<BinEntry>>,
+    /// Bin entries recorded (the scene flushes itself past `SCENE_LIMIT`).
+    entries: usize,
+}
+
+/// Bin entries after which the scene is drawn.
+const SCENE_LIMIT: usize = 1 << 20;
 
 #[derive(Debug, Default)]
 pub struct Renderer {
-    /// Samples that passed the depth test since the renderer was created (spec 4.1.7; 1 per
-    /// fragment without multisampling). Added by pixel for occlusion queries: the fragment
-    /// stage adds to it as tiles are drawn (owner: raster).
+    scene: Scene,
+    /// Samples (fragments) that passed the depth test since the renderer was created
+    /// (spec 4.1.7), counted by the tile workers; occlusion queries (owner: objects) read
+    /// differences of it after `Context::flush_rendering`.
     pub(crate) samples_passed: u64,
+    /// The last snapshot, reused while the render state is clean.
+    snapshot: Option<Arc<RenderState>>,
 }
 
 impl Renderer {
-    /// The samples-passed count (see the field); complete after `Context::flush_rendering`.
-    pub(crate) fn samples_passed(&self) -> u64 {
+    /// Samples passed so far (see `samples_passed`); call `Context::flush_rendering` first.
+    pub fn samples_passed(&self) -> u64 {
         self.samples_passed
     }
 
+    /// Makes `st`'s framebuffer the scene's (drawing what was binned for another one first);
+    /// returns the state's index in the scene, or None when there is nothing to draw into.
+    fn bind_state(&mut self, st: &Arc<RenderState>) -> Option<u32> {
+        let fb = st.fb.as_ref()?;
+        let tiles_x = st.fb_width.div_ceil(TILE_SIZE as u32);
+        let tiles_y = st.fb_height.div_ceil(TILE_SIZE as u32);
+        let same_fb = self.scene.fb.as_ref().is_some_and(|f| Arc::ptr_eq(f, fb));
+        if !same_fb
+            || self.scene.tiles_x != tiles_x
+            || self.scene.tiles_y != tiles_y
+            || self.scene.entries >= SCENE_LIMIT
+        {
+            self.flush();
+            self.scene.fb = Some(fb.clone());
+            self.scene.tiles_x = tiles_x;
+            self.scene.tiles_y = tiles_y;
+            self.scene
+                .bins
+                .resize_with((tiles_x * tiles_y) as usize, Vec::new);
+        }
+        if let Some(last) = self.scene.states.last() {
+            if Arc::ptr_eq(last, st) {
+                return Some(self.scene.states.len() as u32 - 1);
+            }
+        }
+        self.scene.states.push(st.clone());
+        Some(self.scene.states.len() as u32 - 1)
+    }
+
     /// Bins a filled triangle (counter-clockwise or not: facing was decided by the vertex stage).
-    pub(crate) fn triangle(
+    pub fn triangle(
         &mut self,
         st: &Arc<RenderState>,
         v0: &RasterVertex,
         v1: &RasterVertex,
         v2: &RasterVertex,
     ) {
-        let _ = (st, v0, v1, v2);
+        let Some(tri) = setup::setup(st, v0, v1, v2) else {
+            return;
+        };
+        let Some(state) = self.bind_state(st) else {
+            return;
+        };
+        let idx = self.scene.tris.len() as u32;
+        let ts = TILE_SIZE as i32;
+        let [x0, y0, x1, y1] = tri.bbox;
+        for ty in y0 / ts..=(y1 - 1) / ts {
+            for tx in x0 / ts..=(x1 - 1) / ts {
+                let b = (ty as u32 * self.scene.tiles_x + tx as u32) as usize;
+                if let Some(bin) = self.scene.bins.get_mut(b) {
+                    bin.push(BinEntry {
+                        state,
+                        kind: BinKind::Tri(idx),
+                    });
+                    self.scene.entries += 1;
+                }
+            }
+        }
+        self.scene.tris.push(tri);
+    }
+
+    /// Bins the fragments a sink collected.
+    fn bin_frags(&mut self, st: &Arc<RenderState>, per_tile: Vec<(u32, FragBatch)>) {
+        if per_tile.is_empty() {
+            return;
+        }
+        let Some(state) = self.bind_state(st) else {
+            return;
+        };
+        for (tile, batch) in per_tile {
+            if let Some(bin) = self.scene.bins.get_mut(tile as usize) {
+                self.scene.entries += 1 + batch.recs.len() / 64;
+                bin.push(BinEntry {
+                    state,
+                    kind: BinKind::Frags(batch),
+                });
+            }
+        }
     }
 
     /// Bins a line segment; `stipple_counter` is the line-stipple counter s at its first fragment
     /// (spec 3.4.2). Returns the counter after its last fragment.
-    pub(crate) fn line(
+    pub fn line(
         &mut self,
         st: &Arc<RenderState>,
         v0: &RasterVertex,
         v1: &RasterVertex,
         stipple_counter: u32,
     ) -> u32 {
-        let _ = (st, v0, v1);
-        stipple_counter
+        let mut sink = FragSink::new(st);
+        let s = line::line(st, v0, v1, stipple_counter, &mut sink);
+        let per_tile = sink.per_tile;
+        self.bin_frags(st, per_tile);
+        s
     }
 
     /// Bins a point of size `v.point_size`.
-    pub(crate) fn point(&mut self, st: &Arc<RenderState>, v: &RasterVertex) {
-        let _ = (st, v);
+    pub fn point(&mut self, st: &Arc<RenderState>, v: &RasterVertex) {
+        let mut sink = FragSink::new(st);
+        point::point(st, v, &mut sink);
+        let per_tile = sink.per_tile;
+        self.bin_frags(st, per_tile);
     }
 
-    /// Bins fragments of a pixel rectangle or bitmap.
-    pub(crate) fn fragments(&mut self, st: &Arc<RenderState>, frags: Vec<Fragment>) {
-        let _ = (st, frags);
+    /// Bins fragments of a pixel rectangle or bitmap (their `tex` is texture unit 0's).
+    pub fn fragments(&mut self, st: &Arc<RenderState>, frags: Vec<Fragment>) {
+        let mut sink = FragSink::new(st);
+        let zmax = crate::framebuffer::FramebufferConfig {
+            depth_bits: st.depth_bits,
+            ..Default::default()
+        }
+        .depth_max();
+        for f in &frags {
+            let mut a = Attrs {
+                color: f.color,
+                fog: f.fog,
+                ..Default::default()
+            };
+            a.tex[0] = f.tex;
+            sink.push(
+                f.x,
+                f.y,
+                crate::framebuffer::access::depth_to_fixed(f.z, zmax),
+                &a,
+            );
+        }
+        let per_tile = sink.per_tile;
+        self.bin_frags(st, per_tile);
+    }
+
+    /// Draws everything binned so far into the scene's framebuffer.
+    pub fn flush(&mut self) {
+        let scene = std::mem::take(&mut self.scene);
+        let Some(fb) = &scene.fb else {
+            return;
+        };
+        if scene.entries == 0 {
+            return;
+        }
+        let mut guard = fb.lock().unwrap_or_else(|e| e.into_inner());
+        let (fbx, _) = guard.tile_grid();
+        let scene_ref = &scene;
+        let passed: u64 = guard
+            .tiles_mut()
+            .par_iter_mut()
+            .enumerate()
+            .map(|(i, t)| {
+                let (tx, ty) = (i as u32 % fbx, i as u32 / fbx);
+                if tx >= scene_ref.tiles_x || ty >= scene_ref.tiles_y {
+                    return 0;
+                }
+                let bin = &scene_ref.bins[(ty * scene_ref.tiles_x + tx) as usize];
+                let mut passed = 0;
+                for e in bin {
+                    let st = &scene_ref.states[e.state as usize];
+                    let n = match &e.kind {
+                        BinKind::Tri(k) => tile_tri::draw(st, &scene_ref.tris[*k as usize], t),
+                        BinKind::Frags(b) => frags::draw(st, b, t),
+                    };
+                    passed += n;
+                }
+                passed
+            })
+            .sum();
+        self.samples_passed += passed;
     }
 }
 
 impl crate::context::Context {
     /// The render-state snapshot for the current GL state (rebuilt when dirty).
     pub(crate) fn render_state(&mut self) -> Arc<RenderState> {
+        if !self.render_state_dirty {
+            if let Some(s) = &self.renderer.snapshot {
+                return s.clone();
+            }
+        }
         self.render_state_dirty = false;
-        Arc::new(RenderState::default())
+        let mut st = RenderState::from_state(&self.state);
+        st.set_framebuffer(self.fb.clone());
+        let st = Arc::new(st);
+        self.renderer.snapshot = Some(st.clone());
+        st
     }
 
     /// Draws everything binned so far into the bound framebuffer.
-    pub(crate) fn flush_rendering(&mut self) {}
+    pub(crate) fn flush_rendering(&mut self) {
+        self.renderer.flush();
+    }
+}
+
+#[allow(dead_code)]
+fn _assert_send_sync() {
+    fn is<T: Send + Sync>() {}
+    is::<RenderState>();
+    is::<FragRec>();
 }

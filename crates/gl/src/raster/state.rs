@@ -1,0 +1,294 @@
+//! The render-state snapshot: everything rasterization (spec 3.3-3.5) and the per-fragment
+//! operations (spec 4.1) read from GL state, copied once when state changed
+//! (`Context::render_state_dirty`) and shared by every primitive binned with it, so the
+//! tile workers never touch the live `State`.
+
+use crate::enums::*;
+use crate::framebuffer::SharedFramebuffer;
+use std::fmt;
+use std::sync::Arc;
+
+/// Per-fragment texture application (spec 3.8.13, owner: pixel/texture). The renderer
+/// interpolates texture coordinates (perspective-correct) for the units in
+/// `RenderState::tex_units` and calls `apply` for each fragment before colour sum and fog
+/// (spec 3.9, 3.10), in the generic fragment path.
+pub trait TextureStage: Send + Sync {
+    /// Returns the textured colour. `tex[u]` are unit u's (s, t, r, q), `ddx[u]`/`ddy[u]`
+    /// their derivatives along window x and y (for the level-of-detail of spec 3.8.8).
+    fn apply(
+        &self,
+        color: [f32; 4],
+        tex: &[[f32; 4]; super::MAX_TEXTURE_UNITS],
+        ddx: &[[f32; 4]; super::MAX_TEXTURE_UNITS],
+        ddy: &[[f32; 4]; super::MAX_TEXTURE_UNITS],
+    ) -> [f32; 4];
+}
+
+/// Stencil test and operations (spec 4.1.5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StencilState {
+    pub func: u32,
+    pub reference: i32,
+    pub value_mask: u32,
+    pub fail: u32,
+    pub zfail: u32,
+    pub zpass: u32,
+    pub write_mask: u32,
+}
+
+impl Default for StencilState {
+    fn default() -> Self {
+        StencilState {
+            func: GL_ALWAYS,
+            reference: 0,
+            value_mask: !0,
+            fail: GL_KEEP,
+            zfail: GL_KEEP,
+            zpass: GL_KEEP,
+            write_mask: !0,
+        }
+    }
+}
+
+/// Blending (spec 4.1.7, with GL 1.4 BlendFuncSeparate and the imaging subset's
+/// BlendEquation/BlendColor).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BlendState {
+    pub src_rgb: u32,
+    pub dst_rgb: u32,
+    pub src_alpha: u32,
+    pub dst_alpha: u32,
+    pub equation: u32,
+    pub color: [f32; 4],
+}
+
+impl Default for BlendState {
+    fn default() -> Self {
+        BlendState {
+            src_rgb: GL_ONE,
+            dst_rgb: GL_ZERO,
+            src_alpha: GL_ONE,
+            dst_alpha: GL_ZERO,
+            equation: GL_FUNC_ADD,
+            color: [0.0; 4],
+        }
+    }
+}
+
+/// Fog (spec 3.10). `mode` is GL_LINEAR, GL_EXP or GL_EXP2.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FogState {
+    pub mode: u32,
+    pub density: f32,
+    pub start: f32,
+    pub end: f32,
+    pub color: [f32; 4],
+}
+
+/// Snapshot of everything rasterization and the fragment stage read from GL state. Built from
+/// `State` when `Context::render_state_dirty` is set; shared by all binned primitives.
+/// `Default` is GL's initial state (every test disabled) drawing into nothing.
+#[derive(Clone)]
+pub struct RenderState {
+    /// The framebuffer drawn into (None: primitives are discarded).
+    pub fb: Option<SharedFramebuffer>,
+    /// Its size and buffers when the snapshot was taken.
+    pub fb_width: u32,
+    pub fb_height: u32,
+    pub depth_bits: u8,
+    pub stencil_bits: u8,
+    pub alpha_bits: u8,
+    /// Colour buffers written (glDrawBuffer; both false for GL_NONE).
+    pub draw_front: bool,
+    pub draw_back: bool,
+    /// The scissor box x, y, w, h when GL_SCISSOR_TEST is enabled (spec 4.1.2).
+    pub scissor: Option<[i32; 4]>,
+    /// Alpha test function and reference (clamped to [0,1]) when enabled (spec 4.1.4).
+    pub alpha_test: Option<(u32, f32)>,
+    /// Stencil state when GL_STENCIL_TEST is enabled.
+    pub stencil: Option<StencilState>,
+    /// Depth function when GL_DEPTH_TEST is enabled (spec 4.1.6).
+    pub depth_func: Option<u32>,
+    pub depth_mask: bool,
+    /// Blending when GL_BLEND is enabled.
+    pub blend: Option<BlendState>,
+    /// Logic op when GL_COLOR_LOGIC_OP is enabled (spec 4.1.10); takes precedence over blend.
+    pub logic_op: Option<u32>,
+    pub color_mask: [bool; 4],
+    /// GL_DITHER (a no-op at 8 bits per channel, spec 4.1.9, as in Mesa).
+    pub dither: bool,
+    /// The polygon stipple pattern when GL_POLYGON_STIPPLE is enabled (spec 3.5.5), as in
+    /// `state::PolygonStipple`: a fragment at window (x, y) is produced iff bit
+    /// `31 - x % 32` of `rows[y % 32]` is set.
+    pub polygon_stipple: Option<[u32; 32]>,
+    /// Line stipple (factor 1..=256, pattern) when GL_LINE_STIPPLE is enabled (spec 3.4.2).
+    pub line_stipple: Option<(u32, u16)>,
+    /// Line width (already clamped to the supported range).
+    pub line_width: f32,
+    /// Secondary colour is added (spec 3.9: GL_COLOR_SUM or lighting with separate specular).
+    pub color_sum: bool,
+    /// Fog when GL_FOG is enabled.
+    pub fog: Option<FogState>,
+    /// Texture units whose coordinates are interpolated and applied (bit u: unit u).
+    pub tex_units: u32,
+    pub texture: Option<Arc<dyn TextureStage>>,
+    /// The SIMD level kernels run at.
+    pub level: simd::Level,
+}
+
+impl fmt::Debug for RenderState {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("RenderState")
+            .field("fb_width", &self.fb_width)
+            .field("fb_height", &self.fb_height)
+            .field("depth_func", &self.depth_func)
+            .field("blend", &self.blend)
+            .field("level", &self.level)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Default for RenderState {
+    fn default() -> Self {
+        RenderState {
+            fb: None,
+            fb_width: 0,
+            fb_height: 0,
+            depth_bits: 0,
+            stencil_bits: 0,
+            alpha_bits: 0,
+            draw_front: true,
+            draw_back: false,
+            scissor: None,
+            alpha_test: None,
+            stencil: None,
+            depth_func: None,
+            depth_mask: true,
+            blend: None,
+            logic_op: None,
+            color_mask: [true; 4],
+            dither: true,
+            polygon_stipple: None,
+            line_stipple: None,
+            line_width: 1.0,
+            color_sum: false,
+            fog: None,
+            tex_units: 0,
+            texture: None,
+            level: simd::Level::current(),
+        }
+    }
+}
+
+impl RenderState {
+    /// The snapshot of `s` (without framebuffer: see `set_framebuffer`).
+    pub fn from_state(s: &crate::state::State) -> RenderState {
+        let ops = &s.color_ops;
+        let (draw_front, draw_back) = match s.color_buffer.draw_buffer {
+            GL_FRONT | GL_FRONT_LEFT | GL_LEFT => (true, false),
+            GL_BACK | GL_BACK_LEFT => (false, true),
+            GL_FRONT_AND_BACK => (true, true),
+            _ => (false, false),
+        };
+        let st = &s.stencil;
+        let fog = &s.fog;
+        let mut tex_units = 0;
+        for (i, u) in s.texture.units.iter().enumerate() {
+            if u.enabled_1d || u.enabled_2d || u.enabled_3d || u.enabled_cube {
+                tex_units |= 1 << i;
+            }
+        }
+        RenderState {
+            draw_front,
+            draw_back,
+            scissor: s.scissor.enabled.then_some(s.scissor.rect),
+            alpha_test: ops
+                .alpha_test
+                .then_some((ops.alpha_func, ops.alpha_ref.clamp(0.0, 1.0))),
+            stencil: st.enabled.then_some(StencilState {
+                func: st.func,
+                reference: st.reference,
+                value_mask: st.value_mask,
+                fail: st.fail,
+                zfail: st.depth_fail,
+                zpass: st.depth_pass,
+                write_mask: st.writemask,
+            }),
+            depth_func: s.depth.enabled.then_some(s.depth.func),
+            depth_mask: s.depth.writemask,
+            blend: ops.blend.then_some(BlendState {
+                src_rgb: ops.blend_src_rgb,
+                dst_rgb: ops.blend_dst_rgb,
+                src_alpha: ops.blend_src_alpha,
+                dst_alpha: ops.blend_dst_alpha,
+                equation: ops.blend_equation,
+                color: ops.blend_color.map(|c| c.clamp(0.0, 1.0)),
+            }),
+            logic_op: ops.color_logic_op.then_some(ops.logic_op),
+            color_mask: s.color_buffer.color_writemask,
+            dither: ops.dither,
+            polygon_stipple: s.polygon.stipple.then_some(s.polygon_stipple.rows),
+            line_stipple: s.line.stipple.then_some((
+                s.line.stipple_repeat.clamp(1, 256) as u32,
+                s.line.stipple_pattern,
+            )),
+            line_width: s.line.width,
+            color_sum: s.lighting.enabled && s.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR,
+            fog: fog.enabled.then_some(FogState {
+                mode: fog.mode,
+                density: fog.density,
+                start: fog.start,
+                end: fog.end,
+                color: fog.color.map(|c| c.clamp(0.0, 1.0)),
+            }),
+            tex_units,
+            ..RenderState::default()
+        }
+    }
+
+    /// A state drawing into `fb` with GL's initial values otherwise (tests, benchmarks and
+    /// window-system code).
+    pub fn for_framebuffer(fb: &SharedFramebuffer) -> RenderState {
+        let mut st = RenderState::default();
+        st.set_framebuffer(Some(fb.clone()));
+        st
+    }
+
+    /// Points the snapshot at `fb`, copying its size and buffer depths.
+    pub fn set_framebuffer(&mut self, fb: Option<SharedFramebuffer>) {
+        if let Some(f) = &fb {
+            let g = f.lock().unwrap_or_else(|e| e.into_inner());
+            let c = *g.config();
+            self.fb_width = c.width;
+            self.fb_height = c.height;
+            self.depth_bits = c.depth_bits;
+            self.stencil_bits = c.stencil_bits;
+            self.alpha_bits = c.alpha_bits;
+            if !c.double_buffered {
+                self.draw_back = false;
+            }
+        } else {
+            self.fb_width = 0;
+            self.fb_height = 0;
+        }
+        self.fb = fb;
+    }
+
+    /// The rectangle x0, y0, x1, y1 (exclusive) that fragments may be written in: the
+    /// framebuffer (pixel ownership, spec 4.1.1) intersected with the scissor box.
+    pub fn write_rect(&self) -> [i32; 4] {
+        let mut r = [0, 0, self.fb_width as i32, self.fb_height as i32];
+        if let Some([x, y, w, h]) = self.scissor {
+            r[0] = r[0].max(x);
+            r[1] = r[1].max(y);
+            r[2] = r[2].min(x.saturating_add(w.max(0)));
+            r[3] = r[3].min(y.saturating_add(h.max(0)));
+        }
+        r
+    }
+
+    /// Whether any colour buffer is written.
+    pub fn draws_color(&self) -> bool {
+        (self.draw_front || self.draw_back) && self.color_mask.iter().any(|&m| m)
+    }
+}
