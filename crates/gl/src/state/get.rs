@@ -37,24 +37,6 @@ fn f(x: f32) -> Vec<V> {
     one(V::F(x as f64))
 }
 
-/// The SIMD level name for GL_RENDERER.
-fn simd_level_name() -> &'static str {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            return "AVX-512";
-        }
-        if std::arch::is_x86_feature_detected!("avx2") {
-            return "AVX2";
-        }
-        "SSE2"
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        "scalar"
-    }
-}
-
 impl Context {
     /// The bound drawable's configuration (the default configuration when none is bound).
     pub(crate) fn fb_config(&self) -> FramebufferConfig {
@@ -385,7 +367,7 @@ impl Context {
             GL_VENDOR => Reply::Str("softgl".into()),
             GL_RENDERER => Reply::Str(format!(
                 "softgl ({}, {} threads)",
-                simd_level_name(),
+                simd::Level::current().name(),
                 rayon::current_num_threads()
             )),
             GL_VERSION => Reply::Str("1.5 softgl 0.1.0".into()),
