@@ -10,6 +10,8 @@ mod cmd_tests;
 mod cmds;
 #[cfg(test)]
 mod codec_tests;
+#[cfg(test)]
+mod fb_tests;
 pub mod format;
 pub mod pack;
 pub mod pipeline;

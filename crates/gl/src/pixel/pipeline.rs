@@ -130,10 +130,11 @@ impl Context {
                 if fb.config().stencil_bits == 0 {
                     return Err(GlError::InvalidOperation);
                 }
-                // TODO(pixel): read through the framebuffer's stencil reader once raster
-                // lands it (Framebuffer has none on main yet).
-                let _ = (n, wu, hu, x, y);
-                Err(GlError::InvalidOperation)
+                let mut s = Vec::new();
+                s.try_reserve_exact(n).map_err(|_| GlError::OutOfMemory)?;
+                s.resize(n, 0u8);
+                fb.read_stencil(x, y, wu, hu, &mut s);
+                Ok(Groups::Index(s.into_iter().map(|v| v as f64).collect()))
             }
         }
     }
@@ -154,9 +155,7 @@ impl Context {
             {
                 continue;
             }
-            // TODO(pixel): fb.write_stencil(x, y, 1, 1, &[(v & 0xff) as u8], mask) once raster
-            // lands the stencil writer on main.
-            let _ = (&mut fb, x, y, v, mask);
+            fb.write_stencil(x, y, 1, 1, &[(v & 0xff) as u8], mask);
         }
     }
 

@@ -199,9 +199,11 @@ pub fn index_to_index(t: &PixelTransferModes, maps: &PixelMaps, i: f64) -> f64 {
     }
 }
 
-/// A stencil index group: arithmetic, then the S_TO_S lookup when MAP_STENCIL is set.
+/// A stencil index group: arithmetic, then the S_TO_S lookup when MAP_STENCIL is set. The
+/// integer part of the shifted index is used (spec 3.6.5 "the integer index"; shifts are
+/// zero-filled).
 pub fn transfer_stencil(t: &PixelTransferModes, maps: &PixelMaps, s: f64) -> i64 {
-    let s = shift_offset(t, s).round() as i64;
+    let s = shift_offset(t, s).floor() as i64;
     if t.map_stencil {
         maps.by_index(S_TO_S, s) as i64
     } else {
