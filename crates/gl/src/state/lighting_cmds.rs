@@ -122,6 +122,9 @@ impl Context {
             for &f in faces {
                 set_material(&mut c.state.lighting.materials[f], pname, &params)?;
             }
+            // Parameters that GL_COLOR_MATERIAL tracks keep following the current colour
+            // (spec 2.14.3; Mesa ignores glMaterial for them).
+            c.state.track_color_material();
             Ok(())
         })
     }

@@ -725,6 +725,26 @@ fn color_material_tracks_the_current_colour() {
         pname: GL_EMISSION,
     };
     assert_eq!(run(&mut c, front), Reply::Floats(vec![0.0, 0.0, 0.0, 1.0]));
+    // A tracked parameter ignores glMaterial (as in Mesa); the others take it.
+    let ones = pf([1.0; 4]);
+    run(
+        &mut c,
+        C::Material {
+            face: GL_FRONT_AND_BACK,
+            pname: GL_EMISSION,
+            params: ones,
+        },
+    );
+    let back = C::GetMaterial {
+        face: GL_BACK,
+        pname: GL_EMISSION,
+    };
+    assert_eq!(run(&mut c, back), Reply::Floats(vec![0.25, 0.5, 0.75, 1.0]));
+    let front = C::GetMaterial {
+        face: GL_FRONT,
+        pname: GL_EMISSION,
+    };
+    assert_eq!(run(&mut c, front), Reply::Floats(vec![1.0; 4]));
     run(
         &mut c,
         C::ColorMaterial {
