@@ -1,18 +1,19 @@
 //! The current context of each thread and the registry of live contexts.
 //!
 //! Every GL entry point runs through [`with_current`]: with no current context it does nothing
-//! and returns a zero value (as Mesa's no-op dispatch does). Otherwise it locks the context and
-//! runs the body inside `std::panic::catch_unwind`, so that a panic never unwinds into C (which
+//! and returns a zero value (as Mesa's no-op dispatch does). Otherwise it runs the body on the
+//! context (owned by this thread while current: no lock) inside `std::panic::catch_unwind`, so that a panic never unwinds into C (which
 //! is undefined behaviour). A panic can only come from a bug or from an allocation the server
 //! could not make; GL's only error for "the command could not be completed and its effect is
 //! undefined" is GL_OUT_OF_MEMORY (spec 2.5), so that is what the context records. The
 //! command's partially built data (copied client memory, the half-built command) is dropped by
 //! the unwinding, and the context stays current and usable.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell, UnsafeCell};
 use std::collections::HashMap;
 use std::ffi::CString;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
 
 use gl::{Command, GlError, Reply};
@@ -115,12 +116,53 @@ impl CapiContext {
     }
 }
 
-/// A live context: shared between the registry and the threads it is current on.
-pub type ContextRef = Arc<Mutex<CapiContext>>;
+/// A live context. It is used only by the thread it is current on (`owner`), or briefly by a
+/// thread that claims it while it is current nowhere (OSMesaGetColorBuffer, ...): so the hot
+/// path, a GL call on the current context, needs no lock or atomic operation.
+pub struct ContextCell {
+    /// Id of the thread using the context (0: none).
+    owner: AtomicUsize,
+    ctx: UnsafeCell<CapiContext>,
+}
+
+// SAFETY: `ctx` is only accessed by the thread recorded in `owner` (claimed with a
+// compare-exchange from 0), so no two threads ever access it at once.
+unsafe impl Sync for ContextCell {}
+// SAFETY: as above; the CapiContext itself moves between threads only through that protocol.
+unsafe impl Send for ContextCell {}
+
+pub type ContextRef = Arc<ContextCell>;
+
+/// This thread's id for `ContextCell::owner` (never 0).
+fn thread_id() -> usize {
+    static NEXT: AtomicUsize = AtomicUsize::new(1);
+    thread_local! {
+        static ID: usize = NEXT.fetch_add(1, Ordering::Relaxed);
+    }
+    ID.try_with(|id| *id).unwrap_or(usize::MAX)
+}
+
+impl ContextCell {
+    /// Claims the context for this thread; false when another thread uses it.
+    fn claim(&self) -> bool {
+        let me = thread_id();
+        match self
+            .owner
+            .compare_exchange(0, me, Ordering::Acquire, Ordering::Relaxed)
+        {
+            Ok(_) => true,
+            Err(owner) => owner == me,
+        }
+    }
+
+    fn release(&self) {
+        self.owner.store(0, Ordering::Release);
+    }
+}
 
 /// Contexts by handle. Handles are small integers handed to C as opaque pointers: a handle
 /// from C is only ever looked up here, never dereferenced.
-pub fn registry() -> MutexGuard<'static, HashMap<usize, ContextRef>> {
+fn registry() -> MutexGuard<'static, HashMap<usize, ContextRef>> {
     static MAP: OnceLock<Mutex<HashMap<usize, ContextRef>>> = OnceLock::new();
     MAP.get_or_init(|| Mutex::new(HashMap::new()))
         .lock()
@@ -129,39 +171,96 @@ pub fn registry() -> MutexGuard<'static, HashMap<usize, ContextRef>> {
 
 /// Registers a context and returns its handle (never 0).
 pub fn register(ctx: CapiContext) -> usize {
-    use std::sync::atomic::{AtomicUsize, Ordering};
     static NEXT: AtomicUsize = AtomicUsize::new(1);
     let id = NEXT.fetch_add(1, Ordering::Relaxed);
-    registry().insert(id, Arc::new(Mutex::new(ctx)));
+    let cell = ContextCell {
+        owner: AtomicUsize::new(0),
+        ctx: UnsafeCell::new(ctx),
+    };
+    registry().insert(id, Arc::new(cell));
     id
 }
 
-pub fn lookup(id: usize) -> Option<ContextRef> {
-    registry().get(&id).cloned()
+/// Forgets a handle. A thread the context is current on keeps it alive until it releases it.
+pub fn unregister(id: usize) {
+    if current_id() == Some(id) {
+        set_current(None);
+    }
+    registry().remove(&id);
+}
+
+pub fn exists(id: usize) -> bool {
+    registry().contains_key(&id)
+}
+
+/// What this thread has current, and a busy flag that keeps GL calls from nesting (which
+/// would alias the `&mut CapiContext`).
+struct Current {
+    ctx: Cell<*mut CapiContext>,
+    busy: Cell<bool>,
+    cell: RefCell<Option<(usize, ContextRef)>>,
 }
 
 thread_local! {
-    static CURRENT: RefCell<Option<(usize, ContextRef)>> = const { RefCell::new(None) };
+    static CURRENT: Current = const {
+        Current {
+            ctx: Cell::new(std::ptr::null_mut()),
+            busy: Cell::new(false),
+            cell: RefCell::new(None),
+        }
+    };
 }
 
-/// The handle and context current on this thread.
-pub fn current() -> Option<(usize, ContextRef)> {
+/// The handle of the context current on this thread.
+pub fn current_id() -> Option<usize> {
     CURRENT
-        .try_with(|c| c.try_borrow().ok().and_then(|c| c.clone()))
+        .try_with(|c| {
+            c.cell
+                .try_borrow()
+                .ok()
+                .and_then(|c| c.as_ref().map(|(id, _)| *id))
+        })
         .ok()
         .flatten()
 }
 
-pub fn set_current(cur: Option<(usize, ContextRef)>) {
-    let _ = CURRENT.try_with(|c| {
-        if let Ok(mut c) = c.try_borrow_mut() {
-            *c = cur;
-        }
-    });
-}
-
-pub fn lock(ctx: &ContextRef) -> MutexGuard<'_, CapiContext> {
-    ctx.lock().unwrap_or_else(|e| e.into_inner())
+/// Makes `id` current on this thread (None: none), releasing the previous one. False (and
+/// nothing changes) when `id` is unknown or current on another thread.
+pub fn set_current(id: Option<usize>) -> bool {
+    let new = match id {
+        Some(id) => match registry().get(&id).cloned() {
+            Some(cell) => Some((id, cell)),
+            None => return false,
+        },
+        None => None,
+    };
+    CURRENT
+        .try_with(|c| {
+            let Ok(mut slot) = c.cell.try_borrow_mut() else {
+                return false;
+            };
+            if c.busy.get() {
+                return false;
+            }
+            let same = matches!((&*slot, &new), (Some((a, _)), Some((b, _))) if a == b);
+            if let Some((_, cell)) = &new {
+                if !same && !cell.claim() {
+                    return false;
+                }
+            }
+            if let Some((_, old)) = slot.take() {
+                if !same {
+                    old.release();
+                }
+            }
+            c.ctx.set(
+                new.as_ref()
+                    .map_or(std::ptr::null_mut(), |(_, cell)| cell.ctx.get()),
+            );
+            *slot = new;
+            true
+        })
+        .unwrap_or(false)
 }
 
 /// Runs `f` on `ctx` with panics contained (see the module docs).
@@ -177,15 +276,47 @@ pub fn guarded<R>(ctx: &mut CapiContext, default: R, f: impl FnOnce(&mut CapiCon
 
 /// Runs `f` on the current context; `default` when there is none or `f` panicked.
 pub fn with_current<R>(default: R, f: impl FnOnce(&mut CapiContext) -> R) -> R {
-    let found = CURRENT.try_with(|cur| {
-        let Ok(cur) = cur.try_borrow() else {
+    let mut default = Some(default);
+    let mut f = Some(f);
+    let r = CURRENT.try_with(|c| {
+        let p = c.ctx.get();
+        if p.is_null() || c.busy.get() {
             return None;
-        };
-        cur.as_ref().map(|(_, ctx)| ctx.clone())
+        }
+        c.busy.set(true);
+        // SAFETY: `p` points into the ContextCell that `c.cell` keeps alive; this thread owns it
+        // (claimed in set_current), and `busy` ensures this is the only reference.
+        let ctx = unsafe { &mut *p };
+        let r = guarded(ctx, default.take()?, f.take()?);
+        c.busy.set(false);
+        Some(r)
     });
-    let Ok(Some(ctx)) = found else {
+    match r {
+        Ok(Some(r)) => r,
+        _ => default.take().expect("default unused"),
+    }
+}
+
+/// Runs `f` on context `id`: the current one, or one current on no thread (claimed for the
+/// call). `default` when it is unknown, in use by another thread, or `f` panicked.
+pub fn with_context<R>(id: usize, default: R, f: impl FnOnce(&mut CapiContext) -> R) -> R {
+    if current_id() == Some(id) {
+        return with_current(default, f);
+    }
+    let Some(cell) = registry().get(&id).cloned() else {
         return default;
     };
-    let mut guard = lock(&ctx);
-    guarded(&mut guard, default, f)
+    if cell
+        .owner
+        .compare_exchange(0, thread_id(), Ordering::Acquire, Ordering::Relaxed)
+        .is_err()
+    {
+        return default;
+    }
+    // SAFETY: this thread just claimed the context, and it is not current here, so no other
+    // reference to it exists.
+    let ctx = unsafe { &mut *cell.ctx.get() };
+    let r = guarded(ctx, default, f);
+    cell.release();
+    r
 }

@@ -19,7 +19,7 @@ use std::ptr::null_mut;
 use gl::enums::*;
 use gl::{Framebuffer, FramebufferConfig};
 
-use crate::current::{self, guarded, lock, register, CapiContext};
+use crate::current::{self, register, with_context, with_current, CapiContext};
 use crate::osmesa_buffer::{bytes_per_pixel, OsmesaBinding, OSMESA_RGB_565};
 use crate::procaddr::{lookup_proc, ProcFn};
 
@@ -65,7 +65,7 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32, share: *mut c_void)
     if bytes_per_pixel(format).is_none() {
         return null_mut();
     }
-    if !share.is_null() && current::lookup(share as usize).is_none() {
+    if !share.is_null() && !current::exists(share as usize) {
         return null_mut();
     }
     let ctx = CapiContext::new(
@@ -141,11 +141,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
 #[no_mangle]
 pub extern "C" fn OSMesaDestroyContext(ctx: *mut c_void) {
     contain((), || {
-        let id = ctx as usize;
-        if current::current().is_some_and(|(cur, _)| cur == id) {
-            current::set_current(None);
-        }
-        current::registry().remove(&id);
+        current::unregister(ctx as usize);
     })
 }
 
@@ -164,41 +160,35 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
     height: i32,
 ) -> u8 {
     contain(GL_FALSE as u8, || {
-        if let Some((_, old)) = current::current() {
-            let mut g = lock(&old);
-            guarded(&mut g, (), |c| c.copy_out());
-        }
         if ctx.is_null() && buffer.is_null() {
+            with_current((), |c| c.copy_out());
             current::set_current(None);
             return GL_TRUE as u8;
         }
-        let Some(new) = current::lookup(ctx as usize) else {
+        let id = ctx as usize;
+        let Some(format) = with_context(id, None, |c| Some(c.osmesa_format)) else {
             return GL_FALSE as u8;
         };
-        if buffer.is_null() || !(1..=MAX_SIZE).contains(&width) || !(1..=MAX_SIZE).contains(&height)
+        let want_ty = if format == OSMESA_RGB_565 {
+            GL_UNSIGNED_SHORT_5_6_5
+        } else {
+            GL_UNSIGNED_BYTE
+        };
+        if buffer.is_null()
+            || ty != want_ty
+            || !(1..=MAX_SIZE).contains(&width)
+            || !(1..=MAX_SIZE).contains(&height)
         {
             return GL_FALSE as u8;
         }
-        {
-            let mut g = lock(&new);
-            let want_ty = if g.osmesa_format == OSMESA_RGB_565 {
-                GL_UNSIGNED_SHORT_5_6_5
-            } else {
-                GL_UNSIGNED_BYTE
-            };
-            if ty != want_ty {
-                return GL_FALSE as u8;
-            }
-            let ok = guarded(&mut g, false, |c| {
-                bind(c, buffer as usize, ty, width, height);
-                true
-            });
-            if !ok {
-                return GL_FALSE as u8;
-            }
+        with_current((), |c| c.copy_out());
+        if !current::set_current(Some(id)) {
+            return GL_FALSE as u8;
         }
-        current::set_current(Some((ctx as usize, new)));
-        GL_TRUE as u8
+        with_current(GL_FALSE as u8, |c| {
+            bind(c, buffer as usize, ty, width, height);
+            GL_TRUE as u8
+        })
     })
 }
 
@@ -242,13 +232,13 @@ fn bind(c: &mut CapiContext, buffer: usize, ty: u32, width: i32, height: i32) {
 #[no_mangle]
 pub extern "C" fn OSMesaGetCurrentContext() -> *mut c_void {
     contain(null_mut(), || {
-        current::current().map_or(null_mut(), |(id, _)| handle(id))
+        current::current_id().map_or(null_mut(), handle)
     })
 }
 
 #[no_mangle]
 pub extern "C" fn OSMesaPixelStore(pname: i32, value: i32) {
-    current::with_current((), |c| match pname {
+    with_current((), |c| match pname {
         OSMESA_ROW_LENGTH if value < 0 => {}
         OSMESA_ROW_LENGTH | OSMESA_Y_UP => {
             // A current context always has a binding (only OSMesaMakeCurrent makes one current).
@@ -268,7 +258,7 @@ pub extern "C" fn OSMesaPixelStore(pname: i32, value: i32) {
 /// `value` is null or points to one writable GLint.
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaGetIntegerv(pname: i32, value: *mut i32) {
-    current::with_current((), |c| {
+    with_current((), |c| {
         let b = c.osmesa.as_ref();
         let v = match pname {
             OSMESA_WIDTH => b.map_or(0, |b| b.width),
@@ -325,11 +315,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     buffer: *mut *mut c_void,
 ) -> u8 {
     let v = contain([0; 4], || {
-        let Some(ctx) = current::lookup(c as usize) else {
-            return [0; 4];
-        };
-        let mut g = lock(&ctx);
-        guarded(&mut g, [0; 4], |c| {
+        with_context(c as usize, [0; 4], |c| {
             if c.depth_bits == 0 || c.osmesa.as_ref().is_none_or(|b| b.buffer == 0) {
                 return [0; 4];
             }
@@ -364,11 +350,7 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
     buffer: *mut *mut c_void,
 ) -> u8 {
     let v = contain([0; 4], || {
-        let Some(ctx) = current::lookup(c as usize) else {
-            return [0; 4];
-        };
-        let mut g = lock(&ctx);
-        guarded(&mut g, [0; 4], |c| {
+        with_context(c as usize, [0; 4], |c| {
             let Some(buffer) = c.osmesa.as_ref().map(|b| b.buffer).filter(|b| *b != 0) else {
                 return [0; 4];
             };

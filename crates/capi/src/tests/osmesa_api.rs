@@ -208,3 +208,52 @@ fn pixel_commands_copy_exactly_the_image_bytes() {
         log
     );
 }
+
+#[test]
+fn a_context_is_current_on_one_thread_at_a_time() {
+    let c = TestCtx::new(2, 2);
+    let id = c.id as usize;
+    let other = std::thread::spawn(move || {
+        let mut buf = [0u8; 16];
+        let p = buf.as_mut_ptr() as *mut c_void;
+        let (mut w, mut h, mut f, mut b) = (0, 0, 0, null_mut());
+        // SAFETY: buf is 2x2 RGBA; out-pointers valid.
+        unsafe {
+            (
+                OSMesaMakeCurrent(id as *mut c_void, p, GL_UNSIGNED_BYTE, 2, 2),
+                OSMesaGetColorBuffer(id as *mut c_void, &mut w, &mut h, &mut f, &mut b),
+                OSMesaGetCurrentContext().is_null(),
+            )
+        }
+    });
+    assert_eq!(other.join().unwrap(), (0, 0, true));
+    assert_eq!(OSMesaGetCurrentContext(), c.id);
+    // Released here, it can be made current there.
+    // SAFETY: release.
+    unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) };
+    let other = std::thread::spawn(move || {
+        let mut buf = [0u8; 16];
+        // SAFETY: buf is 2x2 RGBA and outlives the binding (released before returning).
+        unsafe {
+            let ok = OSMesaMakeCurrent(id as *mut c_void, buf.as_mut_ptr().cast(), 0x1401, 2, 2);
+            glClearColor(0.5, 0.5, 0.5, 0.5);
+            OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0);
+            ok
+        }
+    });
+    assert_eq!(other.join().unwrap(), 1);
+    let mut buf = [0u8; 16];
+    // SAFETY: buf outlives the binding (released at the end of the test).
+    unsafe {
+        assert_eq!(
+            OSMesaMakeCurrent(c.id, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 2, 2),
+            1
+        );
+    }
+    let mut cc = [0f32; 4];
+    // SAFETY: room for 4.
+    unsafe { glGetFloatv(GL_COLOR_CLEAR_VALUE, cc.as_mut_ptr()) };
+    assert_eq!(cc, [0.5; 4]);
+    // SAFETY: release before buf drops.
+    unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) };
+}
