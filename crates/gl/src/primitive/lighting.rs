@@ -32,6 +32,49 @@ pub(crate) struct Mat {
     shininess: f32,
 }
 
+/// Object → eye normals (spec 2.11.3): the inverse transpose of the modelview's upper 3x3,
+/// then GL_NORMALIZE or GL_RESCALE_NORMAL.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct NormalXform {
+    /// Rows of the inverse transpose.
+    pub matrix: [[f32; 3]; 3],
+    pub normalize: bool,
+    /// GL_RESCALE_NORMAL factor (1 when disabled or when GL_NORMALIZE is on).
+    pub rescale: f32,
+}
+
+impl NormalXform {
+    pub fn new(matrix: [[f32; 3]; 3], normalize: bool, rescale: bool) -> Self {
+        let nm = &matrix;
+        let rescale = if rescale && !normalize {
+            let s = (nm[0][2] * nm[0][2] + nm[1][2] * nm[1][2] + nm[2][2] * nm[2][2]).sqrt();
+            if s > 0.0 {
+                1.0 / s
+            } else {
+                1.0
+            }
+        } else {
+            1.0
+        };
+        NormalXform {
+            matrix,
+            normalize,
+            rescale,
+        }
+    }
+
+    /// The eye-space normal of an object-space normal.
+    pub fn apply(&self, n: &[f32; 3]) -> [f32; 3] {
+        let m = &self.matrix;
+        let e = [dot3(&m[0], n), dot3(&m[1], n), dot3(&m[2], n)];
+        if self.normalize {
+            normalized(e)
+        } else {
+            e.map(|x| x * self.rescale)
+        }
+    }
+}
+
 /// The lighting state the pipeline evaluates per vertex.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Lighting {
@@ -43,18 +86,14 @@ pub(crate) struct Lighting {
     separate_specular: bool,
     /// GL_COLOR_MATERIAL: (face, parameter) the vertex colour replaces.
     color_material: Option<(u32, u32)>,
-    /// Rows of the inverse transpose of the modelview's upper 3x3 (spec 2.11.3).
-    pub normal_matrix: [[f32; 3]; 3],
-    pub normalize: bool,
-    /// GL_RESCALE_NORMAL factor (1 when disabled or when GL_NORMALIZE is on).
-    pub rescale: f32,
+    pub normals: NormalXform,
 }
 
-fn dot3(a: &[f32; 3], b: &[f32; 3]) -> f32 {
+pub(crate) fn dot3(a: &[f32; 3], b: &[f32; 3]) -> f32 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-fn normalized(v: [f32; 3]) -> [f32; 3] {
+pub(crate) fn normalized(v: [f32; 3]) -> [f32; 3] {
     let l = dot3(&v, &v).sqrt();
     if l > 0.0 {
         v.map(|x| x / l)
@@ -69,12 +108,7 @@ fn rgb(c: &[f32; 4]) -> [f32; 3] {
 
 impl Lighting {
     /// The lighting snapshot of `l` with the modelview's normal matrix.
-    pub fn new(
-        l: &LightingState,
-        normal_matrix: [[f32; 3]; 3],
-        normalize: bool,
-        rescale: bool,
-    ) -> Self {
+    pub fn new(l: &LightingState, normals: NormalXform) -> Self {
         let lights = l
             .lights
             .iter()
@@ -104,17 +138,6 @@ impl Lighting {
                 shininess: m.shininess,
             }
         };
-        let nm = normal_matrix;
-        let rescale = if rescale && !normalize {
-            let s = (nm[0][2] * nm[0][2] + nm[1][2] * nm[1][2] + nm[2][2] * nm[2][2]).sqrt();
-            if s > 0.0 {
-                1.0 / s
-            } else {
-                1.0
-            }
-        } else {
-            1.0
-        };
         Lighting {
             lights,
             mats: [mat(0), mat(1)],
@@ -125,21 +148,13 @@ impl Lighting {
             color_material: l
                 .color_material
                 .then_some((l.color_material_face, l.color_material_mode)),
-            normal_matrix,
-            normalize,
-            rescale,
+            normals,
         }
     }
 
     /// The eye-space normal of an object-space normal.
     pub fn eye_normal(&self, n: &[f32; 3]) -> [f32; 3] {
-        let m = &self.normal_matrix;
-        let e = [dot3(&m[0], n), dot3(&m[1], n), dot3(&m[2], n)];
-        if self.normalize {
-            normalized(e)
-        } else {
-            e.map(|x| x * self.rescale)
-        }
+        self.normals.apply(n)
     }
 
     /// The material of `face` (0 front, 1 back) with the colour-material substitution.

@@ -15,6 +15,7 @@ mod polygon;
 pub(crate) mod select;
 pub(crate) mod setup;
 pub(crate) mod target;
+pub(crate) mod texgen;
 pub(crate) mod transform;
 
 #[cfg(test)]

@@ -81,6 +81,10 @@ pub(crate) struct Setup {
     pub fog_coord_source: bool,
     /// GL_FOG is enabled (the eye distance is only computed then).
     pub fog: bool,
+    /// Texture units with coordinate generation.
+    pub texgen: Vec<super::texgen::TexGenUnit>,
+    /// The normal transformation, when a texgen mode needs eye normals.
+    pub texgen_normals: Option<super::lighting::NormalXform>,
     /// GL_LIGHTING enabled: the lighting snapshot.
     pub lighting: Option<Box<super::lighting::Lighting>>,
     /// Resolution of the depth buffer for polygon offset units (spec 3.5.5: r).
@@ -111,6 +115,8 @@ impl Default for Setup {
             fog: false,
             depth_r: 1.0 / 16_777_216.0,
             lighting: None,
+            texgen: Vec::new(),
+            texgen_normals: None,
         }
     }
 }
@@ -136,6 +142,7 @@ impl Setup {
             || (self.fog && !self.fog_coord_source)
             || self.point.atten.is_some()
             || self.lighting.is_some()
+            || !self.texgen.is_empty()
     }
 
     /// True when both faces are filled without offset: triangles take the fast path.

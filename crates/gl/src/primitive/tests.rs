@@ -621,3 +621,48 @@ fn normals_are_transformed_by_the_inverse_transpose() {
     let d = 0.8 / 1.25f32.sqrt() + 0.04;
     assert_rgb(col, [d, d, d]);
 }
+
+#[test]
+fn texture_coordinate_generation() {
+    let mut c = ctx();
+    let u = &mut c.state.texture.units[1];
+    u.gen[0].enabled = true;
+    u.gen[0].mode = GL_OBJECT_LINEAR;
+    u.gen[0].object_plane = [1.0, 2.0, 3.0, 4.0];
+    u.gen[1].enabled = true;
+    u.gen[1].mode = GL_EYE_LINEAR;
+    u.gen[1].eye_plane = [0.0, 0.0, -1.0, 0.0];
+    u.gen[2].enabled = true;
+    u.gen[2].mode = GL_NORMAL_MAP;
+    c.state.matrices.modelview.top_mut().0[14] = -0.25; // translate z
+    c.execute(C::Normal { n: [0.0, 0.0, 1.0] });
+    c.execute(C::MultiTexCoord {
+        target: GL_TEXTURE1,
+        t: [9.0, 9.0, 9.0, 7.0],
+    });
+    c.execute(C::Begin { mode: GL_POINTS });
+    c.execute(C::Vertex {
+        v: [0.2, 0.1, -0.5, 1.0],
+    });
+    c.execute(C::End);
+    let t = probe(&c).points[0].tex[1];
+    assert_close(t[0], 2.9);
+    assert_close(t[1], 0.75); // eye z = -0.75
+    assert_close(t[2], 1.0);
+    assert_eq!(t[3], 7.0, "q is not generated");
+    // Sphere map: looking down -z at a normal facing the viewer reflects to (0, 0, 1).
+    let mut c = ctx();
+    for k in 0..2 {
+        let g = &mut c.state.texture.units[0].gen[k];
+        g.enabled = true;
+        g.mode = GL_SPHERE_MAP;
+    }
+    c.execute(C::Begin { mode: GL_POINTS });
+    c.execute(C::Vertex {
+        v: [0.0, 0.0, -0.5, 1.0],
+    });
+    c.execute(C::End);
+    let t = probe(&c).points[0].tex[0];
+    assert_close(t[0], 0.5);
+    assert_close(t[1], 0.5);
+}

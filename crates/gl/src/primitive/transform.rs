@@ -3,6 +3,7 @@
 //! (spec 2.12), perspective division and the viewport/depth-range transformation.
 
 use super::setup::Setup;
+use super::texgen::generate;
 use super::Pipe;
 use crate::raster::{RasterVertex, MAX_TEXTURE_UNITS};
 use crate::vertex::Batch;
@@ -134,6 +135,9 @@ impl Pipe {
                 }
             };
             let mut tex = b.tex[i];
+            if !s.texgen.is_empty() {
+                generate(s, &mut tex, obj, &eye, &b.normal[i]);
+            }
             if any_tex_matrix {
                 for (u, t) in tex.iter_mut().enumerate().take(MAX_TEXTURE_UNITS) {
                     if let Some(m) = &s.tex_matrix[u] {

@@ -5,10 +5,12 @@
 use super::VertexAttribs;
 use crate::context::Context;
 use crate::enums::*;
-use crate::primitive::lighting::Lighting;
+use crate::primitive::lighting::{Lighting, NormalXform};
 use crate::primitive::setup::{mat_mul4, Offset, PointParams, IDENTITY};
+use crate::primitive::texgen::TexGenUnit;
 use crate::primitive::Setup;
 use crate::raster::MAX_TEXTURE_UNITS;
+use crate::state::State;
 
 impl Context {
     /// The pipeline snapshot of the current state.
@@ -39,6 +41,12 @@ impl Context {
             .filter(|&b| b > 0)
             .unwrap_or(24)
             .min(24);
+        let normals = NormalXform::new(
+            st.modelview().normal_matrix(),
+            st.transform.normalize,
+            st.transform.rescale_normal,
+        );
+        let texgen = texgen_units(st);
         Setup {
             modelview: st.modelview().0,
             projection: st.projection().0,
@@ -66,15 +74,17 @@ impl Context {
             },
             fog_coord_source: st.fog.coord_src == GL_FOG_COORDINATE,
             fog: st.fog.enabled,
+            texgen_normals: texgen
+                .iter()
+                .flat_map(|(_, g)| g.iter().flatten())
+                .any(|(mode, _)| *mode != GL_OBJECT_LINEAR && *mode != GL_EYE_LINEAR)
+                .then(|| normals.clone()),
+            texgen,
             depth_r: 1.0 / (1u32 << depth_bits) as f32,
-            lighting: st.lighting.enabled.then(|| {
-                Box::new(Lighting::new(
-                    &st.lighting,
-                    st.modelview().normal_matrix(),
-                    st.transform.normalize,
-                    st.transform.rescale_normal,
-                ))
-            }),
+            lighting: st
+                .lighting
+                .enabled
+                .then(|| Box::new(Lighting::new(&st.lighting, normals.clone()))),
         }
     }
 
@@ -111,4 +121,28 @@ impl Context {
         c.edge_flag = a.edge;
         self.state.track_color_material();
     }
+}
+
+/// The texture units with coordinate generation enabled (spec 2.10.4).
+fn texgen_units(st: &State) -> Vec<TexGenUnit> {
+    st.texture
+        .units
+        .iter()
+        .enumerate()
+        .filter(|(_, u)| u.gen.iter().any(|g| g.enabled))
+        .map(|(i, u)| {
+            let g = std::array::from_fn(|k| {
+                let g = &u.gen[k];
+                g.enabled.then(|| {
+                    let plane = if g.mode == GL_OBJECT_LINEAR {
+                        g.object_plane
+                    } else {
+                        g.eye_plane
+                    };
+                    (g.mode, plane)
+                })
+            });
+            (i, g)
+        })
+        .collect()
 }
