@@ -311,7 +311,8 @@ fn pack_unpack_round_trip_every_valid_pair() {
             }
         }
     }
-    assert_eq!(checked, 2 * (11 * 7 + 4 + 8 * 3));
+    // 11 formats x 7 plain types, 4 RGB packed types, 8 RGBA/BGRA packed types x 2.
+    assert_eq!(checked, 2 * (11 * 7 + 4 + 8 * 2));
     assert!(close(
         colors(GL_RGB, GL_UNSIGNED_BYTE, &[0, 0, 0])[0],
         [0.0, 0.0, 0.0, 1.0]

@@ -189,7 +189,8 @@ impl PixelDesc {
                 let ok = if p.widths.len() == 3 {
                     f == PixelFormat::Rgb
                 } else {
-                    matches!(f, PixelFormat::Rgba | PixelFormat::Bgra | PixelFormat::Abgr)
+                    // Table 3.8: RGBA and BGRA only (EXT_abgr adds no packed types).
+                    matches!(f, PixelFormat::Rgba | PixelFormat::Bgra)
                 };
                 if !ok {
                     return Err(GlError::InvalidOperation);
@@ -264,6 +265,10 @@ mod tests {
             Err(GlError::InvalidOperation)
         );
         assert!(PixelDesc::new(GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV).is_ok());
+        assert_eq!(
+            PixelDesc::new(GL_ABGR_EXT, GL_UNSIGNED_SHORT_4_4_4_4),
+            Err(GlError::InvalidOperation)
+        );
         assert_eq!(
             PixelDesc::new(GL_LUMINANCE, GL_UNSIGNED_BYTE_3_3_2),
             Err(GlError::InvalidOperation)

@@ -26,9 +26,22 @@ fn write_raw(dest: &mut [u8], off: usize, size: usize, swap: bool, v: u32) {
     }
 }
 
+/// The f64 value an f32 component stands for: components that came from 8-bit buffers are
+/// k/255 rounded to f32; recovering k/255 exactly keeps 32-bit integer results exact (the f32
+/// cannot tell the two apart, its error near k/255 exceeds the snap distance).
+fn widen(f: f32) -> f64 {
+    let k = (f as f64 * 255.0).round();
+    let exact = k / 255.0;
+    if (exact - f as f64).abs() <= f64::from(f32::EPSILON) * 0.5 * exact.abs() {
+        exact
+    } else {
+        f as f64
+    }
+}
+
 /// Table 4.6: a component in [0,1] as an element of a non-packed type (raw bits).
 fn from_component(ty: PixelType, f: f32) -> u32 {
-    let f = f as f64;
+    let f = widen(f);
     let signed = |max: f64| ((max * f - 1.0) / 2.0 + 0.5).floor() as i64;
     match ty {
         PixelType::U8 => (f * 255.0).round() as u32,

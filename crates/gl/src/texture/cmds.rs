@@ -560,6 +560,8 @@ impl Context {
                 return Err(GlError::InvalidOperation);
             }
             let (w, h, d) = (img.width, img.height, img.depth);
+            // Luminance is the red component here (L = R, as Mesa; packing would sum R+G+B).
+            let lum_is_red = desc.format.channels().contains(&crate::pixel::format::LUM);
             let mut groups = Vec::new();
             groups
                 .try_reserve_exact(w * h * d)
@@ -567,7 +569,12 @@ impl Context {
             for k in 0..d {
                 for j in 0..h {
                     for i in 0..w {
-                        groups.push(img.fetch(i, j, k));
+                        let mut c = img.fetch(i, j, k);
+                        if lum_is_red {
+                            c[1] = 0.0;
+                            c[2] = 0.0;
+                        }
+                        groups.push(c);
                     }
                 }
             }

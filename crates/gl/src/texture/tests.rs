@@ -200,6 +200,12 @@ fn luminance_and_alpha_return_per_table_6_1() {
         get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_RGBA, 4),
         vec![0, 0, 0, 200]
     );
+    // An RGB texture read as luminance gives L = R (not R+G+B).
+    tex2d(&mut ctx, GL_RGB, 1, 1, GL_RGB, vec![10, 20, 30]);
+    assert_eq!(
+        get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, 2),
+        vec![10, 255]
+    );
     tex2d(&mut ctx, 2, 1, 1, GL_LUMINANCE_ALPHA, vec![7, 9]);
     assert_eq!(
         get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_RGBA, 4),
