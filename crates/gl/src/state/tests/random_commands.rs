@@ -126,6 +126,85 @@ fn any_command() -> impl Strategy<Value = Command> {
             }),
         prop::collection::vec(any::<u8>(), 0..200)
             .prop_map(|pattern| C::PolygonStipple { pattern }),
+        (any_enum(), prop::array::uniform4(-3.0f64..3.0))
+            .prop_map(|(plane, eq)| C::ClipPlane { plane, eq }),
+        prop::array::uniform6(-3.0f64..3.0).prop_map(|[l, r, b, t, n, f]| C::Frustum {
+            l,
+            r,
+            b,
+            t,
+            n,
+            f
+        }),
+        prop::array::uniform6(-3.0f64..3.0).prop_map(|[l, r, b, t, n, f]| C::Ortho {
+            l,
+            r,
+            b,
+            t,
+            n,
+            f
+        }),
+        prop::array::uniform16(any_f32()).prop_map(|m| C::LoadMatrix { m }),
+        (any_f32(), any_f32()).prop_map(|(a, b)| C::DepthRange {
+            near: a as f64,
+            far: b as f64
+        }),
+        (any_enum(), any::<i32>(), any::<u32>()).prop_map(|(func, reference, mask)| {
+            C::StencilFunc {
+                func,
+                reference,
+                mask,
+            }
+        }),
+        any_enum().prop_map(|mode| C::BlendEquation { mode }),
+        any_enum().prop_map(|op| C::LogicOp { op }),
+        (any::<i32>(), any::<i32>()).prop_map(|(w, h)| C::Scissor { x: -1, y: 2, w, h }),
+        (any::<i32>(), any_enum(), any::<i32>()).prop_map(|(size, ty, stride)| C::ColorPointer {
+            size,
+            ty,
+            stride,
+            ptr: 64
+        }),
+        (any::<i32>(), any_enum(), any::<i32>()).prop_map(|(size, ty, stride)| {
+            C::TexCoordPointer {
+                size,
+                ty,
+                stride,
+                ptr: 8,
+            }
+        }),
+        (any_enum(), any::<i32>()).prop_map(|(ty, stride)| C::NormalPointer { ty, stride, ptr: 4 }),
+        (
+            any_enum(),
+            -2i32..40,
+            -2i32..40,
+            prop::collection::vec(-2.0f64..2.0, 0..40)
+        )
+            .prop_map(|(target, uorder, vorder, points)| C::Map2 {
+                target,
+                u1: 0.0,
+                u2: 1.0,
+                uorder,
+                v1: 0.0,
+                v2: 1.0,
+                vorder,
+                points,
+            }),
+        (any::<i32>(), any::<i32>()).prop_map(|(un, vn)| C::MapGrid2 {
+            un,
+            u1: 0.0,
+            u2: 1.0,
+            vn,
+            v1: 0.0,
+            v2: 1.0
+        }),
+        (any_enum(), any_enum()).prop_map(|(light, pname)| C::GetLight { light, pname }),
+        (any_enum(), any_enum()).prop_map(|(face, pname)| C::GetMaterial { face, pname }),
+        (any_enum(), any_enum()).prop_map(|(coord, pname)| C::GetTexGen { coord, pname }),
+        any_enum().prop_map(|map| C::GetPixelMap { map }),
+        any_enum().prop_map(|pname| C::GetPointerv { pname }),
+        any_enum().prop_map(|plane| C::GetClipPlane { plane }),
+        prop::collection::vec(any::<u8>(), 0..200).prop_map(|dest| C::GetPolygonStipple { dest }),
         any_enum().prop_map(|pname| C::GetFloatv { pname }),
         any_enum().prop_map(|pname| C::GetIntegerv { pname }),
         (any_enum(), any_enum()).prop_map(|(target, query)| C::GetMap { target, query }),
@@ -143,7 +222,7 @@ fn snapshot(c: &Context) -> String {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(ProptestConfig::with_cases(256))]
 
     #[test]
     fn random_state_commands(cmds in prop::collection::vec(any_command(), 1..40)) {
