@@ -40,6 +40,8 @@ pub struct CapiContext {
     pub mapped: HashMap<u32, Mapping>,
     /// The OSMesa drawable, when made current with OSMesaMakeCurrent.
     pub osmesa: Option<OsmesaBinding>,
+    /// Whether commands ran since the rendering was last copied to the OSMesa buffer.
+    pub rendered: bool,
     /// OSMesa creation parameters (format, depth, stencil, accum bits).
     pub osmesa_format: u32,
     pub depth_bits: u8,
@@ -65,6 +67,7 @@ impl CapiContext {
             strings: HashMap::new(),
             mapped: HashMap::new(),
             osmesa: None,
+            rendered: false,
             osmesa_format: format,
             depth_bits,
             stencil_bits,
@@ -89,6 +92,9 @@ impl CapiContext {
             }
         }
         let flush = matches!(cmd, Command::Flush | Command::Finish);
+        if !flush && !cmd.returns_value() {
+            self.rendered = true;
+        }
         let reply = self.gl.execute(cmd);
         if flush {
             self.copy_out();

@@ -193,7 +193,7 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
 }
 
 /// Points the context at the application's buffer, (re)creating its framebuffer on a size
-/// change, and loads the buffer's contents.
+/// change.
 fn bind(c: &mut CapiContext, buffer: usize, ty: u32, width: i32, height: i32) {
     let reuse = c
         .osmesa
@@ -225,7 +225,6 @@ fn bind(c: &mut CapiContext, buffer: usize, ty: u32, width: i32, height: i32) {
         fb: fb.clone(),
         depth: Vec::new(),
     });
-    c.copy_in();
     c.gl.make_current(Some(fb));
 }
 
@@ -319,12 +318,17 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
             if c.depth_bits == 0 || c.osmesa.as_ref().is_none_or(|b| b.buffer == 0) {
                 return [0; 4];
             }
+            let bpv = if c.depth_bits == 16 { 2 } else { 4 };
+            let b = c.osmesa.as_ref().expect("checked above");
+            if b.depth.len() != b.width as usize * b.height as usize * bpv {
+                c.rendered = true; // never copied yet: the caller reads w*h values
+            }
             c.copy_out();
             let b = c.osmesa.as_ref().expect("checked above");
             [
                 b.width as usize,
                 b.height as usize,
-                4,
+                bpv,
                 b.depth.as_ptr() as usize,
             ]
         })

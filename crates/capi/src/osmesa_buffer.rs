@@ -1,8 +1,8 @@
-//! The application's OSMesa colour buffer. softgl renders into its own `gl::Framebuffer`; the
-//! application's memory (OSMesaMakeCurrent) is copied into it when the context is made current
-//! and copied back, converted to the context's OSMESA_* format and honouring
-//! OSMESA_ROW_LENGTH / OSMESA_Y_UP, after glFlush and glFinish, at OSMesaMakeCurrent and at
-//! OSMesaGetColorBuffer. A copy of the depth buffer is kept for OSMesaGetDepthBuffer.
+//! The application's OSMesa colour buffer. softgl renders into its own `gl::Framebuffer` (whose
+//! initial contents are zero: as with Mesa, the buffer's contents at OSMesaMakeCurrent are not
+//! read) and copies it into the application's memory, converted to the context's format and
+//! honouring OSMESA_ROW_LENGTH / OSMESA_Y_UP, after glFlush and glFinish, at OSMesaMakeCurrent
+//! and at OSMesaGetColorBuffer. A copy of the depth buffer is kept for OSMesaGetDepthBuffer.
 
 use gl::framebuffer::ColorBuffer;
 use gl::SharedFramebuffer;
@@ -75,6 +75,7 @@ fn pack(format: u32, p: &[u8], out: &mut [u8]) {
 }
 
 /// Converts the bytes of one pixel of `format` to RGBA8.
+#[cfg(test)]
 fn unpack(format: u32, p: &[u8]) -> [u8; 4] {
     match format {
         OSMESA_RGBA => [p[0], p[1], p[2], p[3]],
@@ -109,34 +110,12 @@ impl CapiContext {
         unsafe { std::slice::from_raw_parts_mut(b.buffer as *mut u8, len) }
     }
 
-    /// Copies the application's buffer into the framebuffer (at OSMesaMakeCurrent: the
-    /// buffer's contents are the initial contents of the drawable, as with Mesa).
-    pub fn copy_in(&mut self) {
-        let format = self.osmesa_format;
-        let Some(b) = &self.osmesa else { return };
-        let Some(bpp) = bytes_per_pixel(format) else {
-            return;
-        };
-        let (w, h) = (b.width as usize, b.height as usize);
-        // SAFETY: OSMesaMakeCurrent's contract (see app_buffer).
-        let app = unsafe { Self::app_buffer(b, bpp) };
-        let mut rgba = vec![0u8; w * h * 4];
-        for y in 0..h {
-            let row = &app[b.buffer_row(y) * b.row_pixels() * bpp..];
-            for x in 0..w {
-                let px = unpack(format, &row[x * bpp..x * bpp + bpp]);
-                rgba[(y * w + x) * 4..(y * w + x) * 4 + 4].copy_from_slice(&px);
-            }
-        }
-        let mut fb = b.fb.lock().unwrap_or_else(|e| e.into_inner());
-        fb.write_rgba8(ColorBuffer::Front, 0, 0, w as u32, h as u32, &rgba, w * 4);
-    }
-
-    /// Finishes rendering and copies the framebuffer out into the application's buffer and
-    /// the depth copy.
+    /// Finishes rendering and, when commands ran since the last copy, copies the framebuffer
+    /// out into the application's buffer and the depth copy (as Mesa, a glFlush with nothing
+    /// rendered leaves the buffer alone).
     pub fn copy_out(&mut self) {
         let format = self.osmesa_format;
-        if self.osmesa.is_none() {
+        if self.osmesa.is_none() || !std::mem::take(&mut self.rendered) {
             return;
         }
         self.gl.finish();

@@ -119,10 +119,12 @@ fn queries_and_pixel_store() {
     assert_eq!((ok, w, h, f), (1, 3, 2, OSMESA_RGBA as i32));
     assert_eq!(b as *const u8, c.buf.as_ptr());
     let (mut bpv, mut db) = (0, null_mut());
-    // SAFETY: all out-pointers valid.
+    // SAFETY: all out-pointers valid; nothing rendered yet, the depth copy still has w*h values.
     let ok = unsafe { OSMesaGetDepthBuffer(c.id, &mut w, &mut h, &mut bpv, &mut db) };
     assert_eq!((ok, w, h, bpv), (1, 3, 2, 4));
-    assert!(!db.is_null());
+    // SAFETY: 6 values of 4 bytes.
+    let d = unsafe { std::slice::from_raw_parts(db as *const u32, 6) };
+    assert!(d.iter().all(|v| *v == d[0]));
 }
 
 #[test]
@@ -256,4 +258,103 @@ fn a_context_is_current_on_one_thread_at_a_time() {
     assert_eq!(cc, [0.5; 4]);
     // SAFETY: release before buf drops.
     unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) };
+}
+
+/// Clears the current drawable to `color`, and its lower-left pixel to white; finishes.
+fn clear_with_white_origin(color: [f32; 4]) {
+    glClearColor(color[0], color[1], color[2], color[3]);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 1, 1);
+    glClearColor(1.0, 1.0, 1.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+}
+
+/// Clears a `w`x`h` drawable of `format` to `color`, and the lower-left pixel to white.
+fn render(format: u32, ty: u32, bpp: usize, (w, h): (i32, i32), color: [f32; 4]) -> Vec<u8> {
+    let ctx = OSMesaCreateContextExt(format, 24, 8, 0, null_mut());
+    assert!(!ctx.is_null());
+    let mut buf = vec![77u8; w as usize * h as usize * bpp];
+    // SAFETY: buf holds w*h pixels of the format; released before it drops.
+    unsafe {
+        assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), ty, w, h), 1);
+    }
+    clear_with_white_origin(color);
+    // SAFETY: release.
+    unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) };
+    OSMesaDestroyContext(ctx);
+    buf
+}
+
+#[test]
+fn finish_copies_the_rendering_in_every_format() {
+    let c = [1.0, 0.5, 0.0, 0.25];
+    let rgba = render(OSMESA_RGBA, GL_UNSIGNED_BYTE, 4, (2, 1), c);
+    assert_eq!(rgba, [255, 255, 255, 255, 255, 128, 0, 64]);
+    let bgra = render(OSMESA_BGRA, GL_UNSIGNED_BYTE, 4, (2, 1), c);
+    assert_eq!(&bgra[4..], [0, 128, 255, 64]);
+    // ARGB as Mesa gives it: 64 255 128 0.
+    let argb = render(OSMESA_ARGB, GL_UNSIGNED_BYTE, 4, (2, 1), c);
+    assert_eq!(&argb[4..], [64, 255, 128, 0]);
+    let rgb = render(OSMESA_RGB, GL_UNSIGNED_BYTE, 3, (2, 1), c);
+    assert_eq!(rgb, [255, 255, 255, 255, 128, 0]);
+    let bgr = render(OSMESA_BGR, GL_UNSIGNED_BYTE, 3, (2, 1), c);
+    assert_eq!(&bgr[3..], [0, 128, 255]);
+    let m = render(
+        OSMESA_RGB_565,
+        GL_UNSIGNED_SHORT_5_6_5,
+        2,
+        (2, 1),
+        [1.0, 0.0, 1.0, 1.0],
+    );
+    assert_eq!(u16::from_ne_bytes([m[2], m[3]]), 0xf81f);
+}
+
+#[test]
+fn y_up_and_row_length_lay_out_rows_as_mesa() {
+    // 4x2 drawable in a buffer of 6-pixel rows, top row first: GL's (0,0) is at pixel 6.
+    let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, null_mut());
+    let mut buf = vec![77u8; 6 * 2 * 4];
+    // SAFETY: the buffer holds 2 rows of 6 pixels; released before it drops.
+    unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 4, 2) };
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, 6);
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+    clear_with_white_origin([0.0; 4]);
+    let reds: Vec<u8> = buf.chunks(4).map(|p| p[0]).collect();
+    assert_eq!(reds, [0, 0, 0, 0, 77, 77, 255, 0, 0, 0, 77, 77]);
+    // Nothing rendered since: a flush leaves the application's writes alone (as Mesa).
+    buf[0] = 33;
+    glFlush();
+    assert_eq!(buf[0], 33);
+    // SAFETY: release.
+    unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) };
+    OSMesaDestroyContext(ctx);
+}
+
+#[test]
+fn depth_buffer_layouts_match_mesa() {
+    for (bits, bpv, want) in [(24, 4, 0x0080_0000u32), (16, 2, 0x8000)] {
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, bits, 0, 0, null_mut());
+        let mut buf = vec![0u8; 4 * 4 * 4];
+        // SAFETY: 4x4 RGBA buffer, released below.
+        unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 4, 4) };
+        glClearDepth(0.5);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glFinish();
+        let (mut w, mut h, mut b, mut p) = (0, 0, 0, null_mut());
+        // SAFETY: valid out-pointers; the depth copy holds w*h values of b bytes.
+        let v = unsafe {
+            assert_eq!(OSMesaGetDepthBuffer(ctx, &mut w, &mut h, &mut b, &mut p), 1);
+            if b == 2 {
+                (p as *const u16).read() as u32
+            } else {
+                (p as *const u32).read()
+            }
+        };
+        assert_eq!((w, h, b, v), (4, 4, bpv, want), "{bits} bits");
+        // SAFETY: release.
+        unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) };
+        OSMesaDestroyContext(ctx);
+    }
 }

@@ -113,7 +113,17 @@ int main(void) {
         CHECK(w == 1);
         CHECK(glGetError() == GL_NO_ERROR);
     }
+    /* The rendering reaches the application's buffer at glFinish. */
+    glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
     glFinish();
+    CHECK(buf[0] == 0 && buf[1] == 255 && buf[2] == 0 && buf[3] == 255);
+    CHECK(buf[(W * H - 1) * 4 + 1] == 255);
+    {
+        unsigned char px[4] = {0};
+        glReadPixels(W - 1, H - 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        CHECK(px[0] == 0 && px[1] == 255 && px[2] == 0 && px[3] == 255);
+    }
 
     CHECK(OSMesaMakeCurrent(NULL, NULL, 0, 0, 0) == GL_TRUE);
     CHECK(OSMesaGetCurrentContext() == NULL);
