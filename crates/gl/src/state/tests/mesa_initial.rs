@@ -26,18 +26,45 @@ pub(super) fn mesa_section(name: &str) -> Vec<&'static str> {
     rest[..end].lines().collect()
 }
 
-fn mesa_values() -> Vec<(&'static str, Vec<f64>)> {
-    mesa_section("initial")
-        .into_iter()
-        .map(|l| {
-            let mut it = l.split_whitespace();
-            let name = it.next().unwrap_or("");
-            (
-                name,
-                it.map(|v| v.parse::<f64>().unwrap_or(f64::NAN)).collect(),
-            )
-        })
-        .collect()
+/// softgl's answer to the query a Mesa dump line records, in the same format: `GL_X v..`
+/// (glGetDoublev) or `int GL_X v..` (glGetIntegerv).
+pub(super) fn query_line(c: &mut Context, mesa_line: &str) -> String {
+    let mut words = mesa_line.split_whitespace();
+    let first = words.next().unwrap_or("");
+    let (int, name) = match first {
+        "int" => (true, words.next().unwrap_or("")),
+        _ => (false, first),
+    };
+    let pname = enum_value(name).unwrap_or_else(|| panic!("{name} not in enums.rs"));
+    let mut out = if int {
+        format!("int {name}")
+    } else {
+        name.to_string()
+    };
+    let values: Vec<f64> = if int {
+        ints(c, pname).into_iter().map(f64::from).collect()
+    } else {
+        doubles(c, pname)
+    };
+    for v in values {
+        out.push_str(&format!(" {v}"));
+    }
+    out
+}
+
+/// Mesa's glGetIntegerv scales matrix elements like colours (and overflows beyond 1); spec
+/// 6.1.2 rounds them, as softgl does. Such lines are not compared.
+pub(super) fn int_matrix_line(line: &str) -> bool {
+    line.starts_with("int ") && line_pname(line).ends_with("_MATRIX")
+}
+
+/// The pname a dump line is about (`GL_X` of `GL_X ..` and of `int GL_X ..`).
+pub(super) fn line_pname(line: &str) -> &str {
+    let mut words = line.split_whitespace();
+    match words.next() {
+        Some("int") => words.next().unwrap_or(""),
+        w => w.unwrap_or(""),
+    }
 }
 
 pub(super) fn enum_value(name: &str) -> Option<u32> {
@@ -56,21 +83,15 @@ pub(super) fn enum_value(name: &str) -> Option<u32> {
 fn initial_values_match_mesa() {
     let mut c = single_buffered_ctx();
     let mut bad = Vec::new();
-    let values = mesa_values();
-    assert!(values.len() > 250);
-    for (name, want) in values {
-        if DIFFERENT.contains(&name) {
+    let lines = mesa_section("initial");
+    assert!(lines.len() > 500);
+    for line in lines {
+        if DIFFERENT.contains(&line_pname(line)) || int_matrix_line(line) {
             continue;
         }
-        let pname = enum_value(name).unwrap_or_else(|| panic!("{name} not in enums.rs"));
-        let got = doubles(&mut c, pname);
-        let same = got.len() == want.len()
-            && got
-                .iter()
-                .zip(&want)
-                .all(|(a, b)| (a - b).abs() <= 1e-6 * b.abs().max(1.0));
-        if !same {
-            bad.push(format!("{name}: softgl {got:?}, Mesa {want:?}"));
+        let ours = query_line(&mut c, line);
+        if !same_values(&ours, line) {
+            bad.push(format!("softgl: {ours}\n  Mesa: {line}"));
         }
     }
     no_error(&mut c);

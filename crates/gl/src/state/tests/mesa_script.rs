@@ -476,9 +476,7 @@ fn softgl_output() -> Vec<String> {
         out.push(format!("step {i} error 0x{:x}", error(&mut c)));
     }
     for line in super::mesa_initial::mesa_section("initial") {
-        let name = line.split_whitespace().next().unwrap_or("");
-        let pname = super::mesa_initial::enum_value(name).expect("known enum");
-        out.push(fmt(name, &doubles(&mut c, pname)));
+        out.push(super::mesa_initial::query_line(&mut c, line));
     }
     let lp = [
         GL_AMBIENT,
@@ -610,23 +608,6 @@ fn softgl_output() -> Vec<String> {
     out
 }
 
-/// Same name and values within float precision (the Mesa side printed 9 digits).
-fn same(a: &str, b: &str) -> bool {
-    let (mut x, mut y) = (a.split_whitespace(), b.split_whitespace());
-    if x.next() != y.next() {
-        return false;
-    }
-    let (xs, ys): (Vec<&str>, Vec<&str>) = (x.collect(), y.collect());
-    xs.len() == ys.len()
-        && xs.iter().zip(&ys).all(|(p, q)| {
-            p == q
-                || match (p.parse::<f64>(), q.parse::<f64>()) {
-                    (Ok(p), Ok(q)) => close(p, q),
-                    _ => false,
-                }
-        })
-}
-
 #[test]
 fn script_matches_mesa() {
     let ours = softgl_output();
@@ -635,14 +616,15 @@ fn script_matches_mesa() {
     let mut bad = Vec::new();
     for (o, m) in ours.iter().zip(&mesa) {
         let name = m.split(' ').take(2).collect::<Vec<_>>().join(" ");
-        let first = m.split(' ').next().unwrap_or("");
+        let first = super::mesa_initial::line_pname(m);
         let skip = SPEC_OVER_MESA.contains(&name.as_str())
             || SPEC_OVER_MESA.contains(&first)
-            || super::mesa_initial::DIFFERENT.contains(&first);
+            || super::mesa_initial::DIFFERENT.contains(&first)
+            || super::mesa_initial::int_matrix_line(m);
         if skip {
             continue;
         }
-        if !same(o, m) {
+        if !same_values(o, m) {
             bad.push(format!("softgl: {o}\n  Mesa: {m}"));
         }
     }

@@ -105,3 +105,19 @@ pub(super) fn no_error(c: &mut Context) {
 pub(super) fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 2e-6 * b.abs().max(1.0)
 }
+
+/// Same words, numbers equal within float precision (`close`).
+pub(super) fn same_values(a: &str, b: &str) -> bool {
+    let (xs, ys): (Vec<&str>, Vec<&str>) = (
+        a.split_whitespace().collect(),
+        b.split_whitespace().collect(),
+    );
+    xs.len() == ys.len()
+        && xs.iter().zip(&ys).all(|(p, q)| {
+            p == q
+                || match (p.parse::<f64>(), q.parse::<f64>()) {
+                    (Ok(p), Ok(q)) => close(p, q),
+                    _ => false,
+                }
+        })
+}

@@ -266,6 +266,8 @@ fn matrix_commands() {
         },
     );
     assert_eq!(floats(&mut c, GL_MODELVIEW_MATRIX)[12..15], [5.0, 6.0, 7.0]);
+    // Matrix elements are no colours: integer queries round them (spec 6.1.2).
+    assert_eq!(ints(&mut c, GL_MODELVIEW_MATRIX)[12..16], [5, 6, 7, 1]);
     no_error(&mut c);
 }
 
