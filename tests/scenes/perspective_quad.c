@@ -1,5 +1,5 @@
-/* perspective_quad: a floor quad seen through glFrustum, stretching from near to far, with a
- * different colour at each corner, and a wall of alternating black/white quads. Colours must be
+/* perspective_quad: a floor quad (two triangles) seen through glFrustum, stretching from near
+ * to far, with a different colour at each corner, and a wall of alternating black/white bands. Colours must be
  * interpolated perspective-correctly (spec 3.5.1, equation 3.4): the far half of the floor
  * squeezes towards the horizon instead of being linear in screen space. */
 #include "scene.h"
@@ -12,19 +12,21 @@ static void draw(void) {
     glShadeModel(GL_SMOOTH);
     glEnable(GL_DEPTH_TEST);
 
-    glBegin(GL_QUADS);
-    glColor3f(1, 0, 0);
-    glVertex3f(-4, 0, -1.2f);
-    glColor3f(0, 1, 0);
-    glVertex3f(4, 0, -1.2f);
-    glColor3f(0, 0, 1);
-    glVertex3f(4, 0, -30);
-    glColor3f(1, 1, 0);
-    glVertex3f(-4, 0, -30);
+    /* The floor quad as two triangles: a quad's colours are only interpolated as the spec says
+     * (equation 3.4) per triangle; how a quad is split is up to the implementation. */
+    static const float floor_v[4][3] = {{-4, 0, -1.2f}, {4, 0, -1.2f}, {4, 0, -30}, {-4, 0, -30}};
+    static const float floor_c[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}};
+    static const int floor_i[6] = {0, 1, 2, 0, 2, 3};
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < 6; i++) {
+        glColor3fv(floor_c[floor_i[i]]);
+        glVertex3fv(floor_v[floor_i[i]]);
+    }
     glEnd();
 
-    /* A wall on the left, receding: a black-to-white gradient along it and stripes. */
-    glBegin(GL_QUAD_STRIP);
+    /* A wall on the left, receding: a black-to-white gradient along it and stripes (a triangle
+     * strip with the vertices a quad strip would have). */
+    glBegin(GL_TRIANGLE_STRIP);
     for (int i = 0; i <= 12; i++) {
         float z = -1.3f - i * 2.3f;
         float c = (i & 1) ? 1.0f : 0.0f;

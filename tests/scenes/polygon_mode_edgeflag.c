@@ -60,7 +60,7 @@ static void draw(void) {
     glVertex2f(-0.75f, 0.05f);
     glEnd();
     glColor3f(1, 0, 1);
-    glRectf(0.25f, 0.25f, 0.85f, 0.8f);
+    glRectf(0.26f, 0.27f, 0.86f, 0.81f); /* edges off pixel boundaries: no ties */
 
     scene_cell(1, 1, 2, 2);
     glPolygonMode(GL_FRONT, GL_LINE);

@@ -41,11 +41,19 @@ static void draw(void) {
     glColorPointer(4, GL_UNSIGNED_BYTE, 0, strip_c);
     glDrawElements(GL_TRIANGLE_STRIP, 6, GL_UNSIGNED_BYTE, strip_i);
 
-    static const struct vtx quad_v[6] = {
-        {{-0.9f, -0.9f}, 0, {255, 0, 0, 255}},   {{0.9f, -0.85f}, 0, {0, 255, 0, 255}},
-        {{0.85f, 0.1f}, 0, {0, 0, 255, 255}},    {{-0.85f, 0.05f}, 0, {255, 255, 255, 255}},
-        {{0.8f, 0.9f}, 0, {255, 128, 0, 255}},   {{-0.8f, 0.85f}, 0, {128, 0, 255, 255}},
+    /* How a quad's colours are interpolated is up to the implementation (spec 3.5.1) unless they
+     * are an affine function of position, so they are computed from it. */
+    static struct vtx quad_v[6] = {
+        {{-0.9f, -0.9f}, 0, {0}}, {{0.9f, -0.85f}, 0, {0}}, {{0.85f, 0.1f}, 0, {0}},
+        {{-0.85f, 0.05f}, 0, {0}}, {{0.8f, 0.9f}, 0, {0}}, {{-0.8f, 0.85f}, 0, {0}},
     };
+    for (int i = 0; i < 6; i++) {
+        float x = quad_v[i].pos[0], y = quad_v[i].pos[1];
+        quad_v[i].rgba[0] = (GLubyte)(127.5f + 127 * x);
+        quad_v[i].rgba[1] = (GLubyte)(127.5f + 127 * y);
+        quad_v[i].rgba[2] = (GLubyte)(127.5f - 63 * x - 63 * y);
+        quad_v[i].rgba[3] = 255;
+    }
     static const GLushort quad_i[8] = {0, 1, 2, 3, 3, 2, 4, 5};
     scene_cell(2, 0, 3, 2);
     glVertexPointer(2, GL_FLOAT, sizeof(struct vtx), quad_v[0].pos);

@@ -41,41 +41,40 @@ const fn loose(name: &'static str, channel: u8, percent: f64, expect: Expect) ->
     }
 }
 
-const NO_RENDERING: Expect = Expect::Fail("softgl renders nothing yet");
-
 /// The C scenes (`tests/scenes/<name>.c`, reference `tests/refs/<name>.png`).
 pub const SCENES: &[SceneSpec] = &[
-    scene("alpha_test", NO_RENDERING),
-    scene("begin_modes", NO_RENDERING),
-    scene("blend", NO_RENDERING),
-    scene("clear_mask_scissor", NO_RENDERING),
-    scene("clipping", NO_RENDERING),
-    scene("cull_frontface", NO_RENDERING),
-    scene("depth_funcs", NO_RENDERING),
-    scene("display_lists", NO_RENDERING),
-    scene("lines_stipple", NO_RENDERING),
-    scene("logic_op", NO_RENDERING),
-    scene("matrix_stack", NO_RENDERING),
-    scene("perspective_quad", NO_RENDERING),
-    scene("points_sizes", NO_RENDERING),
-    scene("polygon_mode_edgeflag", NO_RENDERING),
+    scene("alpha_test", Expect::Pass),
+    scene("begin_modes", Expect::Pass),
+    scene("blend", Expect::Pass),
+    scene("clear_mask_scissor", Expect::Pass),
+    scene("clipping", Expect::Pass),
+    scene("cull_frontface", Expect::Pass),
+    scene("depth_funcs", Expect::Pass),
+    scene("display_lists", Expect::Pass),
+    // Line rasterization may deviate from diamond-exit by one pixel (spec 3.4.1).
+    loose("lines_stipple", 2, 2.0, Expect::Pass),
+    scene("logic_op", Expect::Pass),
+    scene("matrix_stack", Expect::Pass),
+    scene("perspective_quad", Expect::Pass),
+    scene("points_sizes", Expect::Pass),
+    scene("polygon_mode_edgeflag", Expect::Pass),
     // The minimum resolvable depth difference r is implementation-dependent (spec 3.5.5).
-    loose("polygon_offset", 2, 2.0, NO_RENDERING),
-    scene("polygon_stipple", NO_RENDERING),
-    scene("read_depth", NO_RENDERING),
-    scene("rect", NO_RENDERING),
-    scene("shading_flat_smooth", NO_RENDERING),
-    scene("smooth_triangle", NO_RENDERING),
-    scene("stencil", NO_RENDERING),
-    scene("vertex_arrays", NO_RENDERING),
-    scene("wire_cube", NO_RENDERING),
+    loose("polygon_offset", 2, 2.0, Expect::Pass),
+    scene("polygon_stipple", Expect::Pass),
+    scene("read_depth", Expect::Pass),
+    scene("rect", Expect::Pass),
+    scene("shading_flat_smooth", Expect::Pass),
+    scene("smooth_triangle", Expect::Pass),
+    scene("stencil", Expect::Pass),
+    scene("vertex_arrays", Expect::Pass),
+    scene("wire_cube", Expect::Pass),
 ];
 
 /// Rust scenes drawn through `gl::offscreen`, compared with the reference of the C scene of the
 /// same name (crates/imagetest/tests/offscreen_scenes.rs).
 pub const RUST_SCENES: &[SceneSpec] = &[
-    scene("clear_mask_scissor", NO_RENDERING),
-    scene("smooth_triangle", NO_RENDERING),
+    scene("clear_mask_scissor", Expect::Pass),
+    scene("smooth_triangle", Expect::Pass),
 ];
 
 /// Judges the outcome of rendering a scene against its table entry: `Ok` with a report line
