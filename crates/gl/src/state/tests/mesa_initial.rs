@@ -27,24 +27,26 @@ pub(super) fn mesa_section(name: &str) -> Vec<&'static str> {
 }
 
 /// softgl's answer to the query a Mesa dump line records, in the same format: `GL_X v..`
-/// (glGetDoublev) or `int GL_X v..` (glGetIntegerv).
+/// (glGetDoublev), `int GL_X v..` (glGetIntegerv) or `bool GL_X v..` (glGetBooleanv).
 pub(super) fn query_line(c: &mut Context, mesa_line: &str) -> String {
     let mut words = mesa_line.split_whitespace();
     let first = words.next().unwrap_or("");
-    let (int, name) = match first {
-        "int" => (true, words.next().unwrap_or("")),
-        _ => (false, first),
+    let (kind, name) = match first {
+        "int" | "bool" => (first, words.next().unwrap_or("")),
+        _ => ("", first),
     };
     let pname = enum_value(name).unwrap_or_else(|| panic!("{name} not in enums.rs"));
-    let mut out = if int {
-        format!("int {name}")
-    } else {
-        name.to_string()
+    let mut out = match kind {
+        "" => name.to_string(),
+        k => format!("{k} {name}"),
     };
-    let values: Vec<f64> = if int {
-        ints(c, pname).into_iter().map(f64::from).collect()
-    } else {
-        doubles(c, pname)
+    let values: Vec<f64> = match kind {
+        "int" => ints(c, pname).into_iter().map(f64::from).collect(),
+        "bool" => bools(c, pname)
+            .into_iter()
+            .map(|b| b as i32 as f64)
+            .collect(),
+        _ => doubles(c, pname),
     };
     for v in values {
         out.push_str(&format!(" {v}"));
@@ -62,7 +64,7 @@ pub(super) fn int_matrix_line(line: &str) -> bool {
 pub(super) fn line_pname(line: &str) -> &str {
     let mut words = line.split_whitespace();
     match words.next() {
-        Some("int") => words.next().unwrap_or(""),
+        Some("int" | "bool") => words.next().unwrap_or(""),
         w => w.unwrap_or(""),
     }
 }
@@ -84,7 +86,7 @@ fn initial_values_match_mesa() {
     let mut c = single_buffered_ctx();
     let mut bad = Vec::new();
     let lines = mesa_section("initial");
-    assert!(lines.len() > 500);
+    assert!(lines.len() > 900);
     for line in lines {
         if DIFFERENT.contains(&line_pname(line)) || int_matrix_line(line) {
             continue;

@@ -50,9 +50,22 @@ static void fv(const char *name, const GLfloat *f, int n) {
     vals(name, d, n);
 }
 
+static void dumpb(const char *name, GLenum pname) {
+    GLboolean v[32];
+    int n = 0;
+    for (int i = 0; i < 32; i++) v[i] = 77;
+    glGetBooleanv(pname, v);
+    if (glGetError() != GL_NO_ERROR) { printf("bool %s error\n", name); return; }
+    while (n < 32 && v[n] != 77) n++;
+    printf("bool %s", name);
+    for (int i = 0; i < n; i++) printf(" %d", v[i]);
+    printf("\n");
+}
+
 static void dump_both(const char *name, GLenum pname) {
     dump(name, pname);
     dumpi(name, pname);
+    dumpb(name, pname);
 }
 
 static void dump_all(void) {
