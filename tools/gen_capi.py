@@ -60,7 +60,7 @@ glGetQueryiv glGetQueryObjectiv glGetQueryObjectuiv glDeleteBuffers glGenBuffers
 glBufferSubData glGetBufferSubData glMapBuffer glUnmapBuffer glGetBufferParameteriv
 glGetBufferPointerv
 glColorPointerEXT glEdgeFlagPointerEXT glIndexPointerEXT glNormalPointerEXT
-glTexCoordPointerEXT glVertexPointerEXT
+glTexCoordPointerEXT glVertexPointerEXT glPolygonOffsetEXT
 """.split())
 
 # Entry points with pointer parameters that never dereference them (they store the address):

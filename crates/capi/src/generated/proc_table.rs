@@ -10,7 +10,7 @@ pub struct Proc(pub *const ());
 // SAFETY: a Proc is the address of a function, never written through.
 unsafe impl Sync for Proc {}
 
-pub static PROCS: [(&str, Proc); 589] = [
+pub static PROCS: [(&str, Proc); 590] = [
     ("glAccum", Proc(glAccum as *const ())),
     ("glActiveTexture", Proc(glActiveTexture as *const ())),
     ("glActiveTextureARB", Proc(glActiveTextureARB as *const ())),
@@ -675,6 +675,7 @@ pub static PROCS: [(&str, Proc); 589] = [
     ("glPointSize", Proc(glPointSize as *const ())),
     ("glPolygonMode", Proc(glPolygonMode as *const ())),
     ("glPolygonOffset", Proc(glPolygonOffset as *const ())),
+    ("glPolygonOffsetEXT", Proc(glPolygonOffsetEXT as *const ())),
     ("glPolygonStipple", Proc(glPolygonStipple as *const ())),
     ("glPopAttrib", Proc(glPopAttrib as *const ())),
     ("glPopClientAttrib", Proc(glPopClientAttrib as *const ())),

@@ -467,3 +467,15 @@ fn evaluator_maps_gather_strided_points() {
     );
     assert_eq!(take_errors(), vec![GlError::InvalidValue]);
 }
+
+#[test]
+fn polygon_offset_ext_bias_is_in_depth_range_units() {
+    let _c = TestCtx::new(2, 2);
+    glPolygonOffsetEXT(2.0, 0.5);
+    // 24-bit depth buffer: r = 1 / (2^24 - 1).
+    let units = (0.5f64 * 16777215.0) as f32;
+    assert_eq!(
+        take_log(),
+        vec![Command::PolygonOffset { factor: 2.0, units }]
+    );
+}
