@@ -8,12 +8,12 @@
 use std::ffi::c_void;
 
 use gl::enums::*;
-use gl::{Command, GlError, Reply};
+use gl::{Command, Reply};
 
 use crate::convert::copy_bytes;
 use crate::current::{with_current, CapiContext, Mapping};
 use crate::gets::write_out;
-use crate::image::reply_out;
+use crate::image::{negative_size, reply_out};
 
 /// The name of the buffer bound to `target` (0: none or not a buffer target).
 fn bound_buffer(cx: &mut CapiContext, target: u32) -> u32 {
@@ -62,7 +62,15 @@ pub unsafe extern "C" fn glBufferSubData(
 ) {
     with_current((), |cx| {
         if size < 0 {
-            return cx.error(GlError::InvalidValue);
+            // A 0-byte write changes nothing but lets the server report a missing binding
+            // first (as Mesa); then the size error.
+            let data = Vec::new();
+            cx.execute(Command::BufferSubData {
+                target,
+                offset,
+                data,
+            });
+            return negative_size(cx, size as i64);
         }
         if size > 0 && data.is_null() {
             return cx.null_pointer();

@@ -50,10 +50,11 @@ impl Norm for f64 {
     }
 }
 
-/// The inverse of table 2.9 for signed integers (spec 6.1.2): an integer query of a colour.
+/// An integer query of a colour component (spec 6.1.2's linear mapping), as Mesa computes it:
+/// truncate(f * (2^31 - 1)), so 1 -> 2^31-1, 0 -> 0, -1 -> -(2^31-1). (The spec's
+/// ((2^32-1) f - 1) / 2 differs by at most one.)
 pub fn float_to_int_color(f: f64) -> i32 {
-    let v = ((4294967295.0 * f) - 1.0) / 2.0;
-    v.round().clamp(i32::MIN as f64, i32::MAX as f64) as i32
+    (f * 2147483647.0).clamp(i32::MIN as f64, i32::MAX as f64) as i32
 }
 
 /// Copies `N` values from client memory; None when `p` is null.

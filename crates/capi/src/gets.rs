@@ -109,19 +109,31 @@ pub unsafe fn write_reply<T: GetOut>(cx: &mut CapiContext, r: &Reply, p: *mut T)
     unsafe { write_out(cx, &vals, p) };
 }
 
+/// How an integer query of per-object state converts non-colour floats: Mesa truncates for
+/// glGetLightiv and rounds elsewhere.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum IntConv {
+    Round,
+    Truncate,
+}
+
 /// An integer query of per-object state: colours map linearly (spec 6.1.2).
 ///
 /// # Safety
 /// `p` is null or has room for every value the query returns.
-unsafe fn write_reply_iv(cx: &mut CapiContext, r: &Reply, pname: u32, p: *mut i32) {
-    let vals: Vec<i32> = match r {
-        Reply::Floats(v) if pnames::is_color(pname) => {
-            v.iter().map(|f| float_to_int_color(*f as f64)).collect()
-        }
-        Reply::Doubles(v) if pnames::is_color(pname) => {
-            v.iter().map(|f| float_to_int_color(*f)).collect()
-        }
-        r => reply_values(r),
+unsafe fn write_reply_iv(cx: &mut CapiContext, r: &Reply, pname: u32, conv: IntConv, p: *mut i32) {
+    let floats: Option<Vec<f64>> = match r {
+        Reply::Floats(v) => Some(v.iter().map(|f| *f as f64).collect()),
+        Reply::Doubles(v) => Some(v.clone()),
+        _ => None,
+    };
+    let vals: Vec<i32> = match floats {
+        Some(v) if pnames::is_color(pname) => v.into_iter().map(float_to_int_color).collect(),
+        Some(v) if conv == IntConv::Truncate => v
+            .into_iter()
+            .map(|f| f.clamp(i32::MIN as f64, i32::MAX as f64) as i32)
+            .collect(),
+        _ => reply_values(r),
     };
     // SAFETY: caller's contract.
     unsafe { write_out(cx, &vals, p) };
@@ -141,7 +153,7 @@ macro_rules! get_fn {
             })
         }
     };
-    (iv $name:ident, $pn:ident, ($($arg:ident: $at:ty),*), $cmd:expr) => {
+    (iv $name:ident, $pn:ident, $conv:ident, ($($arg:ident: $at:ty),*), $cmd:expr) => {
         /// # Safety
         /// `params` has room for every value the query returns.
         #[no_mangle]
@@ -149,7 +161,7 @@ macro_rules! get_fn {
             with_current((), |cx| {
                 let r = cx.execute($cmd);
                 // SAFETY: the caller gives room for the query's values.
-                unsafe { write_reply_iv(cx, &r, $pn, params) };
+                unsafe { write_reply_iv(cx, &r, $pn, IntConv::$conv, params) };
             })
         }
     };
@@ -161,11 +173,11 @@ get_fn!(glGetFloatv, f32, (pname: u32), Command::GetFloatv { pname });
 get_fn!(glGetDoublev, f64, (pname: u32), Command::GetDoublev { pname });
 get_fn!(glGetClipPlane, f64, (plane: u32), Command::GetClipPlane { plane });
 get_fn!(glGetLightfv, f32, (light: u32, pname: u32), Command::GetLight { light, pname });
-get_fn!(iv glGetLightiv, pname, (light: u32, pname: u32), Command::GetLight { light, pname });
+get_fn!(iv glGetLightiv, pname, Truncate, (light: u32, pname: u32), Command::GetLight { light, pname });
 get_fn!(glGetMaterialfv, f32, (face: u32, pname: u32), Command::GetMaterial { face, pname });
-get_fn!(iv glGetMaterialiv, pname, (face: u32, pname: u32), Command::GetMaterial { face, pname });
+get_fn!(iv glGetMaterialiv, pname, Round, (face: u32, pname: u32), Command::GetMaterial { face, pname });
 get_fn!(glGetTexEnvfv, f32, (target: u32, pname: u32), Command::GetTexEnv { target, pname });
-get_fn!(iv glGetTexEnviv, pname, (target: u32, pname: u32), Command::GetTexEnv { target, pname });
+get_fn!(iv glGetTexEnviv, pname, Round, (target: u32, pname: u32), Command::GetTexEnv { target, pname });
 get_fn!(glGetTexGendv, f64, (coord: u32, pname: u32), Command::GetTexGen { coord, pname });
 get_fn!(glGetTexGenfv, f32, (coord: u32, pname: u32), Command::GetTexGen { coord, pname });
 get_fn!(glGetTexGeniv, i32, (coord: u32, pname: u32), Command::GetTexGen { coord, pname });
@@ -175,7 +187,7 @@ get_fn!(
     (target: u32, pname: u32),
     Command::GetTexParameter { target, pname }
 );
-get_fn!(iv glGetTexParameteriv, pname,
+get_fn!(iv glGetTexParameteriv, pname, Round,
     (target: u32, pname: u32),
     Command::GetTexParameter { target, pname }
 );

@@ -126,15 +126,15 @@ pub unsafe fn reply_out(r: &Reply, p: *mut c_void, room: usize) {
     }
 }
 
-/// A compressed image of `size` bytes (glCompressedTex*): a negative size is
-/// GL_INVALID_VALUE, recorded here.
+/// A compressed image of `size` bytes (glCompressedTex*). A negative size gives no data:
+/// the caller executes the command with it (so the server's earlier checks, e.g. of the
+/// format, report first, as in Mesa) and then records GL_INVALID_VALUE via [`negative_size`].
 ///
 /// # Safety
 /// `p` points to `size` bytes.
 pub unsafe fn compressed_in(cx: &mut CapiContext, size: i32, p: *const c_void) -> Option<Vec<u8>> {
     if size < 0 {
-        cx.error(GlError::InvalidValue);
-        return None;
+        return Some(Vec::new());
     }
     if size > 0 && p.is_null() {
         cx.null_pointer();
@@ -144,4 +144,12 @@ pub unsafe fn compressed_in(cx: &mut CapiContext, size: i32, p: *const c_void) -
     unsafe { copy_bytes(p as *const u8, size as usize) }
         .map_err(|e| cx.error(e))
         .ok()
+}
+
+/// After executing a command whose client size was negative with no data: GL_INVALID_VALUE,
+/// unless the server already recorded an earlier error.
+pub fn negative_size(cx: &mut CapiContext, size: i64) {
+    if size < 0 {
+        cx.error(GlError::InvalidValue);
+    }
 }

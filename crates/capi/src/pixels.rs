@@ -239,7 +239,8 @@ pub unsafe extern "C" fn glGetPixelMapuiv(map: u32, values: *mut u32) {
             if index {
                 x.round().max(0.0) as u32
             } else {
-                (x.clamp(0.0, 1.0) as f64 * u32::MAX as f64).round() as u32
+                // Mesa truncates here (and rounds for the ushort query).
+                (x.clamp(0.0, 1.0) as f64 * u32::MAX as f64) as u32
             }
         })
     }

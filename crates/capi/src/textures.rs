@@ -8,7 +8,7 @@ use gl::enums::*;
 use gl::{Command, Reply};
 
 use crate::current::{with_current, CapiContext};
-use crate::image::{compressed_in, image_in, image_out, reply_out, Layout};
+use crate::image::{compressed_in, image_in, image_out, negative_size, reply_out, Layout};
 
 /// # Safety
 /// `pixels` is null or holds the image as the unpack state lays it out.
@@ -232,6 +232,7 @@ unsafe fn compressed_image(
             data,
         };
         cx.execute(cmd);
+        negative_size(cx, image_size as i64);
     })
 }
 
@@ -263,6 +264,7 @@ unsafe fn compressed_sub_image(
             data,
         };
         cx.execute(cmd);
+        negative_size(cx, image_size as i64);
     })
 }
 

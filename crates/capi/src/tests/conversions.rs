@@ -479,3 +479,25 @@ fn polygon_offset_ext_bias_is_in_depth_range_units() {
         vec![Command::PolygonOffset { factor: 2.0, units }]
     );
 }
+
+#[test]
+fn integer_colour_queries_map_as_mesa() {
+    use crate::convert::float_to_int_color;
+    assert_eq!(float_to_int_color(1.0), i32::MAX);
+    assert_eq!(float_to_int_color(0.0), 0);
+    assert_eq!(float_to_int_color(-0.5), -1073741823);
+    assert_eq!(float_to_int_color(-1.0), -i32::MAX);
+    let _c = TestCtx::new(2, 2);
+    let amb = [0.25f32, -0.5, 1.0, 0.75];
+    let mut out = [0i32; 4];
+    let mut cut = [0i32; 1];
+    // SAFETY: 4 values in, room for 4 and 1 out.
+    unsafe {
+        glLightfv(GL_LIGHT1, GL_AMBIENT, amb.as_ptr());
+        glGetLightiv(GL_LIGHT1, GL_AMBIENT, out.as_mut_ptr());
+        glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 45.7);
+        glGetLightiv(GL_LIGHT1, GL_SPOT_CUTOFF, cut.as_mut_ptr());
+    }
+    assert_eq!(out, [536870911, -1073741823, 2147483647, 1610612735]);
+    assert_eq!(cut, [45]);
+}

@@ -60,10 +60,19 @@ fn null_destinations_and_negative_counts_are_errors() {
         glMultiDrawArrays(GL_POINTS, std::ptr::null(), std::ptr::null(), -1);
         glDrawElements(GL_POINTS, 1, GL_FLOAT, ids.as_ptr().cast());
         glDrawRangeElements(GL_POINTS, 5, 1, 1, GL_UNSIGNED_INT, ids.as_ptr().cast());
+    }
+    assert!(take_log().is_empty());
+    // Negative sizes: the server sees the command without data (so its earlier checks report
+    // first, as in Mesa: here no buffer is bound, GL_RGB is not compressed), then
+    // GL_INVALID_VALUE is recorded unless an error already is.
+    // SAFETY: nothing is read for negative sizes.
+    unsafe {
         glBufferSubData(GL_ARRAY_BUFFER, 0, -4, ids.as_ptr().cast());
         glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 4, 4, 0, -1, ids.as_ptr().cast());
     }
-    assert!(take_log().is_empty());
+    let log = take_log();
+    assert!(matches!(&log[0], Command::BufferSubData { data, .. } if data.is_empty()));
+    assert!(matches!(&log[1], Command::CompressedTexImage { data, .. } if data.is_empty()));
     use GlError::*;
     assert_eq!(
         take_errors(),
