@@ -207,6 +207,16 @@ struct Current {
     cell: RefCell<Option<(usize, ContextRef)>>,
 }
 
+/// A thread that ends with a context current releases it, so other threads can use it.
+impl Drop for Current {
+    fn drop(&mut self) {
+        self.ctx.set(std::ptr::null_mut());
+        if let Some((_, cell)) = self.cell.get_mut().take() {
+            cell.release();
+        }
+    }
+}
+
 thread_local! {
     static CURRENT: Current = const {
         Current {

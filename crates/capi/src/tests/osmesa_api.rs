@@ -358,3 +358,35 @@ fn depth_buffer_layouts_match_mesa() {
         OSMesaDestroyContext(ctx);
     }
 }
+
+#[test]
+fn a_thread_that_exits_with_a_context_current_releases_it() {
+    let ctx = OSMesaCreateContext(OSMESA_RGBA, null_mut()) as usize;
+    std::thread::spawn(move || {
+        // Leaked, so the buffer outlives the binding the thread never releases.
+        let p = Box::leak(Box::new([0u8; 16])).as_mut_ptr();
+        // SAFETY: p holds 2x2 RGBA pixels forever.
+        assert_eq!(
+            unsafe { OSMesaMakeCurrent(ctx as *mut c_void, p.cast(), GL_UNSIGNED_BYTE, 2, 2) },
+            1
+        );
+    })
+    .join()
+    .unwrap();
+    let mut buf = [0u8; 16];
+    // SAFETY: 2x2 RGBA buffer, released below.
+    unsafe {
+        assert_eq!(
+            OSMesaMakeCurrent(
+                ctx as *mut c_void,
+                buf.as_mut_ptr().cast(),
+                GL_UNSIGNED_BYTE,
+                2,
+                2
+            ),
+            1
+        );
+        OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0);
+    }
+    OSMesaDestroyContext(ctx as *mut c_void);
+}
