@@ -186,3 +186,159 @@ fn draws_copy_the_referenced_client_array_range() {
     );
     assert_eq!(glGetError(), GL_NO_ERROR);
 }
+
+#[test]
+fn pixel_reads_copy_back_and_keep_skipped_bytes() {
+    let _c = TestCtx::new(4, 4);
+    glClearColor(1.0, 0.0, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 1);
+    let mut dst = [7u8; 8];
+    // SAFETY: 2 RGBA pixels: the skipped one and the one written.
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            1,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            dst.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(dst, [7, 7, 7, 7, 255, 0, 0, 255]);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+    // Textures: 2D and 3D images come back as given.
+    let img: Vec<u8> = (0..16).collect();
+    let vol: Vec<u8> = (0..32).collect();
+    let mut out2 = [0u8; 16];
+    let mut out3 = [0u8; 32];
+    // SAFETY: images and destinations sized for 2x2 and 2x2x2 RGBA.
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            2,
+            2,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            img.as_ptr().cast(),
+        );
+        glGetTexImage(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            out2.as_mut_ptr().cast(),
+        );
+        glTexImage3DEXT(
+            GL_TEXTURE_3D,
+            0,
+            GL_RGBA,
+            2,
+            2,
+            2,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            vol.as_ptr().cast(),
+        );
+        glGetTexImage(
+            GL_TEXTURE_3D,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            out3.as_mut_ptr().cast(),
+        );
+    }
+    assert_eq!(&out2[..], &img[..]);
+    assert_eq!(&out3[..], &vol[..]);
+    // The polygon stipple round-trips through unpack and pack.
+    let pattern: Vec<u8> = (0..128).map(|i| (i * 7) as u8).collect();
+    let mut back = [0u8; 128];
+    // SAFETY: 32x32 bitmaps (128 bytes).
+    unsafe {
+        glPolygonStipple(pattern.as_ptr());
+        glGetPolygonStipple(back.as_mut_ptr());
+    }
+    assert_eq!(&back[..], &pattern[..]);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
+
+#[test]
+fn element_buffer_indices_and_multi_draws() {
+    let _c = TestCtx::new(4, 4);
+    let data: Vec<f32> = (0..8).map(|i| i as f32).collect();
+    glVertexPointer(2, GL_FLOAT, 0, data.as_ptr().cast());
+    glEnableClientState(GL_VERTEX_ARRAY);
+    let idx = [3u8, 1];
+    let mut name = 0;
+    // SAFETY: valid pointers for the sizes given.
+    unsafe {
+        glGenBuffers(1, &mut name);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, name);
+        glBufferData(
+            GL_ELEMENT_ARRAY_BUFFER,
+            2,
+            idx.as_ptr().cast(),
+            GL_STATIC_DRAW,
+        );
+    }
+    take_log();
+    // SAFETY: the indices are read from the bound element buffer (offset 0).
+    unsafe { glDrawElements(GL_LINES, 2, GL_UNSIGNED_BYTE, std::ptr::null()) };
+    let bytes = |from: usize, to: usize| -> Vec<u8> {
+        data[from..to]
+            .iter()
+            .flat_map(|f| f.to_ne_bytes())
+            .collect()
+    };
+    assert_eq!(
+        take_log(),
+        vec![Command::DrawElements {
+            mode: GL_LINES,
+            count: 2,
+            indices: Indices::Buffer {
+                ty: GL_UNSIGNED_BYTE,
+                offset: 0
+            },
+            arrays: ClientArrays {
+                first: 1,
+                count: 3,
+                blocks: vec![(ArrayKind::Vertex, bytes(2, 8))]
+            }
+        }]
+    );
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    take_log();
+    let firsts = [0, 2];
+    let counts = [1, 2];
+    let i0 = [0u32];
+    let i1 = [2u32, 3];
+    let lists = [i0.as_ptr().cast(), i1.as_ptr().cast()];
+    let ecounts = [1, 2];
+    // SAFETY: 2 draws each; index lists as counted.
+    unsafe {
+        glMultiDrawArraysEXT(GL_POINTS, firsts.as_ptr(), counts.as_ptr(), 2);
+        glMultiDrawElements(
+            GL_POINTS,
+            ecounts.as_ptr(),
+            GL_UNSIGNED_INT,
+            lists.as_ptr(),
+            2,
+        );
+    }
+    let log = take_log();
+    assert_eq!(log.len(), 4);
+    assert!(
+        matches!(&log[1], Command::DrawArrays { first: 2, count: 2, arrays, .. }
+        if arrays.block(ArrayKind::Vertex) == Some(&bytes(4, 8)[..]))
+    );
+    assert!(
+        matches!(&log[3], Command::DrawElements { indices: Indices::Client(i), arrays, .. }
+        if i == &vec![2, 3] && arrays.first == 2 && arrays.count == 2)
+    );
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
