@@ -5,13 +5,9 @@
  * of the last row's bars and glClearDepth. */
 #include "scene.h"
 
+/* A quad whose z goes from z0 on its left edge to z1 on its right edge. */
 static void quad(float x0, float x1, float y0, float y1, float z0, float z1) {
-    glBegin(GL_QUADS);
-    glVertex3f(x0, y0, z0);
-    glVertex3f(x1, y0, z1);
-    glVertex3f(x1, y1, z1);
-    glVertex3f(x0, y1, z0);
-    glEnd();
+    scene_quad(x0, y0, x1, y1, z0, z1, z1, z0);
 }
 
 static void draw(void) {

@@ -6,13 +6,9 @@
  * (-2,0) on a sloped plane is drawn. Bottom: GL_POLYGON_OFFSET_LINE and _POINT. */
 #include "scene.h"
 
+/* A quad whose z goes from z0 on its bottom edge to z1 on its top edge. */
 static void slab(float x0, float x1, float y0, float y1, float z0, float z1) {
-    glBegin(GL_QUADS);
-    glVertex3f(x0, y0, z0);
-    glVertex3f(x1, y0, z0);
-    glVertex3f(x1, y1, z1);
-    glVertex3f(x0, y1, z1);
-    glEnd();
+    scene_quad(x0, y0, x1, y1, z0, z0, z1, z1);
 }
 
 static void draw(void) {

@@ -66,6 +66,18 @@ SCENE_UNUSED static void scene_frustum(double l, double r, double b, double t, d
     glLoadIdentity();
 }
 
+/* A GL_QUADS quad (x0,y0) (x1,y0) (x1,y1) (x0,y1), counter-clockwise, with the z value given
+ * for each of those corners in that order, in the current colour. */
+SCENE_UNUSED static void scene_quad(float x0, float y0, float x1, float y1, float z00, float z10,
+                                    float z11, float z01) {
+    glBegin(GL_QUADS);
+    glVertex3f(x0, y0, z00);
+    glVertex3f(x1, y0, z10);
+    glVertex3f(x1, y1, z11);
+    glVertex3f(x0, y1, z01);
+    glEnd();
+}
+
 /* Sets a viewport cell (column cx, row cy from the top) of a cols x rows grid, with an
  * orthographic projection of [-1,1]^3 in it: scenes that show several cases use one cell each. */
 SCENE_UNUSED static void scene_cell(int cx, int cy, int cols, int rows) {

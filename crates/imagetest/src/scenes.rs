@@ -51,6 +51,7 @@ pub const SCENES: &[SceneSpec] = &[
     scene("cull_frontface", Expect::Pass),
     scene("depth_funcs", Expect::Pass),
     scene("display_lists", Expect::Pass),
+    scene("lines_flat", Expect::Pass),
     // Line rasterization may deviate from diamond-exit by one pixel (spec 3.4.1).
     loose("lines_stipple", 2, 2.0, Expect::Pass),
     scene("logic_op", Expect::Pass),
@@ -67,6 +68,7 @@ pub const SCENES: &[SceneSpec] = &[
     scene("smooth_triangle", Expect::Pass),
     scene("stencil", Expect::Pass),
     scene("vertex_arrays", Expect::Pass),
+    scene("viewport_depthrange", Expect::Pass),
     scene("wire_cube", Expect::Pass),
 ];
 
@@ -74,6 +76,7 @@ pub const SCENES: &[SceneSpec] = &[
 /// same name (crates/imagetest/tests/offscreen_scenes.rs).
 pub const RUST_SCENES: &[SceneSpec] = &[
     scene("clear_mask_scissor", Expect::Pass),
+    scene("cull_frontface", Expect::Pass),
     scene("smooth_triangle", Expect::Pass),
 ];
 

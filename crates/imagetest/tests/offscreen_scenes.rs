@@ -81,9 +81,57 @@ fn clear_mask_scissor(off: &mut Offscreen) {
     mask(off, true, true, true, true);
 }
 
+/// tests/scenes/cull_frontface.c
+fn cull_frontface(off: &mut Offscreen) {
+    off.clear_color(0.0, 0.0, 0.0, 1.0);
+    off.clear(GL_COLOR_BUFFER_BIT);
+    // (cull face or 0 for culling off, front face, mirrored)
+    let cells = [
+        (0, GL_CCW, false),
+        (GL_BACK, GL_CCW, false),
+        (GL_FRONT, GL_CCW, false),
+        (GL_FRONT_AND_BACK, GL_CCW, false),
+        (GL_BACK, GL_CW, false),
+        (GL_FRONT, GL_CW, true),
+    ];
+    for (i, (cull, front, mirrored)) in cells.into_iter().enumerate() {
+        let (cx, cy) = (i as i32 % 3, i as i32 / 3);
+        off.viewport(cx * 85, 256 - (cy + 1) * 128, 85, 128);
+        off.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
+        if cull == 0 {
+            off.disable(GL_CULL_FACE);
+        } else {
+            off.enable(GL_CULL_FACE);
+            off.exec(Command::CullFace { mode: cull });
+        }
+        off.exec(Command::FrontFace { mode: front });
+        if mirrored {
+            off.scale(-1.0, 1.0, 1.0);
+        }
+        off.begin(GL_TRIANGLES);
+        off.color3(1.0, 0.0, 0.0);
+        off.vertex2(-0.9, -0.6);
+        off.vertex2(-0.1, -0.5);
+        off.vertex2(-0.5, 0.7);
+        off.color3(0.0, 0.3, 1.0);
+        off.vertex2(0.1, -0.6);
+        off.vertex2(0.5, 0.7);
+        off.vertex2(0.9, -0.5);
+        off.end();
+        off.begin(GL_LINES);
+        off.color3(1.0, 1.0, 1.0);
+        off.vertex2(-0.9, 0.85);
+        off.vertex2(0.9, 0.85);
+        off.end();
+    }
+    off.exec(Command::FrontFace { mode: GL_CCW });
+    off.disable(GL_CULL_FACE);
+}
+
 fn render(name: &str) -> Option<Image> {
     let draw: fn(&mut Offscreen) = match name {
         "clear_mask_scissor" => clear_mask_scissor,
+        "cull_frontface" => cull_frontface,
         "smooth_triangle" => smooth_triangle,
         _ => return None,
     };
