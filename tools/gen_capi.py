@@ -13,7 +13,8 @@ Writes crates/capi/src/generated/{entry_points.rs,aliases.rs,proc_table.rs}:
     OSMesaGetProcAddress.
 
 Usage (from the repository root): python3 tools/gen_capi.py [path/to/gl.xml] [extensions.txt]
-The output is checked in, so building softgl never needs Python.
+The output is checked in, so building softgl never needs Python. GEN_CAPI_OUT=DIR writes the
+files to DIR instead (the capi tests use it to check that the checked-in files are current).
 """
 
 import os
@@ -25,7 +26,7 @@ import xml.etree.ElementTree as ET
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 GL_XML = os.path.join(ROOT, "..", "shared", "reference", "gl.xml")
 EXT_LIST = os.path.join(ROOT, "..", "shared", "oracle", "tools", "gl1x-extensions.txt")
-OUT = os.path.join(ROOT, "crates", "capi", "src", "generated")
+OUT = os.environ.get("GEN_CAPI_OUT") or os.path.join(ROOT, "crates", "capi", "src", "generated")
 VERSIONS = ("1.0", "1.1", "1.2", "1.3", "1.4", "1.5")
 
 # C type -> Rust type (by value).

@@ -108,3 +108,34 @@ fn c_smoke_program_runs_on_softgl() {
     );
     assert!(stdout.contains("smoke: ok"), "{stdout}");
 }
+
+/// The checked-in generated entry points are what tools/gen_capi.py makes from gl.xml.
+#[test]
+fn generated_code_is_up_to_date() {
+    let root = root();
+    let gl_xml = root.join("../shared/reference/gl.xml");
+    assert!(
+        gl_xml.exists(),
+        "{} is needed to regenerate",
+        gl_xml.display()
+    );
+    let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("gen_capi");
+    std::fs::create_dir_all(&out).unwrap();
+    output(
+        Command::new("python3")
+            .arg(root.join("tools/gen_capi.py"))
+            .env("GEN_CAPI_OUT", &out)
+            .current_dir(&root),
+    );
+    let checked_in = root.join("crates/capi/src/generated");
+    for f in [
+        "entry_points.rs",
+        "aliases.rs",
+        "proc_table.rs",
+        "core_names.txt",
+    ] {
+        let want = std::fs::read_to_string(out.join(f)).unwrap();
+        let have = std::fs::read_to_string(checked_in.join(f)).unwrap();
+        assert!(want == have, "{f} is stale: run python3 tools/gen_capi.py");
+    }
+}
