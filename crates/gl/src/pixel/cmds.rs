@@ -223,7 +223,9 @@ impl Context {
             if self.fb.is_none() || w == 0 || h == 0 {
                 return Ok(());
             }
-            if self.read_rgba8_direct(&lay, x, y, &mut dest) {
+            if self.read_rgba8_direct(&lay, x, y, &mut dest)
+                || self.read_depth_u32_direct(&lay, x, y, &mut dest)
+            {
                 return Ok(());
             }
             let g = self.read_groups(kind, x, y, w as usize, h as usize)?;

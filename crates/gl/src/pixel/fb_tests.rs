@@ -112,6 +112,10 @@ fn depth_and_stencil_read_back() {
     let z = read(&mut c, 1, 1, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, 4);
     let z = f32::from_ne_bytes([z[0], z[1], z[2], z[3]]);
     assert!((z - 0.5).abs() < 1e-6, "{z}");
+    // UNSIGNED_INT depth is the stored 24-bit value widened to 32 bits, exactly.
+    let u = read(&mut c, 1, 1, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 4);
+    let d24 = (0.5f64 * 16777215.0).round() as u32;
+    assert_eq!(u, ((d24 << 8) | (d24 >> 16)).to_ne_bytes().to_vec());
     assert_eq!(
         read(&mut c, 1, 1, 2, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, 2),
         vec![0x5a, 0x5a]

@@ -201,4 +201,45 @@ impl Context {
         }
         true
     }
+
+    /// ReadPixels fast path for GL_DEPTH_COMPONENT / GL_UNSIGNED_INT without depth scale or
+    /// bias: the depth buffer's values widened to 32 bits are the result (table 4.6 with the
+    /// stored fixed-point value), without a round trip through f32 that would lose low bits.
+    pub(crate) fn read_depth_u32_direct(
+        &mut self,
+        lay: &Layout,
+        x: i32,
+        y: i32,
+        dest: &mut [u8],
+    ) -> bool {
+        use super::format::{PixelFormat, PixelType};
+        let t = &self.state.pixel_transfer;
+        if lay.desc.format != PixelFormat::DepthComponent
+            || lay.desc.ty != PixelType::U32
+            || t.depth_scale != 1.0
+            || t.depth_bias != 0.0
+        {
+            return false;
+        }
+        self.flush_rendering();
+        let Some(fb) = self.fb.as_ref() else {
+            return false;
+        };
+        let fb = fb.lock().unwrap_or_else(|e| e.into_inner());
+        let mut row = vec![0u32; lay.w];
+        for j in 0..lay.h {
+            fb.read_depth_u32(x, y + j as i32, lay.w as u32, 1, &mut row);
+            for (i, &d) in row.iter().enumerate() {
+                let mut b = d.to_ne_bytes();
+                if lay.swap_bytes {
+                    b.reverse();
+                }
+                let off = lay.group_offset(i, j, 0);
+                if let Some(dst) = dest.get_mut(off..off + 4) {
+                    dst.copy_from_slice(&b);
+                }
+            }
+        }
+        true
+    }
 }
