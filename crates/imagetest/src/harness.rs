@@ -93,6 +93,14 @@ impl Repo {
     pub fn ensure_softgl_lib(&self) -> Result<PathBuf, String> {
         let lib = self.lib_dir().join("libOSMesa.so.8");
         if lib.exists() {
+            if let Some(src) = self.newer_source_than(&lib) {
+                eprintln!(
+                    "imagetest: warning: {} is newer than {}: the image tests run an old build; \
+                     run scripts/build-lib.sh (scripts/test.sh does)",
+                    src.display(),
+                    lib.display()
+                );
+            }
             return Ok(self.lib_dir());
         }
         let script = self.root.join("scripts/build-lib.sh");
@@ -117,6 +125,27 @@ impl Repo {
             ));
         }
         Ok(self.lib_dir())
+    }
+
+    /// A Rust source of the GL server or the C ABI modified after `lib` was built, if any.
+    fn newer_source_than(&self, lib: &Path) -> Option<PathBuf> {
+        let built = std::fs::metadata(lib).and_then(|m| m.modified()).ok()?;
+        let mut dirs = vec![
+            self.root.join("crates/gl/src"),
+            self.root.join("crates/capi/src"),
+        ];
+        while let Some(dir) = dirs.pop() {
+            for entry in std::fs::read_dir(&dir).ok()?.filter_map(|e| e.ok()) {
+                let path = entry.path();
+                let meta = entry.metadata().ok()?;
+                if meta.is_dir() {
+                    dirs.push(path);
+                } else if meta.modified().ok()? > built {
+                    return Some(path);
+                }
+            }
+        }
+        None
     }
 
     /// Compiles scene `name` for `target`, returning the executable.
