@@ -113,12 +113,19 @@ impl CapiContext {
         self.gl.set_error(e);
     }
 
-    /// An integer query through the server (0 when it fails).
-    pub fn get_int(&mut self, pname: u32) -> i32 {
+    /// An integer query through the server (None when it fails, e.g. between Begin and End;
+    /// the server has then recorded the error).
+    pub fn query_int(&mut self, pname: u32) -> Option<i32> {
         match self.gl.execute(Command::GetIntegerv { pname }) {
-            Reply::Ints(v) => v.first().copied().unwrap_or(0),
-            r => r.as_int(),
+            Reply::Ints(v) => v.first().copied(),
+            Reply::None => None,
+            r => Some(r.as_int()),
         }
+    }
+
+    /// As [`CapiContext::query_int`], 0 when it fails.
+    pub fn get_int(&mut self, pname: u32) -> i32 {
+        self.query_int(pname).unwrap_or(0)
     }
 }
 

@@ -11,8 +11,8 @@ use crate::current::with_current;
 
 /// glSelectBuffer/glFeedbackBuffer fail while in the mode they set up (GL_INVALID_OPERATION)
 /// or for a negative size; the buffer is remembered only when the server will accept it.
-fn accepts(render_mode: i32, mode: u32, size: i32) -> bool {
-    size >= 0 && render_mode as u32 != mode
+fn accepts(render_mode: Option<i32>, mode: u32, size: i32) -> bool {
+    size >= 0 && render_mode.is_some_and(|m| m as u32 != mode)
 }
 
 /// # Safety
@@ -23,7 +23,7 @@ pub unsafe extern "C" fn glSelectBuffer(size: i32, buffer: *mut u32) {
         if size > 0 && buffer.is_null() {
             return cx.null_pointer();
         }
-        if accepts(cx.get_int(GL_RENDER_MODE), GL_SELECT, size) {
+        if accepts(cx.query_int(GL_RENDER_MODE), GL_SELECT, size) {
             cx.select = Some((buffer as usize, size as usize));
         }
         cx.execute(Command::SelectBuffer { size });
@@ -38,7 +38,7 @@ pub unsafe extern "C" fn glFeedbackBuffer(size: i32, ty: u32, buffer: *mut f32) 
         if size > 0 && buffer.is_null() {
             return cx.null_pointer();
         }
-        if accepts(cx.get_int(GL_RENDER_MODE), GL_FEEDBACK, size) {
+        if accepts(cx.query_int(GL_RENDER_MODE), GL_FEEDBACK, size) {
             cx.feedback = Some((buffer as usize, size as usize));
         }
         cx.execute(Command::FeedbackBuffer { size, kind: ty });

@@ -342,3 +342,27 @@ fn element_buffer_indices_and_multi_draws() {
     );
     assert_eq!(glGetError(), GL_NO_ERROR);
 }
+
+#[test]
+fn a_rejected_select_buffer_does_not_replace_the_accepted_one() {
+    let _c = TestCtx::new(4, 4);
+    let mut good = [0u32; 8];
+    let mut bad = [0u32; 8];
+    // SAFETY: both buffers outlive the selection.
+    unsafe { glSelectBuffer(8, good.as_mut_ptr()) };
+    glBegin(GL_POINTS);
+    // SAFETY: as above; rejected (inside Begin/End).
+    unsafe { glSelectBuffer(8, bad.as_mut_ptr()) };
+    glEnd();
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    glRenderMode(GL_SELECT);
+    // SAFETY: as above; rejected (in GL_SELECT mode).
+    unsafe { glSelectBuffer(8, bad.as_mut_ptr()) };
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    glInitNames();
+    glPushName(3);
+    glRectf(-0.5, -0.5, 0.5, 0.5);
+    assert_eq!(glRenderMode(GL_RENDER), 1);
+    assert_eq!((good[0], good[3]), (1, 3));
+    assert_eq!(bad, [0; 8]);
+}
