@@ -5,6 +5,9 @@ use std::collections::BTreeSet;
 
 use crate::error::{GlError, GlResult};
 
+/// The most names one glGen* call hands out (each costs a set entry).
+pub const MAX_GENERATE: usize = 1 << 24;
+
 /// The set of names in use for one kind of object (0 is never a name).
 #[derive(Clone, Debug, Default)]
 pub struct Names {
@@ -12,10 +15,14 @@ pub struct Names {
 }
 
 impl Names {
-    /// glGen*: `n` names not in use, lowest first, marked used. n < 0: INVALID_VALUE.
+    /// glGen*: `n` names not in use, lowest first, marked used. n < 0: INVALID_VALUE; more
+    /// than `MAX_GENERATE` names at once: GL_OUT_OF_MEMORY.
     pub fn generate(&mut self, n: i32) -> GlResult<Vec<u32>> {
         if n < 0 {
             return Err(GlError::InvalidValue);
+        }
+        if n as usize > MAX_GENERATE {
+            return Err(GlError::OutOfMemory);
         }
         let mut out = Vec::new();
         out.try_reserve_exact(n as usize)
@@ -60,5 +67,6 @@ mod tests {
         assert_eq!(n.generate(2).unwrap(), vec![3, 5]);
         assert_eq!(n.generate(-1), Err(GlError::InvalidValue));
         assert_eq!(n.generate(0).unwrap(), Vec::<u32>::new());
+        assert_eq!(n.generate(i32::MAX), Err(GlError::OutOfMemory));
     }
 }

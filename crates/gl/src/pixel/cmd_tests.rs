@@ -181,6 +181,19 @@ fn bitmap_moves_raster_position() {
         [5.5, 2.0, 0.5, 1.0],
         "errors have no effect"
     );
+    // Far-away raster positions draw nothing and do not overflow.
+    ctx.state.current.raster_pos = [-1e30, 1e30, 0.0, 1.0];
+    ctx.execute(C::Bitmap {
+        w: 8,
+        h: 1,
+        xorig: 0.0,
+        yorig: 0.0,
+        xmove: 0.0,
+        ymove: 0.0,
+        data: Some(vec![0xff]),
+    });
+    assert_eq!(err(&mut ctx), None);
+    ctx.state.current.raster_pos = [5.5, 2.0, 0.5, 1.0];
     // An invalid raster position ignores the bitmap, including the move.
     ctx.state.current.raster_valid = false;
     ctx.execute(C::Bitmap {

@@ -97,8 +97,10 @@ impl Context {
             let desc = PixelDesc::new(GL_COLOR_INDEX, GL_BITMAP).expect("valid pair");
             if let Some(lay) = Layout::new(&self.state.unpack, desc, w, h, 1, false) {
                 let pos = self.state.current.raster_pos;
-                let x0 = (pos[0] - xorig).floor() as i64;
-                let y0 = (pos[1] - yorig).floor() as i64;
+                // Clamped so that the window arithmetic below cannot overflow.
+                const FAR: f32 = (1u64 << 40) as f32;
+                let x0 = (pos[0] - xorig).floor().clamp(-FAR, FAR) as i64;
+                let y0 = (pos[1] - yorig).floor().clamp(-FAR, FAR) as i64;
                 let base = raster_fragment(self);
                 let mut frags = Vec::new();
                 // Only the part of the bitmap inside the window makes fragments.
