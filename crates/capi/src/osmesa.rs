@@ -2,10 +2,11 @@
 //! the application owns. Errors behave as Mesa 22's (checked against it): NULL or GL_FALSE
 //! returns; a bad OSMesaPixelStore / OSMesaGetIntegerv argument is ignored without a GL error;
 //! failing OSMesaGetDepthBuffer / OSMesaGetColorBuffer leave the out-parameters untouched.
-//! Unlike Mesa, softgl renders only to GL_UNSIGNED_BYTE buffers (GL_UNSIGNED_SHORT_5_6_5 for
-//! OSMESA_RGB_565), has no colour-index contexts, and creates no context for versions above
-//! 1.5 or the core profile (Mesa, a 4.5 implementation, refuses what it cannot provide too). Context handles are registry ids (see `current`), so a
-//! bad handle from C is rejected, never dereferenced.
+//! Unlike Mesa, softgl has no colour-index contexts, renders 8 bits a channel into
+//! GL_UNSIGNED_SHORT / GL_FLOAT buffers, and creates no context for versions above 1.5 or the
+//! core profile (Mesa, a 4.5 implementation, refuses what it cannot provide too). Context
+//! handles are registry ids (see `current`), so a bad handle from C is rejected, never
+//! dereferenced.
 //!
 //! Not done yet: sharing display lists and objects with a share context (a valid share context
 //! is accepted, but nothing is shared); OSMesaColorClamp has no effect (softgl's colour buffers
@@ -20,7 +21,7 @@ use gl::enums::*;
 use gl::{Framebuffer, FramebufferConfig};
 
 use crate::current::{self, register, with_context, with_current, CapiContext};
-use crate::osmesa_buffer::{bytes_per_pixel, OsmesaBinding, OSMESA_RGB_565};
+use crate::osmesa_buffer::{bytes_per_pixel, pixel_bytes, OsmesaBinding};
 use crate::procaddr::{lookup_proc, ProcFn};
 
 pub const OSMESA_ROW_LENGTH: i32 = 0x10;
@@ -146,7 +147,7 @@ pub extern "C" fn OSMesaDestroyContext(ctx: *mut c_void) {
 }
 
 /// Binds `ctx` to this thread, rendering into `buffer` (width x height pixels of the context's
-/// format, `ty` GL_UNSIGNED_BYTE, or GL_UNSIGNED_SHORT_5_6_5 for OSMESA_RGB_565).
+/// format with `ty` components, see `osmesa_buffer::pixel_bytes`).
 /// OSMesaMakeCurrent(NULL, NULL, ..) releases the current context.
 ///
 /// # Safety
@@ -169,13 +170,8 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
         let Some(format) = with_context(id, None, |c| Some(c.osmesa_format)) else {
             return GL_FALSE as u8;
         };
-        let want_ty = if format == OSMESA_RGB_565 {
-            GL_UNSIGNED_SHORT_5_6_5
-        } else {
-            GL_UNSIGNED_BYTE
-        };
         if buffer.is_null()
-            || ty != want_ty
+            || pixel_bytes(format, ty).is_none()
             || !(1..=MAX_SIZE).contains(&width)
             || !(1..=MAX_SIZE).contains(&height)
         {

@@ -26,6 +26,45 @@ pub fn bytes_per_pixel(format: u32) -> Option<usize> {
     }
 }
 
+/// Bytes per pixel of a buffer of `format` and component type `ty` (OSMesaMakeCurrent's
+/// `type`), None for combinations Mesa does not render to either: GL_UNSIGNED_BYTE for every
+/// format but OSMESA_RGB_565 (GL_UNSIGNED_SHORT_5_6_5); GL_UNSIGNED_SHORT and GL_FLOAT for
+/// OSMESA_RGBA and OSMESA_RGB (softgl renders 8 bits a channel, converted exactly).
+pub fn pixel_bytes(format: u32, ty: u32) -> Option<usize> {
+    use gl::enums::{GL_FLOAT, GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_SHORT_5_6_5};
+    let channels = match format {
+        OSMESA_RGBA => 4,
+        OSMESA_RGB => 3,
+        _ => 0,
+    };
+    match (format, ty) {
+        (OSMESA_RGB_565, GL_UNSIGNED_SHORT_5_6_5) => Some(2),
+        (OSMESA_RGB_565, _) => None,
+        (_, GL_UNSIGNED_BYTE) => bytes_per_pixel(format),
+        (_, GL_UNSIGNED_SHORT) if channels > 0 => Some(channels * 2),
+        (_, GL_FLOAT) if channels > 0 => Some(channels * 4),
+        _ => None,
+    }
+}
+
+/// Converts one RGBA8 pixel to `format` with `ty` components.
+fn pack_typed(format: u32, ty: u32, p: &[u8], out: &mut [u8]) {
+    use gl::enums::{GL_FLOAT, GL_UNSIGNED_SHORT};
+    match ty {
+        GL_UNSIGNED_SHORT => {
+            for (c, o) in p.iter().zip(out.chunks_exact_mut(2)) {
+                o.copy_from_slice(&(*c as u16 * 257).to_ne_bytes());
+            }
+        }
+        GL_FLOAT => {
+            for (c, o) in p.iter().zip(out.chunks_exact_mut(4)) {
+                o.copy_from_slice(&(*c as f32 / 255.0).to_ne_bytes());
+            }
+        }
+        _ => pack(format, p, out),
+    }
+}
+
 /// What OSMesaMakeCurrent bound: the caller's buffer and how to lay pixels out in it.
 pub struct OsmesaBinding {
     pub buffer: usize,
@@ -121,7 +160,7 @@ impl CapiContext {
         self.gl.finish();
         let depth_bits = self.depth_bits;
         let Some(b) = &mut self.osmesa else { return };
-        let Some(bpp) = bytes_per_pixel(format) else {
+        let Some(bpp) = pixel_bytes(format, b.ty) else {
             return;
         };
         let (w, h) = (b.width as usize, b.height as usize);
@@ -155,8 +194,9 @@ impl CapiContext {
             let start = b.buffer_row(y) * b.row_pixels() * bpp;
             let row = &mut app[start..start + w * bpp];
             for x in 0..w {
-                pack(
+                pack_typed(
                     format,
+                    b.ty,
                     &rgba[(y * w + x) * 4..],
                     &mut row[x * bpp..x * bpp + bpp],
                 );

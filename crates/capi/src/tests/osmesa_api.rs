@@ -62,7 +62,7 @@ fn make_current_rejects_bad_arguments_like_mesa() {
     let p = buf.as_mut_ptr() as *mut c_void;
     // SAFETY: buf holds 4x4 RGBA (and 4x4 565) pixels; released before buf drops.
     unsafe {
-        assert_eq!(OSMesaMakeCurrent(ctx, p, GL_FLOAT, 4, 4), 0);
+        assert_eq!(OSMesaMakeCurrent(ctx, p, GL_INT, 4, 4), 0);
         assert_eq!(OSMesaMakeCurrent(ctx, p, GL_UNSIGNED_BYTE, 0, 4), 0);
         assert_eq!(
             OSMesaMakeCurrent(ctx, null_mut(), GL_UNSIGNED_BYTE, 4, 4),
