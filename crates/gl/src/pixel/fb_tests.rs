@@ -371,3 +371,56 @@ fn occlusion_query_counts_drawn_fragments() {
     assert_eq!(r, Reply::Uint(0));
     assert_eq!(c.error.take(), None);
 }
+
+#[test]
+fn copy_tex_image_of_depth_and_index_textures() {
+    let mut c = ctx();
+    c.execute(C::ClearDepth { d: 0.25 });
+    c.execute(C::Clear {
+        mask: GL_DEPTH_BUFFER_BIT,
+    });
+    c.execute(C::CopyTexImage {
+        target: GL_TEXTURE_2D,
+        level: 0,
+        internalformat: GL_DEPTH_COMPONENT,
+        x: 0,
+        y: 0,
+        w: 2,
+        h: 2,
+        border: 0,
+    });
+    assert_eq!(c.error.take(), None);
+    let obj = c.bound_texture(0, crate::texture::Kind::T2D);
+    let z = obj.image(0, 0).unwrap().texel_depth(1, 1, 0);
+    assert!((z - 0.25).abs() < 1e-6, "{z}");
+    // Colour indices become RGBA through the I_TO_x maps when loaded as a texture.
+    c.execute(C::PixelMap {
+        map: GL_PIXEL_MAP_I_TO_R,
+        values: vec![0.0, 1.0],
+    });
+    c.execute(C::PixelMap {
+        map: GL_PIXEL_MAP_I_TO_A,
+        values: vec![0.5, 0.5],
+    });
+    c.execute(C::TexImage {
+        target: GL_TEXTURE_1D,
+        level: 0,
+        internalformat: GL_RGBA as i32,
+        w: 2,
+        h: 1,
+        d: 1,
+        border: 0,
+        format: GL_COLOR_INDEX,
+        ty: GL_UNSIGNED_BYTE,
+        data: Some(vec![0, 1]),
+    });
+    assert_eq!(c.error.take(), None);
+    let r = c.execute(C::GetTexImage {
+        target: GL_TEXTURE_1D,
+        level: 0,
+        format: GL_RGBA,
+        ty: GL_UNSIGNED_BYTE,
+        dest: vec![0; 8],
+    });
+    assert_eq!(r, Reply::Bytes(vec![0, 0, 0, 128, 255, 0, 0, 128]));
+}
