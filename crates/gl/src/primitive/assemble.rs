@@ -87,7 +87,7 @@ impl Pipe {
                 for k in 0..n / 4 {
                     let i = 4 * k;
                     let q = [at(i), at(i + 1), at(i + 2), at(i + 3)];
-                    self.polygon(s, b, &q, true, q[3], t);
+                    self.quad(s, b, q, idx.is_some(), q[3], t);
                 }
             }
             GL_QUAD_STRIP => {

@@ -168,6 +168,30 @@ impl Pipe {
         self.polygon(s, batch, &[a, b, c], use_edges, prov, t);
     }
 
+    /// A quadrilateral q0 q1 q2 q3 of GL_QUADS. Filled quads that need clipping, and all
+    /// filled quads of DrawElements (`indexed`), are drawn as the triangles q0 q1 q3 and
+    /// q1 q2 q3, as Mesa does, so colours inside match its images; otherwise it is a polygon
+    /// (a fan from q0).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn quad(
+        &mut self,
+        s: &Setup,
+        batch: &Batch,
+        q: [usize; 4],
+        indexed: bool,
+        prov: usize,
+        t: &mut Target,
+    ) {
+        let use_edges = true;
+        let or = q.iter().fold(0, |o, &i| o | self.codes[i]);
+        if (or != 0 || indexed) && s.poly_mode == [GL_FILL, GL_FILL] {
+            self.polygon(s, batch, &[q[0], q[1], q[3]], use_edges, prov, t);
+            self.polygon(s, batch, &[q[1], q[2], q[3]], use_edges, prov, t);
+        } else {
+            self.polygon(s, batch, &q, use_edges, prov, t);
+        }
+    }
+
     /// A polygon of batch vertices `idx` (provoking vertex `prov`): clip, project, then
     /// facing, culling, polygon mode and offset.
     pub(crate) fn polygon(
@@ -185,6 +209,14 @@ impl Pipe {
             and &= self.codes[i];
         }
         if and != 0 {
+            return;
+        }
+        if or != 0 && idx.len() > 3 && s.poly_mode == [GL_FILL, GL_FILL] {
+            // Filled polygons that need clipping are clipped as the triangles of their fan
+            // from the first vertex, as Mesa does, so colours inside match its images.
+            for k in 1..idx.len() - 1 {
+                self.polygon(s, batch, &[idx[0], idx[k], idx[k + 1]], use_edges, prov, t);
+            }
             return;
         }
         let mut poly = std::mem::take(&mut self.poly_a);

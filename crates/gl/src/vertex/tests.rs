@@ -461,7 +461,19 @@ fn draw_elements_matches_the_same_vertices_drawn_in_order() {
             assert_eq!(got.lines.len(), want.lines.len(), "mode {mode:#x}");
             assert_eq!(got.triangles.len(), want.triangles.len(), "mode {mode:#x}");
             assert!(got.points.len() + got.lines.len() + got.triangles.len() > 0);
-            for (g, w) in got.triangles.iter().zip(&want.triangles) {
+            for (i, (g, w)) in got.triangles.iter().zip(&want.triangles).enumerate() {
+                // Indexed quads split along q1-q3 (q0 q1 q3, q1 q2 q3) as Mesa does.
+                let w = if mode == GL_QUADS {
+                    let quad = &want.triangles[i / 2 * 2..];
+                    let (a, b) = (quad[0], quad[1]);
+                    if i % 2 == 0 {
+                        [a[0], a[1], b[2]]
+                    } else {
+                        [a[1], a[2], b[2]]
+                    }
+                } else {
+                    *w
+                };
                 for k in 0..3 {
                     assert_eq!(g[k].win, w[k].win, "mode {mode:#x}");
                 }
