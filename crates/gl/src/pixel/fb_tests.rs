@@ -424,3 +424,46 @@ fn copy_tex_image_of_depth_and_index_textures() {
     });
     assert_eq!(r, Reply::Bytes(vec![0, 0, 0, 128, 255, 0, 0, 128]));
 }
+
+#[test]
+fn read_buffer_selects_back_and_outside_pixels_do_not_crash() {
+    let mut c = Context::new();
+    let cfg = FramebufferConfig {
+        width: 4,
+        height: 4,
+        double_buffered: true,
+        ..Default::default()
+    };
+    c.make_current(Some(Framebuffer::shared(cfg)));
+    c.execute(C::PixelStore {
+        pname: GL_PACK_ALIGNMENT,
+        param: 1.0,
+    });
+    // Draw and read buffers start as GL_BACK on a double-buffered framebuffer.
+    clear_color(&mut c, [0.0, 1.0, 0.0, 1.0]);
+    assert_eq!(
+        read(&mut c, 0, 0, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, 3),
+        vec![0, 255, 0]
+    );
+    c.execute(C::ReadBuffer { buf: GL_FRONT });
+    assert_eq!(
+        read(&mut c, 0, 0, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, 3),
+        vec![0, 0, 0]
+    );
+    // A rectangle mostly outside the window: defined pixels are right, nothing panics.
+    c.execute(C::ReadBuffer { buf: GL_BACK });
+    let b = read(&mut c, -2, -2, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, 256);
+    let at = |x: usize, y: usize| &b[(y * 8 + x) * 4..(y * 8 + x) * 4 + 4];
+    assert_eq!(at(2, 2), &[0, 255, 0, 255]);
+    assert_eq!(at(5, 5), &[0, 255, 0, 255]);
+    let g = read(&mut c, 3, 3, 4, 4, GL_GREEN, GL_FLOAT, 64);
+    assert_eq!(&g[..4], &1.0f32.to_ne_bytes());
+    c.execute(C::CopyPixels {
+        x: -100,
+        y: -100,
+        w: 300,
+        h: 300,
+        ty: GL_COLOR,
+    });
+    assert_eq!(c.error.take(), None);
+}
