@@ -185,3 +185,32 @@ impl ImageTarget {
         }
     }
 }
+
+/// The dimensionality (1, 2 or 3) of the images a texture image target names, or None for
+/// targets no image command takes. For the C ABI: glTexImage1D/2D/3D, glTexSubImage*,
+/// glCopyTexImage* and glCopyTexSubImage* with a target of another dimensionality must raise
+/// INVALID_ENUM (the `Command` does not carry the entry point's dimensionality, so the C ABI
+/// sends target 0 in that case).
+pub fn image_target_dims(target: u32) -> Option<u32> {
+    ImageTarget::of(target).map(|it| match it.kind.dims() {
+        Dims::One => 1,
+        Dims::Two => 2,
+        Dims::Three => 3,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn target_dimensionality() {
+        assert_eq!(image_target_dims(GL_PROXY_TEXTURE_1D), Some(1));
+        assert_eq!(image_target_dims(GL_TEXTURE_CUBE_MAP_NEGATIVE_Y), Some(2));
+        assert_eq!(image_target_dims(GL_PROXY_TEXTURE_CUBE_MAP), Some(2));
+        assert_eq!(image_target_dims(GL_TEXTURE_3D), Some(3));
+        assert_eq!(image_target_dims(GL_TEXTURE_CUBE_MAP), None);
+        assert_eq!(Kind::T2D.max_level(), 11);
+        assert_eq!(Kind::T3D.max_level(), 8);
+    }
+}
