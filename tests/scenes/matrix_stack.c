@@ -2,6 +2,9 @@
  * glScale, glLoadMatrix, glMultMatrix and the transpose forms, in a little solar system of
  * squares: a sun, planets rotating around it, moons around the planets; and a sheared square
  * from glMultMatrixf, one from glLoadTransposeMatrixf. */
+/* An odd window size, not a multiple of any tile size: edge tiles and row strides. */
+#define SCENE_W 250
+#define SCENE_H 190
 #include "scene.h"
 
 static void square(float r, float g, float b) {

@@ -1,6 +1,9 @@
 /* wire_cube: the Red Book's wireframe cube (cube.c) drawn with GL primitives instead of
  * glutWireCube: a unit cube scaled (1, 2, 1), looked at from z = 5 through glFrustum, edges as
  * two GL_LINE_LOOPs and four GL_LINES, plus a second, rotated cube with coloured edges. */
+/* An odd window size, not a multiple of any tile size: edge tiles and row strides. */
+#define SCENE_W 301
+#define SCENE_H 203
 #include "scene.h"
 
 static void cube_edges(void) {
