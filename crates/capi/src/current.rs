@@ -42,6 +42,8 @@ pub struct CapiContext {
     pub osmesa: Option<OsmesaBinding>,
     /// Whether commands ran since the rendering was last copied to the OSMesa buffer.
     pub rendered: bool,
+    /// Whether OSMesaGetDepthBuffer was called (from then on flushes refresh the depth copy).
+    pub depth_requested: bool,
     /// OSMesa creation parameters (format, depth, stencil, accum bits).
     pub osmesa_format: u32,
     pub depth_bits: u8,
@@ -68,6 +70,7 @@ impl CapiContext {
             mapped: HashMap::new(),
             osmesa: None,
             rendered: false,
+            depth_requested: false,
             osmesa_format: format,
             depth_bits,
             stencil_bits,

@@ -316,8 +316,11 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
             }
             let bpv = if c.depth_bits == 16 { 2 } else { 4 };
             let b = c.osmesa.as_ref().expect("checked above");
-            if b.depth.len() != b.width as usize * b.height as usize * bpv {
-                c.rendered = true; // never copied yet: the caller reads w*h values
+            let stale = b.depth.len() != b.width as usize * b.height as usize * bpv;
+            if !c.depth_requested || stale {
+                // First request (or a new size): copy now, the caller reads w*h values.
+                c.depth_requested = true;
+                c.rendered = true;
             }
             c.copy_out();
             let b = c.osmesa.as_ref().expect("checked above");

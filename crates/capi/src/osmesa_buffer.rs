@@ -150,56 +150,59 @@ impl CapiContext {
     }
 
     /// Finishes rendering and, when commands ran since the last copy, copies the framebuffer
-    /// out into the application's buffer and the depth copy (as Mesa, a glFlush with nothing
-    /// rendered leaves the buffer alone).
+    /// out into the application's buffer (as Mesa, a glFlush with nothing rendered leaves the
+    /// buffer alone), and the depth buffer into its copy once OSMesaGetDepthBuffer asked for it.
     pub fn copy_out(&mut self) {
         let format = self.osmesa_format;
         if self.osmesa.is_none() || !std::mem::take(&mut self.rendered) {
             return;
         }
         self.gl.finish();
-        let depth_bits = self.depth_bits;
+        let depth_bits = if self.depth_requested {
+            self.depth_bits
+        } else {
+            0
+        };
         let Some(b) = &mut self.osmesa else { return };
         let Some(bpp) = pixel_bytes(format, b.ty) else {
             return;
         };
         let (w, h) = (b.width as usize, b.height as usize);
-        let mut rgba = vec![0u8; w * h * 4];
-        {
-            let fb = b.fb.lock().unwrap_or_else(|e| e.into_inner());
-            fb.read_rgba8(
-                ColorBuffer::Front,
-                0,
-                0,
-                w as u32,
-                h as u32,
-                &mut rgba,
-                w * 4,
-            );
-            if depth_bits > 0 {
-                let mut full = vec![0u32; w * h];
-                fb.read_depth_u32(0, 0, w as u32, h as u32, &mut full);
-                b.depth = if depth_bits == 16 {
-                    full.iter()
-                        .flat_map(|v| ((v >> 16) as u16).to_ne_bytes())
-                        .collect()
-                } else {
-                    full.iter().flat_map(|v| (v >> 8).to_ne_bytes()).collect()
-                };
-            }
+        let fb = b.fb.lock().unwrap_or_else(|e| e.into_inner());
+        if depth_bits > 0 {
+            let mut full = vec![0u32; w * h];
+            fb.read_depth_u32(0, 0, w as u32, h as u32, &mut full);
+            b.depth = if depth_bits == 16 {
+                full.iter()
+                    .flat_map(|v| ((v >> 16) as u16).to_ne_bytes())
+                    .collect()
+            } else {
+                full.iter().flat_map(|v| (v >> 8).to_ne_bytes()).collect()
+            };
         }
         // SAFETY: OSMesaMakeCurrent's contract (see app_buffer).
         let app = unsafe { Self::app_buffer(b, bpp) };
+        let row_bytes = b.row_pixels() * bpp;
+        if format == OSMESA_RGBA && b.ty == gl::enums::GL_UNSIGNED_BYTE && b.y_up {
+            // The framebuffer's own layout: read straight into the buffer.
+            fb.read_rgba8(ColorBuffer::Front, 0, 0, w as u32, h as u32, app, row_bytes);
+            return;
+        }
+        let mut rgba = vec![0u8; w * 4];
         for y in 0..h {
-            let start = b.buffer_row(y) * b.row_pixels() * bpp;
-            let row = &mut app[start..start + w * bpp];
-            for x in 0..w {
-                pack_typed(
-                    format,
-                    b.ty,
-                    &rgba[(y * w + x) * 4..],
-                    &mut row[x * bpp..x * bpp + bpp],
-                );
+            fb.read_rgba8(
+                ColorBuffer::Front,
+                0,
+                y as i32,
+                w as u32,
+                1,
+                &mut rgba,
+                w * 4,
+            );
+            let start = b.buffer_row(y) * row_bytes;
+            let dst = &mut app[start..start + w * bpp];
+            for (s, d) in rgba.chunks_exact(4).zip(dst.chunks_exact_mut(bpp)) {
+                pack_typed(format, b.ty, s, d);
             }
         }
     }

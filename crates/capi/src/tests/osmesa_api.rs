@@ -390,3 +390,19 @@ fn a_thread_that_exits_with_a_context_current_releases_it() {
     }
     OSMesaDestroyContext(ctx as *mut c_void);
 }
+
+#[test]
+fn rgba_rows_with_a_row_length_go_straight_into_the_buffer() {
+    // 2x2 drawable, 3-pixel rows, bottom row first: GL's (0,0) is pixel 0, (0,1) is pixel 3.
+    let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, null_mut());
+    let mut buf = vec![77u8; 3 * 2 * 4];
+    // SAFETY: 2 rows of 3 pixels; released before the buffer drops.
+    unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 2, 2) };
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, 3);
+    clear_with_white_origin([0.0; 4]);
+    let reds: Vec<u8> = buf.chunks(4).map(|p| p[0]).collect();
+    assert_eq!(reds, [255, 0, 77, 0, 0, 77]);
+    // SAFETY: release.
+    unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) };
+    OSMesaDestroyContext(ctx);
+}
