@@ -47,6 +47,52 @@ fn store_groups(img: &mut TexImage, off: [usize; 3], size: [usize; 3], g: &Group
     }
 }
 
+/// Fast path of texture image loads: RGBA / UNSIGNED_BYTE client data into an RGBA texture
+/// without pixel transfer is a row copy (the general path gives the same texels). Returns
+/// false, having changed nothing, when the path does not apply.
+#[allow(clippy::too_many_arguments)]
+fn store_rgba8_direct(
+    modes: &crate::pixel::PixelStoreModes,
+    transfer_modes: &crate::pixel::PixelTransferModes,
+    img: &mut TexImage,
+    off: [usize; 3],
+    size: [i32; 3],
+    three_d: bool,
+    desc: PixelDesc,
+    data: &[u8],
+) -> bool {
+    use crate::pixel::PixelType;
+    if desc.format != PixelFormat::Rgba
+        || desc.ty != PixelType::U8
+        || img.base != BaseFormat::Rgba
+        || !transfer_modes.color_is_identity()
+    {
+        return false;
+    }
+    let Some(lay) = Layout::new(modes, desc, size[0], size[1], size[2], three_d) else {
+        return false;
+    };
+    if lay.size() > data.len() {
+        return false;
+    }
+    let (w, h, d) = (lay.w, lay.h, lay.d);
+    let row = w * 4;
+    let super::image::Texels::Rgba8(texels) = &mut img.texels else {
+        return false;
+    };
+    let (iw, ih) = (img.width, img.height);
+    for k in 0..d {
+        for j in 0..h {
+            let src = lay.group_offset(0, j, k);
+            let dst = (((off[2] + k) * ih + off[1] + j) * iw + off[0]) * 4;
+            if let (Some(t), Some(s)) = (texels.get_mut(dst..dst + row), data.get(src..src + row)) {
+                t.copy_from_slice(s);
+            }
+        }
+    }
+    true
+}
+
 impl Context {
     fn texture_result<T>(&mut self, r: GlResult<T>) -> Option<T> {
         r.map_err(|e| self.set_error(e)).ok()
@@ -167,9 +213,24 @@ impl Context {
             let groups = match source {
                 ImageSource::Client { data, .. } => {
                     let desc = desc.expect("client images have a desc");
+                    let three_d = dims == Dims::Three;
                     match data {
+                        Some(bytes)
+                            if store_rgba8_direct(
+                                &self.state.unpack,
+                                &self.state.pixel_transfer,
+                                &mut img,
+                                [0; 3],
+                                size,
+                                three_d,
+                                desc,
+                                &bytes,
+                            ) =>
+                        {
+                            None
+                        }
                         Some(bytes) => Some(
-                            self.unpack_transfer(desc, size, dims == Dims::Three, Some(&bytes))
+                            self.unpack_transfer(desc, size, three_d, Some(&bytes))
                                 .ok_or(GlError::OutOfMemory)?,
                         ),
                         None => None,
@@ -257,12 +318,41 @@ impl Context {
             (off[d] + b) as usize
         });
         let dim = size.map(|s| s as usize);
+        let three_d = it.kind == Kind::T3D;
+        if let (
+            ImageSource::Client {
+                data: Some(bytes), ..
+            },
+            Some(desc),
+        ) = (&source, desc)
+        {
+            let (modes, transfer_modes) = (self.state.unpack, self.state.pixel_transfer);
+            let done = self
+                .target_object(it)
+                .image_mut(it.face, level as usize)
+                .is_some_and(|img| {
+                    store_rgba8_direct(
+                        &modes,
+                        &transfer_modes,
+                        img,
+                        start,
+                        size,
+                        three_d,
+                        desc,
+                        bytes,
+                    )
+                });
+            if done {
+                self.after_image_change(it, level as usize);
+                return Ok(());
+            }
+        }
         let groups = match source {
             ImageSource::Client { data, .. } => self
                 .unpack_transfer(
                     desc.expect("client images have a desc"),
                     size,
-                    it.kind == Kind::T3D,
+                    three_d,
                     data.as_deref(),
                 )
                 .ok_or(GlError::OutOfMemory)?,

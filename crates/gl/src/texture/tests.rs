@@ -726,3 +726,49 @@ fn compressed_images_are_unsupported() {
         vec![1, 2, 3, 4]
     );
 }
+
+#[test]
+fn rgba8_fast_path_matches_the_general_path() {
+    let mut ctx = Context::new();
+    ctx.state.unpack.row_length = 5;
+    ctx.state.unpack.skip_pixels = 1;
+    ctx.state.unpack.skip_rows = 1;
+    let rgba: Vec<u8> = (0..5 * 4 * 4).map(|i| (i * 7 + 3) as u8).collect();
+    let bgra: Vec<u8> = rgba
+        .chunks(4)
+        .flat_map(|p| [p[2], p[1], p[0], p[3]])
+        .collect();
+    tex2d(&mut ctx, GL_RGBA, 4, 2, GL_RGBA, rgba.clone());
+    ctx.state.unpack = Default::default();
+    let fast = get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_RGBA, 32);
+    ctx.state.unpack.row_length = 5;
+    ctx.state.unpack.skip_pixels = 1;
+    ctx.state.unpack.skip_rows = 1;
+    tex2d(&mut ctx, GL_RGBA, 4, 2, GL_BGRA, bgra.clone());
+    ctx.state.unpack = Default::default();
+    let general = get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_RGBA, 32);
+    assert_eq!(fast, general);
+    assert_eq!(
+        &fast[..4],
+        &rgba[24..28],
+        "row 1, pixel 1 of the client image"
+    );
+    // Sub-images take the same path.
+    ctx.execute(C::TexSubImage {
+        target: GL_TEXTURE_2D,
+        level: 0,
+        x: 2,
+        y: 1,
+        z: 0,
+        w: 1,
+        h: 1,
+        d: 1,
+        format: GL_RGBA,
+        ty: GL_UNSIGNED_BYTE,
+        data: Some(vec![1, 2, 3, 4]),
+    });
+    let after = get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_RGBA, 32);
+    assert_eq!(&after[24..28], &[1, 2, 3, 4]);
+    assert_eq!(&after[..24], &fast[..24]);
+    assert_eq!(err(&mut ctx), None);
+}
