@@ -128,6 +128,19 @@ impl Level {
     }
 }
 
+/// Converts to i32 rounding toward zero, saturating at the i32 range (NaN gives the lower
+/// bound). Unlike `as i32` it has no NaN/overflow
+/// fix-up code, so loops of it vectorize to one conversion instruction per vector.
+#[inline(always)]
+pub fn f32_to_i32(x: f32) -> i32 {
+    // f32::max/min return the non-NaN operand, so `c` is finite and within i32's range
+    // (2147483520 is the largest f32 below 2^31).
+    #[allow(clippy::manual_clamp)] // clamp would keep NaN
+    let c = x.max(-2_147_483_520.0).min(2_147_483_520.0);
+    // SAFETY: `c` is finite and in [-2^31, 2^31), which is what to_int_unchecked requires.
+    unsafe { c.to_int_unchecked::<i32>() }
+}
+
 /// Runs `k` compiled for the current level.
 #[inline]
 pub fn dispatch<K: Kernel>(k: K) -> K::Output {
@@ -169,6 +182,15 @@ mod tests {
             }
             acc.iter().sum()
         }
+    }
+
+    #[test]
+    fn float_conversion_saturates() {
+        assert_eq!(f32_to_i32(1.9), 1);
+        assert_eq!(f32_to_i32(-1.9), -1);
+        assert_eq!(f32_to_i32(1e20), 2_147_483_520);
+        assert_eq!(f32_to_i32(-1e20), -2_147_483_520);
+        assert_eq!(f32_to_i32(f32::NAN), -2_147_483_520);
     }
 
     #[test]

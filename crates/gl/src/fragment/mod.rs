@@ -31,7 +31,11 @@ pub struct Attrs {
 /// Converts a colour component to 8 bits (spec 2.14.9: round(c * 255), clamped).
 #[inline(always)]
 pub fn to_u8(c: f32) -> u32 {
-    (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u32
+    // Round to nearest (even) by adding 2^23: the integer lands in the low mantissa bits.
+    // A bit cast, so it vectorizes at every SIMD level (NaN gives 0 through the clamp's max).
+    #[allow(clippy::manual_clamp)] // clamp would keep NaN
+    let v = c.max(0.0).min(1.0) * 255.0;
+    (v + 8_388_608.0).to_bits() & 0x1ff
 }
 
 /// Packs a colour into the framebuffer's RGBA8 word.

@@ -8,12 +8,14 @@
 //! level through `simd::Level::dispatch`; every lane does the same f32 operations in the same
 //! order as the generic path, so all levels give identical bits.
 
+#![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
+
 use super::setup::TriSetup;
-use super::tile_tri::{depth_value, tile_index, TilePlane, TileTri};
+use super::tile_tri::{tile_index, TilePlane, TileTri};
 use super::RenderState;
 use crate::enums::*;
 use crate::fragment::to_u8;
-use crate::framebuffer::Tile;
+use crate::framebuffer::{Tile, TILE_SIZE};
 
 /// Pixels processed together (one AVX-512 register of f32).
 pub const LANES: usize = 16;
@@ -121,28 +123,69 @@ struct Kernel<'a, const DF: u32, const DW: bool, const SHADE: u8> {
     s: Span<'a>,
 }
 
-impl<const DF: u32, const DW: bool, const SHADE: u8> Kernel<'_, DF, DW, SHADE> {
-    /// Depth-buffer value and colour of the pixel at tile column `rx` in a row whose plane
-    /// values start at `zr`, `cr`, `wr`: the one formula every lane and the tail use.
-    #[inline(always)]
-    fn pixel(&self, rx: f32, zr: f32, cr: &[f32; 4], wr: f32) -> (u32, u32) {
-        let s = &self.s;
-        let z = depth_value(zr + s.z.dx * rx, s.zmax);
-        let c = match SHADE {
-            0 => s.flat.unwrap_or(0),
-            1 => {
-                let ch = |i: usize| to_u8(cr[i] + s.color[i].dx * rx);
-                ch(0) | ch(1) << 8 | ch(2) << 16 | ch(3) << 24
-            }
-            _ => {
-                let w = s.w.unwrap_or_default();
-                let inv = 1.0 / (wr + w.dx * rx);
-                let ch = |i: usize| to_u8((cr[i] + s.color[i].dx * rx) * inv);
-                ch(0) | ch(1) << 8 | ch(2) << 16 | ch(3) << 24
-            }
-        };
-        (z, c)
+/// The per-pixel constants of a kernel, copied out of the tile's data so the compiler keeps
+/// them in registers.
+#[derive(Clone, Copy)]
+struct Steps {
+    zdx: f32,
+    cdx: [f32; 4],
+    wdx: f32,
+    zmax: u32,
+    flat: u32,
+}
+
+/// Lane offsets 0, 1, 2, ... as floats.
+const OFFS: [f32; LANES] = {
+    let mut o = [0.0; LANES];
+    let mut i = 0;
+    while i < LANES {
+        o[i] = i as f32;
+        i += 1;
     }
+    o
+};
+
+/// Depth-buffer values and colours of LANES consecutive pixels starting at tile column
+/// `rx0` in a row whose plane values start at `zr`, `cr`, `wr` (the generic path's
+/// arithmetic, for depth buffers of at most 24 bits), written one operation at a time over
+/// all lanes (structure of arrays) so that each loop becomes vector instructions.
+#[inline(always)]
+fn block<const SHADE: u8>(
+    k: Steps,
+    rx0: f32,
+    zr: f32,
+    cr: [f32; 4],
+    wr: f32,
+) -> ([u32; LANES], [u32; LANES]) {
+    let mut rx = [0f32; LANES];
+    for j in 0..LANES {
+        rx[j] = rx0 + OFFS[j];
+    }
+    let mut zi = [0u32; LANES];
+    for j in 0..LANES {
+        let z = (zr + k.zdx * rx[j]).max(0.0) + 0.5;
+        zi[j] = (simd::f32_to_i32(z) as u32).min(k.zmax);
+    }
+    let mut c = [k.flat; LANES];
+    if SHADE != 0 {
+        let mut inv = [1f32; LANES];
+        if SHADE == 2 {
+            for j in 0..LANES {
+                inv[j] = 1.0 / (wr + k.wdx * rx[j]);
+            }
+        }
+        c = [0; LANES];
+        for ch in 0..4 {
+            for j in 0..LANES {
+                let mut v = cr[ch] + k.cdx[ch] * rx[j];
+                if SHADE == 2 {
+                    v *= inv[j];
+                }
+                c[j] |= to_u8(v) << (8 * ch);
+            }
+        }
+    }
+    (zi, c)
 }
 
 impl<const DF: u32, const DW: bool, const SHADE: u8> simd::Kernel for Kernel<'_, DF, DW, SHADE> {
@@ -155,6 +198,13 @@ impl<const DF: u32, const DW: bool, const SHADE: u8> simd::Kernel for Kernel<'_,
         let (x0, y0, buf) = (self.s.x0, self.s.y0, self.s.buf);
         let mut color_buf = std::mem::take(&mut self.s.tile.color[buf]);
         let mut depth_buf = std::mem::take(&mut self.s.tile.depth);
+        let k = Steps {
+            zdx: self.s.z.dx,
+            cdx: self.s.color.map(|p| p.dx),
+            wdx: self.s.w.map(|p| p.dx).unwrap_or(0.0),
+            zmax: self.s.zmax,
+            flat: self.s.flat.unwrap_or(0),
+        };
         for py in tt.y0..tt.y1 {
             let (s0, s1) = tt.span(py);
             if s0 >= s1 {
@@ -166,48 +216,37 @@ impl<const DF: u32, const DW: bool, const SHADE: u8> simd::Kernel for Kernel<'_,
             let wr = self.s.w.map(|p| p.row(ry)).unwrap_or(1.0);
             let row = tile_index(self.s.tile, x0, py);
             let mut px = s0;
-            while px + LANES as i32 <= s1 {
-                let i0 = row + (px - x0) as usize;
-                let rx0 = (px - x0) as f32;
-                let mut zs = [0u32; LANES];
-                let mut cs = [0u32; LANES];
-                for j in 0..LANES {
-                    let (z, c) = self.pixel(rx0 + j as f32, zr, &cr, wr);
-                    zs[j] = z;
-                    cs[j] = c;
-                }
+            while px < s1 {
+                let n = (s1 - px).min(LANES as i32);
+                // The block starts at px unless that would run past the tile's row; lanes
+                // outside [lo, hi) are masked off.
+                let start = px.min(x0 + TILE_SIZE as i32 - LANES as i32);
+                let (lo, hi) = (px - start, px - start + n);
+                let i0 = row + (start - x0) as usize;
+                let (zs, cs) = block::<SHADE>(k, (start - x0) as f32, zr, cr, wr);
                 let col: &mut [u32; LANES] = (&mut color_buf[i0..i0 + LANES]).try_into().unwrap();
                 if DF == D_OFF {
-                    *col = cs;
-                    passed += LANES as u64;
+                    for j in 0..LANES {
+                        let active = (j as i32) >= lo && (j as i32) < hi;
+                        col[j] = if active { cs[j] } else { col[j] };
+                    }
+                    passed += n as u64;
                 } else {
                     let dep: &mut [u32; LANES] =
                         (&mut depth_buf[i0..i0 + LANES]).try_into().unwrap();
-                    let mut n = 0u32;
+                    let mut count = 0u32;
                     for j in 0..LANES {
-                        let pass = depth_pass::<DF>(zs[j], dep[j]);
-                        n += pass as u32;
+                        let active = (j as i32) >= lo && (j as i32) < hi;
+                        let pass = active && depth_pass::<DF>(zs[j], dep[j]);
+                        count += pass as u32;
                         col[j] = if pass { cs[j] } else { col[j] };
                         if DW {
                             dep[j] = if pass { zs[j] } else { dep[j] };
                         }
                     }
-                    passed += n as u64;
+                    passed += count as u64;
                 }
-                px += LANES as i32;
-            }
-            while px < s1 {
-                let i = row + (px - x0) as usize;
-                let (z, c) = self.pixel((px - x0) as f32, zr, &cr, wr);
-                let pass = DF == D_OFF || depth_pass::<DF>(z, depth_buf[i]);
-                if pass {
-                    color_buf[i] = c;
-                    if DW {
-                        depth_buf[i] = z;
-                    }
-                    passed += 1;
-                }
-                px += 1;
+                px += n;
             }
         }
         self.s.tile.color[buf] = color_buf;

@@ -34,6 +34,17 @@ use rayon::prelude::*;
 use setup::TriSetup;
 use std::sync::Arc;
 
+/// Worker threads the renderer draws tiles with (rayon's pool: all cores by default,
+/// RAYON_NUM_THREADS overrides).
+pub fn threads() -> usize {
+    rayon::current_num_threads()
+}
+
+/// The renderer part of GL_RENDERER: the SIMD level and thread count, e.g. "avx512, 8 threads".
+pub fn description() -> String {
+    format!("{}, {} threads", simd::Level::current().name(), threads())
+}
+
 /// Texture units the context exposes (GL_MAX_TEXTURE_UNITS).
 pub const MAX_TEXTURE_UNITS: usize = 4;
 
@@ -91,6 +102,16 @@ struct Scene {
     bins: Vec<Vec<BinEntry>>,
     /// Bin entries recorded (the scene flushes itself past `SCENE_LIMIT`).
     entries: usize,
+}
+
+impl Scene {
+    /// Empties the scene, keeping its allocations for the next frame.
+    fn reset(&mut self) {
+        self.bins.iter_mut().for_each(Vec::clear);
+        self.tris.clear();
+        self.states.clear();
+        self.entries = 0;
+    }
 }
 
 /// Bin entries after which the scene is drawn.
@@ -245,16 +266,16 @@ impl Renderer {
 
     /// Draws everything binned so far into the scene's framebuffer.
     pub fn flush(&mut self) {
-        let scene = std::mem::take(&mut self.scene);
-        let Some(fb) = &scene.fb else {
+        let Some(fb) = self.scene.fb.clone() else {
             return;
         };
-        if scene.entries == 0 {
+        if self.scene.entries == 0 {
+            self.scene.reset();
             return;
         }
         let mut guard = fb.lock().unwrap_or_else(|e| e.into_inner());
         let (fbx, _) = guard.tile_grid();
-        let scene_ref = &scene;
+        let scene_ref = &self.scene;
         let passed: u64 = guard
             .tiles_mut()
             .par_iter_mut()
@@ -278,6 +299,8 @@ impl Renderer {
             })
             .sum();
         self.samples_passed += passed;
+        drop(guard);
+        self.scene.reset();
     }
 }
 

@@ -34,10 +34,10 @@ impl Edge {
         let r = self.b * py + self.c;
         if self.a > 0 {
             // a*px + r >= 0  <=>  px >= ceil(-r / a)
-            (x0.max(div_ceil(-r, self.a)), x1)
+            (x0.max(self.first_inside(r, x0, x1)), x1)
         } else if self.a < 0 {
             // px <= floor(r / -a)
-            (x0, x1.min(div_floor(r, -self.a) + 1))
+            (x0, x1.min(self.first_outside(r, x0, x1)))
         } else if r >= 0 {
             (x0, x1)
         } else {
@@ -46,6 +46,39 @@ impl Edge {
     }
 }
 
+impl Edge {
+    /// For a > 0: the smallest px in [x0, x1] with a*px + r >= 0 (x1 if none). The
+    /// quotient comes from an f64 division (much faster than i64's) and is made exact by
+    /// the integer test around it.
+    #[inline(always)]
+    fn first_inside(&self, r: i64, x0: i64, x1: i64) -> i64 {
+        let q = ((-r) as f64 / self.a as f64).ceil();
+        let mut px = q.clamp(x0 as f64, x1 as f64) as i64;
+        while px > x0 && self.a * (px - 1) + r >= 0 {
+            px -= 1;
+        }
+        while px < x1 && self.a * px + r < 0 {
+            px += 1;
+        }
+        px
+    }
+
+    /// For a < 0: the smallest px in [x0, x1] with a*px + r < 0 (x1 if none).
+    #[inline(always)]
+    fn first_outside(&self, r: i64, x0: i64, x1: i64) -> i64 {
+        let q = (r as f64 / (-self.a) as f64).floor() + 1.0;
+        let mut px = q.clamp(x0 as f64, x1 as f64) as i64;
+        while px > x0 && self.a * (px - 1) + r < 0 {
+            px -= 1;
+        }
+        while px < x1 && self.a * px + r >= 0 {
+            px += 1;
+        }
+        px
+    }
+}
+
+#[cfg(test)]
 #[inline(always)]
 fn div_floor(n: i64, d: i64) -> i64 {
     let q = n / d;
@@ -56,6 +89,7 @@ fn div_floor(n: i64, d: i64) -> i64 {
     }
 }
 
+#[cfg(test)]
 #[inline(always)]
 fn div_ceil(n: i64, d: i64) -> i64 {
     -div_floor(-n, d)
@@ -109,18 +143,28 @@ fn snap(v: f32) -> Option<i64> {
     Some((v.clamp(-COORD_LIMIT, COORD_LIMIT) * ONE as f32).round() as i64)
 }
 
-/// Builds the plane through three values at the (float) vertex positions.
-fn plane(p: &[[f64; 2]; 3], inv_area: f64, v: [f64; 3]) -> Plane {
-    let (x0, y0) = (p[0][0], p[0][1]);
-    let (e1x, e1y) = (p[1][0] - x0, p[1][1] - y0);
-    let (e2x, e2y) = (p[2][0] - x0, p[2][1] - y0);
-    let (d1, d2) = (v[1] - v[0], v[2] - v[0]);
-    let dx = (d1 * e2y - d2 * e1y) * inv_area;
-    let dy = (d2 * e1x - d1 * e2x) * inv_area;
-    Plane {
-        c: v[0] - dx * x0 - dy * y0,
-        dx,
-        dy,
+/// Builds planes through three values at the (float) vertex positions.
+struct PlaneBuilder {
+    x0: f64,
+    y0: f64,
+    e1x: f64,
+    e1y: f64,
+    e2x: f64,
+    e2y: f64,
+    inv_area: f64,
+}
+
+impl PlaneBuilder {
+    #[inline]
+    fn plane(&self, v: [f64; 3]) -> Plane {
+        let (d1, d2) = (v[1] - v[0], v[2] - v[0]);
+        let dx = (d1 * self.e2y - d2 * self.e1y) * self.inv_area;
+        let dy = (d2 * self.e1x - d1 * self.e2x) * self.inv_area;
+        Plane {
+            c: v[0] - dx * self.x0 - dy * self.y0,
+            dx,
+            dy,
+        }
     }
 }
 
@@ -179,44 +223,68 @@ pub fn setup(
     }
 
     let p = [0, 1, 2].map(|i| [v[i].win[0] as f64, v[i].win[1] as f64]);
-    let fa = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
+    let (e1x, e1y) = (p[1][0] - p[0][0], p[1][1] - p[0][1]);
+    let (e2x, e2y) = (p[2][0] - p[0][0], p[2][1] - p[0][1]);
+    let fa = e1x * e2y - e2x * e1y;
     if fa == 0.0 || !fa.is_finite() {
         return None;
     }
-    let inv = 1.0 / fa;
+    let pb = PlaneBuilder {
+        x0: p[0][0],
+        y0: p[0][1],
+        e1x,
+        e1y,
+        e2x,
+        e2y,
+        inv_area: 1.0 / fa,
+    };
     let depth_max = crate::framebuffer::FramebufferConfig {
         depth_bits: st.depth_bits,
         ..Default::default()
     }
     .depth_max() as f64;
-    let z = plane(
-        &p,
-        inv,
-        [0, 1, 2].map(|i| (v[i].win[2].clamp(0.0, 1.0)) as f64 * depth_max),
+    let z = pb.plane(
+        [v[0].win[2], v[1].win[2], v[2].win[2]].map(|z| z.clamp(0.0, 1.0) as f64 * depth_max),
     );
 
-    let ws = [0, 1, 2].map(|i| v[i].win[3] as f64);
+    let ws = [v[0].win[3] as f64, v[1].win[3] as f64, v[2].win[3] as f64];
     let perspective = !(ws[0] == ws[1] && ws[1] == ws[2]) && ws.iter().all(|w| w.is_finite());
-    let wq = |i: usize| if perspective { ws[i] } else { 1.0 };
-    let mk = |f: &dyn Fn(&RasterVertex) -> f32| {
-        plane(&p, inv, [0, 1, 2].map(|i| f(v[i]) as f64 * wq(i)))
+    let wq = if perspective { ws } else { [1.0; 3] };
+    let attr = |f: fn(&RasterVertex, usize) -> f32, c: usize| {
+        pb.plane([
+            f(v[0], c) as f64 * wq[0],
+            f(v[1], c) as f64 * wq[1],
+            f(v[2], c) as f64 * wq[2],
+        ])
     };
-
-    let color = [0, 1, 2, 3].map(|c| mk(&|r: &RasterVertex| r.color[c]));
     let flat = (v[0].color == v[1].color && v[1].color == v[2].color).then_some(v[0].color);
+    let mut color = [Plane::default(); 4];
+    if flat.is_none() {
+        for (c, pl) in color.iter_mut().enumerate() {
+            *pl = attr(|r, c| r.color[c], c);
+        }
+    }
     let extra = (st.color_sum || st.fog.is_some() || st.tex_units != 0).then(|| {
-        Box::new(ExtraPlanes {
-            secondary: [0, 1, 2, 3].map(|c| mk(&|r: &RasterVertex| r.secondary[c])),
-            fog: mk(&|r: &RasterVertex| r.fog),
-            tex: [0, 1, 2, 3].map(|u| [0, 1, 2, 3].map(|c| mk(&|r: &RasterVertex| r.tex[u][c]))),
-        })
+        let mut e = ExtraPlanes {
+            secondary: [0, 1, 2, 3].map(|c| attr(|r, c| r.secondary[c], c)),
+            fog: attr(|r, _| r.fog, 0),
+            ..Default::default()
+        };
+        for u in 0..MAX_TEXTURE_UNITS {
+            if st.tex_units & (1 << u) != 0 {
+                for c in 0..4 {
+                    e.tex[u][c] = attr(|r, k| r.tex[k / 4][k % 4], u * 4 + c);
+                }
+            }
+        }
+        Box::new(e)
     });
     Some(TriSetup {
         edges,
         bbox,
         z,
         color,
-        w: perspective.then(|| plane(&p, inv, ws)),
+        w: perspective.then(|| pb.plane(ws)),
         flat,
         extra,
     })

@@ -193,7 +193,7 @@ fn generic(st: &RenderState, tri: &TriSetup, tt: &TileTri, t: &mut Tile) -> u64 
 #[inline(always)]
 pub fn depth_value(z: f32, zmax: u32) -> u32 {
     if zmax <= 1 << 24 {
-        ((z.max(0.0) + 0.5) as i32 as u32).min(zmax)
+        (simd::f32_to_i32(z.max(0.0) + 0.5) as u32).min(zmax)
     } else {
         (z as f64).clamp(0.0, zmax as f64).round() as u32
     }
