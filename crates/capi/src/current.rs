@@ -7,7 +7,8 @@
 //! could not make; GL's only error for "the command could not be completed and its effect is
 //! undefined" is GL_OUT_OF_MEMORY (spec 2.5), so that is what the context records. The
 //! command's partially built data (copied client memory, the half-built command) is dropped by
-//! the unwinding, and the context stays current and usable.
+//! the unwinding, the server discards a half-built primitive
+//! (`gl::Context::discard_partial_primitive`), and the context stays current and usable.
 
 use std::cell::{Cell, RefCell, UnsafeCell};
 use std::collections::HashMap;
@@ -295,6 +296,7 @@ pub fn guarded<R>(ctx: &mut CapiContext, default: R, f: impl FnOnce(&mut CapiCon
         Ok(r) => r,
         Err(_) => {
             ctx.error(GlError::OutOfMemory);
+            ctx.gl.discard_partial_primitive();
             default
         }
     }

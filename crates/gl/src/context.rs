@@ -119,6 +119,18 @@ impl Context {
         self.fb.as_ref()
     }
 
+    /// Recovery after a panic that the C ABI caught inside `execute` (it records
+    /// GL_OUT_OF_MEMORY): the half-built primitive (glBegin batch, carried vertices) is
+    /// discarded and the context is outside Begin/End again, so it stays usable. Other state
+    /// stays as the panicking command left it. Added by capi.
+    pub fn discard_partial_primitive(&mut self) {
+        self.vertex.begin_mode = None;
+        self.vertex.batch = Default::default();
+        self.vertex.carry = Default::default();
+        self.vertex.setup_dirty = true;
+        self.render_state_dirty = true;
+    }
+
     /// Completes all rendering into the bound framebuffer (what glFinish does).
     pub fn finish(&mut self) {
         self.cmd_finish();

@@ -34,6 +34,21 @@ fn a_panic_records_out_of_memory_and_the_context_stays_usable() {
 }
 
 #[test]
+fn a_panic_inside_begin_end_discards_the_half_built_primitive() {
+    let _c = TestCtx::new(2, 2);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(0.0, 0.0);
+    with_current((), |c| c.panic_next = true);
+    glVertex2f(1.0, 0.0);
+    assert_eq!(glGetError(), GL_OUT_OF_MEMORY);
+    // Outside Begin/End again: End is an error, state commands work.
+    glEnd();
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    glClearColor(0.0, 0.0, 1.0, 1.0);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
+
+#[test]
 fn without_a_current_context_calls_do_nothing() {
     assert!(OSMesaGetCurrentContext().is_null());
     glClearColor(1.0, 0.0, 0.0, 1.0);
