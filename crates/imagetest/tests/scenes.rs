@@ -4,7 +4,7 @@
 
 use imagetest::harness::{Repo, Target};
 use imagetest::scenes::{find, judge, SCENES};
-use imagetest::{compare::compare, Image};
+use imagetest::{compare::compare, Image, Tolerance};
 
 fn selected() -> Option<Vec<String>> {
     std::env::var("SCENES")
@@ -41,8 +41,10 @@ fn every_scene_has_a_table_entry_and_a_reference() {
     }
 }
 
-/// The references are Mesa's output: rebuilding the scenes against Mesa must give them again,
-/// bit for bit (this checks the harness and that scenes are deterministic).
+/// The references are Mesa's output: rebuilding the scenes against Mesa must give them again
+/// (this checks the harness and that scenes are deterministic). Nearly bit for bit: llvmpipe's
+/// generated code depends on the CPU's vector width, so a machine other than the one that made
+/// the references may round a few values differently.
 #[test]
 fn mesa_reproduces_the_references() {
     let repo = Repo::here();
@@ -50,8 +52,12 @@ fn mesa_reproduces_the_references() {
     for name in repo.scene_names().iter().filter(|n| wanted(n)) {
         let result = repo.render_scene(name, Target::Mesa).and_then(|img| {
             let reference = Image::read_png(&repo.reference(name))?;
-            let c = compare(&reference, &img, 0);
-            if c.differing == 0 && !c.size_mismatch {
+            let near_exact = Tolerance {
+                channel: 1,
+                max_fraction: 0.001,
+            };
+            let c = compare(&reference, &img, near_exact.channel);
+            if c.passes(near_exact) {
                 Ok(())
             } else {
                 Err(c.summary(&reference, &img))
@@ -89,7 +95,7 @@ fn softgl_matches_the_references() {
 fn a_failed_comparison_writes_the_diff_picture() {
     let repo = Repo::here();
     let reference = Image::read_png(&repo.reference("smooth_triangle")).unwrap();
-    let tol = imagetest::Tolerance::DEFAULT;
+    let tol = Tolerance::DEFAULT;
     assert!(repo
         .check_image("smooth_triangle", "selftest-right", &reference, tol)
         .is_ok());
