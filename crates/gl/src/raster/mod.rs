@@ -23,6 +23,8 @@ mod state;
 mod tile_tri;
 
 #[cfg(test)]
+mod context_tests;
+#[cfg(test)]
 mod tests;
 
 pub use state::{BlendState, FogState, RenderState, StencilState, TextureStage};
@@ -38,11 +40,6 @@ use std::sync::Arc;
 /// RAYON_NUM_THREADS overrides).
 pub fn threads() -> usize {
     rayon::current_num_threads()
-}
-
-/// The renderer part of GL_RENDERER: the SIMD level and thread count, e.g. "avx512, 8 threads".
-pub fn description() -> String {
-    format!("{}, {} threads", simd::Level::current().name(), threads())
 }
 
 /// Texture units the context exposes (GL_MAX_TEXTURE_UNITS).

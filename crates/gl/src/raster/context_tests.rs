@@ -1,0 +1,160 @@
+//! The raster commands through `Context::execute`: glClear, glAccum, glFlush/glFinish, and
+//! a primitive drawn by the whole pipeline into a bound framebuffer.
+
+use crate::command::Command as C;
+use crate::enums::*;
+use crate::framebuffer::{ColorBuffer, Framebuffer, FramebufferConfig, SharedFramebuffer};
+use crate::types::Reply;
+use crate::Context;
+
+fn setup(w: u32, h: u32, accum_bits: u8) -> (Context, SharedFramebuffer) {
+    let fb = Framebuffer::shared(FramebufferConfig {
+        width: w,
+        height: h,
+        accum_bits,
+        ..Default::default()
+    });
+    let mut c = Context::new();
+    c.make_current(Some(fb.clone()));
+    (c, fb)
+}
+
+fn pixel(fb: &SharedFramebuffer, x: i32, y: i32) -> [u8; 4] {
+    let mut p = [0u8; 4];
+    fb.lock()
+        .unwrap()
+        .read_rgba8(ColorBuffer::Front, x, y, 1, 1, &mut p, 4);
+    p
+}
+
+fn error(c: &mut Context) -> u32 {
+    match c.execute(C::GetError) {
+        Reply::Uint(e) => e,
+        Reply::Int(e) => e as u32,
+        r => panic!("GetError gave {r:?}"),
+    }
+}
+
+#[test]
+fn clear_honours_scissor_masks_and_validates() {
+    let (mut c, fb) = setup(80, 70, 16);
+    c.execute(C::ClearColor {
+        c: [1.0, 0.5, 0.25, 1.0],
+    });
+    c.execute(C::Clear {
+        mask: GL_COLOR_BUFFER_BIT,
+    });
+    assert_eq!(pixel(&fb, 79, 69), [255, 128, 64, 255]);
+    c.execute(C::ClearColor {
+        c: [0.0, 0.0, 1.0, 0.0],
+    });
+    c.execute(C::ColorMask {
+        r: false,
+        g: true,
+        b: true,
+        a: true,
+    });
+    c.execute(C::Enable {
+        cap: GL_SCISSOR_TEST,
+    });
+    c.execute(C::Scissor {
+        x: 10,
+        y: 10,
+        w: 5,
+        h: 5,
+    });
+    c.execute(C::Clear {
+        mask: GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
+    });
+    assert_eq!(pixel(&fb, 12, 12), [255, 0, 255, 0]);
+    assert_eq!(pixel(&fb, 15, 12), [255, 128, 64, 255]);
+    assert_eq!(error(&mut c), GL_NO_ERROR);
+    c.execute(C::Clear { mask: 0x8000_0000 });
+    assert_eq!(error(&mut c), GL_INVALID_VALUE);
+}
+
+#[test]
+fn accum_load_mult_return_and_errors() {
+    let (mut c, fb) = setup(8, 8, 16);
+    c.execute(C::ClearColor {
+        c: [0.4, 0.2, 0.8, 1.0],
+    });
+    c.execute(C::Clear {
+        mask: GL_COLOR_BUFFER_BIT,
+    });
+    c.execute(C::Accum {
+        op: GL_LOAD,
+        value: 0.5,
+    });
+    c.execute(C::Accum {
+        op: GL_MULT,
+        value: 0.5,
+    });
+    c.execute(C::Accum {
+        op: GL_ADD,
+        value: 0.05,
+    });
+    c.execute(C::ClearColor { c: [0.0; 4] });
+    c.execute(C::Clear {
+        mask: GL_COLOR_BUFFER_BIT,
+    });
+    c.execute(C::Accum {
+        op: GL_RETURN,
+        value: 4.0,
+    });
+    // (0.4 * 0.25 + 0.05) * 4 = 0.6, (0.2 * 0.25 + 0.05) * 4 = 0.4, 0.8 -> 1.0 clamped.
+    let p = pixel(&fb, 3, 3);
+    for (got, want) in p.iter().zip([0.6f32, 0.4, 1.0, 1.0]) {
+        assert!((*got as f32 / 255.0 - want).abs() < 2.0 / 255.0, "{p:?}");
+    }
+    assert_eq!(error(&mut c), GL_NO_ERROR);
+    c.execute(C::Accum {
+        op: GL_ZERO,
+        value: 1.0,
+    });
+    assert_eq!(error(&mut c), GL_INVALID_ENUM);
+    let (mut c, _fb) = setup(8, 8, 0);
+    c.execute(C::Accum {
+        op: GL_ACCUM,
+        value: 1.0,
+    });
+    assert_eq!(error(&mut c), GL_INVALID_OPERATION);
+}
+
+#[test]
+fn triangles_through_the_pipeline_with_depth() {
+    let (mut c, fb) = setup(64, 64, 0);
+    c.execute(C::MatrixMode {
+        mode: GL_PROJECTION,
+    });
+    c.execute(C::LoadIdentity);
+    c.execute(C::Ortho {
+        l: 0.0,
+        r: 64.0,
+        b: 0.0,
+        t: 64.0,
+        n: -1.0,
+        f: 1.0,
+    });
+    c.execute(C::MatrixMode { mode: GL_MODELVIEW });
+    c.execute(C::LoadIdentity);
+    c.execute(C::Enable { cap: GL_DEPTH_TEST });
+    c.execute(C::Clear {
+        mask: GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
+    });
+    let tri = |c: &mut Context, z: f32, col: [f32; 4]| {
+        c.execute(C::Color { c: col });
+        c.execute(C::Begin { mode: GL_TRIANGLES });
+        for (x, y) in [(0.0, 0.0), (64.0, 0.0), (0.0, 64.0)] {
+            c.execute(C::Vertex { v: [x, y, z, 1.0] });
+        }
+        c.execute(C::End);
+    };
+    // Near (z = 0.5 in eye space is nearer with glOrtho's -z mapping) red, then far green.
+    tri(&mut c, 0.5, [1.0, 0.0, 0.0, 1.0]);
+    tri(&mut c, -0.5, [0.0, 1.0, 0.0, 1.0]);
+    c.execute(C::Finish);
+    assert_eq!(pixel(&fb, 5, 5), [255, 0, 0, 255]);
+    assert_eq!(pixel(&fb, 60, 60), [0, 0, 0, 0]);
+    assert_eq!(error(&mut c), GL_NO_ERROR);
+}
