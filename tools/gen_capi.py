@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Generates softgl's C entry points from the Khronos registry (gl.xml).
 
-Writes crates/capi/src/generated/{entry_points.rs,aliases.rs,proc_table.rs}:
+Writes crates/capi/src/generated/{entry_points.rs,aliases.rs,proc_table.rs,signatures.rs}:
   * every command of GL_VERSION_1_0 .. GL_VERSION_1_5 that follows a canonicalisation rule
     below becomes `#[no_mangle] pub extern "C" fn glXxx(..)` building one `gl::Command`;
     the others (pixel data, Get*, draw calls, ...) are hand-written in crates/capi/src/*.rs
@@ -10,7 +10,8 @@ Writes crates/capi/src/generated/{entry_points.rs,aliases.rs,proc_table.rs}:
     GL_ARB_imaging), plus a few same-signature EXT names without `<alias>`, forwards to its
     core function;
   * a sorted table name -> function address of all of them, for glXGetProcAddress and
-    OSMesaGetProcAddress.
+    OSMesaGetProcAddress;
+  * a compile-time check that each hand-written entry point has gl.xml's C signature.
 
 Usage (from the repository root): python3 tools/gen_capi.py [path/to/gl.xml] [extensions.txt]
 The output is checked in, so building softgl never needs Python. GEN_CAPI_OUT=DIR writes the
@@ -464,6 +465,14 @@ def main():
         params, ret, _ = cmds[n]
         t = aliases[n]
         alias_out.append(gen_alias(n, t, params, ret, cmds[t][0]) + "\n")
+    sigs = [HEADER,
+            "//! Compile-time check that every hand-written entry point has gl.xml's C signature.\n\n",
+            "#![allow(non_snake_case)]\n\nuse crate::*;\n#[allow(unused_imports)]\n",
+            "use std::ffi::c_void;\n\n"]
+    for n in sorted(set(h for h in HAND if h in cmds)):
+        params, ret, _ = cmds[n]
+        r = f" -> {ret}" if ret else ""
+        sigs.append(f"const _: unsafe extern \"C\" fn({', '.join(p[1] for p in params)}){r} = {n};\n")
     names = sorted(set(core) | set(aliases) | set(hand_ext))
     table = [HEADER,
              "//! Name -> address of every exported GL entry point, sorted by name for binary\n"
@@ -479,10 +488,11 @@ def main():
     table.append("];\n")
     os.makedirs(OUT, exist_ok=True)
     for fname, parts in (("entry_points.rs", entry), ("aliases.rs", alias_out),
-                         ("proc_table.rs", table)):
+                         ("proc_table.rs", table), ("signatures.rs", sigs)):
         with open(os.path.join(OUT, fname), "w") as f:
             f.write("".join(parts))
-    files = [os.path.join(OUT, f) for f in ("entry_points.rs", "aliases.rs", "proc_table.rs")]
+    files = [os.path.join(OUT, f)
+             for f in ("entry_points.rs", "aliases.rs", "proc_table.rs", "signatures.rs")]
     try:
         subprocess.run(["rustfmt", "--edition", "2021"] + files, check=False)
     except OSError:

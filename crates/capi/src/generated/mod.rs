@@ -3,3 +3,4 @@
 pub mod aliases;
 pub mod entry_points;
 pub mod proc_table;
+mod signatures;
