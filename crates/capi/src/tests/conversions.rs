@@ -501,3 +501,27 @@ fn integer_colour_queries_map_as_mesa() {
     assert_eq!(out, [536870911, -1073741823, 2147483647, 1610612735]);
     assert_eq!(cut, [45]);
 }
+
+#[test]
+fn ext_vertex_array_pointers_drop_the_count() {
+    let _c = TestCtx::new(2, 2);
+    let data = [0f32; 8];
+    let p = data.as_ptr().cast();
+    glVertexPointerEXT(2, GL_FLOAT, 8, 4, p);
+    glColorPointerEXT(4, GL_FLOAT, 0, -1, p);
+    glEdgeFlagPointerEXT(1, 4, data.as_ptr().cast());
+    let ptr = p as usize;
+    assert_eq!(
+        take_log(),
+        vec![
+            Command::VertexPointer {
+                size: 2,
+                ty: GL_FLOAT,
+                stride: 8,
+                ptr
+            },
+            Command::EdgeFlagPointer { stride: 1, ptr },
+        ]
+    );
+    assert_eq!(take_errors(), vec![GlError::InvalidValue]);
+}
