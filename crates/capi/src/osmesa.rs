@@ -296,7 +296,8 @@ unsafe fn out4(w: *mut i32, h: *mut i32, third: *mut i32, buf: *mut *mut c_void,
 }
 
 /// The context's depth buffer as Mesa lays it out: 16-bit values (2 bytes each) for a 16-bit
-/// depth buffer, else 24-bit values in the low bits of 4-byte words; bottom row first,
+/// depth buffer, else 24-bit values in the low bits of 4-byte words with the stencil value in
+/// the high byte (Z24S8); bottom row first,
 /// refreshed here and at glFlush/glFinish.
 ///
 /// # Safety

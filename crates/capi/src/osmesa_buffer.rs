@@ -177,7 +177,13 @@ impl CapiContext {
                     .flat_map(|v| ((v >> 16) as u16).to_ne_bytes())
                     .collect()
             } else {
-                full.iter().flat_map(|v| (v >> 8).to_ne_bytes()).collect()
+                // Z24S8 as Mesa: stencil in the high byte (0 without a stencil buffer).
+                let mut stencil = vec![0u8; w * h];
+                fb.read_stencil(0, 0, w as u32, h as u32, &mut stencil);
+                full.iter()
+                    .zip(&stencil)
+                    .flat_map(|(z, s)| ((z >> 8) | (*s as u32) << 24).to_ne_bytes())
+                    .collect()
             };
         }
         // SAFETY: OSMesaMakeCurrent's contract (see app_buffer).

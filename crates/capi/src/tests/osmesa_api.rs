@@ -334,13 +334,20 @@ fn y_up_and_row_length_lay_out_rows_as_mesa() {
 
 #[test]
 fn depth_buffer_layouts_match_mesa() {
-    for (bits, bpv, want) in [(24, 4, 0x0080_0000u32), (16, 2, 0x8000)] {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, bits, 0, 0, null_mut());
+    // Mesa 22: Z24 with the stencil value in the high byte; Z16 in 2 bytes.
+    let cases = [
+        (24, 8, 4, 0x5a80_0000u32),
+        (24, 0, 4, 0x0080_0000),
+        (16, 0, 2, 0x8000),
+    ];
+    for (bits, stencil, bpv, want) in cases {
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, bits, stencil, 0, null_mut());
         let mut buf = vec![0u8; 4 * 4 * 4];
         // SAFETY: 4x4 RGBA buffer, released below.
         unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 4, 4) };
         glClearDepth(0.5);
-        glClear(GL_DEPTH_BUFFER_BIT);
+        glClearStencil(0x5a);
+        glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         glFinish();
         let (mut w, mut h, mut b, mut p) = (0, 0, 0, null_mut());
         // SAFETY: valid out-pointers; the depth copy holds w*h values of b bytes.
