@@ -311,8 +311,9 @@ fn pack_unpack_round_trip_every_valid_pair() {
             }
         }
     }
-    // 11 formats x 7 plain types, 4 RGB packed types, 8 RGBA/BGRA packed types x 2.
-    assert_eq!(checked, 2 * (11 * 7 + 4 + 8 * 2));
+    // 11 formats x 7 plain types, 4 RGB packed types, 8 RGBA/BGRA packed types x 2, and 4
+    // 4_4_4_4/8_8_8_8 types with ABGR.
+    assert_eq!(checked, 2 * (11 * 7 + 4 + 8 * 2 + 4));
     assert!(close(
         colors(GL_RGB, GL_UNSIGNED_BYTE, &[0, 0, 0])[0],
         [0.0, 0.0, 0.0, 1.0]

@@ -189,8 +189,11 @@ impl PixelDesc {
                 let ok = if p.widths.len() == 3 {
                     f == PixelFormat::Rgb
                 } else {
-                    // Table 3.8: RGBA and BGRA only (EXT_abgr adds no packed types).
+                    // Table 3.8: RGBA and BGRA; ABGR_EXT also with the 4_4_4_4 and 8_8_8_8
+                    // families, as Mesa accepts.
                     matches!(f, PixelFormat::Rgba | PixelFormat::Bgra)
+                        || (f == PixelFormat::Abgr
+                            && matches!(p.widths, [4, 4, 4, 4] | [8, 8, 8, 8]))
                 };
                 if !ok {
                     return Err(GlError::InvalidOperation);
@@ -265,8 +268,9 @@ mod tests {
             Err(GlError::InvalidOperation)
         );
         assert!(PixelDesc::new(GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV).is_ok());
+        assert!(PixelDesc::new(GL_ABGR_EXT, GL_UNSIGNED_SHORT_4_4_4_4).is_ok());
         assert_eq!(
-            PixelDesc::new(GL_ABGR_EXT, GL_UNSIGNED_SHORT_4_4_4_4),
+            PixelDesc::new(GL_ABGR_EXT, GL_UNSIGNED_SHORT_5_5_5_1),
             Err(GlError::InvalidOperation)
         );
         assert_eq!(
