@@ -188,6 +188,38 @@ fn block<const SHADE: u8>(
     (zi, c)
 }
 
+/// The depth test and the writes of one block's active lanes at index `i0` of the tile's
+/// colour and depth buffers; returns the lanes that passed.
+#[inline(always)]
+fn write_block<const DF: u32, const DW: bool>(
+    color: &mut [u32],
+    depth: &mut [u32],
+    i0: usize,
+    zs: &[u32; LANES],
+    cs: &[u32; LANES],
+    active: &[bool; LANES],
+) -> u64 {
+    let col: &mut [u32; LANES] = (&mut color[i0..i0 + LANES]).try_into().unwrap();
+    let mut count = 0u32;
+    if DF == D_OFF {
+        for j in 0..LANES {
+            count += active[j] as u32;
+            col[j] = if active[j] { cs[j] } else { col[j] };
+        }
+    } else {
+        let dep: &mut [u32; LANES] = (&mut depth[i0..i0 + LANES]).try_into().unwrap();
+        for j in 0..LANES {
+            let pass = active[j] && depth_pass::<DF>(zs[j], dep[j]);
+            count += pass as u32;
+            col[j] = if pass { cs[j] } else { col[j] };
+            if DW {
+                dep[j] = if pass { zs[j] } else { dep[j] };
+            }
+        }
+    }
+    count as u64
+}
+
 impl<const DF: u32, const DW: bool, const SHADE: u8> simd::Kernel for Kernel<'_, DF, DW, SHADE> {
     type Output = u64;
 
@@ -205,16 +237,43 @@ impl<const DF: u32, const DW: bool, const SHADE: u8> simd::Kernel for Kernel<'_,
             zmax: self.s.zmax,
             flat: self.s.flat.unwrap_or(0),
         };
+        // Narrow triangles: one block per row at a fixed start, edges tested per lane.
+        let nstart = tt.x0.min(x0 + TILE_SIZE as i32 - LANES as i32);
         for py in tt.y0..tt.y1 {
+            let ry = (py - y0) as f32;
+            let row = tile_index(self.s.tile, x0, py);
+            if tt.narrow {
+                let (lo, hi) = (tt.x0 - nstart, tt.x1 - nstart);
+                let mut active = [false; LANES];
+                for j in 0..LANES {
+                    active[j] = (j as i32) >= lo && (j as i32) < hi;
+                }
+                for e in &tt.edges[..tt.n_edges] {
+                    let er = e.at(nstart as i64, py as i64) as i32;
+                    let ea = e.a as i32;
+                    for j in 0..LANES {
+                        active[j] &= er + ea * j as i32 >= 0;
+                    }
+                }
+                if !active.iter().any(|&a| a) {
+                    continue;
+                }
+                let zr = self.s.z.row(ry);
+                let cr = self.s.color.map(|p| p.row(ry));
+                let wr = self.s.w.map(|p| p.row(ry)).unwrap_or(1.0);
+                let i0 = row + (nstart - x0) as usize;
+                let (zs, cs) = block::<SHADE>(k, (nstart - x0) as f32, zr, cr, wr);
+                passed +=
+                    write_block::<DF, DW>(&mut color_buf, &mut depth_buf, i0, &zs, &cs, &active);
+                continue;
+            }
             let (s0, s1) = tt.span(py);
             if s0 >= s1 {
                 continue;
             }
-            let ry = (py - y0) as f32;
             let zr = self.s.z.row(ry);
             let cr = self.s.color.map(|p| p.row(ry));
             let wr = self.s.w.map(|p| p.row(ry)).unwrap_or(1.0);
-            let row = tile_index(self.s.tile, x0, py);
             let mut px = s0;
             while px < s1 {
                 let n = (s1 - px).min(LANES as i32);
@@ -224,28 +283,12 @@ impl<const DF: u32, const DW: bool, const SHADE: u8> simd::Kernel for Kernel<'_,
                 let (lo, hi) = (px - start, px - start + n);
                 let i0 = row + (start - x0) as usize;
                 let (zs, cs) = block::<SHADE>(k, (start - x0) as f32, zr, cr, wr);
-                let col: &mut [u32; LANES] = (&mut color_buf[i0..i0 + LANES]).try_into().unwrap();
-                if DF == D_OFF {
-                    for j in 0..LANES {
-                        let active = (j as i32) >= lo && (j as i32) < hi;
-                        col[j] = if active { cs[j] } else { col[j] };
-                    }
-                    passed += n as u64;
-                } else {
-                    let dep: &mut [u32; LANES] =
-                        (&mut depth_buf[i0..i0 + LANES]).try_into().unwrap();
-                    let mut count = 0u32;
-                    for j in 0..LANES {
-                        let active = (j as i32) >= lo && (j as i32) < hi;
-                        let pass = active && depth_pass::<DF>(zs[j], dep[j]);
-                        count += pass as u32;
-                        col[j] = if pass { cs[j] } else { col[j] };
-                        if DW {
-                            dep[j] = if pass { zs[j] } else { dep[j] };
-                        }
-                    }
-                    passed += count as u64;
+                let mut active = [false; LANES];
+                for j in 0..LANES {
+                    active[j] = (j as i32) >= lo && (j as i32) < hi;
                 }
+                passed +=
+                    write_block::<DF, DW>(&mut color_buf, &mut depth_buf, i0, &zs, &cs, &active);
                 px += n;
             }
         }

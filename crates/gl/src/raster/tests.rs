@@ -170,6 +170,18 @@ fn fast_path_matches_generic_path() {
             .collect();
         tris.push(v);
     }
+    // Small triangles (the narrow-block path), some across tile borders.
+    for _ in 0..400 {
+        let (cx, cy) = (rnd() * 130.0, rnd() * 90.0);
+        let v: Vec<RasterVertex> = (0..3)
+            .map(|_| RasterVertex {
+                win: [cx + rnd() * 9.0, cy + rnd() * 9.0, rnd(), 1.0],
+                color: [rnd(), rnd(), rnd(), 1.0],
+                ..Default::default()
+            })
+            .collect();
+        tris.push(v);
+    }
     let draw = |generic: bool| {
         let f = fb(130, 90);
         f.lock()

@@ -45,6 +45,10 @@ pub struct TileTri {
     pub y1: i32,
     pub edges: [Edge; 3],
     pub n_edges: usize,
+    /// At most `kernel::LANES` pixels wide with edge values that fit i32 anywhere within
+    /// LANES pixels of the rectangle: the fast kernels then test edges per lane instead of
+    /// computing spans.
+    pub narrow: bool,
 }
 
 impl TileTri {
@@ -59,12 +63,16 @@ impl TileTri {
         }
         let mut edges = [Edge { a: 0, b: 0, c: 0 }; 3];
         let mut n_edges = 0;
+        let mut narrow = x1 - x0 <= super::kernel::LANES as i32;
         let corners = [(x0, y0), (x1 - 1, y0), (x0, y1 - 1), (x1 - 1, y1 - 1)];
         for e in &tri.edges {
-            let inside = corners
-                .iter()
-                .filter(|(x, y)| e.at(*x as i64, *y as i64) >= 0)
-                .count();
+            let mut inside = 0;
+            for (x, y) in corners {
+                let v = e.at(x as i64, y as i64);
+                inside += (v >= 0) as u32;
+                narrow &= v.abs() < 1 << 29;
+            }
+            narrow &= e.a.abs() < 1 << 23;
             match inside {
                 0 => return None,
                 4 => {}
@@ -81,6 +89,7 @@ impl TileTri {
             y1,
             edges,
             n_edges,
+            narrow,
         })
     }
 
