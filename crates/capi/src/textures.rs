@@ -10,10 +10,36 @@ use gl::{Command, Reply};
 use crate::current::{with_current, CapiContext};
 use crate::image::{compressed_in, image_in, image_out, negative_size, reply_out, Layout};
 
+/// The server tells 1D, 2D and 3D images apart by their target, so a target of another
+/// dimensionality than the entry point's (glTexImage1D(GL_TEXTURE_2D, ...)) is sent as 0, which
+/// the server rejects with GL_INVALID_ENUM (spec 3.8.1: each command takes only its own
+/// targets).
+fn target_of_dims(dims: u8, target: u32) -> u32 {
+    let one = matches!(target, GL_TEXTURE_1D | GL_PROXY_TEXTURE_1D);
+    let three = matches!(target, GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D);
+    let wrong = match dims {
+        1 => three || is_2d_target(target),
+        2 => one || three,
+        _ => one || is_2d_target(target),
+    };
+    if wrong {
+        0
+    } else {
+        target
+    }
+}
+
+fn is_2d_target(target: u32) -> bool {
+    matches!(
+        target,
+        GL_TEXTURE_2D | GL_PROXY_TEXTURE_2D | GL_TEXTURE_CUBE_MAP | GL_PROXY_TEXTURE_CUBE_MAP
+    ) || (GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z).contains(&target)
+}
+
 /// # Safety
 /// `pixels` is null or holds the image as the unpack state lays it out.
 unsafe fn tex_image(
-    layout: Layout,
+    (dims, layout): (u8, Layout),
     (target, level, internalformat): (u32, i32, i32),
     (w, h, d): (i32, i32, i32),
     border: i32,
@@ -27,7 +53,7 @@ unsafe fn tex_image(
             return;
         };
         cx.execute(Command::TexImage {
-            target,
+            target: target_of_dims(dims, target),
             level,
             internalformat,
             w,
@@ -44,7 +70,7 @@ unsafe fn tex_image(
 /// # Safety
 /// `pixels` holds the image as the unpack state lays it out.
 unsafe fn tex_sub_image(
-    layout: Layout,
+    (dims, layout): (u8, Layout),
     (target, level): (u32, i32),
     (x, y, z): (i32, i32, i32),
     (w, h, d): (i32, i32, i32),
@@ -58,7 +84,7 @@ unsafe fn tex_sub_image(
             return;
         };
         cx.execute(Command::TexSubImage {
-            target,
+            target: target_of_dims(dims, target),
             level,
             x,
             y,
@@ -88,7 +114,17 @@ pub unsafe extern "C" fn glTexImage1D(
 ) {
     let t = (target, level, internalformat);
     // SAFETY: caller's contract.
-    unsafe { tex_image(Layout::Flat, t, (width, 1, 1), border, format, ty, pixels) }
+    unsafe {
+        tex_image(
+            (1, Layout::Flat),
+            t,
+            (width, 1, 1),
+            border,
+            format,
+            ty,
+            pixels,
+        )
+    }
 }
 
 /// # Safety
@@ -109,7 +145,7 @@ pub unsafe extern "C" fn glTexImage2D(
     // SAFETY: caller's contract.
     unsafe {
         tex_image(
-            Layout::Flat,
+            (2, Layout::Flat),
             t,
             (width, height, 1),
             border,
@@ -139,7 +175,7 @@ pub unsafe extern "C" fn glTexImage3D(
     // SAFETY: caller's contract.
     unsafe {
         tex_image(
-            Layout::Volume,
+            (3, Layout::Volume),
             t,
             (width, height, depth),
             border,
@@ -164,7 +200,7 @@ pub unsafe extern "C" fn glTexSubImage1D(
 ) {
     let (o, s) = ((xoffset, 0, 0), (width, 1, 1));
     // SAFETY: caller's contract.
-    unsafe { tex_sub_image(Layout::Flat, (target, level), o, s, format, ty, pixels) }
+    unsafe { tex_sub_image((1, Layout::Flat), (target, level), o, s, format, ty, pixels) }
 }
 
 /// # Safety
@@ -183,7 +219,7 @@ pub unsafe extern "C" fn glTexSubImage2D(
 ) {
     let (o, s) = ((xoffset, yoffset, 0), (width, height, 1));
     // SAFETY: caller's contract.
-    unsafe { tex_sub_image(Layout::Flat, (target, level), o, s, format, ty, pixels) }
+    unsafe { tex_sub_image((2, Layout::Flat), (target, level), o, s, format, ty, pixels) }
 }
 
 /// # Safety
@@ -204,7 +240,17 @@ pub unsafe extern "C" fn glTexSubImage3D(
 ) {
     let (o, s) = ((xoffset, yoffset, zoffset), (width, height, depth));
     // SAFETY: caller's contract.
-    unsafe { tex_sub_image(Layout::Volume, (target, level), o, s, format, ty, pixels) }
+    unsafe {
+        tex_sub_image(
+            (3, Layout::Volume),
+            (target, level),
+            o,
+            s,
+            format,
+            ty,
+            pixels,
+        )
+    }
 }
 
 /// # Safety

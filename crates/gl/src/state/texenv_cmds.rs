@@ -163,9 +163,10 @@ impl Context {
                 GL_TEXTURE_GEN_MODE => {
                     let m = enum_of(&params);
                     let ok = match m {
-                        GL_OBJECT_LINEAR | GL_EYE_LINEAR | GL_NORMAL_MAP | GL_REFLECTION_MAP => {
-                            true
-                        }
+                        GL_OBJECT_LINEAR | GL_EYE_LINEAR => true,
+                        // 2.11.4: SPHERE_MAP is only for s and t, NORMAL_MAP and
+                        // REFLECTION_MAP not for q.
+                        GL_NORMAL_MAP | GL_REFLECTION_MAP => ci < 3,
                         GL_SPHERE_MAP => ci < 2,
                         _ => false,
                     };
