@@ -178,16 +178,20 @@ SIMPLE = {
     "glTranslated": "Translate { x: x as f32, y: y as f32, z: z as f32 }",
     "glTranslatef": "Translate { x, y, z }",
     "glPolygonOffset": "PolygonOffset { factor, units }",
-    "glCopyTexImage1D": "CopyTexImage { target, level, internalformat, x, y, w: width, h: 1, "
-                        "border }",
-    "glCopyTexImage2D": "CopyTexImage { target, level, internalformat, x, y, w: width, "
-                        "h: height, border }",
-    "glCopyTexSubImage1D": "CopyTexSubImage { target, level, xoff: xoffset, yoff: 0, zoff: 0, "
-                           "x, y, w: width, h: 1 }",
-    "glCopyTexSubImage2D": "CopyTexSubImage { target, level, xoff: xoffset, yoff: yoffset, "
-                           "zoff: 0, x, y, w: width, h: height }",
-    "glCopyTexSubImage3D": "CopyTexSubImage { target, level, xoff: xoffset, yoff: yoffset, "
-                           "zoff: zoffset, x, y, w: width, h: height }",
+    # target_of_dims: a target of another dimensionality is sent as 0 (INVALID_ENUM).
+    "glCopyTexImage1D": "CopyTexImage { target: crate::textures::target_of_dims(1, target), "
+                        "level, internalformat, x, y, w: width, h: 1, border }",
+    "glCopyTexImage2D": "CopyTexImage { target: crate::textures::target_of_dims(2, target), "
+                        "level, internalformat, x, y, w: width, h: height, border }",
+    "glCopyTexSubImage1D": "CopyTexSubImage { target: crate::textures::target_of_dims(1, "
+                           "target), level, xoff: xoffset, yoff: 0, zoff: 0, x, y, w: width, "
+                           "h: 1 }",
+    "glCopyTexSubImage2D": "CopyTexSubImage { target: crate::textures::target_of_dims(2, "
+                           "target), level, xoff: xoffset, yoff: yoffset, zoff: 0, x, y, "
+                           "w: width, h: height }",
+    "glCopyTexSubImage3D": "CopyTexSubImage { target: crate::textures::target_of_dims(3, "
+                           "target), level, xoff: xoffset, yoff: yoffset, zoff: zoffset, x, y, "
+                           "w: width, h: height }",
     "glBindTexture": "BindTexture { target, texture }",
     "glIsTexture": "IsTexture { texture }",
     "glDisableClientState": "DisableClientState { array }",

@@ -154,6 +154,8 @@ int main(void) {
     E("glTexParameter.border_color_scalar", glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, 1));
     E("glTexParameter.priority_ok", glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, 2));
     E("glTexParameter.lod_bias_ok", glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 1));
+    glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, fv);
+    printf("glTexParameter.lod_bias_value %g\n", fv[0]);
     E("glTexParameter.generate_mipmap_ok", glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE));
     E("glTexParameter.cube_map_ok", glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST));
     BE("glTexParameter.in_begin", glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR));

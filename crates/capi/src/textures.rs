@@ -13,8 +13,8 @@ use crate::image::{compressed_in, image_in, image_out, negative_size, reply_out,
 /// The server tells 1D, 2D and 3D images apart by their target, so a target of another
 /// dimensionality than the entry point's (glTexImage1D(GL_TEXTURE_2D, ...)) is sent as 0, which
 /// the server rejects with GL_INVALID_ENUM (spec 3.8.1: each command takes only its own
-/// targets).
-fn target_of_dims(dims: u8, target: u32) -> u32 {
+/// targets). Also used by the generated glCopyTex(Sub)Image entry points.
+pub(crate) fn target_of_dims(dims: u8, target: u32) -> u32 {
     let one = matches!(target, GL_TEXTURE_1D | GL_PROXY_TEXTURE_1D);
     let three = matches!(target, GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D);
     let wrong = match dims {

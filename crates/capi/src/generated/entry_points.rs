@@ -2796,7 +2796,7 @@ pub extern "C" fn glCopyTexImage1D(
 ) {
     with_current((), |cx| {
         cx.execute(Command::CopyTexImage {
-            target,
+            target: crate::textures::target_of_dims(1, target),
             level,
             internalformat,
             x,
@@ -2821,7 +2821,7 @@ pub extern "C" fn glCopyTexImage2D(
 ) {
     with_current((), |cx| {
         cx.execute(Command::CopyTexImage {
-            target,
+            target: crate::textures::target_of_dims(2, target),
             level,
             internalformat,
             x,
@@ -2844,7 +2844,7 @@ pub extern "C" fn glCopyTexSubImage1D(
 ) {
     with_current((), |cx| {
         cx.execute(Command::CopyTexSubImage {
-            target,
+            target: crate::textures::target_of_dims(1, target),
             level,
             xoff: xoffset,
             yoff: 0,
@@ -2870,7 +2870,7 @@ pub extern "C" fn glCopyTexSubImage2D(
 ) {
     with_current((), |cx| {
         cx.execute(Command::CopyTexSubImage {
-            target,
+            target: crate::textures::target_of_dims(2, target),
             level,
             xoff: xoffset,
             yoff: yoffset,
@@ -2957,7 +2957,7 @@ pub extern "C" fn glCopyTexSubImage3D(
 ) {
     with_current((), |cx| {
         cx.execute(Command::CopyTexSubImage {
-            target,
+            target: crate::textures::target_of_dims(3, target),
             level,
             xoff: xoffset,
             yoff: yoffset,

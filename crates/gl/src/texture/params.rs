@@ -14,6 +14,8 @@ pub struct TexParams {
     pub border_color: [f32; 4],
     pub min_lod: f32,
     pub max_lod: f32,
+    /// GL_TEXTURE_LOD_BIAS of the object (table 3.19, 3.8.8), added to the unit's bias.
+    pub lod_bias: f32,
     pub base_level: i32,
     pub max_level: i32,
     pub priority: f32,
@@ -32,6 +34,7 @@ impl Default for TexParams {
             border_color: [0.0; 4],
             min_lod: -1000.0,
             max_lod: 1000.0,
+            lod_bias: 0.0,
             base_level: 0,
             max_level: 1000,
             priority: 1.0,
@@ -88,6 +91,7 @@ impl TexParams {
             GL_TEXTURE_PRIORITY => self.priority = (v as f32).clamp(0.0, 1.0),
             GL_TEXTURE_MIN_LOD => self.min_lod = v as f32,
             GL_TEXTURE_MAX_LOD => self.max_lod = v as f32,
+            GL_TEXTURE_LOD_BIAS => self.lod_bias = v as f32,
             GL_TEXTURE_BASE_LEVEL | GL_TEXTURE_MAX_LEVEL => {
                 let l = v.round();
                 if l < 0.0 {
@@ -132,6 +136,7 @@ impl TexParams {
             GL_TEXTURE_RESIDENT => one(1.0),
             GL_TEXTURE_MIN_LOD => one(self.min_lod),
             GL_TEXTURE_MAX_LOD => one(self.max_lod),
+            GL_TEXTURE_LOD_BIAS => one(self.lod_bias),
             GL_TEXTURE_BASE_LEVEL => one(self.base_level as f32),
             GL_TEXTURE_MAX_LEVEL => one(self.max_level as f32),
             GL_GENERATE_MIPMAP => one(self.generate_mipmap as i32 as f32),

@@ -226,6 +226,36 @@ impl Context {
         }
     }
 
+    /// Spec 2.9.1: "Attempts to source data from a currently mapped buffer object will
+    /// generate an INVALID_OPERATION error": true if an enabled array (or, with `elements`,
+    /// the element array) is sourced from a mapped buffer.
+    pub(crate) fn sources_mapped_buffer(&self, elements: bool) -> bool {
+        let st = &self.state.arrays;
+        let mapped = |name: u32| {
+            name != 0
+                && self
+                    .objects
+                    .buffers
+                    .objects
+                    .get(&name)
+                    .is_some_and(|b| b.mapped)
+        };
+        let fixed = [
+            &st.vertex,
+            &st.normal,
+            &st.color,
+            &st.secondary_color,
+            &st.index,
+            &st.fog_coord,
+            &st.edge_flag,
+        ];
+        fixed
+            .into_iter()
+            .chain(st.tex_coord.iter())
+            .any(|p| p.enabled && mapped(p.buffer))
+            || (elements && mapped(st.element_array_buffer))
+    }
+
     /// glArrayElement: sets the current values from the enabled arrays and, inside
     /// Begin/End, specifies a vertex (spec 2.8).
     pub(crate) fn array_element(&mut self, i: u32, arrays: &ClientArrays) {

@@ -102,6 +102,10 @@ impl Context {
             self.set_error(GlError::InvalidEnum);
             return;
         }
+        if self.sources_mapped_buffer(false) {
+            self.set_error(GlError::InvalidOperation);
+            return;
+        }
         self.draw_array_range(mode, (first..first + count).map(|i| i as u32), &arrays);
     }
     pub(crate) fn cmd_draw_elements(
@@ -117,6 +121,10 @@ impl Context {
         }
         if mode > GL_POLYGON {
             self.set_error(GlError::InvalidEnum);
+            return;
+        }
+        if self.sources_mapped_buffer(matches!(indices, Indices::Buffer { .. })) {
+            self.set_error(GlError::InvalidOperation);
             return;
         }
         match indices {
@@ -135,6 +143,10 @@ impl Context {
     pub(crate) fn cmd_array_element(&mut self, i: i32, arrays: ClientArrays) {
         if i < 0 {
             self.set_error(GlError::InvalidValue);
+            return;
+        }
+        if self.sources_mapped_buffer(false) {
+            self.set_error(GlError::InvalidOperation);
             return;
         }
         self.array_element(i as u32, &arrays);
