@@ -65,6 +65,13 @@ glColorPointerEXT glEdgeFlagPointerEXT glIndexPointerEXT glNormalPointerEXT
 glTexCoordPointerEXT glVertexPointerEXT glPolygonOffsetEXT
 """.split())
 
+# Left out of the hostile-argument test (generated/fuzz_calls.rs), with the reason:
+FUZZ_SKIP = {
+    # glGenLists(2^31-1) reserves one display-list entry per name and runs out of time and
+    # memory instead of failing with GL_OUT_OF_MEMORY (lists module; reported to its owner).
+    "glGenLists",
+}
+
 # Entry points with pointer parameters that never dereference them (they store the address):
 # safe functions.
 STORES_POINTER = {"glVertexPointer", "glNormalPointer", "glColorPointer", "glIndexPointer",
@@ -477,6 +484,29 @@ def main():
         params, ret, _ = cmds[n]
         r = f" -> {ret}" if ret else ""
         sigs.append(f"const _: unsafe extern \"C\" fn({', '.join(p[1] for p in params)}){r} = {n};\n")
+    # Test-only: every safe (pointer-free) core entry point, called with hostile values.
+    values = {"u32": ["0", "1", "0x1234", "u32::MAX", "GL_TEXTURE_2D"],
+              "i32": ["0", "1", "-1", "i32::MAX", "i32::MIN"],
+              "f32": ["0.0", "1.0", "-1.0", "f32::NAN", "f32::INFINITY"],
+              "f64": ["0.0", "1.0", "-1.0", "f64::NAN", "f64::NEG_INFINITY"],
+              "u8": ["0", "1", "255", "2", "128"], "i8": ["0", "1", "-128", "127", "-1"],
+              "u16": ["0", "1", "65535", "2", "3"], "i16": ["0", "1", "-32768", "32767", "-1"],
+              "isize": ["0", "1", "-1", "isize::MAX", "isize::MIN"]}
+    fuzz = [HEADER,
+            "//! Test-only: every pointer-free GL 1.0-1.5 entry point, called with hostile values\n",
+            "//! (value set `k` of 5), so tests can check that no bad input makes the server panic.\n\n",
+            "#![allow(non_snake_case, clippy::all)]\n\nuse crate::*;\nuse gl::enums::*;\n\n",
+            "/// Calls each entry point once with the k-th value of each argument's value set\n",
+            "/// (rotated by argument position); `check` runs after each call with its name.\n",
+            "pub fn call_all(k: usize, mut check: impl FnMut(&str)) {\n"]
+    for n in core:
+        params, ret, _ = cmds[n]
+        if any(p[2] for p in params) or n in FUZZ_SKIP:
+            continue
+        args = ", ".join(f"[{', '.join(values[p[1]])}][(k + {i}) % 5]"
+                         for i, p in enumerate(params))
+        fuzz.append(f"    let _ = {n}({args});\n    check(\"{n}\");\n")
+    fuzz.append("}\n")
     names = sorted(set(core) | set(aliases) | set(hand_ext))
     table = [HEADER,
              "//! Name -> address of every exported GL entry point, sorted by name for binary\n"
@@ -492,11 +522,13 @@ def main():
     table.append("];\n")
     os.makedirs(OUT, exist_ok=True)
     for fname, parts in (("entry_points.rs", entry), ("aliases.rs", alias_out),
-                         ("proc_table.rs", table), ("signatures.rs", sigs)):
+                         ("proc_table.rs", table), ("signatures.rs", sigs),
+                         ("fuzz_calls.rs", fuzz)):
         with open(os.path.join(OUT, fname), "w") as f:
             f.write("".join(parts))
     files = [os.path.join(OUT, f)
-             for f in ("entry_points.rs", "aliases.rs", "proc_table.rs", "signatures.rs")]
+             for f in ("entry_points.rs", "aliases.rs", "proc_table.rs", "signatures.rs",
+                       "fuzz_calls.rs")]
     try:
         subprocess.run(["rustfmt", "--edition", "2021"] + files, check=False)
     except OSError:

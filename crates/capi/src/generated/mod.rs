@@ -2,5 +2,7 @@
 
 pub mod aliases;
 pub mod entry_points;
+#[cfg(test)]
+pub mod fuzz_calls;
 pub mod proc_table;
 mod signatures;

@@ -111,3 +111,34 @@ fn null_destinations_and_negative_counts_are_errors() {
         }]
     );
 }
+
+/// Every pointer-free entry point with hostile values (NaN, infinities, extreme integers,
+/// bogus enums), five rounds: a panic in the server would show as GL_OUT_OF_MEMORY.
+#[test]
+fn hostile_arguments_never_make_the_server_panic() {
+    let _c = TestCtx::new(8, 8);
+    let no_panic = |what: &str| {
+        let errs = take_errors();
+        assert!(!errs.contains(&GlError::OutOfMemory), "{what} panicked");
+    };
+    for k in 0..5 {
+        crate::generated::fuzz_calls::call_all(k, |name| no_panic(&format!("{name} {k}")));
+    }
+    // The same commands compiled into a display list (and executed), then replayed, and
+    // inside Begin/End.
+    glEndList();
+    glEnd();
+    glNewList(4242, GL_COMPILE_AND_EXECUTE);
+    for k in 0..5 {
+        crate::generated::fuzz_calls::call_all(k, |name| no_panic(&format!("{name} {k} in list")));
+    }
+    glEndList();
+    glEnd();
+    glCallList(4242);
+    no_panic("glCallList of the hostile list");
+    glBegin(GL_TRIANGLES);
+    crate::generated::fuzz_calls::call_all(2, |name| no_panic(&format!("{name} in Begin/End")));
+    glEnd();
+    glFinish();
+    no_panic("glFinish");
+}
