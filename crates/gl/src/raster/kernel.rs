@@ -174,15 +174,20 @@ fn block<const SHADE: u8>(
                 inv[j] = 1.0 / (wr + k.wdx * rx[j]);
             }
         }
-        c = [0; LANES];
-        for ch in 0..4 {
+        let chan = |ch: usize| {
+            let mut out = [0u32; LANES];
             for j in 0..LANES {
                 let mut v = cr[ch] + k.cdx[ch] * rx[j];
                 if SHADE == 2 {
                     v *= inv[j];
                 }
-                c[j] |= to_u8(v) << (8 * ch);
+                out[j] = to_u8(v);
             }
+            out
+        };
+        let (r, g, b, a) = (chan(0), chan(1), chan(2), chan(3));
+        for j in 0..LANES {
+            c[j] = r[j] | g[j] << 8 | b[j] << 16 | a[j] << 24;
         }
     }
     (zi, c)
@@ -199,23 +204,28 @@ fn write_block<const DF: u32, const DW: bool>(
     cs: &[u32; LANES],
     active: &[bool; LANES],
 ) -> u64 {
+    // Lane masks as all-ones words: selects become bit operations, never branches.
     let col: &mut [u32; LANES] = (&mut color[i0..i0 + LANES]).try_into().unwrap();
-    let mut count = 0u32;
+    let mut m = [0u32; LANES];
     if DF == D_OFF {
         for j in 0..LANES {
-            count += active[j] as u32;
-            col[j] = if active[j] { cs[j] } else { col[j] };
+            m[j] = (active[j] as u32).wrapping_neg();
         }
     } else {
         let dep: &mut [u32; LANES] = (&mut depth[i0..i0 + LANES]).try_into().unwrap();
         for j in 0..LANES {
-            let pass = active[j] && depth_pass::<DF>(zs[j], dep[j]);
-            count += pass as u32;
-            col[j] = if pass { cs[j] } else { col[j] };
-            if DW {
-                dep[j] = if pass { zs[j] } else { dep[j] };
+            m[j] = ((active[j] & depth_pass::<DF>(zs[j], dep[j])) as u32).wrapping_neg();
+        }
+        if DW {
+            for j in 0..LANES {
+                dep[j] = (zs[j] & m[j]) | (dep[j] & !m[j]);
             }
         }
+    }
+    let mut count = 0u32;
+    for j in 0..LANES {
+        col[j] = (cs[j] & m[j]) | (col[j] & !m[j]);
+        count += m[j] & 1;
     }
     count as u64
 }
