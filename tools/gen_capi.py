@@ -495,16 +495,18 @@ def main():
     fuzz = [HEADER,
             "//! Test-only: every pointer-free GL 1.0-1.5 entry point, called with hostile values\n",
             "//! (value set `k` of 5), so tests can check that no bad input makes the server panic.\n\n",
-            "#![allow(non_snake_case, clippy::all)]\n\nuse crate::*;\nuse gl::enums::*;\n\n",
-            "/// Calls each entry point once with the k-th value of each argument's value set\n",
-            "/// (rotated by argument position); `check` runs after each call with its name.\n",
-            "pub fn call_all(k: usize, mut check: impl FnMut(&str)) {\n"]
+            "#![allow(non_snake_case, dead_code, clippy::all)]\n\nuse crate::*;\nuse gl::enums::*;\n\n",
+            ]
+    for ty, vs in values.items():
+        fuzz.append(f"const {ty.upper()}: [{ty}; 5] = [{', '.join(vs)}];\n")
+    fuzz.append("\n/// Calls each entry point once with the k-th value of each argument's value set\n"
+                "/// (rotated by argument position); `check` runs after each call with its name.\n"
+                "pub fn call_all(k: usize, mut check: impl FnMut(&str)) {\n")
     for n in core:
         params, ret, _ = cmds[n]
         if any(p[2] for p in params) or n in FUZZ_SKIP:
             continue
-        args = ", ".join(f"[{', '.join(values[p[1]])}][(k + {i}) % 5]"
-                         for i, p in enumerate(params))
+        args = ", ".join(f"{p[1].upper()}[(k + {i}) % 5]" for i, p in enumerate(params))
         fuzz.append(f"    let _ = {n}({args});\n    check(\"{n}\");\n")
     fuzz.append("}\n")
     names = sorted(set(core) | set(aliases) | set(hand_ext))

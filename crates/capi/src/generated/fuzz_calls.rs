@@ -2,785 +2,529 @@
 //! Test-only: every pointer-free GL 1.0-1.5 entry point, called with hostile values
 //! (value set `k` of 5), so tests can check that no bad input makes the server panic.
 
-#![allow(non_snake_case, clippy::all)]
+#![allow(non_snake_case, dead_code, clippy::all)]
 
 use crate::*;
 use gl::enums::*;
 
+const U32: [u32; 5] = [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D];
+const I32: [i32; 5] = [0, 1, -1, i32::MAX, i32::MIN];
+const F32: [f32; 5] = [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY];
+const F64: [f64; 5] = [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY];
+const U8: [u8; 5] = [0, 1, 255, 2, 128];
+const I8: [i8; 5] = [0, 1, -128, 127, -1];
+const U16: [u16; 5] = [0, 1, 65535, 2, 3];
+const I16: [i16; 5] = [0, 1, -32768, 32767, -1];
+const ISIZE: [isize; 5] = [0, 1, -1, isize::MAX, isize::MIN];
+
 /// Calls each entry point once with the k-th value of each argument's value set
 /// (rotated by argument position); `check` runs after each call with its name.
 pub fn call_all(k: usize, mut check: impl FnMut(&str)) {
-    let _ = glCullFace([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glCullFace(U32[(k + 0) % 5]);
     check("glCullFace");
-    let _ = glFrontFace([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glFrontFace(U32[(k + 0) % 5]);
     check("glFrontFace");
-    let _ = glHint(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-    );
+    let _ = glHint(U32[(k + 0) % 5], U32[(k + 1) % 5]);
     check("glHint");
-    let _ = glLineWidth([0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5]);
+    let _ = glLineWidth(F32[(k + 0) % 5]);
     check("glLineWidth");
-    let _ = glPointSize([0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5]);
+    let _ = glPointSize(F32[(k + 0) % 5]);
     check("glPointSize");
-    let _ = glPolygonMode(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-    );
+    let _ = glPolygonMode(U32[(k + 0) % 5], U32[(k + 1) % 5]);
     check("glPolygonMode");
     let _ = glScissor(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
+        I32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
     );
     check("glScissor");
-    let _ = glTexParameterf(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glTexParameterf(U32[(k + 0) % 5], U32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glTexParameterf");
-    let _ = glTexParameteri(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glTexParameteri(U32[(k + 0) % 5], U32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glTexParameteri");
-    let _ = glDrawBuffer([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glDrawBuffer(U32[(k + 0) % 5]);
     check("glDrawBuffer");
-    let _ = glClear([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glClear(U32[(k + 0) % 5]);
     check("glClear");
     let _ = glClearColor(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 3) % 5],
+        F32[(k + 0) % 5],
+        F32[(k + 1) % 5],
+        F32[(k + 2) % 5],
+        F32[(k + 3) % 5],
     );
     check("glClearColor");
-    let _ = glClearStencil([0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5]);
+    let _ = glClearStencil(I32[(k + 0) % 5]);
     check("glClearStencil");
-    let _ = glClearDepth([0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5]);
+    let _ = glClearDepth(F64[(k + 0) % 5]);
     check("glClearDepth");
-    let _ = glStencilMask([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glStencilMask(U32[(k + 0) % 5]);
     check("glStencilMask");
     let _ = glColorMask(
-        [0, 1, 255, 2, 128][(k + 0) % 5],
-        [0, 1, 255, 2, 128][(k + 1) % 5],
-        [0, 1, 255, 2, 128][(k + 2) % 5],
-        [0, 1, 255, 2, 128][(k + 3) % 5],
+        U8[(k + 0) % 5],
+        U8[(k + 1) % 5],
+        U8[(k + 2) % 5],
+        U8[(k + 3) % 5],
     );
     check("glColorMask");
-    let _ = glDepthMask([0, 1, 255, 2, 128][(k + 0) % 5]);
+    let _ = glDepthMask(U8[(k + 0) % 5]);
     check("glDepthMask");
-    let _ = glDisable([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glDisable(U32[(k + 0) % 5]);
     check("glDisable");
-    let _ = glEnable([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glEnable(U32[(k + 0) % 5]);
     check("glEnable");
     let _ = glFinish();
     check("glFinish");
     let _ = glFlush();
     check("glFlush");
-    let _ = glBlendFunc(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-    );
+    let _ = glBlendFunc(U32[(k + 0) % 5], U32[(k + 1) % 5]);
     check("glBlendFunc");
-    let _ = glLogicOp([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glLogicOp(U32[(k + 0) % 5]);
     check("glLogicOp");
-    let _ = glStencilFunc(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 2) % 5],
-    );
+    let _ = glStencilFunc(U32[(k + 0) % 5], I32[(k + 1) % 5], U32[(k + 2) % 5]);
     check("glStencilFunc");
-    let _ = glStencilOp(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 2) % 5],
-    );
+    let _ = glStencilOp(U32[(k + 0) % 5], U32[(k + 1) % 5], U32[(k + 2) % 5]);
     check("glStencilOp");
-    let _ = glDepthFunc([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glDepthFunc(U32[(k + 0) % 5]);
     check("glDepthFunc");
-    let _ = glPixelStoref(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glPixelStoref(U32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glPixelStoref");
-    let _ = glPixelStorei(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-    );
+    let _ = glPixelStorei(U32[(k + 0) % 5], I32[(k + 1) % 5]);
     check("glPixelStorei");
-    let _ = glReadBuffer([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glReadBuffer(U32[(k + 0) % 5]);
     check("glReadBuffer");
     let _ = glGetError();
     check("glGetError");
-    let _ = glGetString([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glGetString(U32[(k + 0) % 5]);
     check("glGetString");
-    let _ = glIsEnabled([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glIsEnabled(U32[(k + 0) % 5]);
     check("glIsEnabled");
-    let _ = glDepthRange(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-    );
+    let _ = glDepthRange(F64[(k + 0) % 5], F64[(k + 1) % 5]);
     check("glDepthRange");
     let _ = glViewport(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
+        I32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
     );
     check("glViewport");
-    let _ = glNewList(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-    );
+    let _ = glNewList(U32[(k + 0) % 5], U32[(k + 1) % 5]);
     check("glNewList");
     let _ = glEndList();
     check("glEndList");
-    let _ = glCallList([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glCallList(U32[(k + 0) % 5]);
     check("glCallList");
-    let _ = glDeleteLists(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-    );
+    let _ = glDeleteLists(U32[(k + 0) % 5], I32[(k + 1) % 5]);
     check("glDeleteLists");
-    let _ = glListBase([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glListBase(U32[(k + 0) % 5]);
     check("glListBase");
-    let _ = glBegin([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glBegin(U32[(k + 0) % 5]);
     check("glBegin");
-    let _ = glColor3b(
-        [0, 1, -128, 127, -1][(k + 0) % 5],
-        [0, 1, -128, 127, -1][(k + 1) % 5],
-        [0, 1, -128, 127, -1][(k + 2) % 5],
-    );
+    let _ = glColor3b(I8[(k + 0) % 5], I8[(k + 1) % 5], I8[(k + 2) % 5]);
     check("glColor3b");
-    let _ = glColor3d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-    );
+    let _ = glColor3d(F64[(k + 0) % 5], F64[(k + 1) % 5], F64[(k + 2) % 5]);
     check("glColor3d");
-    let _ = glColor3f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glColor3f(F32[(k + 0) % 5], F32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glColor3f");
-    let _ = glColor3i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glColor3i(I32[(k + 0) % 5], I32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glColor3i");
-    let _ = glColor3s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-    );
+    let _ = glColor3s(I16[(k + 0) % 5], I16[(k + 1) % 5], I16[(k + 2) % 5]);
     check("glColor3s");
-    let _ = glColor3ub(
-        [0, 1, 255, 2, 128][(k + 0) % 5],
-        [0, 1, 255, 2, 128][(k + 1) % 5],
-        [0, 1, 255, 2, 128][(k + 2) % 5],
-    );
+    let _ = glColor3ub(U8[(k + 0) % 5], U8[(k + 1) % 5], U8[(k + 2) % 5]);
     check("glColor3ub");
-    let _ = glColor3ui(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 2) % 5],
-    );
+    let _ = glColor3ui(U32[(k + 0) % 5], U32[(k + 1) % 5], U32[(k + 2) % 5]);
     check("glColor3ui");
-    let _ = glColor3us(
-        [0, 1, 65535, 2, 3][(k + 0) % 5],
-        [0, 1, 65535, 2, 3][(k + 1) % 5],
-        [0, 1, 65535, 2, 3][(k + 2) % 5],
-    );
+    let _ = glColor3us(U16[(k + 0) % 5], U16[(k + 1) % 5], U16[(k + 2) % 5]);
     check("glColor3us");
     let _ = glColor4b(
-        [0, 1, -128, 127, -1][(k + 0) % 5],
-        [0, 1, -128, 127, -1][(k + 1) % 5],
-        [0, 1, -128, 127, -1][(k + 2) % 5],
-        [0, 1, -128, 127, -1][(k + 3) % 5],
+        I8[(k + 0) % 5],
+        I8[(k + 1) % 5],
+        I8[(k + 2) % 5],
+        I8[(k + 3) % 5],
     );
     check("glColor4b");
     let _ = glColor4d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 3) % 5],
+        F64[(k + 0) % 5],
+        F64[(k + 1) % 5],
+        F64[(k + 2) % 5],
+        F64[(k + 3) % 5],
     );
     check("glColor4d");
     let _ = glColor4f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 3) % 5],
+        F32[(k + 0) % 5],
+        F32[(k + 1) % 5],
+        F32[(k + 2) % 5],
+        F32[(k + 3) % 5],
     );
     check("glColor4f");
     let _ = glColor4i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
+        I32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
     );
     check("glColor4i");
     let _ = glColor4s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-        [0, 1, -32768, 32767, -1][(k + 3) % 5],
+        I16[(k + 0) % 5],
+        I16[(k + 1) % 5],
+        I16[(k + 2) % 5],
+        I16[(k + 3) % 5],
     );
     check("glColor4s");
     let _ = glColor4ub(
-        [0, 1, 255, 2, 128][(k + 0) % 5],
-        [0, 1, 255, 2, 128][(k + 1) % 5],
-        [0, 1, 255, 2, 128][(k + 2) % 5],
-        [0, 1, 255, 2, 128][(k + 3) % 5],
+        U8[(k + 0) % 5],
+        U8[(k + 1) % 5],
+        U8[(k + 2) % 5],
+        U8[(k + 3) % 5],
     );
     check("glColor4ub");
     let _ = glColor4ui(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 2) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 3) % 5],
+        U32[(k + 0) % 5],
+        U32[(k + 1) % 5],
+        U32[(k + 2) % 5],
+        U32[(k + 3) % 5],
     );
     check("glColor4ui");
     let _ = glColor4us(
-        [0, 1, 65535, 2, 3][(k + 0) % 5],
-        [0, 1, 65535, 2, 3][(k + 1) % 5],
-        [0, 1, 65535, 2, 3][(k + 2) % 5],
-        [0, 1, 65535, 2, 3][(k + 3) % 5],
+        U16[(k + 0) % 5],
+        U16[(k + 1) % 5],
+        U16[(k + 2) % 5],
+        U16[(k + 3) % 5],
     );
     check("glColor4us");
-    let _ = glEdgeFlag([0, 1, 255, 2, 128][(k + 0) % 5]);
+    let _ = glEdgeFlag(U8[(k + 0) % 5]);
     check("glEdgeFlag");
     let _ = glEnd();
     check("glEnd");
-    let _ = glIndexd([0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5]);
+    let _ = glIndexd(F64[(k + 0) % 5]);
     check("glIndexd");
-    let _ = glIndexf([0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5]);
+    let _ = glIndexf(F32[(k + 0) % 5]);
     check("glIndexf");
-    let _ = glIndexi([0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5]);
+    let _ = glIndexi(I32[(k + 0) % 5]);
     check("glIndexi");
-    let _ = glIndexs([0, 1, -32768, 32767, -1][(k + 0) % 5]);
+    let _ = glIndexs(I16[(k + 0) % 5]);
     check("glIndexs");
-    let _ = glNormal3b(
-        [0, 1, -128, 127, -1][(k + 0) % 5],
-        [0, 1, -128, 127, -1][(k + 1) % 5],
-        [0, 1, -128, 127, -1][(k + 2) % 5],
-    );
+    let _ = glNormal3b(I8[(k + 0) % 5], I8[(k + 1) % 5], I8[(k + 2) % 5]);
     check("glNormal3b");
-    let _ = glNormal3d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-    );
+    let _ = glNormal3d(F64[(k + 0) % 5], F64[(k + 1) % 5], F64[(k + 2) % 5]);
     check("glNormal3d");
-    let _ = glNormal3f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glNormal3f(F32[(k + 0) % 5], F32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glNormal3f");
-    let _ = glNormal3i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glNormal3i(I32[(k + 0) % 5], I32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glNormal3i");
-    let _ = glNormal3s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-    );
+    let _ = glNormal3s(I16[(k + 0) % 5], I16[(k + 1) % 5], I16[(k + 2) % 5]);
     check("glNormal3s");
-    let _ = glRasterPos2d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-    );
+    let _ = glRasterPos2d(F64[(k + 0) % 5], F64[(k + 1) % 5]);
     check("glRasterPos2d");
-    let _ = glRasterPos2f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glRasterPos2f(F32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glRasterPos2f");
-    let _ = glRasterPos2i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-    );
+    let _ = glRasterPos2i(I32[(k + 0) % 5], I32[(k + 1) % 5]);
     check("glRasterPos2i");
-    let _ = glRasterPos2s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-    );
+    let _ = glRasterPos2s(I16[(k + 0) % 5], I16[(k + 1) % 5]);
     check("glRasterPos2s");
-    let _ = glRasterPos3d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-    );
+    let _ = glRasterPos3d(F64[(k + 0) % 5], F64[(k + 1) % 5], F64[(k + 2) % 5]);
     check("glRasterPos3d");
-    let _ = glRasterPos3f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glRasterPos3f(F32[(k + 0) % 5], F32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glRasterPos3f");
-    let _ = glRasterPos3i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glRasterPos3i(I32[(k + 0) % 5], I32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glRasterPos3i");
-    let _ = glRasterPos3s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-    );
+    let _ = glRasterPos3s(I16[(k + 0) % 5], I16[(k + 1) % 5], I16[(k + 2) % 5]);
     check("glRasterPos3s");
     let _ = glRasterPos4d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 3) % 5],
+        F64[(k + 0) % 5],
+        F64[(k + 1) % 5],
+        F64[(k + 2) % 5],
+        F64[(k + 3) % 5],
     );
     check("glRasterPos4d");
     let _ = glRasterPos4f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 3) % 5],
+        F32[(k + 0) % 5],
+        F32[(k + 1) % 5],
+        F32[(k + 2) % 5],
+        F32[(k + 3) % 5],
     );
     check("glRasterPos4f");
     let _ = glRasterPos4i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
+        I32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
     );
     check("glRasterPos4i");
     let _ = glRasterPos4s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-        [0, 1, -32768, 32767, -1][(k + 3) % 5],
+        I16[(k + 0) % 5],
+        I16[(k + 1) % 5],
+        I16[(k + 2) % 5],
+        I16[(k + 3) % 5],
     );
     check("glRasterPos4s");
     let _ = glRectd(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 3) % 5],
+        F64[(k + 0) % 5],
+        F64[(k + 1) % 5],
+        F64[(k + 2) % 5],
+        F64[(k + 3) % 5],
     );
     check("glRectd");
     let _ = glRectf(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 3) % 5],
+        F32[(k + 0) % 5],
+        F32[(k + 1) % 5],
+        F32[(k + 2) % 5],
+        F32[(k + 3) % 5],
     );
     check("glRectf");
     let _ = glRecti(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
+        I32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
     );
     check("glRecti");
     let _ = glRects(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-        [0, 1, -32768, 32767, -1][(k + 3) % 5],
+        I16[(k + 0) % 5],
+        I16[(k + 1) % 5],
+        I16[(k + 2) % 5],
+        I16[(k + 3) % 5],
     );
     check("glRects");
-    let _ = glTexCoord1d([0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5]);
+    let _ = glTexCoord1d(F64[(k + 0) % 5]);
     check("glTexCoord1d");
-    let _ = glTexCoord1f([0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5]);
+    let _ = glTexCoord1f(F32[(k + 0) % 5]);
     check("glTexCoord1f");
-    let _ = glTexCoord1i([0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5]);
+    let _ = glTexCoord1i(I32[(k + 0) % 5]);
     check("glTexCoord1i");
-    let _ = glTexCoord1s([0, 1, -32768, 32767, -1][(k + 0) % 5]);
+    let _ = glTexCoord1s(I16[(k + 0) % 5]);
     check("glTexCoord1s");
-    let _ = glTexCoord2d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-    );
+    let _ = glTexCoord2d(F64[(k + 0) % 5], F64[(k + 1) % 5]);
     check("glTexCoord2d");
-    let _ = glTexCoord2f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glTexCoord2f(F32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glTexCoord2f");
-    let _ = glTexCoord2i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-    );
+    let _ = glTexCoord2i(I32[(k + 0) % 5], I32[(k + 1) % 5]);
     check("glTexCoord2i");
-    let _ = glTexCoord2s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-    );
+    let _ = glTexCoord2s(I16[(k + 0) % 5], I16[(k + 1) % 5]);
     check("glTexCoord2s");
-    let _ = glTexCoord3d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-    );
+    let _ = glTexCoord3d(F64[(k + 0) % 5], F64[(k + 1) % 5], F64[(k + 2) % 5]);
     check("glTexCoord3d");
-    let _ = glTexCoord3f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glTexCoord3f(F32[(k + 0) % 5], F32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glTexCoord3f");
-    let _ = glTexCoord3i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glTexCoord3i(I32[(k + 0) % 5], I32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glTexCoord3i");
-    let _ = glTexCoord3s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-    );
+    let _ = glTexCoord3s(I16[(k + 0) % 5], I16[(k + 1) % 5], I16[(k + 2) % 5]);
     check("glTexCoord3s");
     let _ = glTexCoord4d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 3) % 5],
+        F64[(k + 0) % 5],
+        F64[(k + 1) % 5],
+        F64[(k + 2) % 5],
+        F64[(k + 3) % 5],
     );
     check("glTexCoord4d");
     let _ = glTexCoord4f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 3) % 5],
+        F32[(k + 0) % 5],
+        F32[(k + 1) % 5],
+        F32[(k + 2) % 5],
+        F32[(k + 3) % 5],
     );
     check("glTexCoord4f");
     let _ = glTexCoord4i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
+        I32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
     );
     check("glTexCoord4i");
     let _ = glTexCoord4s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-        [0, 1, -32768, 32767, -1][(k + 3) % 5],
+        I16[(k + 0) % 5],
+        I16[(k + 1) % 5],
+        I16[(k + 2) % 5],
+        I16[(k + 3) % 5],
     );
     check("glTexCoord4s");
-    let _ = glVertex2d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-    );
+    let _ = glVertex2d(F64[(k + 0) % 5], F64[(k + 1) % 5]);
     check("glVertex2d");
-    let _ = glVertex2f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glVertex2f(F32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glVertex2f");
-    let _ = glVertex2i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-    );
+    let _ = glVertex2i(I32[(k + 0) % 5], I32[(k + 1) % 5]);
     check("glVertex2i");
-    let _ = glVertex2s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-    );
+    let _ = glVertex2s(I16[(k + 0) % 5], I16[(k + 1) % 5]);
     check("glVertex2s");
-    let _ = glVertex3d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-    );
+    let _ = glVertex3d(F64[(k + 0) % 5], F64[(k + 1) % 5], F64[(k + 2) % 5]);
     check("glVertex3d");
-    let _ = glVertex3f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glVertex3f(F32[(k + 0) % 5], F32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glVertex3f");
-    let _ = glVertex3i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glVertex3i(I32[(k + 0) % 5], I32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glVertex3i");
-    let _ = glVertex3s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-    );
+    let _ = glVertex3s(I16[(k + 0) % 5], I16[(k + 1) % 5], I16[(k + 2) % 5]);
     check("glVertex3s");
     let _ = glVertex4d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 3) % 5],
+        F64[(k + 0) % 5],
+        F64[(k + 1) % 5],
+        F64[(k + 2) % 5],
+        F64[(k + 3) % 5],
     );
     check("glVertex4d");
     let _ = glVertex4f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 3) % 5],
+        F32[(k + 0) % 5],
+        F32[(k + 1) % 5],
+        F32[(k + 2) % 5],
+        F32[(k + 3) % 5],
     );
     check("glVertex4f");
     let _ = glVertex4i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
+        I32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
     );
     check("glVertex4i");
     let _ = glVertex4s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-        [0, 1, -32768, 32767, -1][(k + 3) % 5],
+        I16[(k + 0) % 5],
+        I16[(k + 1) % 5],
+        I16[(k + 2) % 5],
+        I16[(k + 3) % 5],
     );
     check("glVertex4s");
-    let _ = glColorMaterial(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-    );
+    let _ = glColorMaterial(U32[(k + 0) % 5], U32[(k + 1) % 5]);
     check("glColorMaterial");
-    let _ = glFogf(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glFogf(U32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glFogf");
-    let _ = glFogi(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-    );
+    let _ = glFogi(U32[(k + 0) % 5], I32[(k + 1) % 5]);
     check("glFogi");
-    let _ = glLightf(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glLightf(U32[(k + 0) % 5], U32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glLightf");
-    let _ = glLighti(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glLighti(U32[(k + 0) % 5], U32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glLighti");
-    let _ = glLightModelf(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glLightModelf(U32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glLightModelf");
-    let _ = glLightModeli(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-    );
+    let _ = glLightModeli(U32[(k + 0) % 5], I32[(k + 1) % 5]);
     check("glLightModeli");
-    let _ = glLineStipple(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, 65535, 2, 3][(k + 1) % 5],
-    );
+    let _ = glLineStipple(I32[(k + 0) % 5], U16[(k + 1) % 5]);
     check("glLineStipple");
-    let _ = glMaterialf(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glMaterialf(U32[(k + 0) % 5], U32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glMaterialf");
-    let _ = glMateriali(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glMateriali(U32[(k + 0) % 5], U32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glMateriali");
-    let _ = glShadeModel([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glShadeModel(U32[(k + 0) % 5]);
     check("glShadeModel");
-    let _ = glTexEnvf(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glTexEnvf(U32[(k + 0) % 5], U32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glTexEnvf");
-    let _ = glTexEnvi(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glTexEnvi(U32[(k + 0) % 5], U32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glTexEnvi");
-    let _ = glTexGend(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-    );
+    let _ = glTexGend(U32[(k + 0) % 5], U32[(k + 1) % 5], F64[(k + 2) % 5]);
     check("glTexGend");
-    let _ = glTexGenf(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glTexGenf(U32[(k + 0) % 5], U32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glTexGenf");
-    let _ = glTexGeni(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glTexGeni(U32[(k + 0) % 5], U32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glTexGeni");
-    let _ = glRenderMode([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glRenderMode(U32[(k + 0) % 5]);
     check("glRenderMode");
     let _ = glInitNames();
     check("glInitNames");
-    let _ = glLoadName([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glLoadName(U32[(k + 0) % 5]);
     check("glLoadName");
-    let _ = glPassThrough([0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5]);
+    let _ = glPassThrough(F32[(k + 0) % 5]);
     check("glPassThrough");
     let _ = glPopName();
     check("glPopName");
-    let _ = glPushName([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glPushName(U32[(k + 0) % 5]);
     check("glPushName");
     let _ = glClearAccum(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 3) % 5],
+        F32[(k + 0) % 5],
+        F32[(k + 1) % 5],
+        F32[(k + 2) % 5],
+        F32[(k + 3) % 5],
     );
     check("glClearAccum");
-    let _ = glClearIndex([0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5]);
+    let _ = glClearIndex(F32[(k + 0) % 5]);
     check("glClearIndex");
-    let _ = glIndexMask([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glIndexMask(U32[(k + 0) % 5]);
     check("glIndexMask");
-    let _ = glAccum(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glAccum(U32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glAccum");
     let _ = glPopAttrib();
     check("glPopAttrib");
-    let _ = glPushAttrib([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glPushAttrib(U32[(k + 0) % 5]);
     check("glPushAttrib");
-    let _ = glMapGrid1d(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-    );
+    let _ = glMapGrid1d(I32[(k + 0) % 5], F64[(k + 1) % 5], F64[(k + 2) % 5]);
     check("glMapGrid1d");
-    let _ = glMapGrid1f(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glMapGrid1f(I32[(k + 0) % 5], F32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glMapGrid1f");
     let _ = glMapGrid2d(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 4) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 5) % 5],
+        I32[(k + 0) % 5],
+        F64[(k + 1) % 5],
+        F64[(k + 2) % 5],
+        I32[(k + 3) % 5],
+        F64[(k + 4) % 5],
+        F64[(k + 5) % 5],
     );
     check("glMapGrid2d");
     let _ = glMapGrid2f(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 4) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 5) % 5],
+        I32[(k + 0) % 5],
+        F32[(k + 1) % 5],
+        F32[(k + 2) % 5],
+        I32[(k + 3) % 5],
+        F32[(k + 4) % 5],
+        F32[(k + 5) % 5],
     );
     check("glMapGrid2f");
-    let _ = glEvalCoord1d([0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5]);
+    let _ = glEvalCoord1d(F64[(k + 0) % 5]);
     check("glEvalCoord1d");
-    let _ = glEvalCoord1f([0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5]);
+    let _ = glEvalCoord1f(F32[(k + 0) % 5]);
     check("glEvalCoord1f");
-    let _ = glEvalCoord2d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-    );
+    let _ = glEvalCoord2d(F64[(k + 0) % 5], F64[(k + 1) % 5]);
     check("glEvalCoord2d");
-    let _ = glEvalCoord2f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glEvalCoord2f(F32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glEvalCoord2f");
-    let _ = glEvalMesh1(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glEvalMesh1(U32[(k + 0) % 5], I32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glEvalMesh1");
-    let _ = glEvalPoint1([0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5]);
+    let _ = glEvalPoint1(I32[(k + 0) % 5]);
     check("glEvalPoint1");
     let _ = glEvalMesh2(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 4) % 5],
+        U32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
+        I32[(k + 4) % 5],
     );
     check("glEvalMesh2");
-    let _ = glEvalPoint2(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-    );
+    let _ = glEvalPoint2(I32[(k + 0) % 5], I32[(k + 1) % 5]);
     check("glEvalPoint2");
-    let _ = glAlphaFunc(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glAlphaFunc(U32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glAlphaFunc");
-    let _ = glPixelZoom(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glPixelZoom(F32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glPixelZoom");
-    let _ = glPixelTransferf(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glPixelTransferf(U32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glPixelTransferf");
-    let _ = glPixelTransferi(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-    );
+    let _ = glPixelTransferi(U32[(k + 0) % 5], I32[(k + 1) % 5]);
     check("glPixelTransferi");
     let _ = glCopyPixels(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 4) % 5],
+        I32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
+        U32[(k + 4) % 5],
     );
     check("glCopyPixels");
-    let _ = glIsList([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glIsList(U32[(k + 0) % 5]);
     check("glIsList");
     let _ = glFrustum(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 3) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 4) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 5) % 5],
+        F64[(k + 0) % 5],
+        F64[(k + 1) % 5],
+        F64[(k + 2) % 5],
+        F64[(k + 3) % 5],
+        F64[(k + 4) % 5],
+        F64[(k + 5) % 5],
     );
     check("glFrustum");
     let _ = glLoadIdentity();
     check("glLoadIdentity");
-    let _ = glMatrixMode([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glMatrixMode(U32[(k + 0) % 5]);
     check("glMatrixMode");
     let _ = glOrtho(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 3) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 4) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 5) % 5],
+        F64[(k + 0) % 5],
+        F64[(k + 1) % 5],
+        F64[(k + 2) % 5],
+        F64[(k + 3) % 5],
+        F64[(k + 4) % 5],
+        F64[(k + 5) % 5],
     );
     check("glOrtho");
     let _ = glPopMatrix();
@@ -788,382 +532,250 @@ pub fn call_all(k: usize, mut check: impl FnMut(&str)) {
     let _ = glPushMatrix();
     check("glPushMatrix");
     let _ = glRotated(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 3) % 5],
+        F64[(k + 0) % 5],
+        F64[(k + 1) % 5],
+        F64[(k + 2) % 5],
+        F64[(k + 3) % 5],
     );
     check("glRotated");
     let _ = glRotatef(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 3) % 5],
+        F32[(k + 0) % 5],
+        F32[(k + 1) % 5],
+        F32[(k + 2) % 5],
+        F32[(k + 3) % 5],
     );
     check("glRotatef");
-    let _ = glScaled(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-    );
+    let _ = glScaled(F64[(k + 0) % 5], F64[(k + 1) % 5], F64[(k + 2) % 5]);
     check("glScaled");
-    let _ = glScalef(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glScalef(F32[(k + 0) % 5], F32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glScalef");
-    let _ = glTranslated(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-    );
+    let _ = glTranslated(F64[(k + 0) % 5], F64[(k + 1) % 5], F64[(k + 2) % 5]);
     check("glTranslated");
-    let _ = glTranslatef(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glTranslatef(F32[(k + 0) % 5], F32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glTranslatef");
-    let _ = glDrawArrays(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glDrawArrays(U32[(k + 0) % 5], I32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glDrawArrays");
-    let _ = glPolygonOffset(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glPolygonOffset(F32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glPolygonOffset");
     let _ = glCopyTexImage1D(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 4) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 5) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 6) % 5],
+        U32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        U32[(k + 2) % 5],
+        I32[(k + 3) % 5],
+        I32[(k + 4) % 5],
+        I32[(k + 5) % 5],
+        I32[(k + 6) % 5],
     );
     check("glCopyTexImage1D");
     let _ = glCopyTexImage2D(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 4) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 5) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 6) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 7) % 5],
+        U32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        U32[(k + 2) % 5],
+        I32[(k + 3) % 5],
+        I32[(k + 4) % 5],
+        I32[(k + 5) % 5],
+        I32[(k + 6) % 5],
+        I32[(k + 7) % 5],
     );
     check("glCopyTexImage2D");
     let _ = glCopyTexSubImage1D(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 4) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 5) % 5],
+        U32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
+        I32[(k + 4) % 5],
+        I32[(k + 5) % 5],
     );
     check("glCopyTexSubImage1D");
     let _ = glCopyTexSubImage2D(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 4) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 5) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 6) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 7) % 5],
+        U32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
+        I32[(k + 4) % 5],
+        I32[(k + 5) % 5],
+        I32[(k + 6) % 5],
+        I32[(k + 7) % 5],
     );
     check("glCopyTexSubImage2D");
-    let _ = glBindTexture(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-    );
+    let _ = glBindTexture(U32[(k + 0) % 5], U32[(k + 1) % 5]);
     check("glBindTexture");
-    let _ = glIsTexture([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glIsTexture(U32[(k + 0) % 5]);
     check("glIsTexture");
-    let _ = glArrayElement([0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5]);
+    let _ = glArrayElement(I32[(k + 0) % 5]);
     check("glArrayElement");
-    let _ = glDisableClientState([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glDisableClientState(U32[(k + 0) % 5]);
     check("glDisableClientState");
-    let _ = glEnableClientState([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glEnableClientState(U32[(k + 0) % 5]);
     check("glEnableClientState");
-    let _ = glIndexub([0, 1, 255, 2, 128][(k + 0) % 5]);
+    let _ = glIndexub(U8[(k + 0) % 5]);
     check("glIndexub");
     let _ = glPopClientAttrib();
     check("glPopClientAttrib");
-    let _ = glPushClientAttrib([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glPushClientAttrib(U32[(k + 0) % 5]);
     check("glPushClientAttrib");
     let _ = glCopyTexSubImage3D(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 4) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 5) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 6) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 7) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 8) % 5],
+        U32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
+        I32[(k + 4) % 5],
+        I32[(k + 5) % 5],
+        I32[(k + 6) % 5],
+        I32[(k + 7) % 5],
+        I32[(k + 8) % 5],
     );
     check("glCopyTexSubImage3D");
-    let _ = glActiveTexture([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glActiveTexture(U32[(k + 0) % 5]);
     check("glActiveTexture");
-    let _ = glSampleCoverage(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0, 1, 255, 2, 128][(k + 1) % 5],
-    );
+    let _ = glSampleCoverage(F32[(k + 0) % 5], U8[(k + 1) % 5]);
     check("glSampleCoverage");
-    let _ = glClientActiveTexture([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glClientActiveTexture(U32[(k + 0) % 5]);
     check("glClientActiveTexture");
-    let _ = glMultiTexCoord1d(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-    );
+    let _ = glMultiTexCoord1d(U32[(k + 0) % 5], F64[(k + 1) % 5]);
     check("glMultiTexCoord1d");
-    let _ = glMultiTexCoord1f(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glMultiTexCoord1f(U32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glMultiTexCoord1f");
-    let _ = glMultiTexCoord1i(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-    );
+    let _ = glMultiTexCoord1i(U32[(k + 0) % 5], I32[(k + 1) % 5]);
     check("glMultiTexCoord1i");
-    let _ = glMultiTexCoord1s(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-    );
+    let _ = glMultiTexCoord1s(U32[(k + 0) % 5], I16[(k + 1) % 5]);
     check("glMultiTexCoord1s");
-    let _ = glMultiTexCoord2d(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-    );
+    let _ = glMultiTexCoord2d(U32[(k + 0) % 5], F64[(k + 1) % 5], F64[(k + 2) % 5]);
     check("glMultiTexCoord2d");
-    let _ = glMultiTexCoord2f(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glMultiTexCoord2f(U32[(k + 0) % 5], F32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glMultiTexCoord2f");
-    let _ = glMultiTexCoord2i(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glMultiTexCoord2i(U32[(k + 0) % 5], I32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glMultiTexCoord2i");
-    let _ = glMultiTexCoord2s(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-    );
+    let _ = glMultiTexCoord2s(U32[(k + 0) % 5], I16[(k + 1) % 5], I16[(k + 2) % 5]);
     check("glMultiTexCoord2s");
     let _ = glMultiTexCoord3d(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 3) % 5],
+        U32[(k + 0) % 5],
+        F64[(k + 1) % 5],
+        F64[(k + 2) % 5],
+        F64[(k + 3) % 5],
     );
     check("glMultiTexCoord3d");
     let _ = glMultiTexCoord3f(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 3) % 5],
+        U32[(k + 0) % 5],
+        F32[(k + 1) % 5],
+        F32[(k + 2) % 5],
+        F32[(k + 3) % 5],
     );
     check("glMultiTexCoord3f");
     let _ = glMultiTexCoord3i(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
+        U32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
     );
     check("glMultiTexCoord3i");
     let _ = glMultiTexCoord3s(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-        [0, 1, -32768, 32767, -1][(k + 3) % 5],
+        U32[(k + 0) % 5],
+        I16[(k + 1) % 5],
+        I16[(k + 2) % 5],
+        I16[(k + 3) % 5],
     );
     check("glMultiTexCoord3s");
     let _ = glMultiTexCoord4d(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 3) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 4) % 5],
+        U32[(k + 0) % 5],
+        F64[(k + 1) % 5],
+        F64[(k + 2) % 5],
+        F64[(k + 3) % 5],
+        F64[(k + 4) % 5],
     );
     check("glMultiTexCoord4d");
     let _ = glMultiTexCoord4f(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 3) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 4) % 5],
+        U32[(k + 0) % 5],
+        F32[(k + 1) % 5],
+        F32[(k + 2) % 5],
+        F32[(k + 3) % 5],
+        F32[(k + 4) % 5],
     );
     check("glMultiTexCoord4f");
     let _ = glMultiTexCoord4i(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 3) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 4) % 5],
+        U32[(k + 0) % 5],
+        I32[(k + 1) % 5],
+        I32[(k + 2) % 5],
+        I32[(k + 3) % 5],
+        I32[(k + 4) % 5],
     );
     check("glMultiTexCoord4i");
     let _ = glMultiTexCoord4s(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-        [0, 1, -32768, 32767, -1][(k + 3) % 5],
-        [0, 1, -32768, 32767, -1][(k + 4) % 5],
+        U32[(k + 0) % 5],
+        I16[(k + 1) % 5],
+        I16[(k + 2) % 5],
+        I16[(k + 3) % 5],
+        I16[(k + 4) % 5],
     );
     check("glMultiTexCoord4s");
     let _ = glBlendFuncSeparate(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 2) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 3) % 5],
+        U32[(k + 0) % 5],
+        U32[(k + 1) % 5],
+        U32[(k + 2) % 5],
+        U32[(k + 3) % 5],
     );
     check("glBlendFuncSeparate");
-    let _ = glPointParameterf(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glPointParameterf(U32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glPointParameterf");
-    let _ = glPointParameteri(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-    );
+    let _ = glPointParameteri(U32[(k + 0) % 5], I32[(k + 1) % 5]);
     check("glPointParameteri");
-    let _ = glFogCoordf([0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5]);
+    let _ = glFogCoordf(F32[(k + 0) % 5]);
     check("glFogCoordf");
-    let _ = glFogCoordd([0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5]);
+    let _ = glFogCoordd(F64[(k + 0) % 5]);
     check("glFogCoordd");
-    let _ = glSecondaryColor3b(
-        [0, 1, -128, 127, -1][(k + 0) % 5],
-        [0, 1, -128, 127, -1][(k + 1) % 5],
-        [0, 1, -128, 127, -1][(k + 2) % 5],
-    );
+    let _ = glSecondaryColor3b(I8[(k + 0) % 5], I8[(k + 1) % 5], I8[(k + 2) % 5]);
     check("glSecondaryColor3b");
-    let _ = glSecondaryColor3d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-    );
+    let _ = glSecondaryColor3d(F64[(k + 0) % 5], F64[(k + 1) % 5], F64[(k + 2) % 5]);
     check("glSecondaryColor3d");
-    let _ = glSecondaryColor3f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glSecondaryColor3f(F32[(k + 0) % 5], F32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glSecondaryColor3f");
-    let _ = glSecondaryColor3i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glSecondaryColor3i(I32[(k + 0) % 5], I32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glSecondaryColor3i");
-    let _ = glSecondaryColor3s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-    );
+    let _ = glSecondaryColor3s(I16[(k + 0) % 5], I16[(k + 1) % 5], I16[(k + 2) % 5]);
     check("glSecondaryColor3s");
-    let _ = glSecondaryColor3ub(
-        [0, 1, 255, 2, 128][(k + 0) % 5],
-        [0, 1, 255, 2, 128][(k + 1) % 5],
-        [0, 1, 255, 2, 128][(k + 2) % 5],
-    );
+    let _ = glSecondaryColor3ub(U8[(k + 0) % 5], U8[(k + 1) % 5], U8[(k + 2) % 5]);
     check("glSecondaryColor3ub");
-    let _ = glSecondaryColor3ui(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 2) % 5],
-    );
+    let _ = glSecondaryColor3ui(U32[(k + 0) % 5], U32[(k + 1) % 5], U32[(k + 2) % 5]);
     check("glSecondaryColor3ui");
-    let _ = glSecondaryColor3us(
-        [0, 1, 65535, 2, 3][(k + 0) % 5],
-        [0, 1, 65535, 2, 3][(k + 1) % 5],
-        [0, 1, 65535, 2, 3][(k + 2) % 5],
-    );
+    let _ = glSecondaryColor3us(U16[(k + 0) % 5], U16[(k + 1) % 5], U16[(k + 2) % 5]);
     check("glSecondaryColor3us");
-    let _ = glWindowPos2d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-    );
+    let _ = glWindowPos2d(F64[(k + 0) % 5], F64[(k + 1) % 5]);
     check("glWindowPos2d");
-    let _ = glWindowPos2f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-    );
+    let _ = glWindowPos2f(F32[(k + 0) % 5], F32[(k + 1) % 5]);
     check("glWindowPos2f");
-    let _ = glWindowPos2i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-    );
+    let _ = glWindowPos2i(I32[(k + 0) % 5], I32[(k + 1) % 5]);
     check("glWindowPos2i");
-    let _ = glWindowPos2s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-    );
+    let _ = glWindowPos2s(I16[(k + 0) % 5], I16[(k + 1) % 5]);
     check("glWindowPos2s");
-    let _ = glWindowPos3d(
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f64::NAN, f64::NEG_INFINITY][(k + 2) % 5],
-    );
+    let _ = glWindowPos3d(F64[(k + 0) % 5], F64[(k + 1) % 5], F64[(k + 2) % 5]);
     check("glWindowPos3d");
-    let _ = glWindowPos3f(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-    );
+    let _ = glWindowPos3f(F32[(k + 0) % 5], F32[(k + 1) % 5], F32[(k + 2) % 5]);
     check("glWindowPos3f");
-    let _ = glWindowPos3i(
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 0) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 1) % 5],
-        [0, 1, -1, i32::MAX, i32::MIN][(k + 2) % 5],
-    );
+    let _ = glWindowPos3i(I32[(k + 0) % 5], I32[(k + 1) % 5], I32[(k + 2) % 5]);
     check("glWindowPos3i");
-    let _ = glWindowPos3s(
-        [0, 1, -32768, 32767, -1][(k + 0) % 5],
-        [0, 1, -32768, 32767, -1][(k + 1) % 5],
-        [0, 1, -32768, 32767, -1][(k + 2) % 5],
-    );
+    let _ = glWindowPos3s(I16[(k + 0) % 5], I16[(k + 1) % 5], I16[(k + 2) % 5]);
     check("glWindowPos3s");
     let _ = glBlendColor(
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 0) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 1) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 2) % 5],
-        [0.0, 1.0, -1.0, f32::NAN, f32::INFINITY][(k + 3) % 5],
+        F32[(k + 0) % 5],
+        F32[(k + 1) % 5],
+        F32[(k + 2) % 5],
+        F32[(k + 3) % 5],
     );
     check("glBlendColor");
-    let _ = glBlendEquation([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glBlendEquation(U32[(k + 0) % 5]);
     check("glBlendEquation");
-    let _ = glIsQuery([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glIsQuery(U32[(k + 0) % 5]);
     check("glIsQuery");
-    let _ = glBeginQuery(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-    );
+    let _ = glBeginQuery(U32[(k + 0) % 5], U32[(k + 1) % 5]);
     check("glBeginQuery");
-    let _ = glEndQuery([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glEndQuery(U32[(k + 0) % 5]);
     check("glEndQuery");
-    let _ = glBindBuffer(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-    );
+    let _ = glBindBuffer(U32[(k + 0) % 5], U32[(k + 1) % 5]);
     check("glBindBuffer");
-    let _ = glIsBuffer([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glIsBuffer(U32[(k + 0) % 5]);
     check("glIsBuffer");
-    let _ = glMapBuffer(
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5],
-        [0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 1) % 5],
-    );
+    let _ = glMapBuffer(U32[(k + 0) % 5], U32[(k + 1) % 5]);
     check("glMapBuffer");
-    let _ = glUnmapBuffer([0, 1, 0x1234, u32::MAX, GL_TEXTURE_2D][(k + 0) % 5]);
+    let _ = glUnmapBuffer(U32[(k + 0) % 5]);
     check("glUnmapBuffer");
 }
