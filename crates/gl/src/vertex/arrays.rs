@@ -7,9 +7,10 @@ use super::{VertexAttribs, BATCH_CAP};
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
+use crate::objects::Objects;
 use crate::raster::MAX_TEXTURE_UNITS;
 use crate::state::arrays::type_size;
-use crate::state::ArrayPointer;
+use crate::state::{ArrayPointer, ArrayState};
 use crate::types::{ArrayKind, ClientArrays};
 
 /// One enabled array: its bytes and where element `i` lives in them.
@@ -165,65 +166,70 @@ impl Fetcher<'_> {
     }
 }
 
-impl Context {
-    /// The source of one enabled array: a buffer object's data or the copied client block.
-    fn array_source<'a>(
-        &'a self,
-        kind: ArrayKind,
-        p: &ArrayPointer,
-        arrays: &'a ClientArrays,
-    ) -> Option<Source<'a>> {
-        if !p.enabled {
-            return None;
-        }
-        let (size, ty) = if kind == ArrayKind::EdgeFlag {
-            (1, GL_UNSIGNED_BYTE)
-        } else {
-            (p.size.clamp(1, 4) as usize, p.ty)
-        };
-        if type_size(ty) == 0 {
-            return None;
-        }
-        let normalize = matches!(
-            kind,
-            ArrayKind::Color | ArrayKind::SecondaryColor | ArrayKind::Normal
-        );
-        let stride = if p.stride == 0 {
-            size * type_size(ty)
-        } else {
-            p.stride.max(0) as usize
-        };
-        let (bytes, offset, first_elem) = if p.buffer != 0 {
-            (self.buffer_data(p.buffer)?, p.ptr, 0)
-        } else {
-            (arrays.block(kind)?, 0, arrays.first.max(0) as u32)
-        };
-        Some(Source {
-            bytes,
-            offset,
-            first_elem,
-            stride,
-            size,
-            ty,
-            normalize,
-        })
+/// The source of one enabled array: a buffer object's data or the copied client block.
+fn array_source<'a>(
+    objects: &'a Objects,
+    kind: ArrayKind,
+    p: &ArrayPointer,
+    arrays: &'a ClientArrays,
+) -> Option<Source<'a>> {
+    if !p.enabled {
+        return None;
     }
+    let (size, ty) = if kind == ArrayKind::EdgeFlag {
+        (1, GL_UNSIGNED_BYTE)
+    } else {
+        (p.size.clamp(1, 4) as usize, p.ty)
+    };
+    if type_size(ty) == 0 {
+        return None;
+    }
+    let normalize = matches!(
+        kind,
+        ArrayKind::Color | ArrayKind::SecondaryColor | ArrayKind::Normal
+    );
+    let stride = if p.stride == 0 {
+        size * type_size(ty)
+    } else {
+        p.stride.max(0) as usize
+    };
+    let (bytes, offset, first_elem) = if p.buffer != 0 {
+        let buf = objects.buffers.objects.get(&p.buffer)?;
+        (buf.data.as_slice(), p.ptr, 0)
+    } else {
+        (arrays.block(kind)?, 0, arrays.first.max(0) as u32)
+    };
+    Some(Source {
+        bytes,
+        offset,
+        first_elem,
+        stride,
+        size,
+        ty,
+        normalize,
+    })
+}
 
+/// The enabled arrays of a draw call (a free function so that the batch, another field of
+/// the context, can be filled while it is borrowed).
+fn fetcher<'a>(st: &'a ArrayState, objects: &'a Objects, arrays: &'a ClientArrays) -> Fetcher<'a> {
+    let src = |kind, p| array_source(objects, kind, p, arrays);
+    Fetcher {
+        vertex: src(ArrayKind::Vertex, &st.vertex),
+        normal: src(ArrayKind::Normal, &st.normal),
+        color: src(ArrayKind::Color, &st.color),
+        secondary: src(ArrayKind::SecondaryColor, &st.secondary_color),
+        index: src(ArrayKind::Index, &st.index),
+        fog: src(ArrayKind::FogCoord, &st.fog_coord),
+        edge: src(ArrayKind::EdgeFlag, &st.edge_flag),
+        tex: std::array::from_fn(|u| src(ArrayKind::TexCoord(u as u8), &st.tex_coord[u])),
+    }
+}
+
+impl Context {
     /// The enabled arrays of a draw call.
     pub(crate) fn array_fetcher<'a>(&'a self, arrays: &'a ClientArrays) -> Fetcher<'a> {
-        let st = &self.state.arrays;
-        Fetcher {
-            vertex: self.array_source(ArrayKind::Vertex, &st.vertex, arrays),
-            normal: self.array_source(ArrayKind::Normal, &st.normal, arrays),
-            color: self.array_source(ArrayKind::Color, &st.color, arrays),
-            secondary: self.array_source(ArrayKind::SecondaryColor, &st.secondary_color, arrays),
-            index: self.array_source(ArrayKind::Index, &st.index, arrays),
-            fog: self.array_source(ArrayKind::FogCoord, &st.fog_coord, arrays),
-            edge: self.array_source(ArrayKind::EdgeFlag, &st.edge_flag, arrays),
-            tex: std::array::from_fn(|u| {
-                self.array_source(ArrayKind::TexCoord(u as u8), &st.tex_coord[u], arrays)
-            }),
-        }
+        fetcher(&self.state.arrays, &self.objects, arrays)
     }
 
     /// Spec 2.9.1: "Attempts to source data from a currently mapped buffer object will
@@ -282,30 +288,37 @@ impl Context {
         if !self.state.arrays.vertex.enabled {
             return;
         }
-        let mut verts = std::mem::take(&mut self.vertex.array_scratch);
         let mut a = self.current_attribs();
         let mut index = 0.0;
         self.refresh_setup();
         self.begin_primitive(mode);
         loop {
-            verts.clear();
-            {
-                let f = self.array_fetcher(arrays);
-                for i in idx.by_ref().take(BATCH_CAP) {
-                    if let Some(v) = f.element(i, &mut a, &mut index) {
-                        verts.push((v, a));
+            // Decode straight into the batch until it is full, then flush it.
+            let f = fetcher(&self.state.arrays, &self.objects, arrays);
+            let b = &mut self.vertex.batch;
+            let mut more = false;
+            let mut oom = false;
+            while b.len() < BATCH_CAP {
+                let Some(i) = idx.next() else { break };
+                if let Some(v) = f.element(i, &mut a, &mut index) {
+                    if !b.reserve_one() {
+                        oom = true;
+                        break;
                     }
+                    b.push(v, &a);
                 }
+                more = b.len() >= BATCH_CAP;
             }
-            if verts.is_empty() {
+            if oom {
+                self.set_error(GlError::OutOfMemory);
                 break;
             }
-            for (v, a) in &verts {
-                self.emit_vertex_with(*v, a);
+            if !more {
+                break;
             }
+            self.flush_partial();
         }
         self.end_primitive();
-        self.vertex.array_scratch = verts;
     }
 
     /// DrawElements: decodes the vertices from the smallest to the largest index once and
@@ -333,7 +346,7 @@ impl Context {
         let mut batch = std::mem::take(&mut self.vertex.batch);
         let mut ok = true;
         {
-            let f = self.array_fetcher(arrays);
+            let f = fetcher(&self.state.arrays, &self.objects, arrays);
             let mut a = self.current_attribs();
             let mut index = 0.0;
             for i in lo..=hi {

@@ -41,7 +41,7 @@ impl Context {
 
     /// Draws what the full batch can already draw and keeps the vertices later primitives
     /// of the same Begin/End pair share.
-    fn flush_partial(&mut self) {
+    pub(crate) fn flush_partial(&mut self) {
         let Some(mode) = self.vertex.begin_mode else {
             return;
         };

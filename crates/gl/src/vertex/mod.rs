@@ -49,8 +49,6 @@ pub struct VertexStage {
     pub(crate) render_mode: u32,
     pub(crate) feedback: Feedback,
     pub(crate) select: Select,
-    /// DrawArrays/DrawElements: the decoded vertices, kept to avoid reallocating.
-    pub(crate) array_scratch: Vec<([f32; 4], VertexAttribs)>,
     /// DrawElements: the indices rebased to the smallest one.
     pub(crate) index_scratch: Vec<u32>,
     /// Records what reaches the renderer instead of rendering (unit tests).
@@ -70,7 +68,6 @@ impl Default for VertexStage {
             render_mode: GL_RENDER,
             feedback: Feedback::default(),
             select: Select::default(),
-            array_scratch: Vec::new(),
             index_scratch: Vec::new(),
             #[cfg(test)]
             probe: None,

@@ -507,3 +507,36 @@ fn draw_elements_with_sparse_indices() {
     assert_eq!(t[0][1].win[..2], [75.0, 25.0]);
     assert_eq!(t[0][2].color[0], 1.0);
 }
+
+#[test]
+fn draw_arrays_across_batch_flushes() {
+    let n = 1000;
+    let pts: Vec<[f32; 2]> = (0..n)
+        .map(|i| {
+            [
+                i as f32 / n as f32 - 0.5,
+                if i % 2 == 0 { -0.5 } else { 0.5 },
+            ]
+        })
+        .collect();
+    for (mode, lines, tris) in [
+        (GL_TRIANGLE_STRIP, 0, n - 2),
+        (GL_TRIANGLES, 0, n / 3),
+        (GL_LINE_LOOP, n, 0),
+        (GL_LINE_STRIP, n - 1, 0),
+    ] {
+        let (mut c, arrays) = grid_ctx(&pts);
+        c.execute(C::DrawArrays {
+            mode,
+            first: 0,
+            count: n as i32,
+            arrays,
+        });
+        let p = probe(&c);
+        assert_eq!(
+            (p.lines.len(), p.triangles.len()),
+            (lines, tris),
+            "mode {mode:#x}"
+        );
+    }
+}
