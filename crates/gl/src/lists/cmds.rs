@@ -3,6 +3,9 @@
 use std::sync::Arc;
 
 use super::Item;
+
+/// Most display-list names that may be in use at once (glGenLists beyond: GL_OUT_OF_MEMORY).
+const MAX_GEN_LISTS: usize = 1 << 22;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
@@ -48,6 +51,11 @@ impl Context {
             return Reply::Uint(0);
         }
         if range == 0 {
+            return Reply::Uint(0);
+        }
+        // Each reserved name is an (empty) list: absurd ranges are out of memory.
+        if range as usize > MAX_GEN_LISTS - self.lists.lists.len().min(MAX_GEN_LISTS) {
+            self.set_error(GlError::OutOfMemory);
             return Reply::Uint(0);
         }
         let range = range as u32;

@@ -80,6 +80,8 @@ fn list_errors() {
     c.execute(C::EndList);
     c.execute(C::GenLists { range: -1 });
     assert_eq!(c.error.take(), Some(GlError::InvalidValue));
+    assert_eq!(c.execute(C::GenLists { range: i32::MAX }), Reply::Uint(0));
+    assert_eq!(c.error.take(), Some(GlError::OutOfMemory));
     c.execute(C::DeleteLists { list: 1, range: -1 });
     assert_eq!(c.error.take(), Some(GlError::InvalidValue));
     // Errors of stored commands happen when the list executes.
