@@ -86,6 +86,21 @@ fn component(b: &[u8], ty: u32, normalize: bool) -> f32 {
 }
 
 impl Source<'_> {
+    /// One past the last element index with data.
+    pub(crate) fn end(&self) -> u64 {
+        let elem = (self.size * type_size(self.ty)) as u64;
+        let avail = (self.bytes.len() as u64).saturating_sub(self.offset as u64);
+        if avail < elem {
+            return self.first_elem as u64;
+        }
+        let n = if self.stride == 0 {
+            u32::MAX as u64
+        } else {
+            (avail - elem) / self.stride as u64 + 1
+        };
+        self.first_elem as u64 + n
+    }
+
     /// Element `i` with missing components from `default`; None when out of the data.
     #[inline]
     pub(crate) fn get(&self, i: u32, default: [f32; 4]) -> Option<[f32; 4]> {
@@ -116,6 +131,11 @@ pub(crate) struct Fetcher<'a> {
 }
 
 impl Fetcher<'_> {
+    /// One past the last element index the vertex array has data for (0 when disabled).
+    pub(crate) fn vertex_end(&self) -> u64 {
+        self.vertex.as_ref().map_or(0, Source::end)
+    }
+
     /// Applies element `i` of every enabled array to `a` (spec 2.8: like the gl* commands);
     /// returns the vertex, if the vertex array is enabled, and the colour index.
     #[inline]

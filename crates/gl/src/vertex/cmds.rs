@@ -106,7 +106,11 @@ impl Context {
             self.set_error(GlError::InvalidOperation);
             return;
         }
-        self.draw_array_range(mode, (first..first + count).map(|i| i as u32), &arrays);
+        // Elements past the vertex array's data specify no vertex: stop there (this also
+        // keeps huge counts from looping over nothing).
+        let end = self.array_fetcher(&arrays).vertex_end();
+        let last = (first as u64 + count as u64).min(end) as u32;
+        self.draw_array_range(mode, first as u32..last.max(first as u32), &arrays);
     }
     pub(crate) fn cmd_draw_elements(
         &mut self,

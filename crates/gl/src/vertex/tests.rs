@@ -540,3 +540,16 @@ fn draw_arrays_across_batch_flushes() {
         );
     }
 }
+
+#[test]
+fn draw_arrays_stops_at_the_end_of_the_data() {
+    let pts = [[0.0, 0.0], [0.5, 0.0], [0.0, 0.5]];
+    let (mut c, arrays) = grid_ctx(&pts);
+    c.execute(C::DrawArrays {
+        mode: GL_POINTS,
+        first: 1,
+        count: i32::MAX,
+        arrays,
+    });
+    assert_eq!(probe(&c).points.len(), 2);
+}
