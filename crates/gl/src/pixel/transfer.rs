@@ -120,7 +120,8 @@ impl PixelMaps {
 
     /// glPixelMap (spec 3.6.3): unknown map INVALID_ENUM; size < 1 or > MAX_PIXEL_MAP_TABLE,
     /// or not a power of two for the maps addressed by an index, INVALID_VALUE. Stencil
-    /// entries are rounded to integers.
+    /// entries are rounded to integers; colour component entries (the I_TO_x and x_TO_x maps)
+    /// are clamped to [0, 1] when specified (glPixelMap man page; as Mesa).
     pub fn set(&mut self, map: u32, values: &[f32]) -> GlResult {
         let i = Self::index_of(map).ok_or(GlError::InvalidEnum)?;
         let n = values.len();
@@ -129,6 +130,8 @@ impl PixelMaps {
         }
         self.maps[i] = if i == S_TO_S {
             values.iter().map(|v| v.round()).collect()
+        } else if i >= I_TO_R {
+            values.iter().map(|v| v.clamp(0.0, 1.0)).collect()
         } else {
             values.to_vec()
         };
