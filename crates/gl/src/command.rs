@@ -848,8 +848,7 @@ impl Command {
                 | Command::GenQueries { .. }
                 | Command::DeleteQueries { .. }
                 | Command::IsQuery { .. }
-                | Command::BeginQuery { .. }
-                | Command::EndQuery { .. }
+                // BeginQuery/EndQuery are compiled (spec 5.4 does not list them).
                 | Command::GetQuery { .. }
                 | Command::GetQueryObject { .. }
         )
