@@ -57,15 +57,18 @@ unsafe fn list_names(n: usize, ty: u32, p: *const c_void) -> Result<Vec<u32>, Gl
 #[no_mangle]
 pub unsafe extern "C" fn glCallLists(n: i32, ty: u32, lists: *const c_void) {
     with_current((), |cx: &mut CapiContext| {
-        if n < 0 {
-            return cx.error(GlError::InvalidValue);
-        }
-        // SAFETY: caller's contract.
-        match unsafe { list_names(n as usize, ty, lists) } {
-            Ok(lists) => {
-                cx.execute(Command::CallLists { lists });
+        // Errors go through the server as a command, so that they are compiled (spec 5.4).
+        let cmd = if n < 0 {
+            Command::CallListsError {
+                error: GlError::InvalidValue,
             }
-            Err(e) => cx.error(e),
-        }
+        } else {
+            // SAFETY: caller's contract.
+            match unsafe { list_names(n as usize, ty, lists) } {
+                Ok(lists) => Command::CallLists { lists },
+                Err(error) => Command::CallListsError { error },
+            }
+        };
+        cx.execute(cmd);
     })
 }

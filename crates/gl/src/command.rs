@@ -473,6 +473,13 @@ pub enum Command {
         ptr: usize,
     },
     GetError,
+    /// An error the C ABI found in the arguments of glCallLists (a negative n or an unknown
+    /// type: it must decode the names itself). It stands for the failed glCallLists: allowed
+    /// between Begin and End and compiled into display lists, so that in GL_COMPILE mode the
+    /// error is raised when the list runs (spec 5.4), not at compile time.
+    CallListsError {
+        error: crate::error::GlError,
+    },
     GetString {
         name: u32,
     },
@@ -772,6 +779,7 @@ impl Command {
                 | Command::ArrayElement { .. }
                 | Command::CallList { .. }
                 | Command::CallLists { .. }
+                | Command::CallListsError { .. }
                 | Command::EvalCoord1 { .. }
                 | Command::EvalCoord2 { .. }
                 | Command::EvalPoint1 { .. }
@@ -1023,6 +1031,7 @@ impl Command {
             Command::EdgeFlagPointer { .. } => "EdgeFlagPointer",
             Command::InterleavedArrays { .. } => "InterleavedArrays",
             Command::GetError => "GetError",
+            Command::CallListsError { .. } => "CallListsError",
             Command::GetString { .. } => "GetString",
             Command::GetBooleanv { .. } => "GetBooleanv",
             Command::GetIntegerv { .. } => "GetIntegerv",

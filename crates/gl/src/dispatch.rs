@@ -580,6 +580,10 @@ impl Context {
                 Reply::None
             }
             Command::GetError => self.cmd_get_error(),
+            Command::CallListsError { error } => {
+                self.set_error(error);
+                Reply::None
+            }
             Command::GetString { name } => self.cmd_get_string(name),
             Command::GetBooleanv { pname } => self.cmd_get_booleanv(pname),
             Command::GetIntegerv { pname } => self.cmd_get_integerv(pname),

@@ -408,12 +408,16 @@ fn call_lists_converts_all_ten_types() {
             lists(vec![65535]),
             lists(vec![(-3i32) as u32]),
             lists(vec![70000]),
+            // Argument errors are commands, so that display lists compile them (spec 5.4).
+            Command::CallListsError {
+                error: GlError::InvalidEnum
+            },
+            Command::CallListsError {
+                error: GlError::InvalidValue
+            },
         ]
     );
-    assert_eq!(
-        take_errors(),
-        vec![GlError::InvalidEnum, GlError::InvalidValue]
-    );
+    assert_eq!(take_errors(), vec![]);
 }
 
 #[test]
