@@ -3,7 +3,7 @@
 use imagetest::harness::Repo;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant, SystemTime};
+use std::time::{Duration, SystemTime};
 
 /// How long one program may run before it counts as hung.
 const TIMEOUT: Duration = Duration::from_secs(120);
@@ -123,19 +123,7 @@ pub fn run_on_softgl(paths: &Paths, name: &str) -> Result<String, String> {
         .stderr(Stdio::piped())
         .spawn()
         .map_err(|e| format!("{}: {e}", exe.display()))?;
-    let start = Instant::now();
-    let status = loop {
-        match child.try_wait() {
-            Ok(Some(status)) => break status,
-            Ok(None) if start.elapsed() > TIMEOUT => {
-                child.kill().ok();
-                child.wait().ok();
-                return Err(format!("{} timed out", exe.display()));
-            }
-            Ok(None) => std::thread::sleep(Duration::from_millis(5)),
-            Err(e) => return Err(format!("{}: {e}", exe.display())),
-        }
-    };
+    let status = imagetest::harness::wait_with_timeout(&mut child, &exe, TIMEOUT)?;
     let text = std::fs::read_to_string(&stdout_path)
         .map_err(|e| format!("{}: {e}", stdout_path.display()))?;
     if !status.success() {

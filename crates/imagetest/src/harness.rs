@@ -192,19 +192,7 @@ impl Repo {
             Target::Softgl => cmd.env("LD_LIBRARY_PATH", self.lib_dir()),
         };
         let mut child = cmd.spawn().map_err(|e| format!("{}: {e}", exe.display()))?;
-        let start = Instant::now();
-        let status = loop {
-            match child.try_wait() {
-                Ok(Some(status)) => break status,
-                Ok(None) if start.elapsed() > SCENE_TIMEOUT => {
-                    child.kill().ok();
-                    child.wait().ok();
-                    return Err(format!("{} timed out", exe.display()));
-                }
-                Ok(None) => std::thread::sleep(Duration::from_millis(5)),
-                Err(e) => return Err(format!("{}: {e}", exe.display())),
-            }
-        };
+        let status = wait_with_timeout(&mut child, exe, SCENE_TIMEOUT)?;
         let mut stderr = String::new();
         if let Some(mut s) = child.stderr.take() {
             std::io::Read::read_to_string(&mut s, &mut stderr).ok();
@@ -257,5 +245,26 @@ impl Repo {
     pub fn check_scene(&self, name: &str, tol: Tolerance) -> Result<Comparison, String> {
         let actual = self.render_scene(name, Target::Softgl)?;
         self.check_image(name, name, &actual, tol)
+    }
+}
+
+/// Waits for `child` (the program `exe`) for at most `timeout`; kills it when it takes longer.
+pub fn wait_with_timeout(
+    child: &mut std::process::Child,
+    exe: &Path,
+    timeout: Duration,
+) -> Result<std::process::ExitStatus, String> {
+    let start = Instant::now();
+    loop {
+        match child.try_wait() {
+            Ok(Some(status)) => return Ok(status),
+            Ok(None) if start.elapsed() > timeout => {
+                child.kill().ok();
+                child.wait().ok();
+                return Err(format!("{} timed out", exe.display()));
+            }
+            Ok(None) => std::thread::sleep(Duration::from_millis(5)),
+            Err(e) => return Err(format!("{}: {e}", exe.display())),
+        }
     }
 }
