@@ -73,6 +73,12 @@ for p, s in server.items():
         end = s.find("\n    }\n", m.end())
         handler_src[m.group(1)] = s[m.end(): end if end > 0 else len(s)]
 
+# Variants that dispatch.rs handles inline (without a cmd_* handler) count as implemented.
+dispatch_src = server.get(os.path.join(top, "crates/gl/src/dispatch.rs"), "")
+for m in re.finditer(r'Command::(\w+)\b[^=]*=>\s*\{?\s*([^\n]*)', dispatch_src):
+    if "self.cmd_" not in m.group(2):
+        handler_src.setdefault("cmd_" + snake(m.group(1)), m.group(2))
+
 test_files = {p: s for p, s in {**server, **capi, **read_tree("crates", (".rs",))}.items() if "#[test]" in s}
 
 rows = []
