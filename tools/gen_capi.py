@@ -429,10 +429,42 @@ def gen_entry(name, params, ret):
     if ret == "u8":
         out += "    with_current(0, |cx| {\n" + pre
         out += f"        cx.execute(Command::{cmd}).as_int() as u8\n    }})\n}}\n"
+    elif direct(cmd):
+        out += "    with_current((), |cx| {\n" + pre
+        out += f"        cx.{direct(cmd)};\n    }})\n}}\n"
     else:
         out += "    with_current((), |cx| {\n" + pre
         out += f"        cx.execute(Command::{cmd});\n    }})\n}}\n"
     return out
+
+
+# The per-vertex commands have direct CapiContext methods (no Command built, no Reply), the
+# immediate-mode hot path: variant -> (method, fields in argument order).
+DIRECT = {"Vertex": ("vertex", ["v"]), "Color": ("color", ["c"]), "Normal": ("normal", ["n"]),
+          "TexCoord": ("tex_coord", ["unit", "t"]),
+          "MultiTexCoord": ("multi_tex_coord", ["target", "t"])}
+
+
+def direct(cmd):
+    """The direct method call for command `cmd` (e.g. "Vertex { v: [x, y, 0.0, 1.0] }"), or None."""
+    m = re.match(r"^(\w+) \{ (.*) \}$", cmd)
+    if not m or m.group(1) not in DIRECT:
+        return None
+    method, fields = DIRECT[m.group(1)]
+    # Leading fields are scalars ("unit: 0", "target"); the last is the value array.
+    *lead, last = fields
+    body = m.group(2)
+    args = []
+    for fld in lead:
+        fm = re.match(rf"{fld}(?:: ([^,]+))?, ", body)
+        if not fm:
+            return None
+        args.append(fm.group(1) or fld)
+        body = body[fm.end():]
+    if not body.startswith(f"{last}: "):
+        return None
+    args.append(body[len(last) + 2:])
+    return f"{method}({', '.join(args)})"
 
 
 def gen_alias(name, target, params, ret, target_params):

@@ -106,6 +106,55 @@ impl CapiContext {
         reply
     }
 
+    /// The test hooks of `execute` for the direct attribute methods below.
+    #[inline(always)]
+    fn attrib_hook(&mut self, _cmd: impl FnOnce() -> Command) {
+        #[cfg(test)]
+        {
+            self.log.push(_cmd());
+            if std::mem::take(&mut self.panic_next) {
+                panic!("test hook: forced panic");
+            }
+        }
+        self.rendered = true;
+    }
+
+    /// glVertex without building a command (the immediate-mode hot path): as
+    /// `execute(Command::Vertex { v })`.
+    #[inline]
+    pub fn vertex(&mut self, v: [f32; 4]) {
+        self.attrib_hook(|| Command::Vertex { v });
+        self.gl.vertex(v);
+    }
+
+    /// As `execute(Command::Color { c })`, see [`CapiContext::vertex`].
+    #[inline]
+    pub fn color(&mut self, c: [f32; 4]) {
+        self.attrib_hook(|| Command::Color { c });
+        self.gl.color(c);
+    }
+
+    /// As `execute(Command::Normal { n })`, see [`CapiContext::vertex`].
+    #[inline]
+    pub fn normal(&mut self, n: [f32; 3]) {
+        self.attrib_hook(|| Command::Normal { n });
+        self.gl.normal(n);
+    }
+
+    /// As `execute(Command::TexCoord { unit, t })`, see [`CapiContext::vertex`].
+    #[inline]
+    pub fn tex_coord(&mut self, unit: u32, t: [f32; 4]) {
+        self.attrib_hook(|| Command::TexCoord { unit, t });
+        self.gl.tex_coord(unit, t);
+    }
+
+    /// As `execute(Command::MultiTexCoord { target, t })`, see [`CapiContext::vertex`].
+    #[inline]
+    pub fn multi_tex_coord(&mut self, target: u32, t: [f32; 4]) {
+        self.attrib_hook(|| Command::MultiTexCoord { target, t });
+        self.gl.multi_tex_coord(target, t);
+    }
+
     /// A pointer the spec requires was null: GL_INVALID_VALUE, nothing dereferenced.
     pub fn null_pointer(&mut self) {
         self.error(GlError::InvalidValue);

@@ -358,9 +358,7 @@ pub extern "C" fn glBegin(mode: u32) {
 #[no_mangle]
 pub extern "C" fn glColor3b(red: i8, green: i8, blue: i8) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), 1.0],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), 1.0]);
     })
 }
 
@@ -371,18 +369,14 @@ pub unsafe extern "C" fn glColor3bv(v: *const i8) {
         let Some(v) = (unsafe { read_array::<i8, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), 1.0],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor3d(red: f64, green: f64, blue: f64) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), 1.0],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), 1.0]);
     })
 }
 
@@ -393,18 +387,14 @@ pub unsafe extern "C" fn glColor3dv(v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), 1.0],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor3f(red: f32, green: f32, blue: f32) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), 1.0],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), 1.0]);
     })
 }
 
@@ -415,18 +405,14 @@ pub unsafe extern "C" fn glColor3fv(v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), 1.0],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor3i(red: i32, green: i32, blue: i32) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), 1.0],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), 1.0]);
     })
 }
 
@@ -437,18 +423,14 @@ pub unsafe extern "C" fn glColor3iv(v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), 1.0],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor3s(red: i16, green: i16, blue: i16) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), 1.0],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), 1.0]);
     })
 }
 
@@ -459,18 +441,14 @@ pub unsafe extern "C" fn glColor3sv(v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), 1.0],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor3ub(red: u8, green: u8, blue: u8) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), 1.0],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), 1.0]);
     })
 }
 
@@ -481,18 +459,14 @@ pub unsafe extern "C" fn glColor3ubv(v: *const u8) {
         let Some(v) = (unsafe { read_array::<u8, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), 1.0],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor3ui(red: u32, green: u32, blue: u32) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), 1.0],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), 1.0]);
     })
 }
 
@@ -503,18 +477,14 @@ pub unsafe extern "C" fn glColor3uiv(v: *const u32) {
         let Some(v) = (unsafe { read_array::<u32, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), 1.0],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor3us(red: u16, green: u16, blue: u16) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), 1.0],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), 1.0]);
     })
 }
 
@@ -525,18 +495,14 @@ pub unsafe extern "C" fn glColor3usv(v: *const u16) {
         let Some(v) = (unsafe { read_array::<u16, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), 1.0],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor4b(red: i8, green: i8, blue: i8, alpha: i8) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), alpha.norm()],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), alpha.norm()]);
     })
 }
 
@@ -547,18 +513,14 @@ pub unsafe extern "C" fn glColor4bv(v: *const i8) {
         let Some(v) = (unsafe { read_array::<i8, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor4d(red: f64, green: f64, blue: f64, alpha: f64) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), alpha.norm()],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), alpha.norm()]);
     })
 }
 
@@ -569,18 +531,14 @@ pub unsafe extern "C" fn glColor4dv(v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor4f(red: f32, green: f32, blue: f32, alpha: f32) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), alpha.norm()],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), alpha.norm()]);
     })
 }
 
@@ -591,18 +549,14 @@ pub unsafe extern "C" fn glColor4fv(v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor4i(red: i32, green: i32, blue: i32, alpha: i32) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), alpha.norm()],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), alpha.norm()]);
     })
 }
 
@@ -613,18 +567,14 @@ pub unsafe extern "C" fn glColor4iv(v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor4s(red: i16, green: i16, blue: i16, alpha: i16) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), alpha.norm()],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), alpha.norm()]);
     })
 }
 
@@ -635,18 +585,14 @@ pub unsafe extern "C" fn glColor4sv(v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor4ub(red: u8, green: u8, blue: u8, alpha: u8) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), alpha.norm()],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), alpha.norm()]);
     })
 }
 
@@ -657,18 +603,14 @@ pub unsafe extern "C" fn glColor4ubv(v: *const u8) {
         let Some(v) = (unsafe { read_array::<u8, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor4ui(red: u32, green: u32, blue: u32, alpha: u32) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), alpha.norm()],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), alpha.norm()]);
     })
 }
 
@@ -679,18 +621,14 @@ pub unsafe extern "C" fn glColor4uiv(v: *const u32) {
         let Some(v) = (unsafe { read_array::<u32, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColor4us(red: u16, green: u16, blue: u16, alpha: u16) {
     with_current((), |cx| {
-        cx.execute(Command::Color {
-            c: [red.norm(), green.norm(), blue.norm(), alpha.norm()],
-        });
+        cx.color([red.norm(), green.norm(), blue.norm(), alpha.norm()]);
     })
 }
 
@@ -701,9 +639,7 @@ pub unsafe extern "C" fn glColor4usv(v: *const u16) {
         let Some(v) = (unsafe { read_array::<u16, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Color {
-            c: [v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()],
-        });
+        cx.color([v[0].norm(), v[1].norm(), v[2].norm(), v[3].norm()]);
     })
 }
 
@@ -807,9 +743,7 @@ pub unsafe extern "C" fn glIndexsv(c: *const i16) {
 #[no_mangle]
 pub extern "C" fn glNormal3b(nx: i8, ny: i8, nz: i8) {
     with_current((), |cx| {
-        cx.execute(Command::Normal {
-            n: [nx.norm(), ny.norm(), nz.norm()],
-        });
+        cx.normal([nx.norm(), ny.norm(), nz.norm()]);
     })
 }
 
@@ -820,18 +754,14 @@ pub unsafe extern "C" fn glNormal3bv(v: *const i8) {
         let Some(v) = (unsafe { read_array::<i8, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Normal {
-            n: [v[0].norm(), v[1].norm(), v[2].norm()],
-        });
+        cx.normal([v[0].norm(), v[1].norm(), v[2].norm()]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glNormal3d(nx: f64, ny: f64, nz: f64) {
     with_current((), |cx| {
-        cx.execute(Command::Normal {
-            n: [nx.norm(), ny.norm(), nz.norm()],
-        });
+        cx.normal([nx.norm(), ny.norm(), nz.norm()]);
     })
 }
 
@@ -842,18 +772,14 @@ pub unsafe extern "C" fn glNormal3dv(v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Normal {
-            n: [v[0].norm(), v[1].norm(), v[2].norm()],
-        });
+        cx.normal([v[0].norm(), v[1].norm(), v[2].norm()]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glNormal3f(nx: f32, ny: f32, nz: f32) {
     with_current((), |cx| {
-        cx.execute(Command::Normal {
-            n: [nx.norm(), ny.norm(), nz.norm()],
-        });
+        cx.normal([nx.norm(), ny.norm(), nz.norm()]);
     })
 }
 
@@ -864,18 +790,14 @@ pub unsafe extern "C" fn glNormal3fv(v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Normal {
-            n: [v[0].norm(), v[1].norm(), v[2].norm()],
-        });
+        cx.normal([v[0].norm(), v[1].norm(), v[2].norm()]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glNormal3i(nx: i32, ny: i32, nz: i32) {
     with_current((), |cx| {
-        cx.execute(Command::Normal {
-            n: [nx.norm(), ny.norm(), nz.norm()],
-        });
+        cx.normal([nx.norm(), ny.norm(), nz.norm()]);
     })
 }
 
@@ -886,18 +808,14 @@ pub unsafe extern "C" fn glNormal3iv(v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Normal {
-            n: [v[0].norm(), v[1].norm(), v[2].norm()],
-        });
+        cx.normal([v[0].norm(), v[1].norm(), v[2].norm()]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glNormal3s(nx: i16, ny: i16, nz: i16) {
     with_current((), |cx| {
-        cx.execute(Command::Normal {
-            n: [nx.norm(), ny.norm(), nz.norm()],
-        });
+        cx.normal([nx.norm(), ny.norm(), nz.norm()]);
     })
 }
 
@@ -908,9 +826,7 @@ pub unsafe extern "C" fn glNormal3sv(v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Normal {
-            n: [v[0].norm(), v[1].norm(), v[2].norm()],
-        });
+        cx.normal([v[0].norm(), v[1].norm(), v[2].norm()]);
     })
 }
 
@@ -1281,10 +1197,7 @@ pub unsafe extern "C" fn glRectsv(v1: *const i16, v2: *const i16) {
 #[no_mangle]
 pub extern "C" fn glTexCoord1d(s: f64) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s as f32, 0.0, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [s as f32, 0.0, 0.0, 1.0]);
     })
 }
 
@@ -1295,20 +1208,14 @@ pub unsafe extern "C" fn glTexCoord1dv(v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 1>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0] as f32, 0.0, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [v[0] as f32, 0.0, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord1f(s: f32) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s, 0.0, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [s, 0.0, 0.0, 1.0]);
     })
 }
 
@@ -1319,20 +1226,14 @@ pub unsafe extern "C" fn glTexCoord1fv(v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 1>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0], 0.0, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [v[0], 0.0, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord1i(s: i32) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s as f32, 0.0, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [s as f32, 0.0, 0.0, 1.0]);
     })
 }
 
@@ -1343,20 +1244,14 @@ pub unsafe extern "C" fn glTexCoord1iv(v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 1>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0] as f32, 0.0, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [v[0] as f32, 0.0, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord1s(s: i16) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s as f32, 0.0, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [s as f32, 0.0, 0.0, 1.0]);
     })
 }
 
@@ -1367,20 +1262,14 @@ pub unsafe extern "C" fn glTexCoord1sv(v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 1>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0] as f32, 0.0, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [v[0] as f32, 0.0, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord2d(s: f64, t: f64) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s as f32, t as f32, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [s as f32, t as f32, 0.0, 1.0]);
     })
 }
 
@@ -1391,20 +1280,14 @@ pub unsafe extern "C" fn glTexCoord2dv(v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 2>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0] as f32, v[1] as f32, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [v[0] as f32, v[1] as f32, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord2f(s: f32, t: f32) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s, t, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [s, t, 0.0, 1.0]);
     })
 }
 
@@ -1415,20 +1298,14 @@ pub unsafe extern "C" fn glTexCoord2fv(v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 2>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0], v[1], 0.0, 1.0],
-        });
+        cx.tex_coord(0, [v[0], v[1], 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord2i(s: i32, t: i32) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s as f32, t as f32, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [s as f32, t as f32, 0.0, 1.0]);
     })
 }
 
@@ -1439,20 +1316,14 @@ pub unsafe extern "C" fn glTexCoord2iv(v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 2>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0] as f32, v[1] as f32, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [v[0] as f32, v[1] as f32, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord2s(s: i16, t: i16) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s as f32, t as f32, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [s as f32, t as f32, 0.0, 1.0]);
     })
 }
 
@@ -1463,20 +1334,14 @@ pub unsafe extern "C" fn glTexCoord2sv(v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 2>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0] as f32, v[1] as f32, 0.0, 1.0],
-        });
+        cx.tex_coord(0, [v[0] as f32, v[1] as f32, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord3d(s: f64, t: f64, r: f64) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s as f32, t as f32, r as f32, 1.0],
-        });
+        cx.tex_coord(0, [s as f32, t as f32, r as f32, 1.0]);
     })
 }
 
@@ -1487,20 +1352,14 @@ pub unsafe extern "C" fn glTexCoord3dv(v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0] as f32, v[1] as f32, v[2] as f32, 1.0],
-        });
+        cx.tex_coord(0, [v[0] as f32, v[1] as f32, v[2] as f32, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord3f(s: f32, t: f32, r: f32) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s, t, r, 1.0],
-        });
+        cx.tex_coord(0, [s, t, r, 1.0]);
     })
 }
 
@@ -1511,20 +1370,14 @@ pub unsafe extern "C" fn glTexCoord3fv(v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0], v[1], v[2], 1.0],
-        });
+        cx.tex_coord(0, [v[0], v[1], v[2], 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord3i(s: i32, t: i32, r: i32) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s as f32, t as f32, r as f32, 1.0],
-        });
+        cx.tex_coord(0, [s as f32, t as f32, r as f32, 1.0]);
     })
 }
 
@@ -1535,20 +1388,14 @@ pub unsafe extern "C" fn glTexCoord3iv(v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0] as f32, v[1] as f32, v[2] as f32, 1.0],
-        });
+        cx.tex_coord(0, [v[0] as f32, v[1] as f32, v[2] as f32, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord3s(s: i16, t: i16, r: i16) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s as f32, t as f32, r as f32, 1.0],
-        });
+        cx.tex_coord(0, [s as f32, t as f32, r as f32, 1.0]);
     })
 }
 
@@ -1559,20 +1406,14 @@ pub unsafe extern "C" fn glTexCoord3sv(v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0] as f32, v[1] as f32, v[2] as f32, 1.0],
-        });
+        cx.tex_coord(0, [v[0] as f32, v[1] as f32, v[2] as f32, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord4d(s: f64, t: f64, r: f64, q: f64) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s as f32, t as f32, r as f32, q as f32],
-        });
+        cx.tex_coord(0, [s as f32, t as f32, r as f32, q as f32]);
     })
 }
 
@@ -1583,20 +1424,14 @@ pub unsafe extern "C" fn glTexCoord4dv(v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32],
-        });
+        cx.tex_coord(0, [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord4f(s: f32, t: f32, r: f32, q: f32) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s, t, r, q],
-        });
+        cx.tex_coord(0, [s, t, r, q]);
     })
 }
 
@@ -1607,20 +1442,14 @@ pub unsafe extern "C" fn glTexCoord4fv(v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0], v[1], v[2], v[3]],
-        });
+        cx.tex_coord(0, [v[0], v[1], v[2], v[3]]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord4i(s: i32, t: i32, r: i32, q: i32) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s as f32, t as f32, r as f32, q as f32],
-        });
+        cx.tex_coord(0, [s as f32, t as f32, r as f32, q as f32]);
     })
 }
 
@@ -1631,20 +1460,14 @@ pub unsafe extern "C" fn glTexCoord4iv(v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32],
-        });
+        cx.tex_coord(0, [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoord4s(s: i16, t: i16, r: i16, q: i16) {
     with_current((), |cx| {
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [s as f32, t as f32, r as f32, q as f32],
-        });
+        cx.tex_coord(0, [s as f32, t as f32, r as f32, q as f32]);
     })
 }
 
@@ -1655,19 +1478,14 @@ pub unsafe extern "C" fn glTexCoord4sv(v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::TexCoord {
-            unit: 0,
-            t: [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32],
-        });
+        cx.tex_coord(0, [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glVertex2d(x: f64, y: f64) {
     with_current((), |cx| {
-        cx.execute(Command::Vertex {
-            v: [x as f32, y as f32, 0.0, 1.0],
-        });
+        cx.vertex([x as f32, y as f32, 0.0, 1.0]);
     })
 }
 
@@ -1678,18 +1496,14 @@ pub unsafe extern "C" fn glVertex2dv(v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 2>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Vertex {
-            v: [v[0] as f32, v[1] as f32, 0.0, 1.0],
-        });
+        cx.vertex([v[0] as f32, v[1] as f32, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glVertex2f(x: f32, y: f32) {
     with_current((), |cx| {
-        cx.execute(Command::Vertex {
-            v: [x, y, 0.0, 1.0],
-        });
+        cx.vertex([x, y, 0.0, 1.0]);
     })
 }
 
@@ -1700,18 +1514,14 @@ pub unsafe extern "C" fn glVertex2fv(v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 2>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Vertex {
-            v: [v[0], v[1], 0.0, 1.0],
-        });
+        cx.vertex([v[0], v[1], 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glVertex2i(x: i32, y: i32) {
     with_current((), |cx| {
-        cx.execute(Command::Vertex {
-            v: [x as f32, y as f32, 0.0, 1.0],
-        });
+        cx.vertex([x as f32, y as f32, 0.0, 1.0]);
     })
 }
 
@@ -1722,18 +1532,14 @@ pub unsafe extern "C" fn glVertex2iv(v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 2>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Vertex {
-            v: [v[0] as f32, v[1] as f32, 0.0, 1.0],
-        });
+        cx.vertex([v[0] as f32, v[1] as f32, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glVertex2s(x: i16, y: i16) {
     with_current((), |cx| {
-        cx.execute(Command::Vertex {
-            v: [x as f32, y as f32, 0.0, 1.0],
-        });
+        cx.vertex([x as f32, y as f32, 0.0, 1.0]);
     })
 }
 
@@ -1744,18 +1550,14 @@ pub unsafe extern "C" fn glVertex2sv(v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 2>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Vertex {
-            v: [v[0] as f32, v[1] as f32, 0.0, 1.0],
-        });
+        cx.vertex([v[0] as f32, v[1] as f32, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glVertex3d(x: f64, y: f64, z: f64) {
     with_current((), |cx| {
-        cx.execute(Command::Vertex {
-            v: [x as f32, y as f32, z as f32, 1.0],
-        });
+        cx.vertex([x as f32, y as f32, z as f32, 1.0]);
     })
 }
 
@@ -1766,16 +1568,14 @@ pub unsafe extern "C" fn glVertex3dv(v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Vertex {
-            v: [v[0] as f32, v[1] as f32, v[2] as f32, 1.0],
-        });
+        cx.vertex([v[0] as f32, v[1] as f32, v[2] as f32, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glVertex3f(x: f32, y: f32, z: f32) {
     with_current((), |cx| {
-        cx.execute(Command::Vertex { v: [x, y, z, 1.0] });
+        cx.vertex([x, y, z, 1.0]);
     })
 }
 
@@ -1786,18 +1586,14 @@ pub unsafe extern "C" fn glVertex3fv(v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Vertex {
-            v: [v[0], v[1], v[2], 1.0],
-        });
+        cx.vertex([v[0], v[1], v[2], 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glVertex3i(x: i32, y: i32, z: i32) {
     with_current((), |cx| {
-        cx.execute(Command::Vertex {
-            v: [x as f32, y as f32, z as f32, 1.0],
-        });
+        cx.vertex([x as f32, y as f32, z as f32, 1.0]);
     })
 }
 
@@ -1808,18 +1604,14 @@ pub unsafe extern "C" fn glVertex3iv(v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Vertex {
-            v: [v[0] as f32, v[1] as f32, v[2] as f32, 1.0],
-        });
+        cx.vertex([v[0] as f32, v[1] as f32, v[2] as f32, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glVertex3s(x: i16, y: i16, z: i16) {
     with_current((), |cx| {
-        cx.execute(Command::Vertex {
-            v: [x as f32, y as f32, z as f32, 1.0],
-        });
+        cx.vertex([x as f32, y as f32, z as f32, 1.0]);
     })
 }
 
@@ -1830,18 +1622,14 @@ pub unsafe extern "C" fn glVertex3sv(v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Vertex {
-            v: [v[0] as f32, v[1] as f32, v[2] as f32, 1.0],
-        });
+        cx.vertex([v[0] as f32, v[1] as f32, v[2] as f32, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glVertex4d(x: f64, y: f64, z: f64, w: f64) {
     with_current((), |cx| {
-        cx.execute(Command::Vertex {
-            v: [x as f32, y as f32, z as f32, w as f32],
-        });
+        cx.vertex([x as f32, y as f32, z as f32, w as f32]);
     })
 }
 
@@ -1852,16 +1640,14 @@ pub unsafe extern "C" fn glVertex4dv(v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Vertex {
-            v: [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32],
-        });
+        cx.vertex([v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glVertex4f(x: f32, y: f32, z: f32, w: f32) {
     with_current((), |cx| {
-        cx.execute(Command::Vertex { v: [x, y, z, w] });
+        cx.vertex([x, y, z, w]);
     })
 }
 
@@ -1872,18 +1658,14 @@ pub unsafe extern "C" fn glVertex4fv(v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Vertex {
-            v: [v[0], v[1], v[2], v[3]],
-        });
+        cx.vertex([v[0], v[1], v[2], v[3]]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glVertex4i(x: i32, y: i32, z: i32, w: i32) {
     with_current((), |cx| {
-        cx.execute(Command::Vertex {
-            v: [x as f32, y as f32, z as f32, w as f32],
-        });
+        cx.vertex([x as f32, y as f32, z as f32, w as f32]);
     })
 }
 
@@ -1894,18 +1676,14 @@ pub unsafe extern "C" fn glVertex4iv(v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Vertex {
-            v: [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32],
-        });
+        cx.vertex([v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glVertex4s(x: i16, y: i16, z: i16, w: i16) {
     with_current((), |cx| {
-        cx.execute(Command::Vertex {
-            v: [x as f32, y as f32, z as f32, w as f32],
-        });
+        cx.vertex([x as f32, y as f32, z as f32, w as f32]);
     })
 }
 
@@ -1916,9 +1694,7 @@ pub unsafe extern "C" fn glVertex4sv(v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::Vertex {
-            v: [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32],
-        });
+        cx.vertex([v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]);
     })
 }
 
@@ -2997,10 +2773,7 @@ pub extern "C" fn glClientActiveTexture(texture: u32) {
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord1d(target: u32, s: f64) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s as f32, 0.0, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [s as f32, 0.0, 0.0, 1.0]);
     })
 }
 
@@ -3011,20 +2784,14 @@ pub unsafe extern "C" fn glMultiTexCoord1dv(target: u32, v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 1>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0] as f32, 0.0, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [v[0] as f32, 0.0, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord1f(target: u32, s: f32) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s, 0.0, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [s, 0.0, 0.0, 1.0]);
     })
 }
 
@@ -3035,20 +2802,14 @@ pub unsafe extern "C" fn glMultiTexCoord1fv(target: u32, v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 1>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0], 0.0, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [v[0], 0.0, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord1i(target: u32, s: i32) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s as f32, 0.0, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [s as f32, 0.0, 0.0, 1.0]);
     })
 }
 
@@ -3059,20 +2820,14 @@ pub unsafe extern "C" fn glMultiTexCoord1iv(target: u32, v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 1>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0] as f32, 0.0, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [v[0] as f32, 0.0, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord1s(target: u32, s: i16) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s as f32, 0.0, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [s as f32, 0.0, 0.0, 1.0]);
     })
 }
 
@@ -3083,20 +2838,14 @@ pub unsafe extern "C" fn glMultiTexCoord1sv(target: u32, v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 1>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0] as f32, 0.0, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [v[0] as f32, 0.0, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord2d(target: u32, s: f64, t: f64) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s as f32, t as f32, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [s as f32, t as f32, 0.0, 1.0]);
     })
 }
 
@@ -3107,20 +2856,14 @@ pub unsafe extern "C" fn glMultiTexCoord2dv(target: u32, v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 2>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0] as f32, v[1] as f32, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [v[0] as f32, v[1] as f32, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord2f(target: u32, s: f32, t: f32) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s, t, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [s, t, 0.0, 1.0]);
     })
 }
 
@@ -3131,20 +2874,14 @@ pub unsafe extern "C" fn glMultiTexCoord2fv(target: u32, v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 2>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0], v[1], 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [v[0], v[1], 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord2i(target: u32, s: i32, t: i32) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s as f32, t as f32, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [s as f32, t as f32, 0.0, 1.0]);
     })
 }
 
@@ -3155,20 +2892,14 @@ pub unsafe extern "C" fn glMultiTexCoord2iv(target: u32, v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 2>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0] as f32, v[1] as f32, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [v[0] as f32, v[1] as f32, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord2s(target: u32, s: i16, t: i16) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s as f32, t as f32, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [s as f32, t as f32, 0.0, 1.0]);
     })
 }
 
@@ -3179,20 +2910,14 @@ pub unsafe extern "C" fn glMultiTexCoord2sv(target: u32, v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 2>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0] as f32, v[1] as f32, 0.0, 1.0],
-        });
+        cx.multi_tex_coord(target, [v[0] as f32, v[1] as f32, 0.0, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord3d(target: u32, s: f64, t: f64, r: f64) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s as f32, t as f32, r as f32, 1.0],
-        });
+        cx.multi_tex_coord(target, [s as f32, t as f32, r as f32, 1.0]);
     })
 }
 
@@ -3203,20 +2928,14 @@ pub unsafe extern "C" fn glMultiTexCoord3dv(target: u32, v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0] as f32, v[1] as f32, v[2] as f32, 1.0],
-        });
+        cx.multi_tex_coord(target, [v[0] as f32, v[1] as f32, v[2] as f32, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord3f(target: u32, s: f32, t: f32, r: f32) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s, t, r, 1.0],
-        });
+        cx.multi_tex_coord(target, [s, t, r, 1.0]);
     })
 }
 
@@ -3227,20 +2946,14 @@ pub unsafe extern "C" fn glMultiTexCoord3fv(target: u32, v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0], v[1], v[2], 1.0],
-        });
+        cx.multi_tex_coord(target, [v[0], v[1], v[2], 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord3i(target: u32, s: i32, t: i32, r: i32) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s as f32, t as f32, r as f32, 1.0],
-        });
+        cx.multi_tex_coord(target, [s as f32, t as f32, r as f32, 1.0]);
     })
 }
 
@@ -3251,20 +2964,14 @@ pub unsafe extern "C" fn glMultiTexCoord3iv(target: u32, v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0] as f32, v[1] as f32, v[2] as f32, 1.0],
-        });
+        cx.multi_tex_coord(target, [v[0] as f32, v[1] as f32, v[2] as f32, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord3s(target: u32, s: i16, t: i16, r: i16) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s as f32, t as f32, r as f32, 1.0],
-        });
+        cx.multi_tex_coord(target, [s as f32, t as f32, r as f32, 1.0]);
     })
 }
 
@@ -3275,20 +2982,14 @@ pub unsafe extern "C" fn glMultiTexCoord3sv(target: u32, v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 3>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0] as f32, v[1] as f32, v[2] as f32, 1.0],
-        });
+        cx.multi_tex_coord(target, [v[0] as f32, v[1] as f32, v[2] as f32, 1.0]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord4d(target: u32, s: f64, t: f64, r: f64, q: f64) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s as f32, t as f32, r as f32, q as f32],
-        });
+        cx.multi_tex_coord(target, [s as f32, t as f32, r as f32, q as f32]);
     })
 }
 
@@ -3299,20 +3000,14 @@ pub unsafe extern "C" fn glMultiTexCoord4dv(target: u32, v: *const f64) {
         let Some(v) = (unsafe { read_array::<f64, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32],
-        });
+        cx.multi_tex_coord(target, [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord4f(target: u32, s: f32, t: f32, r: f32, q: f32) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s, t, r, q],
-        });
+        cx.multi_tex_coord(target, [s, t, r, q]);
     })
 }
 
@@ -3323,20 +3018,14 @@ pub unsafe extern "C" fn glMultiTexCoord4fv(target: u32, v: *const f32) {
         let Some(v) = (unsafe { read_array::<f32, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0], v[1], v[2], v[3]],
-        });
+        cx.multi_tex_coord(target, [v[0], v[1], v[2], v[3]]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord4i(target: u32, s: i32, t: i32, r: i32, q: i32) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s as f32, t as f32, r as f32, q as f32],
-        });
+        cx.multi_tex_coord(target, [s as f32, t as f32, r as f32, q as f32]);
     })
 }
 
@@ -3347,20 +3036,14 @@ pub unsafe extern "C" fn glMultiTexCoord4iv(target: u32, v: *const i32) {
         let Some(v) = (unsafe { read_array::<i32, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32],
-        });
+        cx.multi_tex_coord(target, [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord4s(target: u32, s: i16, t: i16, r: i16, q: i16) {
     with_current((), |cx| {
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [s as f32, t as f32, r as f32, q as f32],
-        });
+        cx.multi_tex_coord(target, [s as f32, t as f32, r as f32, q as f32]);
     })
 }
 
@@ -3371,10 +3054,7 @@ pub unsafe extern "C" fn glMultiTexCoord4sv(target: u32, v: *const i16) {
         let Some(v) = (unsafe { read_array::<i16, 4>(v) }) else {
             return cx.null_pointer();
         };
-        cx.execute(Command::MultiTexCoord {
-            target,
-            t: [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32],
-        });
+        cx.multi_tex_coord(target, [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]);
     })
 }
 

@@ -6,6 +6,7 @@
 mod arrays;
 mod batch;
 mod cmds;
+mod direct;
 mod flush;
 mod rasterpos;
 mod setup_state;
