@@ -18,6 +18,7 @@ pub mod buffers;
 pub mod draw;
 pub mod eval;
 pub mod gets;
+pub mod glx;
 pub mod image;
 pub mod lists;
 pub mod objects;

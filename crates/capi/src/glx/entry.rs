@@ -1,0 +1,1 @@
+//! The exported glX* entry points (GLX 1.4 chapter 3). Owner: glx helper.
