@@ -80,9 +80,10 @@ impl Context {
             self.set_error(GlError::InvalidOperation);
             return Reply::None;
         }
-        if !cmd.allowed_in_begin_end() {
+        if !cmd.allowed_in_begin_end() && !crate::vertex::keeps_setup(&cmd) {
+            // Drawing commands change no state: the snapshots stay valid across them.
             self.render_state_dirty = true;
-            self.vertex.setup_dirty |= !crate::vertex::keeps_setup(&cmd);
+            self.vertex.setup_dirty = true;
         }
         self.dispatch(cmd)
     }

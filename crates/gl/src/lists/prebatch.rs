@@ -8,6 +8,7 @@ use super::Item;
 use crate::command::Command;
 use crate::context::Context;
 use crate::enums::*;
+use crate::error::GlError;
 use crate::raster::MAX_TEXTURE_UNITS;
 use crate::vertex::{Batch, VertexAttribs, BATCH_CAP};
 
@@ -80,7 +81,9 @@ fn build_run(items: &[Item]) -> Option<(PrimRun, usize)> {
         let slot = match *cmd {
             Command::End => return Some((run, k + 1)),
             Command::Vertex { v } => {
-                run.batch.push(v, a);
+                if !run.batch.push(v, a) {
+                    return None;
+                }
                 continue;
             }
             Command::Color { c } => {
@@ -125,12 +128,6 @@ fn build_run(items: &[Item]) -> Option<(PrimRun, usize)> {
     None
 }
 
-/// Fills `v[..n]` with `x`.
-fn fill<T: Copy>(v: &mut [T], n: usize, x: T) {
-    let n = n.min(v.len());
-    v[..n].fill(x);
-}
-
 impl Context {
     /// Executes a pre-batched run: Begin, its vertices, End.
     pub(crate) fn replay_prim(&mut self, run: &PrimRun) {
@@ -145,24 +142,26 @@ impl Context {
         let cur = self.current_attribs();
         let b = &mut self.vertex.batch;
         let src = &run.batch;
-        b.obj.extend_from_slice(&src.obj);
-        b.color.extend_from_slice(&src.color);
-        b.secondary.extend_from_slice(&src.secondary);
-        b.normal.extend_from_slice(&src.normal);
-        b.tex.extend_from_slice(&src.tex);
-        b.fog.extend_from_slice(&src.fog);
-        b.edge.extend_from_slice(&src.edge);
+        let n = src.len();
         let f = &run.first_set;
-        fill(&mut b.color, f[COLOR], cur.color);
-        fill(&mut b.secondary, f[SECONDARY], cur.secondary);
-        fill(&mut b.normal, f[NORMAL], cur.normal);
-        fill(&mut b.fog, f[FOG], cur.fog);
-        fill(&mut b.edge, f[EDGE], cur.edge);
-        for u in 0..MAX_TEXTURE_UNITS {
-            let n = f[TEX0 + u].min(b.tex.len());
-            for t in &mut b.tex[..n] {
-                t[u] = cur.tex[u];
+        let mut ok = b.obj.try_reserve(n).is_ok();
+        if ok {
+            b.obj.extend_from_slice(&src.obj);
+            ok &= b.color.replay(&src.color, n, f[COLOR], cur.color);
+            ok &= b
+                .secondary
+                .replay(&src.secondary, n, f[SECONDARY], cur.secondary);
+            ok &= b.normal.replay(&src.normal, n, f[NORMAL], cur.normal);
+            ok &= b.fog.replay(&src.fog, n, f[FOG], cur.fog);
+            ok &= b.edge.replay(&src.edge, n, f[EDGE], cur.edge);
+            for u in 0..MAX_TEXTURE_UNITS {
+                ok &= b.tex[u].replay(&src.tex[u], n, f[TEX0 + u], cur.tex[u]);
             }
+        }
+        b.columns_replaced();
+        if !ok {
+            b.reset();
+            self.set_error(GlError::OutOfMemory);
         }
         self.end_primitive();
         // The values the run set are current after it.

@@ -222,7 +222,7 @@ impl Pipe {
         let mut poly = std::mem::take(&mut self.poly_a);
         poly.clear();
         for &i in idx {
-            poly.push(self.clip_vertex(i, !use_edges || batch.edge[i]));
+            poly.push(self.clip_vertex(i, !use_edges || batch.edge.get(i)));
         }
         if s.flat {
             let p = self.rv[prov];

@@ -81,72 +81,120 @@ pub(crate) fn to_window(s: &Setup, c: &[f32; 4]) -> [f32; 4] {
     ]
 }
 
-/// The colours a vertex carries into rasterization without lighting: (primary, secondary),
-/// the current colours (spec 2.14); with lighting `Pipe::transform` uses `Lighting::shade`.
-#[inline(always)]
-pub(crate) fn vertex_colors(b: &Batch, i: usize) -> ([f32; 4], [f32; 4]) {
-    (clamp01(b.color[i]), clamp01(b.secondary[i]))
-}
-
 impl Pipe {
-    /// Transforms the whole batch in one pass: clip coordinates (object → clip with the
-    /// premultiplied projection × modelview unless eye coordinates are needed for user clip
-    /// planes, the fog distance or point attenuation), clip codes, and a window-space
+    /// Transforms the whole batch: clip coordinates (object → clip with the premultiplied
+    /// projection × modelview unless eye coordinates are needed for user clip planes, the fog
+    /// distance, point attenuation, lighting or texgen), clip codes, and a window-space
     /// `RasterVertex` with all attributes for every vertex (window coordinates are only
-    /// meaningful for vertices with code 0).
+    /// meaningful for vertices with code 0). Each stage is one straight loop over the batch.
     pub(crate) fn transform(&mut self, s: &Setup, b: &Batch) {
-        let n = b.obj.len();
         self.clip.clear();
         self.codes.clear();
         self.rv.clear();
         self.eye.clear();
         self.back.clear();
-        let lit = s.lighting.as_deref();
-        self.clip.reserve(n);
-        self.codes.reserve(n);
-        self.rv.reserve(n);
-        let need_eye = s.need_eye();
-        if need_eye {
-            self.eye.reserve(n);
+        if s.need_eye() {
+            self.eye
+                .extend(b.obj.iter().map(|o| mat_mul(&s.modelview, o)));
+            self.clip
+                .extend(self.eye.iter().map(|e| mat_mul(&s.projection, e)));
+        } else {
+            self.clip.extend(b.obj.iter().map(|o| mat_mul(&s.mvp, o)));
         }
-        let any_tex_matrix = s.tex_matrix.iter().any(Option::is_some);
+        if s.planes.is_empty() {
+            self.codes.extend(self.clip.iter().map(view_code));
+        } else {
+            self.codes.extend(
+                self.clip
+                    .iter()
+                    .zip(&self.eye)
+                    .map(|(c, e)| clip_code(s, c, e)),
+            );
+        }
+        let plain = s.lighting.is_none()
+            && s.texgen.is_empty()
+            && s.tex_matrix.iter().all(Option::is_none)
+            && s.point.atten.is_none()
+            && (s.fog_coord_source || self.eye.is_empty());
+        if plain {
+            self.attributes_plain(s, b);
+        } else {
+            self.attributes(s, b);
+        }
+    }
+
+    /// The window coordinates of vertex `i` (zero when it is outside the view volume).
+    #[inline(always)]
+    fn win(&self, s: &Setup, i: usize) -> [f32; 4] {
+        if self.codes[i] == 0 {
+            to_window(s, &self.clip[i])
+        } else {
+            [0.0; 4]
+        }
+    }
+
+    /// The raster vertices when attributes pass through unchanged (no lighting, texgen,
+    /// texture matrices, eye-distance fog or point attenuation).
+    fn attributes_plain(&mut self, s: &Setup, b: &Batch) {
+        let n = b.obj.len();
+        let shared_tex = b
+            .tex
+            .iter()
+            .all(|t| !t.varying)
+            .then(|| std::array::from_fn(|u| b.tex[u].value));
+        let secondary = clamp01(b.secondary.value);
+        let mut rv = std::mem::take(&mut self.rv);
+        rv.extend((0..n).map(|i| RasterVertex {
+            win: self.win(s, i),
+            color: clamp01(b.color.get(i)),
+            secondary: if b.secondary.varying {
+                clamp01(b.secondary.per_vertex[i])
+            } else {
+                secondary
+            },
+            tex: shared_tex.unwrap_or_else(|| std::array::from_fn(|u| b.tex[u].get(i))),
+            fog: if s.fog_coord_source {
+                b.fog.get(i)
+            } else {
+                0.0
+            },
+            point_size: s.point.size,
+        }));
+        self.rv = rv;
+    }
+
+    /// The raster vertices in the general case: lighting (spec 2.14), texgen (2.11.4),
+    /// texture matrices, fog distance and derived point sizes.
+    fn attributes(&mut self, s: &Setup, b: &Batch) {
+        let n = b.obj.len();
+        let lit = s.lighting.as_deref();
+        self.rv.reserve(n);
         for i in 0..n {
             let obj = &b.obj[i];
-            let (clip, eye) = if need_eye {
-                let eye = mat_mul(&s.modelview, obj);
-                (mat_mul(&s.projection, &eye), eye)
-            } else {
-                (mat_mul(&s.mvp, obj), [0.0; 4])
-            };
-            let code = if s.planes.is_empty() {
-                view_code(&clip)
-            } else {
-                clip_code(s, &clip, &eye)
-            };
+            let eye = self.eye.get(i).copied().unwrap_or_default();
             let (color, secondary) = match lit {
-                None => vertex_colors(b, i),
+                None => (clamp01(b.color.get(i)), clamp01(b.secondary.get(i))),
                 Some(l) => {
-                    let n = l.eye_normal(&b.normal[i]);
+                    let n = l.eye_normal(&b.normal.get(i));
+                    let c = b.color.get(i);
                     if l.two_side {
-                        let (p, q) = l.shade(&eye, &n, &b.color[i], 1);
+                        let (p, q) = l.shade(&eye, &n, &c, 1);
                         self.back.push([p, q]);
                     }
-                    l.shade(&eye, &n, &b.color[i], 0)
+                    l.shade(&eye, &n, &c, 0)
                 }
             };
-            let mut tex = b.tex[i];
+            let mut tex = std::array::from_fn(|u| b.tex[u].get(i));
             if !s.texgen.is_empty() {
-                generate(s, &mut tex, obj, &eye, &b.normal[i]);
+                generate(s, &mut tex, obj, &eye, &b.normal.get(i));
             }
-            if any_tex_matrix {
-                for (u, t) in tex.iter_mut().enumerate().take(MAX_TEXTURE_UNITS) {
-                    if let Some(m) = &s.tex_matrix[u] {
-                        *t = mat_mul(m, t);
-                    }
+            for (t, m) in tex.iter_mut().zip(&s.tex_matrix).take(MAX_TEXTURE_UNITS) {
+                if let Some(m) = m {
+                    *t = mat_mul(m, t);
                 }
             }
             let fog = if s.fog_coord_source {
-                b.fog[i]
+                b.fog.get(i)
             } else {
                 eye[2].abs()
             };
@@ -156,16 +204,7 @@ impl Pipe {
             } else {
                 s.point.size
             };
-            let win = if code == 0 {
-                to_window(s, &clip)
-            } else {
-                [0.0; 4]
-            };
-            self.clip.push(clip);
-            self.codes.push(code);
-            if need_eye {
-                self.eye.push(eye);
-            }
+            let win = self.win(s, i);
             self.rv.push(RasterVertex {
                 win,
                 color,

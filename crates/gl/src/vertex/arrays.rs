@@ -3,6 +3,7 @@
 //! blocks starting at element `first`) or from a buffer object's data (spec 2.9). Colours
 //! and normals of integer types are normalized as table 2.9 says; other arrays are not.
 
+use super::batch::{ALL, COLOR, EDGE, FOG, NORMAL, SECONDARY, TEX0};
 use super::{VertexAttribs, BATCH_CAP};
 use crate::context::Context;
 use crate::enums::*;
@@ -131,6 +132,20 @@ pub(crate) struct Fetcher<'a> {
 }
 
 impl Fetcher<'_> {
+    /// The batch columns (`batch::COLOR`, ...) that the enabled arrays set.
+    pub(crate) fn columns(&self) -> u32 {
+        let bit = |b: u32, s: &Option<Source>| if s.is_some() { b } else { 0 };
+        let mut m = bit(COLOR, &self.color)
+            | bit(SECONDARY, &self.secondary)
+            | bit(NORMAL, &self.normal)
+            | bit(FOG, &self.fog)
+            | bit(EDGE, &self.edge);
+        for (u, t) in self.tex.iter().enumerate() {
+            m |= bit(TEX0 << u, t);
+        }
+        m
+    }
+
     /// One past the last element index the vertex array has data for (0 when disabled).
     pub(crate) fn vertex_end(&self) -> u64 {
         self.vertex.as_ref().map_or(0, Source::end)
@@ -316,16 +331,20 @@ impl Context {
             // Decode straight into the batch until it is full, then flush it.
             let f = fetcher(&self.state.arrays, &self.objects, arrays);
             let b = &mut self.vertex.batch;
+            let columns = f.columns();
+            // The first vertex compares every column with `a`; later ones only those
+            // the arrays set.
+            b.stale = ALL;
             let mut more = false;
             let mut oom = false;
             while b.len() < BATCH_CAP {
                 let Some(i) = idx.next() else { break };
                 if let Some(v) = f.element(i, &mut a, &mut index) {
-                    if !b.reserve_one() {
+                    b.stale |= columns;
+                    if !b.push_tracked(v, &a) {
                         oom = true;
                         break;
                     }
-                    b.push(v, &a);
                 }
                 more = b.len() >= BATCH_CAP;
             }
@@ -369,13 +388,15 @@ impl Context {
             let f = fetcher(&self.state.arrays, &self.objects, arrays);
             let mut a = self.current_attribs();
             let mut index = 0.0;
+            let columns = f.columns();
+            batch.stale = ALL;
             for i in lo..=hi {
-                if !batch.reserve_one() {
+                let v = f.element(i, &mut a, &mut index);
+                batch.stale |= columns;
+                if !batch.push_tracked(v.unwrap_or([0.0, 0.0, 0.0, 1.0]), &a) {
                     ok = false;
                     break;
                 }
-                let v = f.element(i, &mut a, &mut index);
-                batch.push(v.unwrap_or([0.0, 0.0, 0.0, 1.0]), &a);
             }
         }
         self.vertex.batch = batch;

@@ -1,6 +1,7 @@
 //! The `vertex` commands: entry points called by `Context::dispatch` (spec 2.6-2.10, 2.13,
 //! 5.2, 5.3).
 
+use super::batch::{COLOR, EDGE, FOG, NORMAL, SECONDARY, TEX0};
 use super::setup_state::tex_unit;
 use crate::context::Context;
 use crate::enums::*;
@@ -48,31 +49,42 @@ impl Context {
     #[inline]
     pub(crate) fn cmd_color(&mut self, c: [f32; 4]) {
         self.state.current.color = c;
+        self.vertex.batch.stale |= COLOR;
         self.state.track_color_material();
     }
     pub(crate) fn cmd_secondary_color(&mut self, c: [f32; 3]) {
         self.state.current.secondary_color = [c[0], c[1], c[2], 1.0];
+        self.vertex.batch.stale |= SECONDARY;
     }
     pub(crate) fn cmd_normal(&mut self, n: [f32; 3]) {
         self.state.current.normal = n;
+        self.vertex.batch.stale |= NORMAL;
     }
     pub(crate) fn cmd_tex_coord(&mut self, unit: u32, t: [f32; 4]) {
         match self.state.current.tex_coords.get_mut(unit as usize) {
-            Some(tc) => *tc = t,
+            Some(tc) => {
+                *tc = t;
+                self.vertex.batch.stale |= TEX0 << unit;
+            }
             None => self.set_error(GlError::InvalidEnum),
         }
     }
     pub(crate) fn cmd_multi_tex_coord(&mut self, target: u32, t: [f32; 4]) {
         match tex_unit(target) {
-            Some(u) => self.state.current.tex_coords[u] = t,
+            Some(u) => {
+                self.state.current.tex_coords[u] = t;
+                self.vertex.batch.stale |= TEX0 << u;
+            }
             None => self.set_error(GlError::InvalidEnum),
         }
     }
     pub(crate) fn cmd_fog_coord(&mut self, f: f32) {
         self.state.current.fog_coord = f;
+        self.vertex.batch.stale |= FOG;
     }
     pub(crate) fn cmd_edge_flag(&mut self, flag: bool) {
         self.state.current.edge_flag = flag;
+        self.vertex.batch.stale |= EDGE;
     }
     pub(crate) fn cmd_index(&mut self, i: f32) {
         self.state.current.index = i;

@@ -2,7 +2,7 @@
 //! whole batch at glEnd) to the primitive pipeline, keeping the vertices that primitives
 //! still being assembled need (strips, fans, loops).
 
-use super::{VertexAttribs, BATCH_CAP};
+use super::BATCH_CAP;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
@@ -12,7 +12,7 @@ impl Context {
     /// glBegin's work once the mode is known to be valid.
     pub(crate) fn begin_primitive(&mut self, mode: u32) {
         self.vertex.begin_mode = Some(mode);
-        self.vertex.batch.clear();
+        self.vertex.batch.reset();
         self.vertex.carry = Carry {
             reset: true,
             ..Carry::default()
@@ -22,18 +22,10 @@ impl Context {
     /// Appends a vertex with the current values (between Begin and End).
     #[inline]
     pub(crate) fn emit_vertex(&mut self, v: [f32; 4]) {
-        let attribs = self.current_attribs();
-        self.emit_vertex_with(v, &attribs);
-    }
-
-    /// Appends a vertex with the given attributes (between Begin and End).
-    #[inline]
-    pub(crate) fn emit_vertex_with(&mut self, v: [f32; 4], attribs: &VertexAttribs) {
-        if !self.vertex.batch.reserve_one() {
+        if !self.vertex.batch.push_tracked(v, &self.state.current) {
             self.set_error(GlError::OutOfMemory);
             return;
         }
-        self.vertex.batch.push(v, attribs);
         if self.vertex.batch.len() >= BATCH_CAP {
             self.flush_partial();
         }

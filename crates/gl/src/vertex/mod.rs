@@ -26,8 +26,9 @@ use crate::primitive::{Carry, Pipe, Setup};
 /// primitives never straddle a flush.
 pub(crate) const BATCH_CAP: usize = 480;
 
-/// True for the commands outside Begin/End that never change the state the vertex stage's
-/// `Setup` snapshot is built from (drawing commands), so it need not be rebuilt after them.
+/// True for the commands outside Begin/End that change no state (drawing commands), so
+/// neither the vertex stage's `Setup` snapshot nor the renderer's state snapshot need be
+/// rebuilt after them.
 pub(crate) fn keeps_setup(cmd: &crate::command::Command) -> bool {
     use crate::command::Command as C;
     matches!(

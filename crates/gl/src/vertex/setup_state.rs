@@ -119,6 +119,7 @@ impl Context {
         c.tex_coords = a.tex;
         c.fog_coord = a.fog;
         c.edge_flag = a.edge;
+        self.vertex.batch.stale = super::batch::ALL;
         self.state.track_color_material();
     }
 }
