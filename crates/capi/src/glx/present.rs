@@ -1,1 +1,689 @@
-//! Presentation of a framebuffer into an X drawable (MIT-SHM or XPutImage). Owner: glxdraw helper.
+//! Presentation: copying a framebuffer's colour buffer into an X window or pixmap.
+//!
+//! softgl is a client-side GLX (GLX 1.4 section 2.1 allows the rendering to happen anywhere as
+//! long as its results end up in the drawable): it renders into its own `gl::Framebuffer` and,
+//! at glXSwapBuffers (GLX 1.4 section 3.3.10), glFlush/glFinish on a front buffer or pixmap,
+//! and glXWaitGL (section 3.3.9), converts the colour buffer into an `XImage` laid out for the
+//! drawable's visual and sends it:
+//! - with MIT-SHM `XShmPutImage` when the server has the extension and attaching a segment
+//!   works (the server reads the pixels straight from shared memory: a local display);
+//! - with `XPutImage` otherwise (the pixels travel in the request: any display).
+//!
+//! The conversion ([`convert`]) is the hot path of every frame: GL's rows count from the bottom
+//! and live in 64x64 tiles of RGBA8 words (R in the low byte), X's rows count from the top and
+//! use the visual's channel masks. It runs row by row in parallel (rayon), one straight pass of
+//! u32 shuffles per tile row, with a special case for the usual `0xff0000/0xff00/0xff` masks.
+//!
+//! Each drawable keeps its `XImage` (and shared-memory segment) and GC between frames
+//! ([`Presenter`]), recreating the image when the framebuffer's size changes. `XSync` after
+//! the put (inside an error trap, `super::xlib::trap`) makes the server finish reading the
+//! segment before the next frame overwrites it, and turns an error such as a window destroyed
+//! behind GLX's back (BadDrawable) into an `Err` instead of the application's error handler
+//! ending the program. `SOFTGL_XSHM=0` turns MIT-SHM off.
+
+use std::os::raw::{c_char, c_int, c_uint};
+use std::ptr;
+
+use gl::framebuffer::{ColorBuffer, Framebuffer, TILE_SIZE};
+use rayon::prelude::*;
+use x11_dl::xlib::{Display, LSBFirst, Visual, XImage, Xlib, ZPixmap};
+use x11_dl::xshm::XShmSegmentInfo;
+
+use super::xlib::{self, BAD_ALLOC, BAD_MATCH};
+
+/// One channel of an X pixel: its mask's lowest bit and width.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Channel {
+    shift: u32,
+    bits: u32,
+}
+
+impl Channel {
+    fn from_mask(mask: u64) -> Option<Channel> {
+        if mask == 0 {
+            return None;
+        }
+        let shift = mask.trailing_zeros();
+        let bits = (mask >> shift).trailing_ones();
+        // Only contiguous masks of at most 16 bits (every TrueColor visual X servers offer).
+        ((mask >> shift) == (1u64 << bits) - 1 && bits <= 16 && shift + bits <= 32)
+            .then_some(Channel { shift, bits })
+    }
+
+    /// The channel's bits of pixel value `v8` (0..=255), by bit replication.
+    #[inline(always)]
+    fn place(self, v8: u32) -> u32 {
+        let v = if self.bits <= 8 {
+            v8 >> (8 - self.bits)
+        } else {
+            let wide = (v8 << 8) | v8;
+            wide >> (16 - self.bits)
+        };
+        v << self.shift
+    }
+}
+
+/// How an X image stores a pixel: derived from the image's masks, depth and bits per pixel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PixelLayout {
+    /// 2 or 4.
+    pub bytes_per_pixel: usize,
+    /// Byte order of the image's pixels (the server's, for a ZPixmap image).
+    pub msb_first: bool,
+    /// Red, green, blue, alpha (alpha only when the depth leaves bits for it, e.g. depth 32).
+    channels: [Option<Channel>; 4],
+}
+
+impl PixelLayout {
+    /// The layout of a ZPixmap image with these masks, depth and bits per pixel; None for
+    /// layouts softgl does not convert to (not TrueColor-like, or not 16/32 bits a pixel).
+    pub fn new(
+        masks: [u64; 3],
+        depth: u32,
+        bits_per_pixel: u32,
+        msb_first: bool,
+    ) -> Option<PixelLayout> {
+        let bytes_per_pixel = match bits_per_pixel {
+            16 => 2,
+            32 => 4,
+            _ => return None,
+        };
+        let r = Channel::from_mask(masks[0])?;
+        let g = Channel::from_mask(masks[1])?;
+        let b = Channel::from_mask(masks[2])?;
+        let depth_mask = if depth >= 32 {
+            u32::MAX as u64
+        } else {
+            (1u64 << depth) - 1
+        };
+        let alpha = Channel::from_mask(depth_mask & !(masks[0] | masks[1] | masks[2]));
+        if depth > bits_per_pixel {
+            return None;
+        }
+        Some(PixelLayout {
+            bytes_per_pixel,
+            msb_first,
+            channels: [Some(r), Some(g), Some(b), alpha],
+        })
+    }
+
+    /// Whether this is the common layout 0x00RRGGBB (or 0xAARRGGBB), 32 bits, LSB first.
+    fn is_bgra8(&self) -> bool {
+        let c = |shift| Some(Channel { shift, bits: 8 });
+        self.bytes_per_pixel == 4
+            && !self.msb_first
+            && self.channels[..3] == [c(16), c(8), c(0)]
+            && matches!(
+                self.channels[3],
+                None | Some(Channel { shift: 24, bits: 8 })
+            )
+    }
+
+    /// The X pixel value of one framebuffer word (RGBA8, R in the low byte).
+    #[inline(always)]
+    fn pixel(&self, p: u32) -> u32 {
+        let mut out = 0;
+        for (i, c) in self.channels.iter().enumerate() {
+            if let Some(c) = c {
+                out |= c.place((p >> (8 * i)) & 0xff);
+            }
+        }
+        out
+    }
+}
+
+/// `0xAABBGGRR` (the framebuffer's word) to `0xAARRGGBB`.
+#[inline(always)]
+fn rgba_to_bgra(p: u32) -> u32 {
+    (p & 0xff00_ff00) | ((p & 0xff) << 16) | ((p >> 16) & 0xff)
+}
+
+/// Converts `buffer` of `fb` into `dst`, X's layout: rows from the top, `stride` bytes apart,
+/// pixels in `layout`. `dst` holds at least `stride * height` bytes; rows of it beyond the
+/// framebuffer's size are left alone.
+pub fn convert(
+    fb: &Framebuffer,
+    buffer: ColorBuffer,
+    layout: &PixelLayout,
+    dst: &mut [u8],
+    stride: usize,
+) {
+    if !fb.has_buffer(buffer) || stride == 0 {
+        return;
+    }
+    let (w, h) = (fb.width() as usize, fb.height() as usize);
+    let (tiles_x, _) = fb.tile_grid();
+    let tiles = fb.tiles();
+    let fill = fb.alpha_fill();
+    let bgra = layout.is_bgra8();
+    let bpp = layout.bytes_per_pixel;
+    let row_bytes = (w * bpp).min(stride);
+    dst.par_chunks_mut(stride)
+        .take(h)
+        .enumerate()
+        .with_min_len(8)
+        .for_each(|(xrow, out)| {
+            let y = h - 1 - xrow;
+            let tile_row = &tiles[(y / TILE_SIZE) * tiles_x as usize..][..tiles_x as usize];
+            let in_tile = (y % TILE_SIZE) * TILE_SIZE;
+            let n = row_bytes.min(out.len());
+            let out = &mut out[..n];
+            for (t, seg) in tile_row.iter().zip(out.chunks_mut(TILE_SIZE * bpp)) {
+                let src = &t.color[buffer.index()][in_tile..in_tile + t.w as usize];
+                if bgra {
+                    for (d, s) in seg.chunks_exact_mut(4).zip(src) {
+                        d.copy_from_slice(&rgba_to_bgra(s | fill).to_le_bytes());
+                    }
+                } else if bpp == 4 {
+                    for (d, s) in seg.chunks_exact_mut(4).zip(src) {
+                        let v = layout.pixel(s | fill);
+                        d.copy_from_slice(&if layout.msb_first {
+                            v.to_be_bytes()
+                        } else {
+                            v.to_le_bytes()
+                        });
+                    }
+                } else {
+                    for (d, s) in seg.chunks_exact_mut(2).zip(src) {
+                        let v = layout.pixel(s | fill) as u16;
+                        d.copy_from_slice(&if layout.msb_first {
+                            v.to_be_bytes()
+                        } else {
+                            v.to_le_bytes()
+                        });
+                    }
+                }
+            }
+        });
+}
+
+/// Where an image's pixels live.
+enum Memory {
+    /// A System V shared-memory segment attached by the server (`info` is where the XImage's
+    /// `obdata` points, so it is boxed).
+    Shm(Box<XShmSegmentInfo>),
+    /// softgl's own memory, sent with XPutImage (the XImage's `data` points into it).
+    Heap(Vec<u8>),
+}
+
+/// An XImage the size of the framebuffer, and its memory.
+struct Target {
+    image: *mut XImage,
+    width: u32,
+    height: u32,
+    layout: PixelLayout,
+    memory: Memory,
+}
+
+impl Target {
+    /// The image's pixel memory.
+    fn pixels(&mut self) -> &mut [u8] {
+        // SAFETY: `image` is a live XImage owned by this Target.
+        let len = unsafe { (*self.image).bytes_per_line as usize * (*self.image).height as usize };
+        match &mut self.memory {
+            Memory::Heap(v) => &mut v[..len],
+            // SAFETY: the segment is attached to this process at `shmaddr` with at least `len`
+            // bytes (it was created for this image), and only this Target accesses it (the
+            // server reads it only during a put, which `present` waits for with XSync).
+            Memory::Shm(info) => unsafe {
+                std::slice::from_raw_parts_mut(info.shmaddr as *mut u8, len)
+            },
+        }
+    }
+
+    fn stride(&self) -> usize {
+        // SAFETY: `image` is a live XImage owned by this Target.
+        unsafe { (*self.image).bytes_per_line as usize }
+    }
+
+    /// Frees what is local to this process: the XImage structure and the segment mapping.
+    /// Server-side resources (the SHM attachment) are released by `Presenter::release`, or by
+    /// the server when the connection closes.
+    fn free_local(&mut self) {
+        // SAFETY: `image` is a live XImage owned by this Target; its `data` is cleared first so
+        // that XDestroyImage frees only the structure (the pixel memory is ours). The segment
+        // was attached by shmat and is detached once.
+        unsafe {
+            (*self.image).data = ptr::null_mut();
+            if let Some(x) = xlib::xlib() {
+                (x.XDestroyImage)(self.image);
+            }
+            if let Memory::Shm(info) = &mut self.memory {
+                libc::shmdt(info.shmaddr as *const libc::c_void);
+                info.shmaddr = ptr::null_mut();
+            }
+        }
+        self.image = ptr::null_mut();
+    }
+}
+
+/// Per drawable: the GC and image used to put frames, kept between frames.
+pub struct Presenter {
+    gc: usize,
+    target: Option<Target>,
+    /// False once MIT-SHM failed for this drawable, or when it is turned off.
+    use_shm: bool,
+}
+
+// SAFETY: the XImage, the segment mapping and the GC are owned by this Presenter alone and
+// are only used through `&mut Presenter` (GlxDrawable keeps it in a Mutex), so moving it to
+// another thread cannot create shared access.
+unsafe impl Send for Presenter {}
+
+impl Default for Presenter {
+    fn default() -> Self {
+        let env_off = std::env::var("SOFTGL_XSHM").is_ok_and(|v| v == "0");
+        Presenter {
+            gc: 0,
+            target: None,
+            use_shm: !env_off,
+        }
+    }
+}
+
+impl Drop for Presenter {
+    fn drop(&mut self) {
+        if let Some(t) = &mut self.target {
+            t.free_local();
+        }
+    }
+}
+
+/// The X request that puts the image: which one a Presenter used last.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PutPath {
+    Shm,
+    PutImage,
+}
+
+impl Presenter {
+    /// Turns MIT-SHM off (tests of the XPutImage path; displays where it misbehaves).
+    pub fn disable_shm(&mut self) {
+        self.use_shm = false;
+    }
+
+    /// Which path the current image uses (None before the first frame).
+    pub fn path(&self) -> Option<PutPath> {
+        self.target.as_ref().map(|t| match t.memory {
+            Memory::Shm(_) => PutPath::Shm,
+            Memory::Heap(_) => PutPath::PutImage,
+        })
+    }
+
+    /// Frees what is local to this process, sending nothing to X (for a display being
+    /// closed: the server frees the GC and the segment attachment with the connection).
+    pub fn forget(&mut self) {
+        if let Some(mut t) = self.target.take() {
+            t.free_local();
+        }
+        self.gc = 0;
+    }
+
+    /// Frees everything, server-side resources included.
+    ///
+    /// # Safety
+    /// `dpy` is the open display the presenter has been putting to.
+    pub unsafe fn release(&mut self, dpy: *mut Display) {
+        let Some(x) = xlib::xlib() else { return };
+        if let Some(mut t) = self.target.take() {
+            if let (Memory::Shm(info), Some(xe)) = (&mut t.memory, xlib::xext()) {
+                // SAFETY: the segment was attached on `dpy` (open, per the caller).
+                unsafe { (xe.XShmDetach)(dpy, &mut **info) };
+            }
+            t.free_local();
+        }
+        if self.gc != 0 {
+            // SAFETY: the GC was created on `dpy`.
+            unsafe { (x.XFreeGC)(dpy, self.gc as _) };
+            self.gc = 0;
+        }
+    }
+
+    /// Converts `buffer` of `fb` and puts it at the top-left of `drawable`. Err: the X error
+    /// code (BadDrawable for a destroyed window, BadMatch for a visual softgl cannot convert
+    /// to, BadAlloc when memory for the image ran out).
+    ///
+    /// # Safety
+    /// `dpy` is an open display, `visual` a visual of it (of depth `depth`), and `drawable` an
+    /// XID of it (its validity is checked by the server and trapped).
+    pub unsafe fn present(
+        &mut self,
+        dpy: *mut Display,
+        drawable: u64,
+        visual: *mut Visual,
+        depth: i32,
+        fb: &Framebuffer,
+        buffer: ColorBuffer,
+    ) -> Result<(), u8> {
+        let Some(x) = xlib::xlib() else {
+            return Err(BAD_MATCH);
+        };
+        let (w, h) = (fb.width(), fb.height());
+        if self
+            .target
+            .as_ref()
+            .is_none_or(|t| (t.width, t.height) != (w, h))
+        {
+            // SAFETY: as this function's contract.
+            unsafe {
+                if let Some(mut old) = self.target.take() {
+                    if let (Memory::Shm(info), Some(xe)) = (&mut old.memory, xlib::xext()) {
+                        (xe.XShmDetach)(dpy, &mut **info);
+                    }
+                    old.free_local();
+                }
+                self.target = Some(self.create_target(x, dpy, visual, depth, w, h)?);
+            }
+        }
+        let Some(t) = self.target.as_mut() else {
+            return Err(BAD_ALLOC);
+        };
+        let layout = t.layout;
+        let stride = t.stride();
+        convert(fb, buffer, &layout, t.pixels(), stride);
+        let image = t.image;
+        let shm = matches!(t.memory, Memory::Shm(_));
+        let gc = &mut self.gc;
+        // SAFETY: `dpy` is open and `drawable` one of its XIDs (errors are trapped); `image`
+        // is a live XImage of `visual`/`depth` whose memory holds the converted frame.
+        let ((), err) = unsafe {
+            xlib::trap(dpy, |x| {
+                if *gc == 0 {
+                    *gc = (x.XCreateGC)(dpy, drawable, 0, ptr::null_mut()) as usize;
+                }
+                if *gc == 0 {
+                    return;
+                }
+                match (shm, xlib::xext()) {
+                    (true, Some(xe)) => {
+                        (xe.XShmPutImage)(dpy, drawable, *gc as _, image, 0, 0, 0, 0, w, h, 0);
+                    }
+                    _ => {
+                        (x.XPutImage)(dpy, drawable, *gc as _, image, 0, 0, 0, 0, w, h);
+                    }
+                }
+            })
+        };
+        // A failed XCreateGC leaves `gc` 0 (tried again next frame); a failed put keeps a
+        // good GC for the next one.
+        err.map_or(Ok(()), Err)
+    }
+
+    /// A new image of `w` x `h` for `visual`: in shared memory when possible, else in ours.
+    ///
+    /// # Safety
+    /// `dpy` is an open display and `visual` one of its visuals, of depth `depth`.
+    unsafe fn create_target(
+        &mut self,
+        x: &Xlib,
+        dpy: *mut Display,
+        visual: *mut Visual,
+        depth: i32,
+        w: u32,
+        h: u32,
+    ) -> Result<Target, u8> {
+        if visual.is_null() || depth <= 0 {
+            return Err(BAD_MATCH);
+        }
+        if self.use_shm {
+            // SAFETY: as this function's contract.
+            match unsafe { Self::create_shm_target(dpy, visual, depth, w, h) } {
+                Some(t) => return Ok(t),
+                None => self.use_shm = false,
+            }
+        }
+        // SAFETY: `dpy`/`visual`/`depth` are valid (caller); a null data pointer asks Xlib
+        // only to compute the layout (bytes_per_line, bits_per_pixel) for us.
+        let image = unsafe {
+            (x.XCreateImage)(
+                dpy,
+                visual,
+                depth as c_uint,
+                ZPixmap,
+                0,
+                ptr::null_mut(),
+                w,
+                h,
+                32,
+                0,
+            )
+        };
+        if image.is_null() {
+            return Err(BAD_ALLOC);
+        }
+        // SAFETY: XCreateImage returned a live image.
+        let (len, layout) = unsafe { (image_len(image), image_layout(image)) };
+        let mut data = Vec::new();
+        let ok = layout.is_some() && data.try_reserve_exact(len).is_ok();
+        if !ok {
+            // SAFETY: the image is live and has no data.
+            unsafe { (x.XDestroyImage)(image) };
+            return Err(if layout.is_none() {
+                BAD_MATCH
+            } else {
+                BAD_ALLOC
+            });
+        }
+        data.resize(len, 0);
+        // SAFETY: the image is live; `data` outlives it (both are owned by the Target, and
+        // `free_local` clears the pointer before destroying the image).
+        unsafe { (*image).data = data.as_mut_ptr() as *mut c_char };
+        Ok(Target {
+            image,
+            width: w,
+            height: h,
+            layout: layout.expect("checked above"),
+            memory: Memory::Heap(data),
+        })
+    }
+
+    /// An image in a shared-memory segment attached by the server; None when the server has
+    /// no MIT-SHM or cannot attach it (a remote display), or the segment cannot be made.
+    ///
+    /// # Safety
+    /// As `create_target`.
+    unsafe fn create_shm_target(
+        dpy: *mut Display,
+        visual: *mut Visual,
+        depth: i32,
+        w: u32,
+        h: u32,
+    ) -> Option<Target> {
+        let x = xlib::xlib()?;
+        let xe = xlib::xext()?;
+        // SAFETY: `dpy` is open (caller).
+        if unsafe { (xe.XShmQueryExtension)(dpy) } == 0 {
+            return None;
+        }
+        let mut info = Box::new(XShmSegmentInfo {
+            shmseg: 0,
+            shmid: -1,
+            shmaddr: ptr::null_mut(),
+            readOnly: 0,
+        });
+        // SAFETY: valid display and visual (caller); `info` is boxed, so the pointer Xlib keeps
+        // in the image's obdata stays valid for the image's life (the Target owns both).
+        let image = unsafe {
+            (xe.XShmCreateImage)(
+                dpy,
+                visual,
+                depth as c_uint,
+                ZPixmap,
+                ptr::null_mut(),
+                &mut *info,
+                w,
+                h,
+            )
+        };
+        if image.is_null() {
+            return None;
+        }
+        // SAFETY: the image is live.
+        let (len, layout) = unsafe { (image_len(image), image_layout(image)) };
+        let destroy = |image: *mut XImage| {
+            // SAFETY: the image is live and its data is not ours to free by Xlib.
+            unsafe {
+                (*image).data = ptr::null_mut();
+                (x.XDestroyImage)(image);
+            }
+        };
+        let Some(layout) = layout else {
+            destroy(image);
+            return None;
+        };
+        // SAFETY: plain System V calls; the segment is private to this process until the server
+        // attaches it, and is marked for removal right after, so it cannot leak.
+        unsafe {
+            let id = libc::shmget(libc::IPC_PRIVATE, len.max(1), libc::IPC_CREAT | 0o600);
+            if id < 0 {
+                destroy(image);
+                return None;
+            }
+            let addr = libc::shmat(id, ptr::null(), 0);
+            if addr as isize == -1 {
+                libc::shmctl(id, libc::IPC_RMID, ptr::null_mut());
+                destroy(image);
+                return None;
+            }
+            info.shmid = id;
+            info.shmaddr = addr as *mut c_char;
+            (*image).data = addr as *mut c_char;
+            let info_ptr: *mut XShmSegmentInfo = &mut *info;
+            let (ok, err) = xlib::trap(dpy, |_| (xe.XShmAttach)(dpy, info_ptr));
+            libc::shmctl(id, libc::IPC_RMID, ptr::null_mut());
+            if ok == 0 || err.is_some() {
+                libc::shmdt(addr);
+                destroy(image);
+                return None;
+            }
+        }
+        Some(Target {
+            image,
+            width: w,
+            height: h,
+            layout,
+            memory: Memory::Shm(info),
+        })
+    }
+}
+
+/// Bytes of an image's pixel memory.
+///
+/// # Safety
+/// `image` is a live XImage.
+unsafe fn image_len(image: *mut XImage) -> usize {
+    // SAFETY: caller.
+    let i = unsafe { &*image };
+    (i.bytes_per_line.max(0) as usize) * (i.height.max(0) as usize)
+}
+
+/// The pixel layout of an image.
+///
+/// # Safety
+/// `image` is a live XImage.
+#[allow(clippy::unnecessary_cast)] // c_ulong is u32 on 32-bit targets
+unsafe fn image_layout(image: *mut XImage) -> Option<PixelLayout> {
+    // SAFETY: caller.
+    let i = unsafe { &*image };
+    PixelLayout::new(
+        [i.red_mask as u64, i.green_mask as u64, i.blue_mask as u64],
+        i.depth as u32,
+        i.bits_per_pixel as u32,
+        i.byte_order != LSBFirst as c_int,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gl::framebuffer::access::pack_rgba8;
+    use gl::FramebufferConfig;
+
+    fn fb_with_pattern(w: u32, h: u32) -> Framebuffer {
+        let mut fb = Framebuffer::new(FramebufferConfig {
+            width: w,
+            height: h,
+            ..Default::default()
+        });
+        let mut data = Vec::new();
+        for y in 0..h {
+            for x in 0..w {
+                data.extend_from_slice(&[x as u8, y as u8, (x ^ y) as u8, 200]);
+            }
+        }
+        fb.write_rgba8(ColorBuffer::Front, 0, 0, w, h, &data, w as usize * 4);
+        fb
+    }
+
+    #[test]
+    fn bgra_layout_flips_rows_and_swaps_channels() {
+        let (w, h) = (130u32, 70u32);
+        let fb = fb_with_pattern(w, h);
+        let layout = PixelLayout::new([0xff0000, 0xff00, 0xff], 24, 32, false).unwrap();
+        assert!(layout.is_bgra8());
+        let stride = w as usize * 4 + 8;
+        let mut out = vec![0xaau8; stride * h as usize];
+        convert(&fb, ColorBuffer::Front, &layout, &mut out, stride);
+        for xr in 0..h as usize {
+            let y = h as usize - 1 - xr;
+            for x in 0..w as usize {
+                let p = &out[xr * stride + x * 4..][..4];
+                assert_eq!(p, [(x ^ y) as u8, y as u8, x as u8, 200], "({x},{xr})");
+            }
+            assert_eq!(&out[xr * stride + w as usize * 4..][..8], [0xaa; 8]);
+        }
+    }
+
+    #[test]
+    fn generic_layouts_565_msb_and_argb() {
+        let fb = fb_with_pattern(3, 2);
+        let l565 = PixelLayout::new([0xf800, 0x7e0, 0x1f], 16, 16, false).unwrap();
+        let mut one = Framebuffer::new(FramebufferConfig {
+            width: 2,
+            height: 1,
+            ..Default::default()
+        });
+        one.write_rgba8(
+            ColorBuffer::Front,
+            0,
+            0,
+            2,
+            1,
+            &[255, 0x84, 0x40, 255, 0, 255, 7, 0],
+            8,
+        );
+        let mut out = vec![0u8; 4];
+        convert(&one, ColorBuffer::Front, &l565, &mut out, 4);
+        assert_eq!(u16::from_le_bytes([out[0], out[1]]), 31 << 11 | 33 << 5 | 8);
+        assert_eq!(u16::from_le_bytes([out[2], out[3]]), 63 << 5);
+        let msb = PixelLayout::new([0xff0000, 0xff00, 0xff], 24, 32, true).unwrap();
+        assert!(!msb.is_bgra8());
+        let mut out = vec![0u8; 24];
+        convert(&fb, ColorBuffer::Front, &msb, &mut out, 12);
+        assert_eq!(&out[12 + 4..12 + 8], [0, 1, 0, 1]); // GL (1,0): r=1 g=0 b=1
+        let argb = PixelLayout::new([0xff0000, 0xff00, 0xff], 32, 32, false).unwrap();
+        assert_eq!(argb.pixel(pack_rgba8([1, 2, 3, 4])), 0x0401_0203);
+        let rgb10 = PixelLayout::new([0x3ff00000, 0xffc00, 0x3ff], 30, 32, false).unwrap();
+        assert_eq!(
+            rgb10.pixel(pack_rgba8([255, 0, 128, 0])),
+            0x3ff0_0000 | 0x202
+        );
+        assert!(PixelLayout::new([0xff0000, 0xff00, 0xff], 24, 24, false).is_none());
+        assert!(PixelLayout::new([0xf0f000, 0xff00, 0xff], 24, 32, false).is_none());
+    }
+
+    #[test]
+    fn missing_alpha_reads_as_opaque() {
+        let mut fb = Framebuffer::new(FramebufferConfig {
+            width: 1,
+            height: 1,
+            alpha_bits: 0,
+            ..Default::default()
+        });
+        fb.write_rgba8(ColorBuffer::Front, 0, 0, 1, 1, &[1, 2, 3, 0], 4);
+        let argb = PixelLayout::new([0xff0000, 0xff00, 0xff], 32, 32, false).unwrap();
+        let mut out = [0u8; 4];
+        convert(&fb, ColorBuffer::Front, &argb, &mut out, 4);
+        assert_eq!(u32::from_le_bytes(out), 0xff01_0203);
+    }
+}
