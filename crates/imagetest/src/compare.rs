@@ -81,6 +81,25 @@ fn delta(a: [u8; 4], b: [u8; 4]) -> u8 {
     (0..4).map(|i| a[i].abs_diff(b[i])).max().unwrap_or(0)
 }
 
+/// How close Mesa's output must be to a reference Mesa made: nearly bit for bit, since
+/// llvmpipe's generated code depends on the CPU's vector width, so a machine other than the one
+/// that made the references may round a few values differently.
+pub const NEAR_EXACT: Tolerance = Tolerance {
+    channel: 1,
+    max_fraction: 0.001,
+};
+
+/// `Ok` when `actual` reproduces the reference `expected` within [`NEAR_EXACT`], else the
+/// comparison's summary.
+pub fn reproduces(expected: &Image, actual: &Image) -> Result<(), String> {
+    let c = compare(expected, actual, NEAR_EXACT.channel);
+    if c.passes(NEAR_EXACT) {
+        Ok(())
+    } else {
+        Err(c.summary(expected, actual))
+    }
+}
+
 /// Compares `actual` with `expected`, counting pixels off by more than `channel` levels.
 pub fn compare(expected: &Image, actual: &Image, channel: u8) -> Comparison {
     if (expected.width, expected.height) != (actual.width, actual.height) {

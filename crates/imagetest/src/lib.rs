@@ -6,11 +6,16 @@
 //! - [`compare`]: per-channel tolerance plus a cap on differing pixels, and the diff picture.
 //! - [`scenes`]: the table of scenes with their tolerances and expected failures.
 //! - [`harness`]: building a scene with `cc` against Mesa or softgl and running it.
+//! - [`xvfb`]: a private X server per test, stopped by its PID.
+//! - [`x11`]: the X11 programs of `tests/x11` (freeglut, GLX) on softgl or Mesa, their table,
+//!   and glxgears.
 
 pub mod compare;
 pub mod harness;
 pub mod image;
 pub mod scenes;
+pub mod x11;
+pub mod xvfb;
 
 pub use compare::{Comparison, Tolerance};
 pub use image::Image;

@@ -102,6 +102,26 @@ pub fn judge(spec: &SceneSpec, outcome: &Result<Comparison, String>) -> Result<S
     }
 }
 
+/// Judges every spec of `specs` with `check`: the report lines (one per spec) and the problems
+/// (the lines of those not as expected).
+pub fn judge_all<'a>(
+    specs: impl Iterator<Item = &'a SceneSpec>,
+    check: impl Fn(&SceneSpec) -> Result<Comparison, String>,
+) -> (Vec<String>, Vec<String>) {
+    let mut report = Vec::new();
+    let mut problems = Vec::new();
+    for spec in specs {
+        match judge(spec, &check(spec)) {
+            Ok(line) => report.push(line),
+            Err(problem) => {
+                report.push(problem.clone());
+                problems.push(problem);
+            }
+        }
+    }
+    (report, problems)
+}
+
 /// The table entry of scene `name`.
 pub fn find(table: &[SceneSpec], name: &str) -> Option<SceneSpec> {
     table.iter().copied().find(|s| s.name == name)

@@ -3,8 +3,8 @@
 //! `crates/imagetest/src/scenes.rs`. Set `SCENES=name,name` to run only some.
 
 use imagetest::harness::{Repo, Target};
-use imagetest::scenes::{find, judge, SCENES};
-use imagetest::{compare::compare, Image, Tolerance};
+use imagetest::scenes::{find, judge_all, SCENES};
+use imagetest::{compare::reproduces, Image, Tolerance};
 
 fn selected() -> Option<Vec<String>> {
     std::env::var("SCENES")
@@ -50,19 +50,9 @@ fn mesa_reproduces_the_references() {
     let repo = Repo::here();
     let mut problems = Vec::new();
     for name in repo.scene_names().iter().filter(|n| wanted(n)) {
-        let result = repo.render_scene(name, Target::Mesa).and_then(|img| {
-            let reference = Image::read_png(&repo.reference(name))?;
-            let near_exact = Tolerance {
-                channel: 1,
-                max_fraction: 0.001,
-            };
-            let c = compare(&reference, &img, near_exact.channel);
-            if c.passes(near_exact) {
-                Ok(())
-            } else {
-                Err(c.summary(&reference, &img))
-            }
-        });
+        let result = repo
+            .render_scene(name, Target::Mesa)
+            .and_then(|img| reproduces(&Image::read_png(&repo.reference(name))?, &img));
         if let Err(e) = result {
             problems.push(format!("{name}: {e}"));
         }
@@ -73,18 +63,9 @@ fn mesa_reproduces_the_references() {
 #[test]
 fn softgl_matches_the_references() {
     let repo = Repo::here();
-    let mut report = Vec::new();
-    let mut problems = Vec::new();
-    for spec in SCENES.iter().filter(|s| wanted(s.name)) {
-        let outcome = repo.check_scene(spec.name, spec.tolerance);
-        match judge(spec, &outcome) {
-            Ok(line) => report.push(line),
-            Err(problem) => {
-                report.push(problem.clone());
-                problems.push(problem);
-            }
-        }
-    }
+    let (report, problems) = judge_all(SCENES.iter().filter(|s| wanted(s.name)), |spec| {
+        repo.check_scene(spec.name, spec.tolerance)
+    });
     println!("{}", report.join("\n"));
     assert!(problems.is_empty(), "\n{}", problems.join("\n"));
 }
