@@ -17,7 +17,7 @@ usage:
                                  it does
   softgl --help                  this text
 
-The libraries in build/lib (libGL.so.1, libOpenGL.so.0, libOSMesa.so.8) are made by
+The libraries in build/lib (libGL.so.1, libGLX.so.0, libOpenGL.so.0, libOSMesa.so.8) are made by
 scripts/build-lib.sh.";
 
 fn main() -> ExitCode {

@@ -1,12 +1,36 @@
 //! `softgl run [-v] PROG [ARGS...]`: runs an unmodified program on softgl by putting softgl's
 //! library directory first in `LD_LIBRARY_PATH`, so the dynamic loader finds softgl's
-//! libGL.so.1 / libOpenGL.so.0 / libOSMesa.so.8 before the system's.
+//! libGL.so.1 / libGLX.so.0 / libOpenGL.so.0 / libOSMesa.so.8 before the system's. On a glvnd
+//! system (Debian's Mesa) the system libGL.so.1 is only a dispatcher that loads libGLX.so.0
+//! and libGLdispatch.so.0; softgl's libGL.so.1 replaces it wholesale, and programs linked to
+//! libGLX.so.0 + libOpenGL.so.0 directly find softgl's under those names too (all of them are
+//! the same file, so the loader maps it once).
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-/// The libraries that mark a directory as softgl's build/lib.
-const LIBS: [&str; 3] = ["libGL.so.1", "libOpenGL.so.0", "libOSMesa.so.8"];
+/// The libraries that mark a directory as softgl's build/lib (what `scripts/build-lib.sh`
+/// makes), in the order `-v` reports them.
+const LIBS: [&str; 4] = [
+    "libGL.so.1",
+    "libGLX.so.0",
+    "libOpenGL.so.0",
+    "libOSMesa.so.8",
+];
+
+/// One line per library name of [`LIBS`]: where it resolves in `dir`, or that it is missing
+/// (then the program gets the system's).
+pub fn describe_libs(dir: &Path) -> Vec<String> {
+    LIBS.iter()
+        .map(|l| {
+            let p = dir.join(l);
+            match p.canonicalize() {
+                Ok(real) => format!("{l} -> {}", real.display()),
+                Err(_) => format!("{l}: not in {} (the system's is used)", dir.display()),
+            }
+        })
+        .collect()
+}
 
 fn has_libs(dir: &Path) -> bool {
     LIBS.iter().any(|l| dir.join(l).exists())
@@ -55,6 +79,9 @@ pub fn main(args: &[String]) -> Result<ExitCode, String> {
     let lib = lib.canonicalize().unwrap_or(lib);
     let path = library_path(&lib, std::env::var("LD_LIBRARY_PATH").ok().as_deref());
     if verbose {
+        for line in describe_libs(&lib) {
+            eprintln!("softgl: {line}");
+        }
         eprintln!("softgl: LD_LIBRARY_PATH={path}");
         eprintln!("softgl: exec {prog} {}", prog_args.join(" "));
     }
@@ -95,6 +122,18 @@ mod tests {
             find_lib_dir(Some(root.join("build/lib")), &exe).unwrap(),
             root.join("build/lib")
         );
+        std::fs::remove_dir_all(&root).ok();
+    }
+
+    #[test]
+    fn describes_each_library() {
+        let root = temp("describe");
+        std::fs::write(root.join("build/lib/libsoftgl.so"), b"").unwrap();
+        std::os::unix::fs::symlink("libsoftgl.so", root.join("build/lib/libGLX.so.0")).unwrap();
+        let lines = describe_libs(&root.join("build/lib"));
+        assert_eq!(lines.len(), LIBS.len());
+        assert!(lines[1].starts_with("libGLX.so.0 -> ") && lines[1].ends_with("libsoftgl.so"));
+        assert!(lines[0].contains("libGL.so.1: not in"), "{}", lines[0]);
         std::fs::remove_dir_all(&root).ok();
     }
 

@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# Runs piglit's curated GL 1.0-1.5 + GLX list (282 tests, ../shared/oracle/piglit-gl1.sh, each
+# on private Xvfb servers the runner starts and stops by PID) on softgl's build/lib, and
+# compares the results with the committed baseline tests/piglit/expected.tsv. It fails (exit 1)
+# when a test that passes in the baseline does not pass now, or a test crashes or times out
+# that did not in the baseline; improvements are listed (rerun with --update to keep them).
+# It prints softgl's pass count next to llvmpipe's (264 on the same list, the oracle's
+# baseline/llvmpipe.tsv).
+#
+# Usage: scripts/piglit.sh [--update] [-t REGEX]
+#   --update   rewrite tests/piglit/expected.tsv from this run (after checking it ran all tests)
+#   -t REGEX   only tests whose name matches (no baseline check for the others; not with --update)
+# Environment: ORACLE (default <repo>/../shared/oracle), TEST_TIMEOUT (seconds per test,
+#   default 10: llvmpipe's slowest test on the list takes 6 s, and with 2 shards even a run
+#   where every test hangs ends within 282 * 10 / 2 s = 24 min), JOBS (shards, default nproc),
+#   PIGLIT_OUT (where the run's TSV goes, default target/piglit/softgl.tsv).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+oracle=${ORACLE:-$root/../shared/oracle}
+expected=tests/piglit/expected.tsv
+update=0
+filter=()
+while [ $# -gt 0 ]; do
+    case $1 in
+        --update) update=1 ;;
+        -t) filter=(-t "$2"); shift ;;
+        *) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+    esac
+    shift
+done
+[ $update = 1 ] && [ ${#filter[@]} -gt 0 ] && { echo "piglit: --update runs every test; no -t" >&2; exit 2; }
+[ -x "$oracle/piglit-gl1.sh" ] || { echo "piglit: no runner $oracle/piglit-gl1.sh (set ORACLE)" >&2; exit 2; }
+[ -e build/lib/libGL.so.1 ] || bash scripts/build-lib.sh
+
+out=${PIGLIT_OUT:-${CARGO_TARGET_DIR:-$root/target}/piglit/softgl.tsv}
+mkdir -p "$(dirname "$out")"
+rm -f "$out"
+TEST_TIMEOUT=${TEST_TIMEOUT:-10} "$oracle/piglit-gl1.sh" "${filter[@]}" -o "$out" build/lib |
+    grep -v '^pass ' || true
+[ -s "$out" ] || { echo "piglit: the runner wrote no results" >&2; exit 2; }
+
+# The baseline keeps what is stable from run to run: name, result, subtests passed/total.
+current=$(mktemp)
+trap 'rm -f "$current"' EXIT
+awk -F'\t' 'NR > 1 { print $1 "\t" $2 "\t" $5 "\t" $6 }' "$out" > "$current"
+total=$(grep -vc '^#' "$oracle/piglit-gl1.list" | tr -d ' ')
+ran=$(wc -l < "$current")
+passed=$(awk -F'\t' '$2 == "pass"' "$current" | wc -l)
+llvmpipe=$(awk -F'\t' 'NR > 1 && $2 == "pass"' "$oracle/baseline/llvmpipe.tsv" | wc -l)
+echo "piglit: softgl passes $passed of $ran tests run (llvmpipe passes $llvmpipe of $total)"
+
+if [ $update = 1 ]; then
+    [ "$ran" = "$total" ] || { echo "piglit: only $ran of $total tests ran; baseline not updated" >&2; exit 1; }
+    { printf 'name\tresult\tsubtests_passed\tsubtests_total\n'; cat "$current"; } > "$expected"
+    echo "piglit: wrote $expected"
+    exit 0
+fi
+[ -r "$expected" ] || { echo "piglit: no baseline $expected (run scripts/piglit.sh --update)" >&2; exit 1; }
+
+# Baseline vs now, per test: regressions fail the run; improvements are reported.
+awk -F'\t' -v total_filter="${#filter[@]}" '
+    function broken(r) { return r == "crash" || r == "timeout" }
+    FNR == NR { if (FNR > 1) base[$1] = $2; next }
+    {
+        now[$1] = $2
+        if (!($1 in base)) { printf "new      %-8s %s (not in the baseline)\n", $2, $1; next }
+        b = base[$1]
+        if (b == "pass" && $2 != "pass") { printf "REGRESSED %s -> %s: %s\n", b, $2, $1; bad++ }
+        else if (broken($2) && !broken(b)) { printf "REGRESSED %s -> %s: %s\n", b, $2, $1; bad++ }
+        else if (b != "pass" && $2 == "pass") { printf "improved %s -> pass: %s\n", b, $1; better++ }
+    }
+    END {
+        if (total_filter == 0)
+            for (t in base) if (!(t in now)) { printf "MISSING  %s (in the baseline, not run)\n", t; bad++ }
+        printf "piglit: %d regression(s), %d improvement(s) against the baseline\n", bad, better
+        if (better > 0) print "piglit: rerun with --update to make the improvements the baseline"
+        exit bad > 0
+    }' "$expected" "$current"
