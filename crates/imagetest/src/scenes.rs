@@ -51,6 +51,9 @@ pub const SCENES: &[SceneSpec] = &[
     scene("cull_frontface", Expect::Pass),
     scene("depth_funcs", Expect::Pass),
     scene("display_lists", Expect::Pass),
+    scene("eval_curve", Expect::Pass),
+    scene("eval_surface_color", Expect::Pass),
+    scene("eval_surface_lit", Expect::Pass),
     scene("lines_flat", Expect::Pass),
     // Line rasterization may deviate from diamond-exit by one pixel (spec 3.4.1).
     loose("lines_stipple", 2, 2.0, Expect::Pass),

@@ -1,8 +1,5 @@
-//! The `eval` commands (spec 5.1): map and grid definition with their errors, and glGetMap
+//! The map commands (spec 5.1): map and grid definition with their errors, and glGetMap
 //! (spec 6.1.3). The maps live in `State::eval_maps`, enables and grids in `State::eval`.
-//!
-//! Evaluation itself (glEvalCoord, glEvalPoint, glEvalMesh producing vertices) comes in the
-//! evaluator milestone; these commands currently validate their arguments only.
 //!
 //! Contract with the C ABI: glMap1/glMap2 send the control points compacted (no stride); for
 //! Map2, control point R_ij (i along u, j along v) starts at `(j * uorder + i) * k` (what
@@ -112,38 +109,6 @@ impl Context {
         }
         self.state.eval.grid2_segments = [un, vn];
         self.state.eval.grid2_domain = [u1, u2, v1, v2];
-    }
-
-    /// No errors are defined; evaluation comes in the evaluator milestone.
-    pub(crate) fn cmd_eval_coord1(&mut self, u: f64) {
-        let _ = u;
-    }
-    /// No errors are defined; evaluation comes in the evaluator milestone.
-    pub(crate) fn cmd_eval_coord2(&mut self, u: f64, v: f64) {
-        let _ = (u, v);
-    }
-    /// No errors are defined; evaluation comes in the evaluator milestone.
-    pub(crate) fn cmd_eval_point1(&mut self, i: i32) {
-        let _ = i;
-    }
-    /// No errors are defined; evaluation comes in the evaluator milestone.
-    pub(crate) fn cmd_eval_point2(&mut self, i: i32, j: i32) {
-        let _ = (i, j);
-    }
-    /// Validates `mode` (GL_POINT or GL_LINE); rendering comes in the evaluator milestone.
-    pub(crate) fn cmd_eval_mesh1(&mut self, mode: u32, i1: i32, i2: i32) {
-        let _ = (i1, i2);
-        if !matches!(mode, GL_POINT | GL_LINE) {
-            self.set_error(GlError::InvalidEnum);
-        }
-    }
-    /// Validates `mode` (GL_POINT, GL_LINE or GL_FILL); rendering comes in the evaluator
-    /// milestone.
-    pub(crate) fn cmd_eval_mesh2(&mut self, mode: u32, i1: i32, i2: i32, j1: i32, j2: i32) {
-        let _ = (i1, i2, j1, j2);
-        if !matches!(mode, GL_POINT | GL_LINE | GL_FILL) {
-            self.set_error(GlError::InvalidEnum);
-        }
     }
 
     /// Spec 6.1.3: GL_ORDER, GL_COEFF or GL_DOMAIN of a map.

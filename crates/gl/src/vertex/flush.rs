@@ -2,7 +2,7 @@
 //! whole batch at glEnd) to the primitive pipeline, keeping the vertices that primitives
 //! still being assembled need (strips, fans, loops).
 
-use super::BATCH_CAP;
+use super::{VertexAttribs, BATCH_CAP};
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
@@ -23,6 +23,21 @@ impl Context {
     #[inline]
     pub(crate) fn emit_vertex(&mut self, v: [f32; 4]) {
         if !self.vertex.batch.push_tracked(v, &self.state.current) {
+            self.set_error(GlError::OutOfMemory);
+            return;
+        }
+        if self.vertex.batch.len() >= BATCH_CAP {
+            self.flush_partial();
+        }
+    }
+
+    /// Appends a vertex with attributes of its own that do not become current (evaluators,
+    /// spec 5.1): every column is compared with the current values again at the next vertex.
+    pub(crate) fn emit_vertex_with(&mut self, v: [f32; 4], a: &VertexAttribs) {
+        let b = &mut self.vertex.batch;
+        let ok = b.push(v, a);
+        b.stale = super::batch::ALL;
+        if !ok {
             self.set_error(GlError::OutOfMemory);
             return;
         }
