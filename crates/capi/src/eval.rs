@@ -37,7 +37,8 @@ pub fn map_components(target: u32) -> usize {
 const ORDER_LIMIT: i32 = 1024;
 
 /// Copies a grid of control points: `vorder` rows of `uorder` points (`ustride`/`vstride`
-/// values apart), each of `k` values.
+/// values apart), each of `k` values. Map1 passes no v dimension (one row); for Map2 a
+/// `vstride` below k is an error even when `vorder` is 1 (spec 5.1, as Mesa).
 ///
 /// # Safety
 /// `points` addresses every value the strides and orders reach.
@@ -46,12 +47,14 @@ unsafe fn gather<T: Copy + Into<f64>>(
     points: *const T,
     k: usize,
     (ustride, uorder): (i32, i32),
-    (vstride, vorder): (i32, i32),
+    v: Option<(i32, i32)>,
 ) -> Option<Vec<f64>> {
+    let (vstride, vorder) = v.unwrap_or((0, 1));
     if k == 0 || !(1..=ORDER_LIMIT).contains(&uorder) || !(1..=ORDER_LIMIT).contains(&vorder) {
         return Some(Vec::new());
     }
-    if (ustride as usize) < k || (vorder > 1 && (vstride as usize) < k) || ustride < 0 {
+    let below_k = |stride: i32| i64::from(stride) < k as i64;
+    if below_k(ustride) || (v.is_some() && below_k(vstride)) {
         cx.error(GlError::InvalidValue);
         return None;
     }
@@ -62,7 +65,7 @@ unsafe fn gather<T: Copy + Into<f64>>(
     let mut out = Vec::with_capacity(k * (uorder * vorder) as usize);
     for j in 0..vorder as usize {
         for i in 0..uorder as usize {
-            let base = j * vstride.max(0) as usize + i * ustride as usize;
+            let base = j * vstride as usize + i * ustride as usize;
             for c in 0..k {
                 // SAFETY: the application's array covers every point (caller's contract).
                 out.push(unsafe { points.add(base + c).read_unaligned() }.into());
@@ -86,7 +89,7 @@ pub unsafe extern "C" fn glMap1d(
     with_current((), |cx| {
         let k = map_components(target);
         // SAFETY: caller's contract.
-        let Some(points) = (unsafe { gather(cx, points, k, (stride, order), (0, 1)) }) else {
+        let Some(points) = (unsafe { gather(cx, points, k, (stride, order), None) }) else {
             return;
         };
         cx.execute(Command::Map1 {
@@ -113,7 +116,7 @@ pub unsafe extern "C" fn glMap1f(
     with_current((), |cx| {
         let k = map_components(target);
         // SAFETY: caller's contract.
-        let Some(points) = (unsafe { gather(cx, points, k, (stride, order), (0, 1)) }) else {
+        let Some(points) = (unsafe { gather(cx, points, k, (stride, order), None) }) else {
             return;
         };
         cx.execute(Command::Map1 {
@@ -144,7 +147,8 @@ pub unsafe extern "C" fn glMap2d(
     with_current((), |cx| {
         let k = map_components(target);
         // SAFETY: caller's contract.
-        let Some(points) = (unsafe { gather(cx, points, k, (ustride, uorder), (vstride, vorder)) })
+        let Some(points) =
+            (unsafe { gather(cx, points, k, (ustride, uorder), Some((vstride, vorder))) })
         else {
             return;
         };
@@ -179,7 +183,8 @@ pub unsafe extern "C" fn glMap2f(
     with_current((), |cx| {
         let k = map_components(target);
         // SAFETY: caller's contract.
-        let Some(points) = (unsafe { gather(cx, points, k, (ustride, uorder), (vstride, vorder)) })
+        let Some(points) =
+            (unsafe { gather(cx, points, k, (ustride, uorder), Some((vstride, vorder))) })
         else {
             return;
         };

@@ -470,6 +470,26 @@ fn evaluator_maps_gather_strided_points() {
         ]
     );
     assert_eq!(take_errors(), vec![GlError::InvalidValue]);
+    // Map2's vstride below k is an error even with vorder 1, and so is a negative one.
+    for (vstride, vorder) in [(0, 1), (-3, 2)] {
+        // SAFETY: rejected before reading.
+        unsafe {
+            glMap2f(
+                GL_MAP2_VERTEX_3,
+                0.0,
+                1.0,
+                3,
+                2,
+                0.0,
+                1.0,
+                vstride,
+                vorder,
+                pts.as_ptr(),
+            )
+        };
+        assert_eq!(take_log(), vec![]);
+        assert_eq!(take_errors(), vec![GlError::InvalidValue]);
+    }
 }
 
 #[test]
