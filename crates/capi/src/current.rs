@@ -189,6 +189,9 @@ pub struct ContextCell {
     /// Id of the thread using the context (0: none).
     owner: AtomicUsize,
     ctx: UnsafeCell<CapiContext>,
+    /// The context's share group, readable without claiming the context (a share list may be
+    /// current on another thread while a context sharing with it is created).
+    share: gl::ShareGroup,
 }
 
 // SAFETY: `ctx` is only accessed by the thread recorded in `owner` (claimed with a
@@ -241,6 +244,7 @@ pub fn register(ctx: CapiContext) -> usize {
     let id = NEXT.fetch_add(1, Ordering::Relaxed);
     let cell = ContextCell {
         owner: AtomicUsize::new(0),
+        share: ctx.gl.share_group(),
         ctx: UnsafeCell::new(ctx),
     };
     registry().insert(id, Arc::new(cell));
@@ -257,6 +261,12 @@ pub fn unregister(id: usize) {
 
 pub fn exists(id: usize) -> bool {
     registry().contains_key(&id)
+}
+
+/// The share group of context `id` (None: no such context), for creating a context that
+/// shares its objects (OSMesa's and GLX's share list).
+pub fn share_group(id: usize) -> Option<gl::ShareGroup> {
+    registry().get(&id).map(|c| c.share.clone())
 }
 
 /// What this thread has current, and a busy flag that keeps GL calls from nesting (which

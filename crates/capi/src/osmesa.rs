@@ -8,9 +8,11 @@
 //! handles are registry ids (see `current`), so a bad handle from C is rejected, never
 //! dereferenced.
 //!
-//! Not done yet: sharing display lists and objects with a share context (a valid share context
-//! is accepted, but nothing is shared); OSMesaColorClamp has no effect (softgl's colour buffers
-//! are 8-bit fixed point, which always clamps).
+//! A share context shares its display lists, texture objects and buffer objects with the new
+//! context (its `gl::ShareGroup`), as Mesa's OSMesa does.
+//!
+//! Not done yet: OSMesaColorClamp has no effect (softgl's colour buffers are 8-bit fixed
+//! point, which always clamps).
 #![allow(non_snake_case)]
 
 use std::ffi::{c_char, c_void, CStr};
@@ -66,15 +68,23 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32, share: *mut c_void)
     if bytes_per_pixel(format).is_none() {
         return null_mut();
     }
-    if !share.is_null() && !current::exists(share as usize) {
-        return null_mut();
-    }
-    let ctx = CapiContext::new(
+    let group = if share.is_null() {
+        None
+    } else {
+        match current::share_group(share as usize) {
+            Some(g) => Some(g),
+            None => return null_mut(),
+        }
+    };
+    let mut ctx = CapiContext::new(
         format,
         depth_bits(depth),
         if stencil > 0 { 8 } else { 0 },
         if accum > 0 { 16 } else { 0 },
     );
+    if let Some(g) = group {
+        ctx.gl = gl::Context::with_share_group(g);
+    }
     handle(register(ctx))
 }
 

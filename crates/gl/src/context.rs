@@ -1,9 +1,12 @@
 //! The GL context: the state machine's single entry point, `Context::execute`.
 //!
-//! A context owns all GL state (spec chapter 6), the display lists, the texture/buffer/query
-//! objects, the vertex stage (glBegin/glEnd batching) and the renderer (binned tile rasterizer).
+//! A context owns all GL state (spec chapter 6), the query objects, the vertex stage
+//! (glBegin/glEnd batching) and the renderer (binned tile rasterizer). Display lists, texture
+//! objects and buffer objects belong to its share group ([`ShareGroup`], `crate::share`),
+//! which it may have in common with other contexts.
 //! It draws into the framebuffer bound with [`Context::make_current`], which belongs to the window
-//! system binding (GLX drawable, OSMesa buffer, or an offscreen `Framebuffer`).
+//! system binding (GLX drawable, OSMesa buffer, or an offscreen `Framebuffer`);
+//! [`Context::make_current_rw`] binds a separate framebuffer for reading (glXMakeContextCurrent).
 
 use crate::command::Command;
 use crate::error::GlError;
@@ -11,6 +14,7 @@ use crate::framebuffer::SharedFramebuffer;
 use crate::lists::Lists;
 use crate::objects::Objects;
 use crate::raster::Renderer;
+use crate::share::ShareGroup;
 use crate::state::State;
 use crate::texture::Textures;
 use crate::types::Reply;
@@ -23,7 +27,11 @@ pub struct Context {
     pub(crate) renderer: Renderer,
     pub(crate) textures: Textures,
     pub(crate) objects: Objects,
+    /// The draw framebuffer: where rendering, glClear and glAccum go.
     pub(crate) fb: Option<SharedFramebuffer>,
+    /// The read framebuffer (GLX 1.4 section 3.3.7, glXMakeContextCurrent): what glReadPixels,
+    /// glCopyPixels, glCopyTexImage and glCopyTexSubImage read. Usually the same as `fb`.
+    pub(crate) read_fb: Option<SharedFramebuffer>,
     /// The error flag (spec 2.5): the first error recorded since the last glGetError.
     pub(crate) error: Option<GlError>,
     /// Set whenever a command may have changed state that rendering reads; the renderer
@@ -41,15 +49,24 @@ impl Default for Context {
 }
 
 impl Context {
+    /// A context with a share group of its own.
     pub fn new() -> Self {
+        Self::with_share_group(ShareGroup::new())
+    }
+
+    /// A context sharing the display lists, texture objects (except those named 0) and buffer
+    /// objects of `group` (GLX 1.4 glXCreateContext with a share list: pass
+    /// `share_list.share_group()`).
+    pub fn with_share_group(group: ShareGroup) -> Self {
         Context {
             state: State::default(),
             vertex: VertexStage::default(),
-            lists: Lists::default(),
+            lists: Lists::sharing(group.lists),
             renderer: Renderer::default(),
-            textures: Textures::default(),
-            objects: Objects::default(),
+            textures: Textures::sharing(group.textures),
+            objects: Objects::sharing(group.buffers),
             fb: None,
+            read_fb: None,
             error: None,
             render_state_dirty: true,
             ever_bound: false,
@@ -95,10 +112,34 @@ impl Context {
         }
     }
 
-    /// Binds the framebuffer that rendering goes to (None: no drawable). The first time a
-    /// framebuffer is bound, viewport and scissor box are set to its size (spec 2.11.1, 4.1.2).
+    /// The share group of this context: pass it to [`Context::with_share_group`] to make a
+    /// context that shares this one's objects.
+    pub fn share_group(&self) -> ShareGroup {
+        ShareGroup {
+            lists: self.lists.store.clone(),
+            textures: self.textures.store.clone(),
+            buffers: self.objects.buffers.clone(),
+        }
+    }
+
+    /// Binds the framebuffer that rendering goes to and that reads come from (None: no
+    /// drawable). The first time a framebuffer is bound, viewport and scissor box are set to
+    /// its size (spec 2.11.1, 4.1.2).
     pub fn make_current(&mut self, fb: Option<SharedFramebuffer>) {
+        self.make_current_rw(fb.clone(), fb);
+    }
+
+    /// Binds `draw` for rendering (and glClear, glAccum) and `read` for glReadPixels,
+    /// glCopyPixels, glCopyTexImage and glCopyTexSubImage (GLX 1.4 section 3.3.7,
+    /// glXMakeContextCurrent); they may differ in size. The first time a draw framebuffer is
+    /// bound, viewport and scissor box are set to its size (spec 2.11.1, 4.1.2).
+    pub fn make_current_rw(
+        &mut self,
+        fb: Option<SharedFramebuffer>,
+        read: Option<SharedFramebuffer>,
+    ) {
         self.finish();
+        self.read_fb = read;
         if let Some(f) = &fb {
             if !self.ever_bound {
                 let (w, h, double) = {
@@ -115,9 +156,24 @@ impl Context {
         self.vertex.setup_dirty = true;
     }
 
-    /// The bound framebuffer, if any.
+    /// The bound (draw) framebuffer, if any.
     pub fn framebuffer(&self) -> Option<&SharedFramebuffer> {
         self.fb.as_ref()
+    }
+
+    /// The bound read framebuffer, if any.
+    pub fn read_framebuffer(&self) -> Option<&SharedFramebuffer> {
+        self.read_fb.as_ref()
+    }
+
+    /// Whether reads and draws go to different framebuffers (glAccum is then
+    /// INVALID_OPERATION, GLX 1.4 section 3.3.7).
+    pub(crate) fn read_differs(&self) -> bool {
+        match (&self.fb, &self.read_fb) {
+            (Some(d), Some(r)) => !std::sync::Arc::ptr_eq(d, r),
+            (None, None) => false,
+            _ => true,
+        }
     }
 
     /// Recovery after a panic that the C ABI caught inside `execute` (it records

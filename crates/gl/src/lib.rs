@@ -20,12 +20,17 @@ pub mod objects;
 pub mod pixel;
 pub mod primitive;
 pub mod raster;
+pub mod share;
 pub mod state;
 pub mod texture;
 pub mod vertex;
+
+#[cfg(test)]
+mod context_tests;
 
 pub use command::Command;
 pub use context::Context;
 pub use error::GlError;
 pub use framebuffer::{Framebuffer, FramebufferConfig, SharedFramebuffer};
+pub use share::ShareGroup;
 pub use types::{ArrayKind, ClientArrays, Indices, Params, Reply};

@@ -9,6 +9,7 @@ const MAX_GEN_LISTS: usize = 1 << 22;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
+use crate::share::lock;
 use crate::types::*;
 
 impl Context {
@@ -28,7 +29,7 @@ impl Context {
         match self.lists.compiling.take() {
             Some((name, _, items)) => {
                 let items: Arc<[Item]> = super::prebatch::prebatch(items).into();
-                self.lists.lists.insert(name, items);
+                lock(&self.lists.store).lists.insert(name, items);
             }
             None => self.set_error(GlError::InvalidOperation),
         }
@@ -53,15 +54,19 @@ impl Context {
         if range == 0 {
             return Reply::Uint(0);
         }
+        // One lock for the search and the reservation, so that contexts of the group
+        // generating at once get disjoint names.
+        let mut store = lock(&self.lists.store);
         // Each reserved name is an (empty) list: absurd ranges are out of memory.
-        if range as usize > MAX_GEN_LISTS - self.lists.lists.len().min(MAX_GEN_LISTS) {
+        if range as usize > MAX_GEN_LISTS - store.lists.len().min(MAX_GEN_LISTS) {
+            drop(store);
             self.set_error(GlError::OutOfMemory);
             return Reply::Uint(0);
         }
         let range = range as u32;
         // The first gap of `range` unused names, starting at 1.
         let mut start: u32 = 1;
-        for &used in self.lists.lists.keys() {
+        for &used in store.lists.keys() {
             if used >= start {
                 if used - start >= range {
                     break;
@@ -77,7 +82,7 @@ impl Context {
         }
         let empty: Arc<[Item]> = Arc::from(Vec::new());
         for name in start..=start + (range - 1) {
-            self.lists.lists.insert(name, empty.clone());
+            store.lists.insert(name, empty.clone());
         }
         Reply::Uint(start)
     }
@@ -89,17 +94,14 @@ impl Context {
             return;
         }
         let last = list.saturating_add(range as u32 - 1);
-        let names: Vec<u32> = self
-            .lists
-            .lists
-            .range(list..=last)
-            .map(|(k, _)| *k)
-            .collect();
+        // Under one lock: glDeleteLists is atomic for the group (GLX 1.4 section 2.4).
+        let mut store = lock(&self.lists.store);
+        let names: Vec<u32> = store.lists.range(list..=last).map(|(k, _)| *k).collect();
         for n in names {
-            self.lists.lists.remove(&n);
+            store.lists.remove(&n);
         }
     }
     pub(crate) fn cmd_is_list(&mut self, list: u32) -> Reply {
-        Reply::Bool(self.lists.lists.contains_key(&list))
+        Reply::Bool(lock(&self.lists.store).lists.contains_key(&list))
     }
 }

@@ -5,6 +5,9 @@
 //! is made current while they execute, so later glPixelStore calls do not change how their
 //! copied bytes are decoded (spec 5.4: client state applies when the command is compiled).
 //! Lists are shared `Arc` slices, so a list may delete or redefine itself while it runs.
+//!
+//! The name → list map belongs to the context's share group (`crate::share`, GLX 1.4 section
+//! 2.4): it is locked only to look a list up, insert or remove one, never while a list runs.
 
 mod cmds;
 mod prebatch;
@@ -12,12 +15,13 @@ mod prebatch;
 mod tests;
 
 use std::collections::BTreeMap;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 use crate::command::Command;
 use crate::context::Context;
 use crate::enums::*;
 use crate::pixel::PixelStoreModes;
+use crate::share::lock;
 use crate::state::ArrayState;
 use crate::types::Reply;
 use prebatch::PrimRun;
@@ -38,10 +42,18 @@ pub(crate) enum Item {
     Prim(Box<PrimRun>),
 }
 
+/// The display lists of a share group: every name in use (glGenLists reserves names as empty
+/// lists).
+#[derive(Debug, Default)]
+pub struct ListStore {
+    pub(crate) lists: BTreeMap<u32, Arc<[Item]>>,
+}
+
+/// A context's display-list state: the shared lists and what is per context (GLX 1.4 section
+/// 2.4: the list base is not shared).
 #[derive(Debug, Default)]
 pub struct Lists {
-    /// Every name in use (glGenLists reserves names as empty lists).
-    lists: BTreeMap<u32, Arc<[Item]>>,
+    pub(crate) store: Arc<Mutex<ListStore>>,
     /// The list being defined: (name, GL_COMPILE or GL_COMPILE_AND_EXECUTE, commands).
     compiling: Option<(u32, u32, Vec<Item>)>,
     /// GL_LIST_BASE.
@@ -51,6 +63,19 @@ pub struct Lists {
 }
 
 impl Lists {
+    /// The list state of a context in the group that owns `store`.
+    pub(crate) fn sharing(store: Arc<Mutex<ListStore>>) -> Lists {
+        Lists {
+            store,
+            ..Lists::default()
+        }
+    }
+
+    /// List `name`, if it exists (a clone of its `Arc`: the lock is released on return).
+    pub(crate) fn get(&self, name: u32) -> Option<Arc<[Item]>> {
+        lock(&self.store).lists.get(&name).cloned()
+    }
+
     pub(crate) fn is_compiling(&self) -> bool {
         self.compiling.is_some()
     }
@@ -144,7 +169,7 @@ impl Context {
         if self.lists.nesting >= MAX_LIST_NESTING {
             return;
         }
-        let Some(items) = self.lists.lists.get(&list).cloned() else {
+        let Some(items) = self.lists.get(list) else {
             return;
         };
         self.lists.nesting += 1;

@@ -155,7 +155,7 @@ fn pixel_commands_keep_the_unpack_state_of_compile_time() {
         }],
     );
     c.state.unpack.alignment = 8;
-    let items = c.lists.lists.get(&1).unwrap().clone();
+    let items = c.lists.get(1).unwrap().clone();
     match &items[0] {
         super::Item::Pixel(u, C::PolygonStipple { .. }) => assert_eq!(u.alignment, 1),
         other => panic!("unexpected {other:?}"),
@@ -193,10 +193,7 @@ fn prebatched_runs_use_current_values_at_replay_and_leave_theirs_current() {
             C::End,
         ],
     );
-    assert!(matches!(
-        c.lists.lists.get(&1).unwrap()[0],
-        super::Item::Prim(_)
-    ));
+    assert!(matches!(c.lists.get(1).unwrap()[0], super::Item::Prim(_)));
     c.execute(C::Color { c: green });
     c.execute(C::TexCoord {
         unit: 0,

@@ -52,9 +52,10 @@ pub fn valid_access(access: u32) -> bool {
     matches!(access, GL_READ_ONLY | GL_WRITE_ONLY | GL_READ_WRITE)
 }
 
-/// All buffer objects of a context.
+/// All buffer objects of a share group, and the names in use.
 #[derive(Clone, Debug, Default)]
 pub struct Buffers {
+    pub names: super::Names,
     pub objects: HashMap<u32, Buffer>,
 }
 

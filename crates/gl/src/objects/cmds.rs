@@ -6,6 +6,7 @@ use super::queries::{Query, QUERY_COUNTER_BITS};
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
+use crate::share::write;
 use crate::types::*;
 
 impl Context {
@@ -18,15 +19,20 @@ impl Context {
         }
     }
 
-    /// The buffer object bound to `target`: INVALID_ENUM for a bad target, INVALID_OPERATION
-    /// when 0 is bound.
-    fn bound_buffer(&mut self, target: u32) -> GlResult<&mut Buffer> {
+    /// Runs `f` on the buffer object bound to `target`, write-locked: INVALID_ENUM for a bad
+    /// target, INVALID_OPERATION when 0 is bound (or the bound buffer was deleted by another
+    /// context of the share group, spec 2.9).
+    fn bound_buffer<R>(
+        &self,
+        target: u32,
+        f: impl FnOnce(&mut Buffer) -> GlResult<R>,
+    ) -> GlResult<R> {
         let name = self.buffer_binding(target)?;
-        self.objects
-            .buffers
+        let mut buffers = write(&self.objects.buffers);
+        f(buffers
             .objects
             .get_mut(&name)
-            .ok_or(GlError::InvalidOperation)
+            .ok_or(GlError::InvalidOperation)?)
     }
 
     fn report<T>(&mut self, r: GlResult<T>) -> Option<T> {
@@ -47,13 +53,14 @@ impl Context {
         };
         *slot = buffer;
         if buffer != 0 {
-            self.objects.buffer_names.mark(buffer);
-            self.objects.buffers.objects.entry(buffer).or_default();
+            let mut buffers = write(&self.objects.buffers);
+            buffers.names.mark(buffer);
+            buffers.objects.entry(buffer).or_default();
         }
     }
 
     pub(crate) fn cmd_gen_buffers(&mut self, n: i32) -> Reply {
-        let r = self.objects.buffer_names.generate(n);
+        let r = write(&self.objects.buffers).names.generate(n);
         self.report(r).map_or(Reply::None, Reply::Uints)
     }
 
@@ -62,8 +69,11 @@ impl Context {
             if name == 0 {
                 continue;
             }
-            self.objects.buffers.objects.remove(&name);
-            self.objects.buffer_names.release(name);
+            {
+                let mut buffers = write(&self.objects.buffers);
+                buffers.objects.remove(&name);
+                buffers.names.release(name);
+            }
             // Spec 2.9: bindings to a deleted buffer in this context revert to zero.
             let arrays = &mut self.state.arrays;
             for b in [&mut arrays.array_buffer, &mut arrays.element_array_buffer] {
@@ -81,7 +91,11 @@ impl Context {
     }
 
     pub(crate) fn cmd_is_buffer(&mut self, buffer: u32) -> Reply {
-        Reply::Bool(self.objects.buffers.objects.contains_key(&buffer))
+        Reply::Bool(
+            crate::share::read(&self.objects.buffers)
+                .objects
+                .contains_key(&buffer),
+        )
     }
 
     pub(crate) fn cmd_buffer_data(
@@ -100,22 +114,22 @@ impl Context {
                 self.buffer_binding(target)?;
                 return Err(GlError::InvalidValue);
             }
-            let buf = self.bound_buffer(target)?;
-            Buffers::set_data(buf, size as usize, data.as_deref(), usage)
+            self.bound_buffer(target, |buf| {
+                Buffers::set_data(buf, size as usize, data.as_deref(), usage)
+            })
         })();
         self.report(r);
     }
 
     pub(crate) fn cmd_buffer_sub_data(&mut self, target: u32, offset: isize, data: Vec<u8>) {
-        let r = (|| {
-            let buf = self.bound_buffer(target)?;
+        let r = self.bound_buffer(target, |buf| {
             let range = Buffers::range(buf, offset, data.len() as isize)?;
             if buf.mapped {
                 return Err(GlError::InvalidOperation);
             }
             buf.data[range].copy_from_slice(&data);
             Ok(())
-        })();
+        });
         self.report(r);
     }
 
@@ -125,14 +139,13 @@ impl Context {
         offset: isize,
         size: isize,
     ) -> Reply {
-        let r = (|| {
-            let buf = self.bound_buffer(target)?;
+        let r = self.bound_buffer(target, |buf| {
             let range = Buffers::range(buf, offset, size)?;
             if buf.mapped {
                 return Err(GlError::InvalidOperation);
             }
             Ok(buf.data[range].to_vec())
-        })();
+        });
         self.report(r).map_or(Reply::None, Reply::Bytes)
     }
 
@@ -142,24 +155,24 @@ impl Context {
                 self.buffer_binding(target)?;
                 return Err(GlError::InvalidEnum);
             }
-            let buf = self.bound_buffer(target)?;
-            if buf.mapped {
-                return Err(GlError::InvalidOperation);
-            }
-            let mut copy = Vec::new();
-            copy.try_reserve_exact(buf.data.len())
-                .map_err(|_| GlError::OutOfMemory)?;
-            copy.extend_from_slice(&buf.data);
-            buf.mapped = true;
-            buf.access = access;
-            Ok(copy)
+            self.bound_buffer(target, |buf| {
+                if buf.mapped {
+                    return Err(GlError::InvalidOperation);
+                }
+                let mut copy = Vec::new();
+                copy.try_reserve_exact(buf.data.len())
+                    .map_err(|_| GlError::OutOfMemory)?;
+                copy.extend_from_slice(&buf.data);
+                buf.mapped = true;
+                buf.access = access;
+                Ok(copy)
+            })
         })();
         self.report(r).map_or(Reply::None, Reply::Bytes)
     }
 
     pub(crate) fn cmd_write_mapped_buffer(&mut self, target: u32, data: Vec<u8>) {
-        let r = (|| {
-            let buf = self.bound_buffer(target)?;
+        let r = self.bound_buffer(target, |buf| {
             if !buf.mapped {
                 return Err(GlError::InvalidOperation);
             }
@@ -168,20 +181,19 @@ impl Context {
                 buf.data[..n].copy_from_slice(&data[..n]);
             }
             Ok(())
-        })();
+        });
         self.report(r);
     }
 
     pub(crate) fn cmd_unmap_buffer(&mut self, target: u32) -> Reply {
-        let r = (|| {
-            let buf = self.bound_buffer(target)?;
+        let r = self.bound_buffer(target, |buf| {
             if !buf.mapped {
                 return Err(GlError::InvalidOperation);
             }
             buf.mapped = false;
             buf.access = GL_READ_WRITE;
             Ok(())
-        })();
+        });
         Reply::Bool(self.report(r).is_some())
     }
 
@@ -194,12 +206,13 @@ impl Context {
                 self.buffer_binding(target)?;
                 return Err(GlError::InvalidEnum);
             }
-            let buf = self.bound_buffer(target)?;
-            Ok(match pname {
-                GL_BUFFER_SIZE => buf.data.len().min(i32::MAX as usize) as i32,
-                GL_BUFFER_USAGE => buf.usage as i32,
-                GL_BUFFER_ACCESS => buf.access as i32,
-                _ => buf.mapped as i32,
+            self.bound_buffer(target, |buf| {
+                Ok(match pname {
+                    GL_BUFFER_SIZE => buf.data.len().min(i32::MAX as usize) as i32,
+                    GL_BUFFER_USAGE => buf.usage as i32,
+                    GL_BUFFER_ACCESS => buf.access as i32,
+                    _ => buf.mapped as i32,
+                })
             })
         })();
         self.report(r).map_or(Reply::None, Reply::Int)
@@ -213,7 +226,7 @@ impl Context {
                 self.buffer_binding(target)?;
                 return Err(GlError::InvalidEnum);
             }
-            self.bound_buffer(target).map(|_| ())
+            self.bound_buffer(target, |_| Ok(()))
         })();
         self.report(r).map_or(Reply::None, |_| Reply::Pointer(0))
     }

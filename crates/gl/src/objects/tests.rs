@@ -32,7 +32,10 @@ fn buffer_lifecycle_and_data() {
         usage: GL_DYNAMIC_DRAW,
     });
     assert_eq!(err(&mut ctx), None);
-    assert_eq!(ctx.buffer_data(1), Some(&[1, 2, 3, 0, 0, 0][..]));
+    assert_eq!(
+        ctx.with_buffer_data(1, |d| d.map(<[u8]>::to_vec)),
+        Some(vec![1, 2, 3, 0, 0, 0])
+    );
     ctx.execute(C::BufferSubData {
         target: GL_ARRAY_BUFFER,
         offset: 4,
@@ -173,7 +176,10 @@ fn map_and_unmap() {
         })
     };
     assert_eq!(unmap(&mut ctx), Reply::Bool(true));
-    assert_eq!(ctx.buffer_data(3), Some(&[7, 8, 9][..]));
+    assert_eq!(
+        ctx.with_buffer_data(3, |d| d.map(<[u8]>::to_vec)),
+        Some(vec![7, 8, 9])
+    );
     assert_eq!(err(&mut ctx), None);
     assert_eq!(unmap(&mut ctx), Reply::Bool(false));
     assert_eq!(err(&mut ctx), Some(GlError::InvalidOperation));
@@ -184,7 +190,10 @@ fn map_and_unmap() {
         data: vec![0, 0, 0],
     });
     unmap(&mut ctx);
-    assert_eq!(ctx.buffer_data(3), Some(&[7, 8, 9][..]));
+    assert_eq!(
+        ctx.with_buffer_data(3, |d| d.map(<[u8]>::to_vec)),
+        Some(vec![7, 8, 9])
+    );
 }
 
 #[test]

@@ -13,22 +13,35 @@ use crate::error::{GlError, GlResult};
 use crate::raster::Fragment;
 use crate::types::*;
 
+/// INVALID_OPERATION when `fb` lacks the buffer of `kind` groups (no framebuffer: no error).
+fn check_buffer_in(
+    fb: Option<&crate::framebuffer::SharedFramebuffer>,
+    kind: GroupKind,
+) -> GlResult {
+    let Some(fb) = fb else {
+        return Ok(());
+    };
+    let cfg = *fb.lock().unwrap_or_else(|e| e.into_inner()).config();
+    match kind {
+        GroupKind::Depth if cfg.depth_bits == 0 => Err(GlError::InvalidOperation),
+        GroupKind::Stencil if cfg.stencil_bits == 0 => Err(GlError::InvalidOperation),
+        _ => Ok(()),
+    }
+}
+
 impl Context {
     fn pixel_result<T>(&mut self, r: GlResult<T>) -> Option<T> {
         r.map_err(|e| self.set_error(e)).ok()
     }
 
-    /// INVALID_OPERATION when the framebuffer lacks the buffer groups of `kind` go to.
+    /// INVALID_OPERATION when the draw framebuffer lacks the buffer groups of `kind` go to.
     fn check_buffer_for(&self, kind: GroupKind) -> GlResult {
-        let Some(fb) = self.fb.as_ref() else {
-            return Ok(());
-        };
-        let cfg = *fb.lock().unwrap_or_else(|e| e.into_inner()).config();
-        match kind {
-            GroupKind::Depth if cfg.depth_bits == 0 => Err(GlError::InvalidOperation),
-            GroupKind::Stencil if cfg.stencil_bits == 0 => Err(GlError::InvalidOperation),
-            _ => Ok(()),
-        }
+        check_buffer_in(self.fb.as_ref(), kind)
+    }
+
+    /// INVALID_OPERATION when the read framebuffer lacks the buffer groups of `kind` come from.
+    fn check_read_buffer_for(&self, kind: GroupKind) -> GlResult {
+        check_buffer_in(self.read_fb.as_ref(), kind)
     }
 
     /// Rasterizes transferred groups of a w*h rectangle at the current raster position
@@ -179,12 +192,13 @@ impl Context {
             if w < 0 || h < 0 {
                 return Err(GlError::InvalidValue);
             }
+            self.check_read_buffer_for(kind)?;
             self.check_buffer_for(kind)?;
             if self.vertex.render_mode() != GL_RENDER {
                 self.raster_feedback(GL_COPY_PIXEL_TOKEN);
                 return Ok(());
             }
-            if !self.state.current.raster_valid || self.fb.is_none() {
+            if !self.state.current.raster_valid || self.fb.is_none() || self.read_fb.is_none() {
                 return Ok(());
             }
             let g = self.read_groups(kind, x, y, w as usize, h as usize)?;
@@ -216,13 +230,13 @@ impl Context {
                 return Err(GlError::InvalidOperation);
             }
             let kind = desc.format.kind();
-            self.check_buffer_for(kind)?;
+            self.check_read_buffer_for(kind)?;
             if desc.ty == PixelType::Bitmap && kind != GroupKind::Stencil {
                 return Err(GlError::InvalidEnum);
             }
             let lay =
                 Layout::new(&self.state.pack, desc, w, h, 1, false).ok_or(GlError::InvalidValue)?;
-            if self.fb.is_none() || w == 0 || h == 0 {
+            if self.read_fb.is_none() || w == 0 || h == 0 {
                 return Ok(());
             }
             if self.read_rgba8_direct(&lay, x, y, &mut dest)

@@ -391,6 +391,7 @@ fn copy_tex_image_of_depth_and_index_textures() {
     });
     assert_eq!(c.error.take(), None);
     let obj = c.bound_texture(0, crate::texture::Kind::T2D);
+    let obj = obj.read().unwrap();
     let z = obj.image(0, 0).unwrap().texel_depth(1, 1, 0);
     assert!((z - 0.25).abs() < 1e-6, "{z}");
     // Colour indices become RGBA through the I_TO_x maps when loaded as a texture.

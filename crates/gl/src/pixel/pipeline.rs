@@ -84,7 +84,7 @@ impl Context {
     ) -> GlResult<Groups> {
         self.flush_rendering();
         let buffer = self.read_color_buffer();
-        let fb = self.fb.as_ref().ok_or(GlError::InvalidOperation)?;
+        let fb = self.read_fb.as_ref().ok_or(GlError::InvalidOperation)?;
         let fb = fb.lock().unwrap_or_else(|e| e.into_inner());
         let n = w.checked_mul(h).ok_or(GlError::OutOfMemory)?;
         let (wu, hu) = (w as u32, h as u32);
@@ -179,7 +179,7 @@ impl Context {
         }
         self.flush_rendering();
         let buffer = self.read_color_buffer();
-        let Some(fb) = self.fb.as_ref() else {
+        let Some(fb) = self.read_fb.as_ref() else {
             return false;
         };
         let fb = fb.lock().unwrap_or_else(|e| e.into_inner());
@@ -222,7 +222,7 @@ impl Context {
             return false;
         }
         self.flush_rendering();
-        let Some(fb) = self.fb.as_ref() else {
+        let Some(fb) = self.read_fb.as_ref() else {
             return false;
         };
         let fb = fb.lock().unwrap_or_else(|e| e.into_inner());

@@ -69,6 +69,11 @@ impl Context {
                 return;
             }
         };
+        // GLX 1.4 section 3.3.7: accumulation "not allowed unless draw is identical to read"
+        // (INVALID_OPERATION, as Mesa).
+        if self.read_differs() {
+            return self.set_error(GlError::InvalidOperation);
+        }
         let Some(fb) = st.fb.clone() else {
             self.set_error(GlError::InvalidOperation);
             return;

@@ -153,21 +153,32 @@ impl Context {
         let saved = Box::new(s.clone());
         s.attrib_stack = stack;
         s.client_attrib_stack = client;
-        let tex_params =
-            (mask & GL_TEXTURE_BIT != 0).then(|| self.textures.save_bound_params(&s.texture));
-        let frame = AttribFrame {
+        let frame = self.attrib_frame(mask, saved);
+        self.state.attrib_stack.push(frame);
+    }
+
+    /// What glPushAttrib(mask) saves, given `saved`, a copy of the state without the
+    /// attribute stacks (also the source of glXCopyContext, `Context::copy_state_from`).
+    pub(crate) fn attrib_frame(&self, mask: u32, saved: Box<State>) -> AttribFrame {
+        let tex_params = (mask & GL_TEXTURE_BIT != 0)
+            .then(|| self.textures.save_bound_params(&self.state.texture));
+        AttribFrame {
             mask,
             saved,
             list_base: self.lists.list_base(),
             tex_params,
-        };
-        self.state.attrib_stack.push(frame);
+        }
     }
 
     pub(crate) fn cmd_pop_attrib(&mut self) {
         let Some(f) = self.state.attrib_stack.pop() else {
             return self.set_error(GlError::StackUnderflow);
         };
+        self.apply_attrib_frame(f);
+    }
+
+    /// What glPopAttrib does with the frame it pops (and glXCopyContext with the source's).
+    pub(crate) fn apply_attrib_frame(&mut self, f: AttribFrame) {
         restore(&mut self.state, *f.saved, f.mask);
         if let Some(p) = &f.tex_params {
             self.textures.restore_bound_params(p);

@@ -10,6 +10,7 @@ mod array_cmds;
 pub mod attrib;
 mod cmds;
 pub mod convert;
+mod copy;
 mod enable;
 pub mod extensions;
 mod get;

@@ -3,7 +3,7 @@
 
 use super::format::{BaseFormat, Dims, ImageTarget, Kind};
 use super::image::TexImage;
-use super::TextureObject;
+use super::TexRef;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
@@ -12,6 +12,7 @@ use crate::pixel::pack::pack;
 use crate::pixel::pipeline::transfer;
 use crate::pixel::store::Layout;
 use crate::pixel::Groups;
+use crate::share::{lock, read, write};
 use crate::types::*;
 
 /// Checks one dimension of a texture image (spec 3.8.1, eq. 3.13-3.15): 0, or 2^n + 2*border.
@@ -107,18 +108,19 @@ impl Context {
             .unwrap_or(0)
     }
 
+    /// The object bound to `kind` on the active unit (None: the binding names no object).
+    fn active_object(&self, kind: Kind) -> Option<TexRef> {
+        let unit = self.state.texture.active;
+        self.textures.resolve(unit, kind, self.active_binding(kind))
+    }
+
     /// The object an image command addresses: the proxy state or the bound object.
-    fn target_object(&mut self, it: ImageTarget) -> &mut TextureObject {
+    fn target_object(&self, it: ImageTarget) -> TexRef {
         if it.proxy {
-            return &mut self.textures.proxies[it.kind as usize];
+            return self.textures.proxies[it.kind as usize].clone();
         }
-        let name = self.active_binding(it.kind);
-        let t = &mut self.textures;
-        if name != 0 && t.objects.contains_key(&name) {
-            t.objects.get_mut(&name).expect("checked")
-        } else {
-            &mut t.defaults[it.kind as usize]
-        }
+        self.active_object(it.kind)
+            .unwrap_or_else(|| self.textures.defaults[it.kind as usize].clone())
     }
 
     /// Validates target and level of an image command; proxies allowed when `proxy_ok`.
@@ -152,6 +154,7 @@ impl Context {
     fn after_image_change(&mut self, it: ImageTarget, level: usize) {
         let dims = it.kind.dims();
         let obj = self.target_object(it);
+        let mut obj = write(&obj);
         if !it.proxy && obj.params.generate_mipmap && obj.params.base_level as usize == level {
             obj.generate_mipmaps(it.face, level, dims);
         }
@@ -202,7 +205,7 @@ impl Context {
         let level_u = level as usize;
         if too_big {
             if it.proxy {
-                self.target_object(it).set_image(it.face, level_u, None);
+                write(&self.target_object(it)).set_image(it.face, level_u, None);
                 return Ok(());
             }
             return Err(GlError::InvalidValue);
@@ -242,8 +245,7 @@ impl Context {
                 store_groups(&mut img, [0; 3], dim, &g);
             }
         }
-        self.target_object(it)
-            .set_image(it.face, level_u, Some(img));
+        write(&self.target_object(it)).set_image(it.face, level_u, Some(img));
         self.after_image_change(it, level_u);
         Ok(())
     }
@@ -282,8 +284,9 @@ impl Context {
     ) -> GlResult {
         let it = self.image_target(target, level, false)?;
         let (base, dims_img, border) = {
-            let img = self
-                .target_object(it)
+            let obj = self.target_object(it);
+            let obj = read(&obj);
+            let img = obj
                 .image(it.face, level as usize)
                 .ok_or(GlError::InvalidOperation)?;
             (
@@ -327,8 +330,7 @@ impl Context {
         ) = (&source, desc)
         {
             let (modes, transfer_modes) = (self.state.unpack, self.state.pixel_transfer);
-            let done = self
-                .target_object(it)
+            let done = write(&self.target_object(it))
                 .image_mut(it.face, level as usize)
                 .is_some_and(|img| {
                     store_rgba8_direct(
@@ -358,7 +360,7 @@ impl Context {
                 .ok_or(GlError::OutOfMemory)?,
             ImageSource::Copy { x, y } => self.copy_groups(base, x, y, dim[0], dim[1])?,
         };
-        if let Some(img) = self.target_object(it).image_mut(it.face, level as usize) {
+        if let Some(img) = write(&self.target_object(it)).image_mut(it.face, level as usize) {
             store_groups(img, start, dim, &groups);
         }
         self.after_image_change(it, level as usize);
@@ -368,12 +370,9 @@ impl Context {
     pub(crate) fn cmd_tex_parameter(&mut self, target: u32, pname: u32, params: Params) {
         let r = (|| {
             let kind = Kind::of_bind_target(target).ok_or(GlError::InvalidEnum)?;
-            let name = self.active_binding(kind);
-            let obj = self
-                .textures
-                .object_mut(kind, name)
-                .ok_or(GlError::InvalidOperation)?;
-            obj.params.set(pname, &params)
+            let obj = self.active_object(kind).ok_or(GlError::InvalidOperation)?;
+            let r = write(&obj).params.set(pname, &params);
+            r
         })();
         self.texture_result(r);
     }
@@ -508,21 +507,36 @@ impl Context {
         let Some(kind) = Kind::of_bind_target(target) else {
             return self.set_error(GlError::InvalidEnum);
         };
-        if texture != 0 {
-            let obj = self.textures.objects.entry(texture).or_default();
-            match obj.kind {
-                Some(k) if k != kind => return self.set_error(GlError::InvalidOperation),
-                _ => obj.kind = Some(kind),
+        let bound = if texture != 0 {
+            // The group's object of that name, created if it is unused (one lock: binding is
+            // atomic for the group, GLX 1.4 section 2.5).
+            let obj = {
+                let mut store = lock(&self.textures.store);
+                store.names.mark(texture);
+                store.objects.entry(texture).or_default().clone()
+            };
+            let mut o = write(&obj);
+            match o.kind {
+                Some(k) if k != kind => {
+                    drop(o);
+                    return self.set_error(GlError::InvalidOperation);
+                }
+                _ => o.kind = Some(kind),
             }
-            self.textures.names.mark(texture);
-        }
+            drop(o);
+            Some((texture, obj))
+        } else {
+            None
+        };
+        let unit = self.state.texture.active;
+        self.textures.hold(unit, kind, bound);
         if let Some(b) = self.state.texture.unit_mut().binding_mut(target) {
             *b = texture;
         }
     }
 
     pub(crate) fn cmd_gen_textures(&mut self, n: i32) -> Reply {
-        let r = self.textures.names.generate(n);
+        let r = lock(&self.textures.store).names.generate(n);
         self.texture_result(r).map_or(Reply::None, Reply::Uints)
     }
 
@@ -531,8 +545,15 @@ impl Context {
             if name == 0 {
                 continue;
             }
-            if self.textures.objects.remove(&name).is_some() {
-                // Spec 3.8.12: a bound texture that is deleted reverts to the default (0).
+            let removed = {
+                let mut store = lock(&self.textures.store);
+                store.names.release(name);
+                store.objects.remove(&name).is_some()
+            };
+            if removed || self.textures.holds(name) {
+                // Spec 3.8.12: a bound texture that is deleted reverts to the default (0) —
+                // in this context only; others keep using the object they bound (GLX 2.5).
+                self.textures.release_held(name);
                 for u in self.state.texture.units.iter_mut() {
                     for kind in [Kind::T1D, Kind::T2D, Kind::T3D, Kind::Cube] {
                         if let Some(b) = u.binding_mut(kind.target()) {
@@ -543,25 +564,26 @@ impl Context {
                     }
                 }
             }
-            self.textures.names.release(name);
         }
     }
 
     pub(crate) fn cmd_is_texture(&mut self, texture: u32) -> Reply {
         let exists = self
             .textures
-            .objects
-            .get(&texture)
-            .is_some_and(|o| o.kind.is_some());
+            .named(texture)
+            .is_some_and(|o| read(&o).kind.is_some());
         Reply::Bool(exists)
     }
 
     /// Every texture is resident: TRUE, unless a name is 0 or not a texture (INVALID_VALUE).
     pub(crate) fn cmd_are_textures_resident(&mut self, textures: Vec<u32>) -> Reply {
-        if textures
-            .iter()
-            .any(|t| *t == 0 || !self.textures.objects.contains_key(t))
-        {
+        let missing = {
+            let store = lock(&self.textures.store);
+            textures
+                .iter()
+                .any(|t| *t == 0 || !store.objects.contains_key(t))
+        };
+        if missing {
             self.set_error(GlError::InvalidValue);
             return Reply::Bool(false);
         }
@@ -570,8 +592,8 @@ impl Context {
 
     pub(crate) fn cmd_prioritize_textures(&mut self, textures: Vec<u32>, priorities: Vec<f32>) {
         for (name, p) in textures.iter().zip(priorities) {
-            if let Some(o) = self.textures.objects.get_mut(name) {
-                o.params.priority = p.clamp(0.0, 1.0);
+            if let Some(o) = self.textures.named(*name) {
+                write(&o).params.priority = p.clamp(0.0, 1.0);
             }
         }
     }
@@ -579,12 +601,9 @@ impl Context {
     pub(crate) fn cmd_get_tex_parameter(&mut self, target: u32, pname: u32) -> Reply {
         let r = (|| {
             let kind = Kind::of_bind_target(target).ok_or(GlError::InvalidEnum)?;
-            let name = self.active_binding(kind);
-            let obj = self
-                .textures
-                .object(kind, name)
-                .ok_or(GlError::InvalidOperation)?;
-            obj.params.get(pname).ok_or(GlError::InvalidEnum)
+            let obj = self.active_object(kind).ok_or(GlError::InvalidOperation)?;
+            let v = read(&obj).params.get(pname).ok_or(GlError::InvalidEnum);
+            v
         })();
         self.texture_result(r).map_or(Reply::None, Reply::Floats)
     }
@@ -597,8 +616,7 @@ impl Context {
     ) -> Reply {
         let r = (|| {
             let it = self.image_target(target, level, true)?;
-            let img = self
-                .target_object(it)
+            let img = read(&self.target_object(it))
                 .image(it.face, level as usize)
                 .cloned();
             let sizes = img
@@ -643,7 +661,9 @@ impl Context {
                 return Err(GlError::InvalidEnum);
             }
             let pack_modes = self.state.pack;
-            let Some(img) = self.target_object(it).image(it.face, level as usize) else {
+            let obj = self.target_object(it);
+            let obj = read(&obj);
+            let Some(img) = obj.image(it.face, level as usize) else {
                 return Ok(());
             };
             if img.base == BaseFormat::Depth {

@@ -1,7 +1,8 @@
 //! Texture objects and images as state (spec 3.8.1-3.8.12, 6.1.4). Owner: pixel.
 //!
-//! `Textures` owns every texture object, the default objects (name 0) of each target and the
-//! proxy state. Bindings per unit are `State::texture` fields (owner: state). Sampling comes
+//! `Textures` holds the texture objects: the named ones belong to the context's share group
+//! (`crate::share`), the default objects (name 0) of each target and the proxy state to the
+//! context. Bindings per unit are `State::texture` fields (owner: state). Sampling comes
 //! later; it reads images through `Context::bound_texture` and `TexImage`'s texel accessors.
 
 mod cmds;
@@ -13,12 +14,14 @@ pub mod params;
 mod tests;
 
 use std::collections::HashMap;
+use std::sync::{Arc, Mutex, RwLock};
 
 pub use format::{BaseFormat, Dims, ImageTarget, Kind};
 pub use image::{TexImage, Texels};
 pub use params::TexParams;
 
 use crate::objects::Names;
+use crate::share::{lock, read, write};
 
 /// One texture object: its target (fixed at first bind), parameters and images, per face
 /// (6 for cube maps) and level.
@@ -59,60 +62,109 @@ impl TextureObject {
     }
 }
 
-/// The parameters of the textures bound on every unit, as glPushAttrib(GL_TEXTURE_BIT) saves
-/// them (spec 6.1.14: "texture object parameters of bound textures").
-#[derive(Clone, Debug, PartialEq)]
-pub struct SavedTexParams(Vec<(Kind, u32, TexParams)>);
+/// A texture object as contexts hold it: shared by every context of a share group that binds
+/// it, locked for each access (see `crate::share` for the lock order).
+pub type TexRef = Arc<RwLock<TextureObject>>;
 
+/// The parameters of the textures bound on every unit, as glPushAttrib(GL_TEXTURE_BIT) saves
+/// them (spec 6.1.14: "texture object parameters of bound textures"): unit, kind, name,
+/// parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SavedTexParams(Vec<(usize, Kind, u32, TexParams)>);
+
+/// The named texture objects of a share group and the names in use (GLX 1.4 section 2.5).
+#[derive(Debug, Default)]
+pub struct TextureStore {
+    pub(crate) names: Names,
+    pub(crate) objects: HashMap<u32, TexRef>,
+}
+
+/// A context's texture objects: the shared named ones, and its own default (name 0) and
+/// proxy objects (glXCreateContext shares "all ... texture objects except texture objects
+/// named 0").
+///
+/// Deletion (spec 3.8.12, GLX 1.4 section 2.5): glDeleteTextures frees the name at once and
+/// reverts the deleting context's bindings to 0; "a texture object will not be deleted until
+/// it is no longer bound to any rendering context", so every context keeps the objects it has
+/// bound in `held`, and another context that had the deleted texture bound goes on using (and
+/// querying) that object through its binding until it binds something else.
 #[derive(Debug)]
 pub struct Textures {
-    pub(crate) names: Names,
-    pub(crate) objects: HashMap<u32, TextureObject>,
+    pub(crate) store: Arc<Mutex<TextureStore>>,
     /// The default textures (name 0) of 1D, 2D, 3D, cube map.
-    pub(crate) defaults: [TextureObject; 4],
+    pub(crate) defaults: [TexRef; 4],
     /// Proxy state of each kind (images without texels).
-    pub(crate) proxies: [TextureObject; 4],
+    pub(crate) proxies: [TexRef; 4],
+    /// The named object bound on (unit, kind), with its name: what that binding uses as long
+    /// as the binding still names it.
+    held: HashMap<(usize, usize), (u32, TexRef)>,
 }
 
 impl Default for Textures {
     fn default() -> Self {
-        let of = [Kind::T1D, Kind::T2D, Kind::T3D, Kind::Cube].map(TextureObject::of_kind);
-        Textures {
-            names: Names::default(),
-            objects: HashMap::new(),
-            defaults: of.clone(),
-            proxies: of,
-        }
+        Textures::sharing(Arc::default())
     }
 }
 
+fn objects_of_each_kind() -> [TexRef; 4] {
+    [Kind::T1D, Kind::T2D, Kind::T3D, Kind::Cube]
+        .map(|k| Arc::new(RwLock::new(TextureObject::of_kind(k))))
+}
+
 impl Textures {
-    /// The object named `name` of `kind` (0: the default), if it exists.
-    pub(crate) fn object(&self, kind: Kind, name: u32) -> Option<&TextureObject> {
-        if name == 0 {
-            Some(&self.defaults[kind as usize])
-        } else {
-            self.objects.get(&name)
+    /// The texture state of a context in the group that owns `store`.
+    pub(crate) fn sharing(store: Arc<Mutex<TextureStore>>) -> Textures {
+        Textures {
+            store,
+            defaults: objects_of_each_kind(),
+            proxies: objects_of_each_kind(),
+            held: HashMap::new(),
         }
     }
 
-    pub(crate) fn object_mut(&mut self, kind: Kind, name: u32) -> Option<&mut TextureObject> {
+    /// The named object `name` of the share group (the lock is released on return).
+    pub(crate) fn named(&self, name: u32) -> Option<TexRef> {
+        lock(&self.store).objects.get(&name).cloned()
+    }
+
+    /// The object that binding `name` on (unit, kind) means (0: the default), if it exists.
+    pub(crate) fn resolve(&self, unit: usize, kind: Kind, name: u32) -> Option<TexRef> {
         if name == 0 {
-            Some(&mut self.defaults[kind as usize])
-        } else {
-            self.objects.get_mut(&name)
+            return Some(self.defaults[kind as usize].clone());
         }
+        match self.held.get(&(unit, kind as usize)) {
+            Some((n, obj)) if *n == name => Some(obj.clone()),
+            _ => self.named(name),
+        }
+    }
+
+    /// Records what glBindTexture bound on (unit, kind).
+    pub(crate) fn hold(&mut self, unit: usize, kind: Kind, bound: Option<(u32, TexRef)>) {
+        match bound {
+            Some(b) => self.held.insert((unit, kind as usize), b),
+            None => self.held.remove(&(unit, kind as usize)),
+        };
+    }
+
+    /// Whether this context holds an object named `name` on some binding.
+    pub(crate) fn holds(&self, name: u32) -> bool {
+        self.held.values().any(|(n, _)| *n == name)
+    }
+
+    /// Drops the bindings' hold on objects named `name` (after glDeleteTextures).
+    pub(crate) fn release_held(&mut self, name: u32) {
+        self.held.retain(|_, (n, _)| *n != name);
     }
 
     /// Saves the parameters of the objects bound on every unit for glPushAttrib
     /// (GL_TEXTURE_BIT). Called by the state owner with `State::texture`.
     pub fn save_bound_params(&self, units: &crate::state::TextureState) -> SavedTexParams {
         let mut v = Vec::new();
-        for u in &units.units {
+        for (i, u) in units.units.iter().enumerate() {
             for kind in [Kind::T1D, Kind::T2D, Kind::T3D, Kind::Cube] {
                 let name = u.binding(kind.target()).unwrap_or(0);
-                if let Some(o) = self.object(kind, name) {
-                    v.push((kind, name, o.params.clone()));
+                if let Some(o) = self.resolve(i, kind, name) {
+                    v.push((i, kind, name, read(&o).params.clone()));
                 }
             }
         }
@@ -120,11 +172,11 @@ impl Textures {
     }
 
     /// Restores what `save_bound_params` saved into the objects that still exist
-    /// (glPopAttrib).
+    /// (glPopAttrib; glXCopyContext, where the names are looked up in this context's group).
     pub fn restore_bound_params(&mut self, saved: &SavedTexParams) {
-        for (kind, name, params) in &saved.0 {
-            if let Some(o) = self.object_mut(*kind, *name) {
-                o.params = params.clone();
+        for (unit, kind, name, params) in &saved.0 {
+            if let Some(o) = self.resolve(*unit, *kind, *name) {
+                write(&o).params = params.clone();
             }
         }
     }
@@ -134,7 +186,7 @@ impl crate::context::Context {
     /// The texture object bound to `kind` on texture unit `unit` (the default object when 0
     /// is bound) — what a sampler reads.
     #[allow(dead_code)] // read by the sampler (later milestone) and tests
-    pub(crate) fn bound_texture(&self, unit: usize, kind: Kind) -> &TextureObject {
+    pub(crate) fn bound_texture(&self, unit: usize, kind: Kind) -> TexRef {
         let name = self
             .state
             .texture
@@ -143,7 +195,7 @@ impl crate::context::Context {
             .and_then(|u| u.binding(kind.target()))
             .unwrap_or(0);
         self.textures
-            .object(kind, name)
-            .unwrap_or(&self.textures.defaults[kind as usize])
+            .resolve(unit, kind, name)
+            .unwrap_or_else(|| self.textures.defaults[kind as usize].clone())
     }
 }

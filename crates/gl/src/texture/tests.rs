@@ -174,6 +174,7 @@ fn image_round_trip_and_level_parameters() {
     assert_eq!(err(&mut ctx), Some(GlError::InvalidEnum));
     // The sampler's view.
     let obj = ctx.bound_texture(0, Kind::T2D);
+    let obj = obj.read().unwrap();
     assert_eq!(
         obj.image(0, 0).unwrap().texel_rgba8(1, 1, 0),
         [120, 130, 140, 150]

@@ -8,8 +8,9 @@ use super::{VertexAttribs, BATCH_CAP};
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
-use crate::objects::Objects;
+use crate::objects::Buffers;
 use crate::raster::MAX_TEXTURE_UNITS;
+use crate::share::read;
 use crate::state::arrays::type_size;
 use crate::state::{ArrayPointer, ArrayState};
 use crate::types::{ArrayKind, ClientArrays};
@@ -203,7 +204,7 @@ impl Fetcher<'_> {
 
 /// The source of one enabled array: a buffer object's data or the copied client block.
 fn array_source<'a>(
-    objects: &'a Objects,
+    buffers: &'a Buffers,
     kind: ArrayKind,
     p: &ArrayPointer,
     arrays: &'a ClientArrays,
@@ -229,7 +230,7 @@ fn array_source<'a>(
         p.stride.max(0) as usize
     };
     let (bytes, offset, first_elem) = if p.buffer != 0 {
-        let buf = objects.buffers.objects.get(&p.buffer)?;
+        let buf = buffers.objects.get(&p.buffer)?;
         (buf.data.as_slice(), p.ptr, 0)
     } else {
         (arrays.block(kind)?, 0, arrays.first.max(0) as u32)
@@ -247,8 +248,8 @@ fn array_source<'a>(
 
 /// The enabled arrays of a draw call (a free function so that the batch, another field of
 /// the context, can be filled while it is borrowed).
-fn fetcher<'a>(st: &'a ArrayState, objects: &'a Objects, arrays: &'a ClientArrays) -> Fetcher<'a> {
-    let src = |kind, p| array_source(objects, kind, p, arrays);
+fn fetcher<'a>(st: &'a ArrayState, buffers: &'a Buffers, arrays: &'a ClientArrays) -> Fetcher<'a> {
+    let src = |kind, p| array_source(buffers, kind, p, arrays);
     Fetcher {
         vertex: src(ArrayKind::Vertex, &st.vertex),
         normal: src(ArrayKind::Normal, &st.normal),
@@ -262,9 +263,15 @@ fn fetcher<'a>(st: &'a ArrayState, objects: &'a Objects, arrays: &'a ClientArray
 }
 
 impl Context {
-    /// The enabled arrays of a draw call.
-    pub(crate) fn array_fetcher<'a>(&'a self, arrays: &'a ClientArrays) -> Fetcher<'a> {
-        fetcher(&self.state.arrays, &self.objects, arrays)
+    /// Runs `f` with the enabled arrays of a draw call (the share group's buffer objects
+    /// read-locked meanwhile).
+    pub(crate) fn with_array_fetcher<R>(
+        &self,
+        arrays: &ClientArrays,
+        f: impl FnOnce(&Fetcher) -> R,
+    ) -> R {
+        let buffers = read(&self.objects.buffers);
+        f(&fetcher(&self.state.arrays, &buffers, arrays))
     }
 
     /// Spec 2.9.1: "Attempts to source data from a currently mapped buffer object will
@@ -272,15 +279,8 @@ impl Context {
     /// the element array) is sourced from a mapped buffer.
     pub(crate) fn sources_mapped_buffer(&self, elements: bool) -> bool {
         let st = &self.state.arrays;
-        let mapped = |name: u32| {
-            name != 0
-                && self
-                    .objects
-                    .buffers
-                    .objects
-                    .get(&name)
-                    .is_some_and(|b| b.mapped)
-        };
+        let buffers = read(&self.objects.buffers);
+        let mapped = |name: u32| name != 0 && buffers.objects.get(&name).is_some_and(|b| b.mapped);
         let fixed = [
             &st.vertex,
             &st.normal,
@@ -302,7 +302,7 @@ impl Context {
     pub(crate) fn array_element(&mut self, i: u32, arrays: &ClientArrays) {
         let mut a = self.current_attribs();
         let mut index = self.state.current.index;
-        let v = self.array_fetcher(arrays).element(i, &mut a, &mut index);
+        let v = self.with_array_fetcher(arrays, |f| f.element(i, &mut a, &mut index));
         self.set_current_attribs(&a);
         self.state.current.index = index;
         if let Some(v) = v {
@@ -329,7 +329,8 @@ impl Context {
         self.begin_primitive(mode);
         loop {
             // Decode straight into the batch until it is full, then flush it.
-            let f = fetcher(&self.state.arrays, &self.objects, arrays);
+            let buffers = read(&self.objects.buffers);
+            let f = fetcher(&self.state.arrays, &buffers, arrays);
             let b = &mut self.vertex.batch;
             let columns = f.columns();
             // The first vertex compares every column with `a`; later ones only those
@@ -348,6 +349,7 @@ impl Context {
                 }
                 more = b.len() >= BATCH_CAP;
             }
+            drop(buffers);
             if oom {
                 self.set_error(GlError::OutOfMemory);
                 break;
@@ -385,7 +387,8 @@ impl Context {
         let mut batch = std::mem::take(&mut self.vertex.batch);
         let mut ok = true;
         {
-            let f = fetcher(&self.state.arrays, &self.objects, arrays);
+            let buffers = read(&self.objects.buffers);
+            let f = fetcher(&self.state.arrays, &buffers, arrays);
             let mut a = self.current_attribs();
             let mut index = 0.0;
             let columns = f.columns();
@@ -427,22 +430,24 @@ impl Context {
             }
         };
         let buf = self.state.arrays.element_array_buffer;
-        let len = self.buffer_data(buf).map_or(0, |d| d.len());
-        let n = count.min(len.saturating_sub(offset) / size);
-        let mut out = Vec::new();
-        if out.try_reserve(n).is_err() {
+        let out = self.with_buffer_data(buf, |data| {
+            let data = data.unwrap_or(&[]);
+            let n = count.min(data.len().saturating_sub(offset) / size);
+            let mut out = Vec::new();
+            out.try_reserve(n).ok()?;
+            for k in 0..n {
+                let b = &data[offset + k * size..];
+                out.push(match size {
+                    1 => b[0] as u32,
+                    2 => u16::from_ne_bytes([b[0], b[1]]) as u32,
+                    _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
+                });
+            }
+            Some(out)
+        });
+        if out.is_none() {
             self.set_error(GlError::OutOfMemory);
-            return None;
         }
-        let data = self.buffer_data(buf).unwrap_or(&[]);
-        for k in 0..n {
-            let b = &data[offset + k * size..];
-            out.push(match size {
-                1 => b[0] as u32,
-                2 => u16::from_ne_bytes([b[0], b[1]]) as u32,
-                _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
-            });
-        }
-        Some(out)
+        out
     }
 }

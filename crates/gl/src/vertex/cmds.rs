@@ -120,7 +120,7 @@ impl Context {
         }
         // Elements past the vertex array's data specify no vertex: stop there (this also
         // keeps huge counts from looping over nothing).
-        let end = self.array_fetcher(&arrays).vertex_end();
+        let end = self.with_array_fetcher(&arrays, |f| f.vertex_end());
         let last = (first as u64 + count as u64).min(end) as u32;
         self.draw_array_range(mode, first as u32..last.max(first as u32), &arrays);
     }
