@@ -95,9 +95,9 @@ pub struct Textures {
     pub(crate) defaults: [TexRef; 4],
     /// Proxy state of each kind (images without texels).
     pub(crate) proxies: [TexRef; 4],
-    /// The named object bound on (unit, kind), with its name: what that binding uses as long
-    /// as the binding still names it.
-    held: HashMap<(usize, usize), (u32, TexRef)>,
+    /// The named object bound on each (unit, kind), at `unit * 4 + kind`, with its name: what
+    /// that binding uses as long as the binding still names it.
+    held: Vec<Option<(u32, TexRef)>>,
 }
 
 impl Default for Textures {
@@ -118,7 +118,7 @@ impl Textures {
             store,
             defaults: objects_of_each_kind(),
             proxies: objects_of_each_kind(),
-            held: HashMap::new(),
+            held: Vec::new(),
         }
     }
 
@@ -132,28 +132,33 @@ impl Textures {
         if name == 0 {
             return Some(self.defaults[kind as usize].clone());
         }
-        match self.held.get(&(unit, kind as usize)) {
-            Some((n, obj)) if *n == name => Some(obj.clone()),
+        match self.held.get(unit * 4 + kind as usize) {
+            Some(Some((n, obj))) if *n == name => Some(obj.clone()),
             _ => self.named(name),
         }
     }
 
     /// Records what glBindTexture bound on (unit, kind).
     pub(crate) fn hold(&mut self, unit: usize, kind: Kind, bound: Option<(u32, TexRef)>) {
-        match bound {
-            Some(b) => self.held.insert((unit, kind as usize), b),
-            None => self.held.remove(&(unit, kind as usize)),
-        };
+        let slot = unit * 4 + kind as usize;
+        if self.held.len() <= slot {
+            self.held.resize(slot + 1, None);
+        }
+        self.held[slot] = bound;
     }
 
     /// Whether this context holds an object named `name` on some binding.
     pub(crate) fn holds(&self, name: u32) -> bool {
-        self.held.values().any(|(n, _)| *n == name)
+        self.held.iter().flatten().any(|(n, _)| *n == name)
     }
 
     /// Drops the bindings' hold on objects named `name` (after glDeleteTextures).
     pub(crate) fn release_held(&mut self, name: u32) {
-        self.held.retain(|_, (n, _)| *n != name);
+        for slot in self.held.iter_mut() {
+            if slot.as_ref().is_some_and(|(n, _)| *n == name) {
+                *slot = None;
+            }
+        }
     }
 
     /// Saves the parameters of the objects bound on every unit for glPushAttrib

@@ -279,8 +279,6 @@ impl Context {
     /// the element array) is sourced from a mapped buffer.
     pub(crate) fn sources_mapped_buffer(&self, elements: bool) -> bool {
         let st = &self.state.arrays;
-        let buffers = read(&self.objects.buffers);
-        let mapped = |name: u32| name != 0 && buffers.objects.get(&name).is_some_and(|b| b.mapped);
         let fixed = [
             &st.vertex,
             &st.normal,
@@ -290,11 +288,22 @@ impl Context {
             &st.fog_coord,
             &st.edge_flag,
         ];
-        fixed
-            .into_iter()
-            .chain(st.tex_coord.iter())
-            .any(|p| p.enabled && mapped(p.buffer))
-            || (elements && mapped(st.element_array_buffer))
+        let sourced = || {
+            fixed
+                .into_iter()
+                .chain(st.tex_coord.iter())
+                .filter(|p| p.enabled && p.buffer != 0)
+                .map(|p| p.buffer)
+                .chain(
+                    (elements && st.element_array_buffer != 0).then_some(st.element_array_buffer),
+                )
+        };
+        // Client arrays only (the common case): no need to lock the share group's buffers.
+        if sourced().next().is_none() {
+            return false;
+        }
+        let buffers = read(&self.objects.buffers);
+        sourced().any(|name| buffers.objects.get(&name).is_some_and(|b| b.mapped))
     }
 
     /// glArrayElement: sets the current values from the enabled arrays and, inside
