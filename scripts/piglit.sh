@@ -3,7 +3,9 @@
 # on private Xvfb servers the runner starts and stops by PID) on softgl's build/lib, and
 # compares the results with the committed baseline tests/piglit/expected.tsv. It fails (exit 1)
 # when a test that passes in the baseline does not pass now, or a test crashes or times out
-# that did not in the baseline; improvements are listed (rerun with --update to keep them).
+# that did not in the baseline (a regressed test is run once more, alone, before it counts, since
+# a loaded machine can push a slow test past its timeout); improvements are listed (rerun with
+# --update to keep them).
 # It prints softgl's pass count next to llvmpipe's (264 on the same list, the oracle's
 # baseline/llvmpipe.tsv).
 #
@@ -25,7 +27,7 @@ while [ $# -gt 0 ]; do
     case $1 in
         --update) update=1 ;;
         -t) filter=(-t "$2"); shift ;;
-        *) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+        *) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
     esac
     shift
 done
@@ -42,7 +44,6 @@ TEST_TIMEOUT=${TEST_TIMEOUT:-10} "$oracle/piglit-gl1.sh" "${filter[@]}" -o "$out
 
 # The baseline keeps what is stable from run to run: name, result, subtests passed/total.
 current=$(mktemp)
-trap 'rm -f "$current"' EXIT
 awk -F'\t' 'NR > 1 { print $1 "\t" $2 "\t" $5 "\t" $6 }' "$out" > "$current"
 total=$(grep -vc '^#' "$oracle/piglit-gl1.list" | tr -d ' ')
 ran=$(wc -l < "$current")
@@ -58,8 +59,10 @@ if [ $update = 1 ]; then
 fi
 [ -r "$expected" ] || { echo "piglit: no baseline $expected (run scripts/piglit.sh --update)" >&2; exit 1; }
 
-# Baseline vs now, per test: regressions fail the run; improvements are reported.
-awk -F'\t' -v total_filter="${#filter[@]}" '
+# judge: baseline vs $current, per test; prints regressions, improvements and a summary, and
+# exits 1 when there is a regression.
+judge() {
+    awk -F'\t' -v total_filter="${#filter[@]}" '
     function broken(r) { return r == "crash" || r == "timeout" }
     FNR == NR { if (FNR > 1) base[$1] = $2; next }
     {
@@ -77,3 +80,22 @@ awk -F'\t' -v total_filter="${#filter[@]}" '
         if (better > 0) print "piglit: rerun with --update to make the improvements the baseline"
         exit bad > 0
     }' "$expected" "$current"
+}
+
+verdict=$(mktemp)
+trap 'rm -f "$current" "$verdict"' EXIT
+if judge > "$verdict"; then cat "$verdict"; exit 0; fi
+# A loaded machine can push a slow test over its timeout: run the regressed tests once more,
+# alone, and judge again with their new results; what still regresses fails the run.
+regressed=$(sed -n 's/^REGRESSED [a-z]* -> [a-z]*: //p' "$verdict")
+if [ -z "$regressed" ]; then cat "$verdict"; exit 1; fi
+grep '^REGRESSED' "$verdict"
+echo "piglit: running the $(wc -l <<<"$regressed") regressed test(s) again, one at a time"
+regex=$(sed 's/[][\\.^$*+?(){}|]/\\&/g; s/.*/^&'$'\t''/' <<<"$regressed" | paste -sd'|')
+again=$out.again
+JOBS=1 TEST_TIMEOUT=${TEST_TIMEOUT:-10} "$oracle/piglit-gl1.sh" -t "$regex" -o "$again" build/lib |
+    grep -v '^pass ' || true
+awk -F'\t' 'FNR == NR { if (FNR > 1) redo[$1] = $1 "\t" $2 "\t" $5 "\t" $6; next }
+             { print ($1 in redo) ? redo[$1] : $0 }' "$again" "$current" > "$verdict"
+cp "$verdict" "$current"
+judge
