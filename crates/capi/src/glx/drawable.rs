@@ -31,7 +31,7 @@ use gl::framebuffer::ColorBuffer;
 use gl::{Framebuffer, FramebufferConfig, SharedFramebuffer};
 use x11_dl::xlib::{Display, Visual, XID};
 
-use super::present::{Presenter, PutPath};
+use super::present::{convert, swap_and_convert, PixelLayout, Presenter, PutPath};
 use super::xlib::{self, BAD_ALLOC, BAD_DRAWABLE, BAD_MATCH, BAD_PIXMAP, BAD_WINDOW};
 
 /// glXQueryDrawable attributes (GLX 1.4 table 3.5) and glXSelectEvent's one mask bit.
@@ -229,21 +229,28 @@ impl GlxDrawable {
         true
     }
 
-    /// Copies the front colour buffer into the X window or pixmap (nothing for a pbuffer or
-    /// a destroyed drawable). Call it with the rendering finished (`gl::Context::finish`).
-    /// Err: the X error of the put (e.g. BadDrawable when the window was destroyed).
+    /// Copies the front colour buffer into the X window or pixmap (nothing for a pbuffer).
+    /// Call it with the rendering finished (`gl::Context::finish`). Err: the X error of the
+    /// put (e.g. BadDrawable when the window was destroyed, or the drawable was).
     pub fn present_front(&self) -> Result<(), u8> {
-        self.present(ColorBuffer::Front)
+        let fb = self.lock_fb();
+        self.put((fb.width(), fb.height()), |layout, dst, stride| {
+            convert(&fb, ColorBuffer::Front, layout, dst, stride)
+        })
     }
 
-    fn present(&self, buffer: ColorBuffer) -> Result<(), u8> {
+    /// Puts an image of `size` filled by `fill` into the X drawable (see `Presenter::present`).
+    fn put(
+        &self,
+        size: (u32, u32),
+        fill: impl FnOnce(&PixelLayout, &mut [u8], usize),
+    ) -> Result<(), u8> {
         let Some(target) = self.x_drawable() else {
             return Ok(());
         };
         if !self.is_live() {
             return Err(BAD_DRAWABLE);
         }
-        let fb = self.lock_fb();
         let mut p = self.presenter();
         // SAFETY: a live drawable's display is open; `visual`/`x_depth` come from the
         // format, which `config` built from this display's visuals.
@@ -253,21 +260,31 @@ impl GlxDrawable {
                 target,
                 self.format.visual as *mut Visual,
                 self.format.x_depth,
-                &fb,
-                buffer,
+                size,
+                fill,
             )
         }
     }
 
     /// glXSwapBuffers (GLX 1.4 section 3.3.10): the back buffer becomes the front buffer and
-    /// is presented. No effect on a single-buffered drawable or a pixmap (which are always
-    /// single-buffered: GLX 1.4 section 3.3.5). Call it with the rendering finished.
+    /// is presented (the copy and the conversion in one pass, `present::swap_and_convert`).
+    /// No effect on a single-buffered drawable or a pixmap (which are always single-buffered:
+    /// GLX 1.4 section 3.3.5). Call it with the rendering finished.
     pub fn swap_buffers(&self) -> Result<(), u8> {
         if !self.format.double_buffered || matches!(self.kind, Kind::Pixmap { .. }) {
             return Ok(());
         }
-        self.lock_fb().swap_buffers();
-        self.present(ColorBuffer::Front)
+        let mut fb = self.lock_fb();
+        let mut swapped = false;
+        let size = (fb.width(), fb.height());
+        let r = self.put(size, |layout, dst, stride| {
+            swap_and_convert(&mut fb, layout, dst, stride);
+            swapped = true;
+        });
+        if !swapped {
+            fb.swap_buffers();
+        }
+        r
     }
 
     /// glXQueryDrawable (GLX 1.4 section 3.3.6, table 3.5); None for other attributes.

@@ -24,7 +24,7 @@
 use std::os::raw::{c_char, c_int, c_uint};
 use std::ptr;
 
-use gl::framebuffer::{ColorBuffer, Framebuffer, TILE_SIZE};
+use gl::framebuffer::{ColorBuffer, Framebuffer, Tile, TILE_SIZE};
 use rayon::prelude::*;
 use x11_dl::xlib::{Display, LSBFirst, Visual, XImage, Xlib, ZPixmap};
 use x11_dl::xshm::XShmSegmentInfo;
@@ -138,9 +138,109 @@ fn rgba_to_bgra(p: u32) -> u32 {
     (p & 0xff00_ff00) | ((p & 0xff) << 16) | ((p >> 16) & 0xff)
 }
 
+/// What every band of one conversion shares.
+#[derive(Clone, Copy)]
+struct BandParams<'a> {
+    stride: usize,
+    /// Bytes of an X row that the framebuffer's width covers.
+    row_bytes: usize,
+    layout: &'a PixelLayout,
+    /// ORed into every framebuffer word (opaque alpha without destination alpha).
+    fill: u32,
+}
+
+impl<'a> BandParams<'a> {
+    fn of(fb: &Framebuffer, layout: &'a PixelLayout, stride: usize) -> Self {
+        BandParams {
+            stride,
+            row_bytes: (fb.width() as usize * layout.bytes_per_pixel).min(stride),
+            layout,
+            fill: fb.alpha_fill(),
+        }
+    }
+}
+
+/// One band of X rows: the rows of one row of tiles, converted at the best SIMD level
+/// (`simd::Kernel`: the loops are compiled for each level and auto-vectorized).
+struct Band<'a> {
+    tiles: &'a [Tile],
+    buffer: usize,
+    /// X rows of the band (the tile row's rows inside the framebuffer).
+    rows: usize,
+    out: &'a mut [u8],
+    p: BandParams<'a>,
+}
+
+impl simd::Kernel for Band<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run(self) {
+        let rows = self.rows;
+        let BandParams {
+            stride,
+            row_bytes,
+            layout,
+            fill,
+        } = self.p;
+        let bpp = layout.bytes_per_pixel;
+        let bgra = layout.is_bgra8();
+        for (xr, out) in self.out.chunks_mut(stride).enumerate() {
+            // X rows go down, GL rows up: the band's first X row is the tile row's top row.
+            let in_tile = (rows - 1 - xr) * TILE_SIZE;
+            let n = row_bytes.min(out.len());
+            for (t, seg) in self.tiles.iter().zip(out[..n].chunks_mut(TILE_SIZE * bpp)) {
+                let src = &t.color[self.buffer][in_tile..in_tile + t.w as usize];
+                if bgra {
+                    let (px, _) = seg.as_chunks_mut::<4>();
+                    for (d, s) in px.iter_mut().zip(src) {
+                        *d = rgba_to_bgra(s | fill).to_le_bytes();
+                    }
+                } else if bpp == 4 {
+                    let (px, _) = seg.as_chunks_mut::<4>();
+                    for (d, s) in px.iter_mut().zip(src) {
+                        let v = layout.pixel(s | fill);
+                        *d = if layout.msb_first {
+                            v.to_be_bytes()
+                        } else {
+                            v.to_le_bytes()
+                        };
+                    }
+                } else {
+                    let (px, _) = seg.as_chunks_mut::<2>();
+                    for (d, s) in px.iter_mut().zip(src) {
+                        let v = layout.pixel(s | fill) as u16;
+                        *d = if layout.msb_first {
+                            v.to_be_bytes()
+                        } else {
+                            v.to_le_bytes()
+                        };
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// `dst` cut into one band of X rows per row of tiles, in tile-row order (bottom first), each
+/// with its number of rows. Rows past the end of `dst` are cut off.
+fn bands(dst: &mut [u8], stride: usize, height: usize, tiles_y: usize) -> Vec<(usize, &mut [u8])> {
+    let mut bands = Vec::with_capacity(tiles_y);
+    let len = (stride * height).min(dst.len());
+    let mut rest = &mut dst[..len];
+    for ty in (0..tiles_y).rev() {
+        let rows = (height - ty * TILE_SIZE).min(TILE_SIZE);
+        let (band, r) = rest.split_at_mut((rows * stride).min(rest.len()));
+        bands.push((rows, band));
+        rest = r;
+    }
+    bands.reverse();
+    bands
+}
+
 /// Converts `buffer` of `fb` into `dst`, X's layout: rows from the top, `stride` bytes apart,
-/// pixels in `layout`. `dst` holds at least `stride * height` bytes; rows of it beyond the
-/// framebuffer's size are left alone.
+/// pixels in `layout`. `dst` holds `stride * height` bytes (rows beyond it are skipped); the
+/// bytes of a row past the framebuffer's width are left alone.
 pub fn convert(
     fb: &Framebuffer,
     buffer: ColorBuffer,
@@ -151,49 +251,53 @@ pub fn convert(
     if !fb.has_buffer(buffer) || stride == 0 {
         return;
     }
-    let (w, h) = (fb.width() as usize, fb.height() as usize);
-    let (tiles_x, _) = fb.tile_grid();
-    let tiles = fb.tiles();
-    let fill = fb.alpha_fill();
-    let bgra = layout.is_bgra8();
-    let bpp = layout.bytes_per_pixel;
-    let row_bytes = (w * bpp).min(stride);
-    dst.par_chunks_mut(stride)
-        .take(h)
-        .enumerate()
-        .with_min_len(8)
-        .for_each(|(xrow, out)| {
-            let y = h - 1 - xrow;
-            let tile_row = &tiles[(y / TILE_SIZE) * tiles_x as usize..][..tiles_x as usize];
-            let in_tile = (y % TILE_SIZE) * TILE_SIZE;
-            let n = row_bytes.min(out.len());
-            let out = &mut out[..n];
-            for (t, seg) in tile_row.iter().zip(out.chunks_mut(TILE_SIZE * bpp)) {
-                let src = &t.color[buffer.index()][in_tile..in_tile + t.w as usize];
-                if bgra {
-                    for (d, s) in seg.chunks_exact_mut(4).zip(src) {
-                        d.copy_from_slice(&rgba_to_bgra(s | fill).to_le_bytes());
-                    }
-                } else if bpp == 4 {
-                    for (d, s) in seg.chunks_exact_mut(4).zip(src) {
-                        let v = layout.pixel(s | fill);
-                        d.copy_from_slice(&if layout.msb_first {
-                            v.to_be_bytes()
-                        } else {
-                            v.to_le_bytes()
-                        });
-                    }
-                } else {
-                    for (d, s) in seg.chunks_exact_mut(2).zip(src) {
-                        let v = layout.pixel(s | fill) as u16;
-                        d.copy_from_slice(&if layout.msb_first {
-                            v.to_be_bytes()
-                        } else {
-                            v.to_le_bytes()
-                        });
-                    }
-                }
+    let (tiles_x, tiles_y) = fb.tile_grid();
+    let p = BandParams::of(fb, layout, stride);
+    let buffer = buffer.index();
+    let bands = bands(dst, stride, fb.height() as usize, tiles_y as usize);
+    fb.tiles()
+        .par_chunks(tiles_x as usize)
+        .zip(bands)
+        .for_each(|(tiles, (rows, out))| {
+            simd::dispatch(Band {
+                tiles,
+                buffer,
+                rows,
+                out,
+                p,
+            });
+        });
+}
+
+/// glXSwapBuffers' copy of the back buffer into the front one (as
+/// `Framebuffer::swap_buffers`), fused with the conversion of the new front buffer into
+/// `dst` (as [`convert`]): each row of tiles is copied and converted while it is in the cache.
+pub fn swap_and_convert(fb: &mut Framebuffer, layout: &PixelLayout, dst: &mut [u8], stride: usize) {
+    if !fb.config().double_buffered {
+        return convert(fb, ColorBuffer::Front, layout, dst, stride);
+    }
+    if stride == 0 {
+        return fb.swap_buffers();
+    }
+    let (tiles_x, tiles_y) = fb.tile_grid();
+    let p = BandParams::of(fb, layout, stride);
+    let buffer = ColorBuffer::Front.index();
+    let bands = bands(dst, stride, fb.height() as usize, tiles_y as usize);
+    fb.tiles_mut()
+        .par_chunks_mut(tiles_x as usize)
+        .zip(bands)
+        .for_each(|(tiles, (rows, out))| {
+            for t in tiles.iter_mut() {
+                let (f, b) = t.color.split_at_mut(1);
+                f[0].copy_from_slice(&b[0]);
             }
+            simd::dispatch(Band {
+                tiles,
+                buffer,
+                rows,
+                out,
+                p,
+            });
         });
 }
 
@@ -339,26 +443,28 @@ impl Presenter {
         }
     }
 
-    /// Converts `buffer` of `fb` and puts it at the top-left of `drawable`. Err: the X error
-    /// code (BadDrawable for a destroyed window, BadMatch for a visual softgl cannot convert
-    /// to, BadAlloc when memory for the image ran out).
+    /// Fills a `width` x `height` image for the drawable's visual with `fill(layout, pixels,
+    /// stride)` (`convert` or `swap_and_convert`) and puts it at the top-left of `drawable`.
+    /// Err: the X error code (BadDrawable for a destroyed window, BadMatch for a visual softgl
+    /// cannot convert to, BadAlloc when memory for the image ran out); `fill` is not called
+    /// when the image could not be made.
     ///
     /// # Safety
     /// `dpy` is an open display, `visual` a visual of it (of depth `depth`), and `drawable` an
     /// XID of it (its validity is checked by the server and trapped).
+    #[allow(clippy::too_many_arguments)]
     pub unsafe fn present(
         &mut self,
         dpy: *mut Display,
         drawable: u64,
         visual: *mut Visual,
         depth: i32,
-        fb: &Framebuffer,
-        buffer: ColorBuffer,
+        (w, h): (u32, u32),
+        fill: impl FnOnce(&PixelLayout, &mut [u8], usize),
     ) -> Result<(), u8> {
         let Some(x) = xlib::xlib() else {
             return Err(BAD_MATCH);
         };
-        let (w, h) = (fb.width(), fb.height());
         if self
             .target
             .as_ref()
@@ -380,7 +486,7 @@ impl Presenter {
         };
         let layout = t.layout;
         let stride = t.stride();
-        convert(fb, buffer, &layout, t.pixels(), stride);
+        fill(&layout, t.pixels(), stride);
         let image = t.image;
         let shm = matches!(t.memory, Memory::Shm(_));
         let gc = &mut self.gc;
@@ -631,6 +737,44 @@ mod tests {
                 assert_eq!(p, [(x ^ y) as u8, y as u8, x as u8, 200], "({x},{xr})");
             }
             assert_eq!(&out[xr * stride + w as usize * 4..][..8], [0xaa; 8]);
+        }
+    }
+
+    #[test]
+    fn swap_and_convert_equals_swap_then_convert() {
+        let (w, h) = (200u32, 130u32);
+        let mut data = Vec::new();
+        for y in 0..h {
+            for x in 0..w {
+                data.extend_from_slice(&[(x * 7) as u8, (y * 3) as u8, (x + y) as u8, 9]);
+            }
+        }
+        let make = || {
+            let mut fb = Framebuffer::new(FramebufferConfig {
+                width: w,
+                height: h,
+                double_buffered: true,
+                ..Default::default()
+            });
+            fb.write_rgba8(ColorBuffer::Back, 0, 0, w, h, &data, w as usize * 4);
+            fb
+        };
+        let mut expect = make();
+        expect.swap_buffers();
+        for layout in [
+            PixelLayout::new([0xff0000, 0xff00, 0xff], 24, 32, false).unwrap(),
+            PixelLayout::new([0xf800, 0x7e0, 0x1f], 16, 16, false).unwrap(),
+        ] {
+            let stride = w as usize * layout.bytes_per_pixel + 4;
+            let mut want = vec![1u8; stride * h as usize];
+            convert(&expect, ColorBuffer::Front, &layout, &mut want, stride);
+            let mut got = vec![1u8; stride * h as usize];
+            let mut fused = make();
+            swap_and_convert(&mut fused, &layout, &mut got, stride);
+            assert!(got == want, "{layout:?}");
+            let mut front = vec![0u8; data.len()];
+            fused.read_rgba8(ColorBuffer::Front, 0, 0, w, h, &mut front, w as usize * 4);
+            assert!(front == data, "front holds the back buffer");
         }
     }
 
