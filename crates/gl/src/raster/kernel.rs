@@ -1,24 +1,36 @@
-//! Fast span kernels for the common states: no texture, fog, colour sum, alpha/stencil test,
+//! Fast kernels for the common states: no texture, fog, colour sum, alpha/stencil test,
 //! blending, logic op or stipple, all colour channels written into one buffer, depth test
 //! off or any of the 8 functions with or without depth writes, flat or smooth (and
-//! perspective-correct) colour. A small key of that state picks a monomorphized kernel;
-//! everything else takes the generic path, which gives the same pixels.
+//! perspective-correct) colour. A small key of that state (`FastKey`, computed once per run
+//! of triangles) picks a monomorphized kernel; everything else takes the generic path, which
+//! gives the same pixels.
 //!
-//! Kernels work on LANES pixels of a span at a time with plain lane arrays, compiled per SIMD
-//! level through `simd::Level::dispatch`; every lane does the same f32 operations in the same
-//! order as the generic path, so all levels give identical bits.
+//! Why runs: a tile's consecutive triangles with the same state are drawn by one kernel call
+//! (`draw_run`), so the SIMD dispatch, the state checks and taking the tile's buffers happen
+//! once per run instead of once per triangle, which dominates for small triangles.
+//!
+//! Kernels work on blocks of LANES pixels with plain lane arrays, compiled per SIMD level
+//! through `simd::Level::dispatch`: narrow triangles (at most LANES pixels wide in the tile) in
+//! blocks of 8x2 pixels placed at their bounding box, with per-lane integer edge tests
+//! (i32, the edge values are small there) and whole blocks outside an edge skipped; wider ones
+//! by row spans (exact integer spans, `TileTri::span`) in blocks of 16x1. Every lane does the
+//! same f32 operations in the same order as the generic path, so the block shape, the path and
+//! the SIMD level never change a bit.
 
 #![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
 
 use super::setup::TriSetup;
-use super::tile_tri::{tile_index, TilePlane, TileTri};
-use super::RenderState;
+use super::tile_tri::{TilePlane, TileTri};
+use super::{BinEntry, RenderState};
 use crate::enums::*;
 use crate::fragment::to_u8;
 use crate::framebuffer::{Tile, TILE_SIZE};
 
 /// Pixels processed together (one AVX-512 register of f32).
 pub const LANES: usize = 16;
+
+/// Width of the blocks narrow triangles are drawn in (LANES / NARROW_W rows).
+const NARROW_W: usize = 8;
 
 /// Depth comparison as a const-generic parameter: 0 = depth test off.
 const D_OFF: u32 = 0;
@@ -29,8 +41,18 @@ fn depth_pass<const DF: u32>(z: u32, d: u32) -> bool {
     crate::fragment::compare::compare(DF, z, d)
 }
 
-/// Whether the fast kernels apply to this state; the buffer index drawn into when they do.
-fn fast_buffer(st: &RenderState, t: &Tile) -> Option<usize> {
+/// What selects a fast kernel for a state: the colour buffer drawn into, the depth function
+/// (D_OFF: no test), depth writes and the depth buffer's largest value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FastKey {
+    buf: usize,
+    df: u32,
+    dw: bool,
+    zmax: u32,
+}
+
+/// The fast kernels' key for this state, None when it needs the generic path.
+pub fn fast_key(st: &RenderState, t: &Tile) -> Option<FastKey> {
     let simple = st.texture.is_none()
         && !st.color_sum
         && st.fog.is_none()
@@ -44,54 +66,56 @@ fn fast_buffer(st: &RenderState, t: &Tile) -> Option<usize> {
     if !simple {
         return None;
     }
-    match (st.draw_front, st.draw_back && !t.color[1].is_empty()) {
-        (true, false) => Some(0),
-        (false, true) => Some(1),
-        _ => None,
-    }
-}
-
-/// Runs a fast kernel if one applies; returns the fragments that passed the depth test.
-pub fn try_fast(st: &RenderState, tri: &TriSetup, tt: &TileTri, t: &mut Tile) -> Option<u64> {
-    let buf = fast_buffer(st, t)?;
+    let buf = match (st.draw_front, st.draw_back && !t.color[1].is_empty()) {
+        (true, false) => 0,
+        (false, true) => 1,
+        _ => return None,
+    };
     let df = match st.depth_func {
         Some(f) if st.depth_bits > 0 => f,
         _ => D_OFF,
     };
-    let dw = df != D_OFF && st.depth_mask;
-    let (tx0, ty0) = (t.x0, t.y0);
-    let zmax = crate::framebuffer::FramebufferConfig {
-        depth_bits: st.depth_bits,
-        ..Default::default()
-    }
-    .depth_max();
-    let k = Span {
-        tt,
-        z: TilePlane::new(&tri.z, tx0, ty0),
-        color: tri.color.each_ref().map(|p| TilePlane::new(p, tx0, ty0)),
-        w: tri.w.as_ref().map(|p| TilePlane::new(p, tx0, ty0)),
-        flat: tri
-            .flat
-            .map(|c| to_u8(c[0]) | to_u8(c[1]) << 8 | to_u8(c[2]) << 16 | to_u8(c[3]) << 24),
-        zmax,
-        x0: tx0,
-        y0: ty0,
+    Some(FastKey {
         buf,
-        tile: t,
-    };
+        df,
+        dw: df != D_OFF && st.depth_mask,
+        zmax: crate::framebuffer::FramebufferConfig {
+            depth_bits: st.depth_bits,
+            ..Default::default()
+        }
+        .depth_max(),
+    })
+}
+
+/// Draws the triangles of `items` (bin entries of triangles in `tris`, all binned with the
+/// state `key` was made for) into `t`; returns the fragments that passed the depth test.
+pub fn draw_run(
+    st: &RenderState,
+    key: FastKey,
+    tris: &[TriSetup],
+    items: &[BinEntry],
+    t: &mut Tile,
+) -> u64 {
     macro_rules! go {
         ($df:expr) => {
-            match (dw, k.flat.is_some(), k.w.is_some()) {
-                (false, true, _) => st.level.dispatch(Kernel::<$df, false, 0> { s: k }),
-                (true, true, _) => st.level.dispatch(Kernel::<$df, true, 0> { s: k }),
-                (false, false, false) => st.level.dispatch(Kernel::<$df, false, 1> { s: k }),
-                (true, false, false) => st.level.dispatch(Kernel::<$df, true, 1> { s: k }),
-                (false, false, true) => st.level.dispatch(Kernel::<$df, false, 2> { s: k }),
-                (true, false, true) => st.level.dispatch(Kernel::<$df, true, 2> { s: k }),
+            if key.dw {
+                st.level.dispatch(Run::<$df, true> {
+                    key,
+                    tris,
+                    items,
+                    tile: t,
+                })
+            } else {
+                st.level.dispatch(Run::<$df, false> {
+                    key,
+                    tris,
+                    items,
+                    tile: t,
+                })
             }
         };
     }
-    Some(match df {
+    match key.df {
         GL_LESS => go!(GL_LESS),
         GL_LEQUAL => go!(GL_LEQUAL),
         GL_GREATER => go!(GL_GREATER),
@@ -101,83 +125,221 @@ pub fn try_fast(st: &RenderState, tri: &TriSetup, tt: &TileTri, t: &mut Tile) ->
         GL_NEVER => go!(GL_NEVER),
         GL_ALWAYS => go!(GL_ALWAYS),
         _ => go!(D_OFF),
-    })
+    }
 }
 
-struct Span<'a> {
-    tt: &'a TileTri,
-    z: TilePlane,
-    color: [TilePlane; 4],
-    w: Option<TilePlane>,
-    flat: Option<u32>,
-    zmax: u32,
-    x0: i32,
-    y0: i32,
-    buf: usize,
+/// DF: depth function (0: off); DW: depth writes.
+struct Run<'a, const DF: u32, const DW: bool> {
+    key: FastKey,
+    tris: &'a [TriSetup],
+    items: &'a [BinEntry],
     tile: &'a mut Tile,
 }
 
-/// DF: depth function (0: off); DW: depth writes; SHADE: 0 flat, 1 smooth, 2 smooth with
-/// perspective division.
-struct Kernel<'a, const DF: u32, const DW: bool, const SHADE: u8> {
-    s: Span<'a>,
-}
-
-/// The per-pixel constants of a kernel, copied out of the tile's data so the compiler keeps
-/// them in registers.
+/// One triangle's planes relative to the tile's first pixel, and the constants of a kernel.
 #[derive(Clone, Copy)]
-struct Steps {
-    zdx: f32,
-    cdx: [f32; 4],
-    wdx: f32,
-    zmax: u32,
+struct Planes {
+    z: TilePlane,
+    color: [TilePlane; 4],
+    w: TilePlane,
     flat: u32,
+    zmax: u32,
 }
 
-/// Lane offsets 0, 1, 2, ... as floats.
-const OFFS: [f32; LANES] = {
-    let mut o = [0.0; LANES];
-    let mut i = 0;
-    while i < LANES {
-        o[i] = i as f32;
-        i += 1;
-    }
-    o
-};
+/// The buffers a kernel writes, taken out of the tile while it runs.
+struct Bufs {
+    color: Vec<u32>,
+    depth: Vec<u32>,
+    /// The tile's lower-left pixel.
+    x0: i32,
+    y0: i32,
+}
 
-/// Depth-buffer values and colours of LANES consecutive pixels starting at tile column
-/// `rx0` in a row whose plane values start at `zr`, `cr`, `wr` (the generic path's
-/// arithmetic, for depth buffers of at most 24 bits), written one operation at a time over
-/// all lanes (structure of arrays) so that each loop becomes vector instructions.
+impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
+    type Output = u64;
+
+    #[inline(always)]
+    fn run(self) -> u64 {
+        let buf = self.key.buf;
+        let mut b = Bufs {
+            color: std::mem::take(&mut self.tile.color[buf]),
+            depth: std::mem::take(&mut self.tile.depth),
+            x0: self.tile.x0,
+            y0: self.tile.y0,
+        };
+        let mut passed = 0u64;
+        let t = &*self.tile;
+        let (tx1, ty1) = (t.x0 + t.w as i32, t.y0 + t.h as i32);
+        for e in self.items {
+            let tri = &self.tris[e.item as usize];
+            // Small triangles need no per-tile edge classification: their box in the tile.
+            let (rect, tt) = if tri.small {
+                let r = [
+                    tri.bbox[0].max(b.x0),
+                    tri.bbox[1].max(b.y0),
+                    tri.bbox[2].min(tx1),
+                    tri.bbox[3].min(ty1),
+                ];
+                if r[0] >= r[2] || r[1] >= r[3] {
+                    continue;
+                }
+                (r, None)
+            } else {
+                let Some(tt) = TileTri::new(tri, t) else {
+                    continue;
+                };
+                ([tt.x0, tt.y0, tt.x1, tt.y1], (!tt.narrow).then_some(tt))
+            };
+            let tp = |p| TilePlane::new(p, b.x0, b.y0);
+            let p = Planes {
+                z: tp(&tri.z),
+                color: tri.color.each_ref().map(tp),
+                w: tri.w.as_ref().map(tp).unwrap_or_default(),
+                flat: tri.flat.map(crate::fragment::pack).unwrap_or(0),
+                zmax: self.key.zmax,
+            };
+            let tt = tt.as_ref();
+            passed += match (tri.flat.is_some(), tri.w.is_some()) {
+                (true, _) => triangle::<DF, DW, 0>(&p, tri, rect, tt, &mut b),
+                (false, false) => triangle::<DF, DW, 1>(&p, tri, rect, tt, &mut b),
+                (false, true) => triangle::<DF, DW, 2>(&p, tri, rect, tt, &mut b),
+            };
+        }
+        self.tile.color[buf] = b.color;
+        self.tile.depth = b.depth;
+        passed
+    }
+}
+
+/// Lane j's column and row inside a block BW pixels wide.
 #[inline(always)]
-fn block<const SHADE: u8>(
-    k: Steps,
-    rx0: f32,
-    zr: f32,
-    cr: [f32; 4],
-    wr: f32,
-) -> ([u32; LANES], [u32; LANES]) {
+fn lane_xy<const BW: usize>(j: usize) -> (i32, i32) {
+    ((j % BW) as i32, (j / BW) as i32)
+}
+
+/// Draws one triangle's part in the tile: the rectangle `rect` (x0, y0, x1, y1 exclusive)
+/// by per-lane edge tests when `spans` is None (narrow parts), else row spans. SHADE: 0 flat,
+/// 1 smooth, 2 smooth with perspective division.
+#[inline(always)]
+fn triangle<const DF: u32, const DW: bool, const SHADE: u8>(
+    p: &Planes,
+    tri: &TriSetup,
+    rect: [i32; 4],
+    spans: Option<&TileTri>,
+    b: &mut Bufs,
+) -> u64 {
+    const BW: usize = NARROW_W;
+    const ROWS: i32 = (LANES / NARROW_W) as i32;
+    let mut passed = 0u64;
+    let Some(tt) = spans else {
+        let [x0, y0, x1, y1] = rect;
+        // Per-lane offsets of each edge's value from the block's first pixel.
+        let offs = tri.edges.map(|e| {
+            let mut o = [0i32; LANES];
+            for j in 0..LANES {
+                let (lx, ly) = lane_xy::<BW>(j);
+                o[j] = e.a as i32 * lx + e.b as i32 * ly;
+            }
+            o
+        });
+        // Blocks start at the box's corner, moved back inside the tile where they would
+        // cross its right or top side (lanes outside the box are masked off).
+        let (xmax, ymax) = (
+            b.x0 + (TILE_SIZE - BW) as i32,
+            b.y0 + TILE_SIZE as i32 - ROWS,
+        );
+        let mut by = y0;
+        while by < y1 {
+            let sy = by.min(ymax);
+            let (ylo, yhi) = (by - sy, y1 - sy);
+            let mut bx = x0;
+            while bx < x1 {
+                let sx = bx.min(xmax);
+                let (xlo, xhi) = (bx - sx, x1 - sx);
+                let mut m = [0u32; LANES];
+                for j in 0..LANES {
+                    let (lx, ly) = lane_xy::<BW>(j);
+                    m[j] = ((lx >= xlo) & (lx < xhi) & (ly >= ylo) & (ly < yhi)) as u32;
+                    m[j] = m[j].wrapping_neg();
+                }
+                for (e, o) in tri.edges.iter().zip(&offs) {
+                    // Fits i32: `TileTri::narrow`.
+                    let e0 = e.at(sx as i64, sy as i64) as i32;
+                    for j in 0..LANES {
+                        m[j] &= !(e0.wrapping_add(o[j]) >> 31) as u32;
+                    }
+                }
+                if m.iter().fold(0, |a, &v| a | v) != 0 {
+                    passed += block::<BW, DF, DW, SHADE>(p, sx, sy, &m, b);
+                }
+                bx += BW as i32;
+            }
+            by += ROWS;
+        }
+        return passed;
+    };
+    let xmax = b.x0 + (TILE_SIZE - LANES) as i32;
+    for py in tt.y0..tt.y1 {
+        let (s0, s1) = tt.span(py);
+        let mut px = s0;
+        while px < s1 {
+            let n = (s1 - px).min(LANES as i32);
+            // The block starts at px unless that would run past the tile's row; lanes
+            // outside [lo, hi) are masked off.
+            let start = px.min(xmax);
+            let (lo, hi) = (px - start, px - start + n);
+            let mut m = [0u32; LANES];
+            for j in 0..LANES {
+                m[j] = ((j as i32 >= lo) & ((j as i32) < hi)) as u32;
+                m[j] = m[j].wrapping_neg();
+            }
+            passed += block::<LANES, DF, DW, SHADE>(p, start, py, &m, b);
+            px += n;
+        }
+    }
+    passed
+}
+
+/// Shades, depth-tests and writes the block of BW x (LANES / BW) pixels whose first pixel
+/// is window (sx, sy), for the lanes set in `m` (all-ones words, so selects are bit
+/// operations); returns the lanes that passed. Values are the generic path's:
+/// (base + dy * row) + dx * column relative to the tile, for depth buffers of at most 24 bits.
+#[inline(always)]
+fn block<const BW: usize, const DF: u32, const DW: bool, const SHADE: u8>(
+    p: &Planes,
+    sx: i32,
+    sy: i32,
+    m: &[u32; LANES],
+    b: &mut Bufs,
+) -> u64 {
+    let (cx, cy) = (sx - b.x0, sy - b.y0);
     let mut rx = [0f32; LANES];
+    let mut ry = [0f32; LANES];
     for j in 0..LANES {
-        rx[j] = rx0 + OFFS[j];
+        let (lx, ly) = lane_xy::<BW>(j);
+        rx[j] = (cx + lx) as f32;
+        ry[j] = (cy + ly) as f32;
     }
-    let mut zi = [0u32; LANES];
-    for j in 0..LANES {
-        let z = (zr + k.zdx * rx[j]).max(0.0) + 0.5;
-        zi[j] = (simd::f32_to_i32(z) as u32).min(k.zmax);
+    let val = |t: &TilePlane, j: usize| (t.base + t.dy * ry[j]) + t.dx * rx[j];
+    let mut zs = [0u32; LANES];
+    if DF != D_OFF {
+        for j in 0..LANES {
+            let z = val(&p.z, j).max(0.0) + 0.5;
+            zs[j] = (simd::f32_to_i32(z) as u32).min(p.zmax);
+        }
     }
-    let mut c = [k.flat; LANES];
+    let mut cs = [p.flat; LANES];
     if SHADE != 0 {
         let mut inv = [1f32; LANES];
         if SHADE == 2 {
             for j in 0..LANES {
-                inv[j] = 1.0 / (wr + k.wdx * rx[j]);
+                inv[j] = 1.0 / val(&p.w, j);
             }
         }
         let chan = |ch: usize| {
             let mut out = [0u32; LANES];
             for j in 0..LANES {
-                let mut v = cr[ch] + k.cdx[ch] * rx[j];
+                let mut v = val(&p.color[ch], j);
                 if SHADE == 2 {
                     v *= inv[j];
                 }
@@ -185,125 +347,48 @@ fn block<const SHADE: u8>(
             }
             out
         };
-        let (r, g, b, a) = (chan(0), chan(1), chan(2), chan(3));
+        let (r, g, bl, a) = (chan(0), chan(1), chan(2), chan(3));
         for j in 0..LANES {
-            c[j] = r[j] | g[j] << 8 | b[j] << 16 | a[j] << 24;
+            cs[j] = r[j] | g[j] << 8 | bl[j] << 16 | a[j] << 24;
         }
     }
-    (zi, c)
-}
-
-/// The depth test and the writes of one block's active lanes at index `i0` of the tile's
-/// colour and depth buffers; returns the lanes that passed.
-#[inline(always)]
-fn write_block<const DF: u32, const DW: bool>(
-    color: &mut [u32],
-    depth: &mut [u32],
-    i0: usize,
-    zs: &[u32; LANES],
-    cs: &[u32; LANES],
-    active: &[bool; LANES],
-) -> u64 {
-    // Lane masks as all-ones words: selects become bit operations, never branches.
-    let col: &mut [u32; LANES] = (&mut color[i0..i0 + LANES]).try_into().unwrap();
-    let mut m = [0u32; LANES];
-    if DF == D_OFF {
-        for j in 0..LANES {
-            m[j] = (active[j] as u32).wrapping_neg();
+    let i0 = tile_index_at(b, sx, sy);
+    let rows = LANES / BW;
+    let mut m = *m;
+    if DF != D_OFF {
+        let mut dep = [0u32; LANES];
+        for r in 0..rows {
+            dep[r * BW..(r + 1) * BW].copy_from_slice(&b.depth[i0 + r * TILE_SIZE..][..BW]);
         }
-    } else {
-        let dep: &mut [u32; LANES] = (&mut depth[i0..i0 + LANES]).try_into().unwrap();
         for j in 0..LANES {
-            m[j] = ((active[j] & depth_pass::<DF>(zs[j], dep[j])) as u32).wrapping_neg();
+            m[j] &= (depth_pass::<DF>(zs[j], dep[j]) as u32).wrapping_neg();
         }
         if DW {
             for j in 0..LANES {
                 dep[j] = (zs[j] & m[j]) | (dep[j] & !m[j]);
             }
+            for r in 0..rows {
+                b.depth[i0 + r * TILE_SIZE..][..BW].copy_from_slice(&dep[r * BW..(r + 1) * BW]);
+            }
         }
+    }
+    let mut col = [0u32; LANES];
+    for r in 0..rows {
+        col[r * BW..(r + 1) * BW].copy_from_slice(&b.color[i0 + r * TILE_SIZE..][..BW]);
     }
     let mut count = 0u32;
     for j in 0..LANES {
         col[j] = (cs[j] & m[j]) | (col[j] & !m[j]);
         count += m[j] & 1;
     }
+    for r in 0..rows {
+        b.color[i0 + r * TILE_SIZE..][..BW].copy_from_slice(&col[r * BW..(r + 1) * BW]);
+    }
     count as u64
 }
 
-impl<const DF: u32, const DW: bool, const SHADE: u8> simd::Kernel for Kernel<'_, DF, DW, SHADE> {
-    type Output = u64;
-
-    #[inline(always)]
-    fn run(self) -> u64 {
-        let mut passed = 0u64;
-        let tt = self.s.tt;
-        let (x0, y0, buf) = (self.s.x0, self.s.y0, self.s.buf);
-        let mut color_buf = std::mem::take(&mut self.s.tile.color[buf]);
-        let mut depth_buf = std::mem::take(&mut self.s.tile.depth);
-        let k = Steps {
-            zdx: self.s.z.dx,
-            cdx: self.s.color.map(|p| p.dx),
-            wdx: self.s.w.map(|p| p.dx).unwrap_or(0.0),
-            zmax: self.s.zmax,
-            flat: self.s.flat.unwrap_or(0),
-        };
-        // Narrow triangles: one block per row at a fixed start, edges tested per lane.
-        let nstart = tt.x0.min(x0 + TILE_SIZE as i32 - LANES as i32);
-        for py in tt.y0..tt.y1 {
-            let ry = (py - y0) as f32;
-            let row = tile_index(self.s.tile, x0, py);
-            if tt.narrow {
-                let (lo, hi) = (tt.x0 - nstart, tt.x1 - nstart);
-                let mut active = [false; LANES];
-                for j in 0..LANES {
-                    active[j] = (j as i32) >= lo && (j as i32) < hi;
-                }
-                for e in &tt.edges[..tt.n_edges] {
-                    let er = e.at(nstart as i64, py as i64) as i32;
-                    let ea = e.a as i32;
-                    for j in 0..LANES {
-                        active[j] &= er + ea * j as i32 >= 0;
-                    }
-                }
-                if !active.iter().any(|&a| a) {
-                    continue;
-                }
-                let zr = self.s.z.row(ry);
-                let cr = self.s.color.map(|p| p.row(ry));
-                let wr = self.s.w.map(|p| p.row(ry)).unwrap_or(1.0);
-                let i0 = row + (nstart - x0) as usize;
-                let (zs, cs) = block::<SHADE>(k, (nstart - x0) as f32, zr, cr, wr);
-                passed +=
-                    write_block::<DF, DW>(&mut color_buf, &mut depth_buf, i0, &zs, &cs, &active);
-                continue;
-            }
-            let (s0, s1) = tt.span(py);
-            if s0 >= s1 {
-                continue;
-            }
-            let zr = self.s.z.row(ry);
-            let cr = self.s.color.map(|p| p.row(ry));
-            let wr = self.s.w.map(|p| p.row(ry)).unwrap_or(1.0);
-            let mut px = s0;
-            while px < s1 {
-                let n = (s1 - px).min(LANES as i32);
-                // The block starts at px unless that would run past the tile's row; lanes
-                // outside [lo, hi) are masked off.
-                let start = px.min(x0 + TILE_SIZE as i32 - LANES as i32);
-                let (lo, hi) = (px - start, px - start + n);
-                let i0 = row + (start - x0) as usize;
-                let (zs, cs) = block::<SHADE>(k, (start - x0) as f32, zr, cr, wr);
-                let mut active = [false; LANES];
-                for j in 0..LANES {
-                    active[j] = (j as i32) >= lo && (j as i32) < hi;
-                }
-                passed +=
-                    write_block::<DF, DW>(&mut color_buf, &mut depth_buf, i0, &zs, &cs, &active);
-                px += n;
-            }
-        }
-        self.s.tile.color[buf] = color_buf;
-        self.s.tile.depth = depth_buf;
-        passed
-    }
+/// Index of window pixel (px, py) in the taken buffers.
+#[inline(always)]
+fn tile_index_at(b: &Bufs, px: i32, py: i32) -> usize {
+    (py - b.y0) as usize * TILE_SIZE + (px - b.x0) as usize
 }

@@ -30,7 +30,7 @@ mod tests;
 pub use state::{BlendState, FogState, RenderState, StencilState, TextureStage};
 
 use crate::fragment::Attrs;
-use crate::framebuffer::{SharedFramebuffer, TILE_SIZE};
+use crate::framebuffer::{SharedFramebuffer, Tile, TILE_SIZE};
 use frags::{FragBatch, FragRec, FragSink};
 use rayon::prelude::*;
 use setup::TriSetup;
@@ -75,18 +75,17 @@ pub struct Fragment {
     pub fog: f32,
 }
 
-/// What a tile's bin holds for one primitive.
-#[derive(Debug)]
-enum BinKind {
-    Tri(u32),
-    Frags(FragBatch),
+/// One primitive in a tile's bin: the index of its state in `Scene::states`, and of its
+/// triangle in `Scene::tris` or (with `FRAGS` set) of its fragments in `Scene::frags`. Plain
+/// words, so bins are cheap to fill and to clear.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct BinEntry {
+    state: u32,
+    pub(crate) item: u32,
 }
 
-#[derive(Debug)]
-struct BinEntry {
-    state: u32,
-    kind: BinKind,
-}
+/// `BinEntry::item`'s flag for fragment batches.
+const FRAGS: u32 = 1 << 31;
 
 /// Primitives binned since the last flush.
 #[derive(Debug, Default)]
@@ -96,6 +95,7 @@ struct Scene {
     tiles_y: u32,
     states: Vec<Arc<RenderState>>,
     tris: Vec<TriSetup>,
+    frags: Vec<FragBatch>,
     bins: Vec<Vec<BinEntry>>,
     /// Bin entries recorded (the scene flushes itself past `SCENE_LIMIT`).
     entries: usize,
@@ -106,8 +106,43 @@ impl Scene {
     fn reset(&mut self) {
         self.bins.iter_mut().for_each(Vec::clear);
         self.tris.clear();
+        self.frags.clear();
         self.states.clear();
         self.entries = 0;
+    }
+}
+
+impl Scene {
+    /// Draws one tile's bin in submission order; returns the fragments that passed the depth
+    /// test. Consecutive triangles with the same state go to one fast-kernel run when the
+    /// state allows one.
+    fn draw_bin(&self, bin: &[BinEntry], t: &mut Tile) -> u64 {
+        let mut passed = 0;
+        let mut i = 0;
+        while i < bin.len() {
+            let e = bin[i];
+            let st = &self.states[e.state as usize];
+            if e.item & FRAGS != 0 {
+                passed += frags::draw(st, &self.frags[(e.item & !FRAGS) as usize], t);
+                i += 1;
+                continue;
+            }
+            let run = bin[i..]
+                .iter()
+                .position(|n| n.state != e.state || n.item & FRAGS != 0)
+                .unwrap_or(bin.len() - i);
+            let items = &bin[i..i + run];
+            match kernel::fast_key(st, t) {
+                Some(key) => passed += kernel::draw_run(st, key, &self.tris, items, t),
+                None => {
+                    for n in items {
+                        passed += tile_tri::draw(st, &self.tris[n.item as usize], t);
+                    }
+                }
+            }
+            i += run;
+        }
+        passed
     }
 }
 
@@ -181,10 +216,7 @@ impl Renderer {
             for tx in x0 / ts..=(x1 - 1) / ts {
                 let b = (ty as u32 * self.scene.tiles_x + tx as u32) as usize;
                 if let Some(bin) = self.scene.bins.get_mut(b) {
-                    bin.push(BinEntry {
-                        state,
-                        kind: BinKind::Tri(idx),
-                    });
+                    bin.push(BinEntry { state, item: idx });
                     self.scene.entries += 1;
                 }
             }
@@ -205,8 +237,9 @@ impl Renderer {
                 self.scene.entries += 1 + batch.recs.len() / 64;
                 bin.push(BinEntry {
                     state,
-                    kind: BinKind::Frags(batch),
+                    item: FRAGS | self.scene.frags.len() as u32,
                 });
+                self.scene.frags.push(batch);
             }
         }
     }
@@ -283,16 +316,7 @@ impl Renderer {
                     return 0;
                 }
                 let bin = &scene_ref.bins[(ty * scene_ref.tiles_x + tx) as usize];
-                let mut passed = 0;
-                for e in bin {
-                    let st = &scene_ref.states[e.state as usize];
-                    let n = match &e.kind {
-                        BinKind::Tri(k) => tile_tri::draw(st, &scene_ref.tris[*k as usize], t),
-                        BinKind::Frags(b) => frags::draw(st, b, t),
-                    };
-                    passed += n;
-                }
-                passed
+                scene_ref.draw_bin(bin, t)
             })
             .sum();
         self.samples_passed += passed;

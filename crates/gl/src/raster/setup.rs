@@ -125,6 +125,10 @@ pub struct TriSetup {
     pub edges: [Edge; 3],
     /// Bounding box of covered pixels x0, y0, x1, y1 (exclusive), clipped to the write rect.
     pub bbox: [i32; 4],
+    /// At most `kernel::LANES` pixels wide, with edge values that fit i32 anywhere within
+    /// LANES pixels of the box (corner values below 2^29, steps below 2^23): the fast kernels
+    /// then test edges per lane in any tile (see `TileTri::narrow`).
+    pub small: bool,
     /// Depth in depth-buffer units (z * (2^n - 1)).
     pub z: Plane,
     /// Primary colour, multiplied by 1/w when `w` is present.
@@ -140,7 +144,18 @@ fn snap(v: f32) -> Option<i64> {
     if !v.is_finite() {
         return None;
     }
-    Some((v.clamp(-COORD_LIMIT, COORD_LIMIT) * ONE as f32).round() as i64)
+    Some(round_half_away(
+        v.clamp(-COORD_LIMIT, COORD_LIMIT) * ONE as f32,
+    ))
+}
+
+/// `x.round() as i64` for finite |x| <= 2^28 without the library call: x minus its
+/// truncation is exact (both are within a factor of two, or x is already an integer).
+#[inline(always)]
+fn round_half_away(x: f32) -> i64 {
+    let t = x as i64;
+    let f = x - t as f32;
+    t + (f >= 0.5) as i64 - (f <= -0.5) as i64
 }
 
 /// Builds planes through three values at the (float) vertex positions.
@@ -193,10 +208,14 @@ pub fn setup(
         y.swap(1, 2);
     }
     let rect = st.write_rect();
-    let minx = (*x.iter().min()? >> SUBPIXEL_BITS) as i32;
-    let miny = (*y.iter().min()? >> SUBPIXEL_BITS) as i32;
-    let maxx = ((*x.iter().max()? + ONE - 1) >> SUBPIXEL_BITS) as i32 + 1;
-    let maxy = ((*y.iter().max()? + ONE - 1) >> SUBPIXEL_BITS) as i32 + 1;
+    // The pixels whose centres (px + 1/2) lie within the vertices' extent.
+    let half = ONE / 2;
+    let first = |m: i64| ((m - half + ONE - 1) >> SUBPIXEL_BITS) as i32;
+    let end = |m: i64| ((m - half) >> SUBPIXEL_BITS) as i32 + 1;
+    let minx = first(x[0].min(x[1]).min(x[2]));
+    let miny = first(y[0].min(y[1]).min(y[2]));
+    let maxx = end(x[0].max(x[1]).max(x[2]));
+    let maxy = end(y[0].max(y[1]).max(y[2]));
     let bbox = [
         minx.max(rect[0]),
         miny.max(rect[1]),
@@ -211,7 +230,6 @@ pub fn setup(
         let (a, b) = (i, (i + 1) % 3);
         let (dx, dy) = (x[b] - x[a], y[b] - y[a]);
         // E(P) = dx * (Py - ya) - dy * (Px - xa), P = (px * ONE + ONE/2, py * ONE + ONE/2).
-        let half = ONE / 2;
         let c = dx * (half - y[a]) - dy * (half - x[a]);
         // Left edges (going down) and bottom edges (horizontal, going right) are inclusive.
         let inclusive = dy < 0 || (dy == 0 && dx > 0);
@@ -221,6 +239,20 @@ pub fn setup(
             c: if inclusive { c } else { c - 1 },
         };
     }
+
+    let (bx0, by0, bx1, by1) = (
+        bbox[0] as i64,
+        bbox[1] as i64,
+        bbox[2] as i64 - 1,
+        bbox[3] as i64 - 1,
+    );
+    let corners = [(bx0, by0), (bx1, by0), (bx0, by1), (bx1, by1)];
+    let small = bbox[2] - bbox[0] <= super::kernel::LANES as i32
+        && edges.iter().all(|e| {
+            e.a.abs() < 1 << 23
+                && e.b.abs() < 1 << 23
+                && corners.iter().all(|&(px, py)| e.at(px, py).abs() < 1 << 29)
+        });
 
     let p = [0, 1, 2].map(|i| [v[i].win[0] as f64, v[i].win[1] as f64]);
     let (e1x, e1y) = (p[1][0] - p[0][0], p[1][1] - p[0][1]);
@@ -282,6 +314,7 @@ pub fn setup(
     Some(TriSetup {
         edges,
         bbox,
+        small,
         z,
         color,
         w: perspective.then(|| pb.plane(ws)),

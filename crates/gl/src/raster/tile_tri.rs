@@ -8,11 +8,10 @@
 //! precision) + dy * row + dx * column in f32, the same arithmetic in the kernels and the
 //! generic path and at every SIMD level.
 
-use super::kernel;
 use super::setup::{Edge, Plane, TriSetup};
 use super::RenderState;
 use crate::fragment::{self, Attrs};
-use crate::framebuffer::{Tile, TILE_SIZE};
+use crate::framebuffer::Tile;
 
 /// A plane reduced to f32 relative to a tile's first pixel centre.
 #[derive(Clone, Copy, Debug, Default)]
@@ -46,8 +45,8 @@ pub struct TileTri {
     pub edges: [Edge; 3],
     pub n_edges: usize,
     /// At most `kernel::LANES` pixels wide with edge values that fit i32 anywhere within
-    /// LANES pixels of the rectangle: the fast kernels then test edges per lane instead of
-    /// computing spans.
+    /// LANES pixels of the rectangle (corner values below 2^29, steps below 2^23): the fast
+    /// kernels then test edges per lane instead of computing spans.
     pub narrow: bool,
 }
 
@@ -72,7 +71,7 @@ impl TileTri {
                 inside += (v >= 0) as u32;
                 narrow &= v.abs() < 1 << 29;
             }
-            narrow &= e.a.abs() < 1 << 23;
+            narrow &= e.a.abs() < 1 << 23 && e.b.abs() < 1 << 23;
             match inside {
                 0 => return None,
                 4 => {}
@@ -106,14 +105,12 @@ impl TileTri {
     }
 }
 
-/// Draws `tri` into tile `t`; returns the number of fragments that passed the depth test.
+/// Draws `tri` into tile `t` by the generic path; returns the number of fragments that
+/// passed the depth test.
 pub fn draw(st: &RenderState, tri: &TriSetup, t: &mut Tile) -> u64 {
     let Some(tt) = TileTri::new(tri, t) else {
         return 0;
     };
-    if let Some(n) = kernel::try_fast(st, tri, &tt, t) {
-        return n;
-    }
     generic(st, tri, &tt, t)
 }
 
@@ -206,10 +203,4 @@ pub fn depth_value(z: f32, zmax: u32) -> u32 {
     } else {
         (z as f64).clamp(0.0, zmax as f64).round() as u32
     }
-}
-
-/// Index of the first pixel of row `py`, column `px` in a tile.
-#[inline(always)]
-pub fn tile_index(t: &Tile, px: i32, py: i32) -> usize {
-    (py - t.y0) as usize * TILE_SIZE + (px - t.x0) as usize
 }
