@@ -92,7 +92,7 @@ pub fn fast_key(st: &RenderState, t: &Tile) -> Option<FastKey> {
 pub fn draw_run(
     st: &RenderState,
     key: FastKey,
-    tris: &[TriSetup],
+    tris: &[Option<TriSetup>],
     items: &[BinEntry],
     t: &mut Tile,
 ) -> u64 {
@@ -131,7 +131,7 @@ pub fn draw_run(
 /// DF: depth function (0: off); DW: depth writes.
 struct Run<'a, const DF: u32, const DW: bool> {
     key: FastKey,
-    tris: &'a [TriSetup],
+    tris: &'a [Option<TriSetup>],
     items: &'a [BinEntry],
     tile: &'a mut Tile,
 }
@@ -171,7 +171,9 @@ impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
         let t = &*self.tile;
         let (tx1, ty1) = (t.x0 + t.w as i32, t.y0 + t.h as i32);
         for e in self.items {
-            let tri = &self.tris[e.item as usize];
+            let Some(tri) = &self.tris[e.item as usize] else {
+                continue;
+            };
             // Small triangles need no per-tile edge classification: their box in the tile.
             let (rect, tt) = if tri.small {
                 let r = [

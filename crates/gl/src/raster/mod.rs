@@ -84,6 +84,13 @@ pub(crate) struct BinEntry {
     pub(crate) item: u32,
 }
 
+/// A binned triangle's vertices and the index of its state.
+#[derive(Debug)]
+struct TriRecord {
+    v: [RasterVertex; 3],
+    state: u32,
+}
+
 /// `BinEntry::item`'s flag for fragment batches.
 const FRAGS: u32 = 1 << 31;
 
@@ -94,7 +101,11 @@ struct Scene {
     tiles_x: u32,
     tiles_y: u32,
     states: Vec<Arc<RenderState>>,
-    tris: Vec<TriSetup>,
+    /// Each state's write rectangle (`RenderState::write_rect`), parallel to `states`.
+    rects: Vec<[i32; 4]>,
+    /// Triangles as binned; set up at the flush, in parallel, into `tris`.
+    records: Vec<TriRecord>,
+    tris: Vec<Option<TriSetup>>,
     frags: Vec<FragBatch>,
     bins: Vec<Vec<BinEntry>>,
     /// Bin entries recorded (the scene flushes itself past `SCENE_LIMIT`).
@@ -105,9 +116,11 @@ impl Scene {
     /// Empties the scene, keeping its allocations for the next frame.
     fn reset(&mut self) {
         self.bins.iter_mut().for_each(Vec::clear);
+        self.records.clear();
         self.tris.clear();
         self.frags.clear();
         self.states.clear();
+        self.rects.clear();
         self.entries = 0;
     }
 }
@@ -136,7 +149,9 @@ impl Scene {
                 Some(key) => passed += kernel::draw_run(st, key, &self.tris, items, t),
                 None => {
                     for n in items {
-                        passed += tile_tri::draw(st, &self.tris[n.item as usize], t);
+                        if let Some(tri) = &self.tris[n.item as usize] {
+                            passed += tile_tri::draw(st, tri, t);
+                        }
                     }
                 }
             }
@@ -192,10 +207,13 @@ impl Renderer {
             }
         }
         self.scene.states.push(st.clone());
+        self.scene.rects.push(st.write_rect());
         Some(self.scene.states.len() as u32 - 1)
     }
 
     /// Bins a filled triangle (counter-clockwise or not: facing was decided by the vertex stage).
+    /// Only a conservative box of its pixels is computed here; the setup into edge and plane
+    /// equations runs at the flush, for all binned triangles in parallel.
     pub fn triangle(
         &mut self,
         st: &Arc<RenderState>,
@@ -203,15 +221,15 @@ impl Renderer {
         v1: &RasterVertex,
         v2: &RasterVertex,
     ) {
-        let Some(tri) = setup::setup(st, v0, v1, v2) else {
-            return;
-        };
         let Some(state) = self.bind_state(st) else {
             return;
         };
-        let idx = self.scene.tris.len() as u32;
+        let rect = self.scene.rects[state as usize];
+        let Some([x0, y0, x1, y1]) = setup::bin_box(rect, [v0, v1, v2]) else {
+            return;
+        };
+        let idx = self.scene.records.len() as u32;
         let ts = TILE_SIZE as i32;
-        let [x0, y0, x1, y1] = tri.bbox;
         for ty in y0 / ts..=(y1 - 1) / ts {
             for tx in x0 / ts..=(x1 - 1) / ts {
                 let b = (ty as u32 * self.scene.tiles_x + tx as u32) as usize;
@@ -221,7 +239,10 @@ impl Renderer {
                 }
             }
         }
-        self.scene.tris.push(tri);
+        self.scene.records.push(TriRecord {
+            v: [*v0, *v1, *v2],
+            state,
+        });
     }
 
     /// Bins the fragments a sink collected.
@@ -303,6 +324,14 @@ impl Renderer {
             self.scene.reset();
             return;
         }
+        let scene = &mut self.scene;
+        let (states, records) = (&scene.states, &scene.records);
+        scene.tris.par_extend(
+            records
+                .par_iter()
+                .with_min_len(64)
+                .map(|r| setup::setup(&states[r.state as usize], &r.v[0], &r.v[1], &r.v[2])),
+        );
         let mut guard = fb.lock().unwrap_or_else(|e| e.into_inner());
         let (fbx, _) = guard.tile_grid();
         let scene_ref = &self.scene;

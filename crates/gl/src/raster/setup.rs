@@ -183,6 +183,30 @@ impl PlaneBuilder {
     }
 }
 
+/// A box x0, y0, x1, y1 (exclusive) within `rect` holding every pixel the triangle can
+/// cover (its setup's `bbox` lies inside), for binning; None when it is empty or a coordinate
+/// is not finite. Snapping moves a vertex by at most 1/512 pixel, so a pixel px whose centre
+/// can be covered has floor(min x) <= px <= floor(max x).
+pub fn bin_box(rect: [i32; 4], v: [&RasterVertex; 3]) -> Option<[i32; 4]> {
+    let (x, y) = (v.map(|v| v.win[0]), v.map(|v| v.win[1]));
+    if rect[0] >= rect[2] || rect[1] >= rect[3] || !x.iter().chain(&y).all(|c| c.is_finite()) {
+        return None;
+    }
+    // Clamped into the rectangle first (which is non-negative), truncation is floor.
+    let lo =
+        |c: [f32; 3], r0: i32, r1: i32| c[0].min(c[1]).min(c[2]).clamp(r0 as f32, r1 as f32) as i32;
+    let hi = |c: [f32; 3], r0: i32, r1: i32| {
+        (c[0].max(c[1]).max(c[2]).clamp(r0 as f32, r1 as f32) as i32 + 1).min(r1)
+    };
+    let b = [
+        lo(x, rect[0], rect[2]),
+        lo(y, rect[1], rect[3]),
+        hi(x, rect[0], rect[2]),
+        hi(y, rect[1], rect[3]),
+    ];
+    (b[0] < b[2] && b[1] < b[3]).then_some(b)
+}
+
 /// Sets up a triangle; None when it covers no pixel (zero area, non-finite, or outside the
 /// write rectangle).
 pub fn setup(
