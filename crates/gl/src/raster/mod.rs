@@ -6,10 +6,11 @@
 //! shading applied (all vertices carry the provoking vertex's colours), in window coordinates.
 //! The renderer bins them; `Context::flush_rendering` (cmd_flush / cmd_finish / reads) draws them.
 //!
-//! Why binning: primitives are set up once on the calling thread and recorded in the bin of
-//! every 64x64 tile they touch, each with its `Arc<RenderState>`. A flush then draws all tiles
-//! in parallel (rayon), each tile running its bin in submission order, so the image is the
-//! same for any number of threads. The scene flushes itself when it grows large; readers of
+//! Why binning: primitives are recorded in the bin of every 64x64 tile they touch, each with
+//! its `Arc<RenderState>`; triangles with just their vertices and a conservative box, so the
+//! calling thread does little per triangle. A flush sets the binned triangles up in parallel,
+//! then draws all tiles in parallel (rayon), each tile running its bin in submission order, so
+//! the image is the same for any number of threads. The scene flushes itself when it grows large; readers of
 //! the framebuffer (glReadPixels, glCopyPixels, occlusion query results, swaps) must call
 //! `Context::flush_rendering` first.
 

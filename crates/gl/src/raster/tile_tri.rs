@@ -1,8 +1,9 @@
 //! Rasterizing one set-up triangle inside one tile (spec 3.5.1): the edges that cross the
 //! tile give each row's span of covered pixels exactly (integer arithmetic, no per-pixel edge
 //! tests); edges that contain the whole tile are skipped (whole-tile trivial accept), and a
-//! tile outside any edge is rejected at once. Covered spans go to a fast kernel when the
-//! state allows one (`kernel`), else through the generic fragment path (`fragment`).
+//! tile outside any edge is rejected at once. This module's `draw` is the generic path
+//! (every attribute per fragment, then `fragment`), used when the state allows no fast kernel
+//! (`kernel`, which uses `TileTri` too).
 //!
 //! Attribute values are evaluated relative to the tile's first pixel: base (f64 at setup
 //! precision) + dy * row + dx * column in f32, the same arithmetic in the kernels and the
