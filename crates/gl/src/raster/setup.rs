@@ -350,6 +350,33 @@ pub fn setup(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn bin_box_holds_the_setup_box(
+            c in proptest::collection::vec(-40f32..300.0, 6..=6),
+            scissor in proptest::option::of((0i32..100, 0i32..100, 0i32..200, 0i32..200)),
+        ) {
+            let mut st = RenderState {
+                fb_width: 200,
+                fb_height: 150,
+                ..Default::default()
+            };
+            st.scissor = scissor.map(|(x, y, w, h)| [x, y, w, h]);
+            let v = [0, 1, 2].map(|i| RasterVertex {
+                win: [c[2 * i], c[2 * i + 1], 0.5, 1.0],
+                ..Default::default()
+            });
+            if let Some(t) = setup(&st, &v[0], &v[1], &v[2]) {
+                let b = bin_box(st.write_rect(), [&v[0], &v[1], &v[2]]);
+                prop_assert!(b.is_some());
+                let b = b.unwrap();
+                prop_assert!(b[0] <= t.bbox[0] && b[1] <= t.bbox[1], "{b:?} {:?}", t.bbox);
+                prop_assert!(b[2] >= t.bbox[2] && b[3] >= t.bbox[3], "{b:?} {:?}", t.bbox);
+            }
+        }
+    }
 
     #[test]
     fn floor_and_ceil_division() {

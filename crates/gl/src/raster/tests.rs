@@ -170,12 +170,19 @@ fn fast_path_matches_generic_path() {
             .collect();
         tris.push(v);
     }
-    // Small triangles (the narrow-block path), some across tile borders.
-    for _ in 0..400 {
+    // Small triangles (the narrow-block path), some across tile borders, with and without
+    // perspective division, and some at most 16 pixels wide but tall.
+    for k in 0..600 {
         let (cx, cy) = (rnd() * 130.0, rnd() * 90.0);
+        let tall = if k % 5 == 0 { 60.0 } else { 9.0 };
         let v: Vec<RasterVertex> = (0..3)
             .map(|_| RasterVertex {
-                win: [cx + rnd() * 9.0, cy + rnd() * 9.0, rnd(), 1.0],
+                win: [
+                    cx + rnd() * 9.0,
+                    cy + rnd() * tall,
+                    rnd(),
+                    if k % 2 == 0 { 1.0 } else { 0.5 + rnd() },
+                ],
                 color: [rnd(), rnd(), rnd(), 1.0],
                 ..Default::default()
             })
