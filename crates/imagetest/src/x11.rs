@@ -17,8 +17,10 @@ use crate::image::Image;
 use crate::scenes::{Expect, SceneSpec};
 use crate::xvfb::Xvfb;
 use crate::{Comparison, Tolerance};
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitStatus, Stdio};
+use std::sync::Mutex;
 use std::time::Duration;
 
 /// How long one program may run before it counts as hung.
@@ -107,14 +109,30 @@ fn build_dir(repo: &Repo) -> PathBuf {
 }
 
 /// Compiles `tests/x11/<name>.c` (a test program or a tool), returning the executable.
+///
+/// The tests of one process run in parallel and several of them run the same programs, so
+/// each program is built once per process (the others wait for it), into a temporary file
+/// renamed into place: a program being run is never rewritten underneath it.
 pub fn build(repo: &Repo, name: &str) -> Result<PathBuf, String> {
+    static BUILT: Mutex<BTreeMap<String, Result<PathBuf, String>>> = Mutex::new(BTreeMap::new());
+    let mut built = BUILT.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(r) = built.get(name) {
+        return r.clone();
+    }
+    let r = build_uncached(repo, name);
+    built.insert(name.to_string(), r.clone());
+    r
+}
+
+fn build_uncached(repo: &Repo, name: &str) -> Result<PathBuf, String> {
     let dir = build_dir(repo);
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let exe = dir.join(name);
+    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
     let src = repo.root.join("tests/x11").join(format!("{name}.c"));
     let out = Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()))
         .args(["-std=gnu11", "-O1", "-Wall", "-Werror", "-pthread", "-o"])
-        .arg(&exe)
+        .arg(&tmp)
         .arg(&src)
         .args(["-lglut", "-lGLU", "-lGL", "-lX11", "-lm"])
         .output()
@@ -126,6 +144,8 @@ pub fn build(repo: &Repo, name: &str) -> Result<PathBuf, String> {
             String::from_utf8_lossy(&out.stderr)
         ));
     }
+    std::fs::rename(&tmp, &exe)
+        .map_err(|e| format!("{} -> {}: {e}", tmp.display(), exe.display()))?;
     Ok(exe)
 }
 
