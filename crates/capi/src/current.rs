@@ -19,6 +19,7 @@ use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
 
 use gl::{Command, GlError, Reply};
 
+use crate::glx::context::GlxBinding;
 use crate::osmesa_buffer::OsmesaBinding;
 
 /// A client-side copy of a mapped buffer object (glMapBuffer).
@@ -41,7 +42,10 @@ pub struct CapiContext {
     pub mapped: HashMap<u32, Mapping>,
     /// The OSMesa drawable, when made current with OSMesaMakeCurrent.
     pub osmesa: Option<OsmesaBinding>,
-    /// Whether commands ran since the rendering was last copied to the OSMesa buffer.
+    /// The GLX display and drawables, when made current with glXMakeCurrent.
+    pub glx: Option<GlxBinding>,
+    /// Whether commands ran since the rendering was last copied to the OSMesa buffer (or
+    /// presented to the GLX drawable).
     pub rendered: bool,
     /// Whether OSMesaGetDepthBuffer was called (from then on flushes refresh the depth copy).
     pub depth_requested: bool,
@@ -70,6 +74,7 @@ impl CapiContext {
             strings: HashMap::new(),
             mapped: HashMap::new(),
             osmesa: None,
+            glx: None,
             rendered: false,
             depth_requested: false,
             osmesa_format: format,
@@ -86,7 +91,9 @@ impl CapiContext {
     }
 
     /// Executes one command on the server. After glFlush/glFinish on an OSMesa context the
-    /// rendering is copied into the application's buffer.
+    /// rendering is copied into the application's buffer, on a GLX context the front buffer
+    /// is presented when it is drawn to; glViewport on a GLX context first checks the
+    /// window's size (`glx::context`).
     pub fn execute(&mut self, cmd: Command) -> Reply {
         #[cfg(test)]
         {
@@ -99,9 +106,13 @@ impl CapiContext {
         if !flush && !cmd.returns_value() {
             self.rendered = true;
         }
+        if matches!(cmd, Command::Viewport { .. }) {
+            self.glx_viewport();
+        }
         let reply = self.gl.execute(cmd);
         if flush {
             self.copy_out();
+            self.glx_flush();
         }
         reply
     }

@@ -1,11 +1,12 @@
 //! Entry-point lookup by name (glXGetProcAddress[ARB], OSMesaGetProcAddress): a binary search
 //! in the generated sorted table of every exported GL function, then the window-system
-//! functions. Unknown names give NULL.
+//! functions (OSMesa, then every glX function of `glx::entry`). Unknown names give NULL.
 #![allow(non_snake_case)]
 
 use std::ffi::{c_char, CStr};
 
 use crate::generated::proc_table::{Proc, PROCS};
+use crate::glx::entry::GLX_PROCS;
 use crate::osmesa::*;
 
 /// What GetProcAddress returns: a nullable `void (*)(void)`.
@@ -63,6 +64,7 @@ pub fn lookup_proc(name: &[u8]) -> Option<ProcFn> {
         Err(_) => {
             WINDOW_SYSTEM
                 .iter()
+                .chain(GLX_PROCS)
                 .find(|(n, _)| n.as_bytes() == name)?
                 .1
                  .0

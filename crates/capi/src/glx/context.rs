@@ -1,1 +1,236 @@
 //! GLX contexts and make-current (GLX 1.4 sections 3.3.7, 3.3.8). Owner: glx helper.
+//!
+//! A GLXContext is a `CapiContext` in `current`'s registry: its handle is the registry id
+//! (a small integer handed to C as a pointer, looked up, never dereferenced), and this module
+//! keeps what GLX adds to it: the FBConfig it was made for, its display and screen, and
+//! whether glXDestroyContext was called while it was current (section 3.3.7: the context is
+//! then destroyed when it stops being current).
+//!
+//! Making a context current binds its `CapiContext` to this thread (`current::set_current`,
+//! which refuses a context current on another thread: BadAccess) and records a
+//! [`GlxBinding`]: the display and the draw and read drawables. Through that binding the
+//! context presents what it draws, as Mesa's Xlib driver does:
+//! - glFlush / glFinish with the front buffer as draw buffer (or a single-buffered drawable)
+//!   copy the front buffer to the X drawable (`GlxDrawable::present_front`);
+//! - glViewport, make-current and glXSwapBuffers compare the drawable's framebuffer with the
+//!   X window's size and resize it (`GlxDrawable::sync_size`): that is how a window resize is
+//!   noticed without listening to X events.
+//!
+//! Errors: see `entry`'s module docs.
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
+
+use gl::enums::*;
+
+use super::config::FbConfig;
+use super::interim::{self as drawable, GlxDrawable};
+use crate::current::{self, with_current, CapiContext};
+
+/// What GLX knows of a context besides its GL state.
+#[derive(Clone, Copy, Debug)]
+pub struct GlxContextInfo {
+    pub config: FbConfig,
+    /// The config's X Visual (a `Visual*` of `dpy`).
+    pub visual: usize,
+    pub dpy: usize,
+    pub render_type: i32,
+    /// Current on some thread (set at make-current, cleared at release).
+    pub bound: bool,
+    /// glXDestroyContext was called while it was current.
+    pub destroyed: bool,
+}
+
+/// The GLX contexts by registry id.
+fn contexts() -> MutexGuard<'static, HashMap<usize, GlxContextInfo>> {
+    static MAP: OnceLock<Mutex<HashMap<usize, GlxContextInfo>>> = OnceLock::new();
+    MAP.get_or_init(|| Mutex::new(HashMap::new()))
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+}
+
+/// A GLX context's info, None when `id` is not a live GLX context (GLXBadContext).
+pub fn info(id: usize) -> Option<GlxContextInfo> {
+    contexts().get(&id).copied().filter(|i| !i.destroyed)
+}
+
+/// What a current GLX context is bound to.
+pub struct GlxBinding {
+    pub dpy: usize,
+    pub draw_id: u64,
+    pub read_id: u64,
+    pub draw: Arc<GlxDrawable>,
+    pub read: Arc<GlxDrawable>,
+}
+
+/// Why glXMakeContextCurrent failed (the X error the spec names).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MakeCurrentError {
+    BadContext,
+    BadDrawable,
+    BadMatch,
+    BadAccess,
+}
+
+/// Creates a context for `config` (None when `share` is given but is not a GLX context).
+pub fn create(
+    dpy: usize,
+    config: FbConfig,
+    visual: usize,
+    render_type: i32,
+    share: usize,
+) -> Option<usize> {
+    if share != 0 && info(share).is_none() {
+        return None;
+    }
+    let ctx = CapiContext::new(0, config.depth_bits, config.stencil_bits, config.accum_bits);
+    let id = current::register(ctx);
+    contexts().insert(
+        id,
+        GlxContextInfo {
+            config,
+            visual,
+            dpy,
+            render_type,
+            bound: false,
+            destroyed: false,
+        },
+    );
+    Some(id)
+}
+
+/// glXDestroyContext: now, or when it stops being current. False for a bad handle.
+pub fn destroy(id: usize) -> bool {
+    let mut map = contexts();
+    let Some(i) = map.get_mut(&id).filter(|i| !i.destroyed) else {
+        return false;
+    };
+    if i.bound {
+        i.destroyed = true;
+    } else {
+        map.remove(&id);
+        drop(map);
+        current::unregister(id);
+    }
+    true
+}
+
+/// The GLX context current on this thread.
+pub fn current_glx() -> Option<usize> {
+    current::current_id().filter(|id| contexts().contains_key(id))
+}
+
+/// Marks `id` no longer current, finishing a deferred destruction.
+fn released(id: usize) {
+    let mut map = contexts();
+    let Some(i) = map.get_mut(&id) else { return };
+    i.bound = false;
+    if i.destroyed {
+        map.remove(&id);
+        drop(map);
+        current::unregister(id);
+    }
+}
+
+/// glXMakeContextCurrent. `ctx` 0 releases the current context (draw and read must be None).
+pub fn make_current(dpy: usize, draw: u64, read: u64, ctx: usize) -> Result<(), MakeCurrentError> {
+    let old = current_glx();
+    if ctx == 0 {
+        if draw != 0 || read != 0 {
+            return Err(MakeCurrentError::BadMatch);
+        }
+        if let Some(old) = old {
+            with_current((), |c| c.glx_flush());
+            with_current((), |c| c.glx = None);
+            current::set_current(None);
+            released(old);
+        }
+        return Ok(());
+    }
+    let info = info(ctx).ok_or(MakeCurrentError::BadContext)?;
+    if draw == 0 || read == 0 {
+        return Err(MakeCurrentError::BadMatch);
+    }
+    let format = drawable::SurfaceFormat::of(&info.config, info.visual);
+    let draw_s =
+        drawable::lookup_or_window(dpy, draw, &format).ok_or(MakeCurrentError::BadDrawable)?;
+    let read_s = if read == draw {
+        draw_s.clone()
+    } else {
+        drawable::lookup_or_window(dpy, read, &format).ok_or(MakeCurrentError::BadDrawable)?
+    };
+    if old != Some(ctx) {
+        with_current((), |c| c.glx_flush());
+        if !current::set_current(Some(ctx)) {
+            return Err(MakeCurrentError::BadAccess);
+        }
+        if let Some(i) = contexts().get_mut(&ctx) {
+            i.bound = true;
+        }
+        if let Some(old) = old {
+            released(old);
+        }
+    }
+    with_current((), |c| {
+        c.glx = Some(GlxBinding {
+            dpy,
+            draw_id: draw,
+            read_id: read,
+            draw: draw_s,
+            read: read_s,
+        });
+        c.glx_bind(true);
+    });
+    Ok(())
+}
+
+impl CapiContext {
+    /// (Re)binds the GL context to its drawables' framebuffers, after syncing their sizes
+    /// with the X drawables (`force`: even when the size did not change).
+    pub fn glx_bind(&mut self, force: bool) {
+        let Some(b) = &self.glx else { return };
+        let resized = b.draw.sync_size() | (!Arc::ptr_eq(&b.draw, &b.read) && b.read.sync_size());
+        if force || resized {
+            let fb = b.draw.fb.clone();
+            self.gl.make_current(Some(fb));
+        }
+    }
+
+    /// Before glViewport: notices a window resize.
+    pub fn glx_viewport(&mut self) {
+        if self.glx.is_some() {
+            self.glx_bind(false);
+        }
+    }
+
+    /// After glFlush / glFinish (and before the context is released): presents the front
+    /// buffer when it is being drawn to.
+    pub fn glx_flush(&mut self) {
+        if self.glx.is_none() || !std::mem::take(&mut self.rendered) {
+            return;
+        }
+        let front = match self.query_int(GL_DRAW_BUFFER) {
+            Some(b) => matches!(
+                b as u32,
+                GL_FRONT | GL_FRONT_AND_BACK | GL_FRONT_LEFT | GL_LEFT
+            ),
+            None => false,
+        };
+        let Some(b) = &self.glx else { return };
+        if front || !b.draw.double_buffered() {
+            self.gl.finish();
+            b.draw.present_front();
+        }
+    }
+
+    /// glXSwapBuffers on the current context's draw drawable: implicit glFlush, swap,
+    /// resize check.
+    pub fn glx_swap(&mut self) {
+        self.rendered = false;
+        self.gl.finish();
+        if let Some(b) = &self.glx {
+            b.draw.swap_buffers();
+        }
+        self.glx_bind(false);
+    }
+}

@@ -21,6 +21,7 @@ pub mod config;
 pub mod context;
 pub mod drawable;
 pub mod entry;
+pub mod interim;
 pub mod present;
 pub mod xfont;
 pub mod xlib;
