@@ -4,7 +4,9 @@
 //! rather than read from the server: every TrueColor or DirectColor visual (any channel masks)
 //! is crossed with single/double buffering, depth 0/16/24, stencil 0/8, accumulation 0/16 and
 //! alpha 0/8 (softgl's colour buffers are RGBA8 whatever the visual, so destination alpha is
-//! always possible, as in Mesa's Xlib driver). Every config supports windows, pixmaps and
+//! always possible, as in Mesa's Xlib driver), except that a visual with more planes than
+//! colour bits (a 32-bit ARGB visual) only gets alpha 8: GLX_BUFFER_SIZE, the sum of the
+//! channel sizes, is never below the visual's depth (section 3.3.3). Every config supports windows, pixmaps and
 //! pbuffers, RGBA rendering only (softgl has no colour-index mode), no caveat, no
 //! multisampling, no transparency, no aux buffers, no stereo.
 //!
@@ -30,8 +32,9 @@ pub const PSEUDO_COLOR: c_int = 3;
 pub const TRUE_COLOR: c_int = 4;
 pub const DIRECT_COLOR: c_int = 5;
 
-/// Largest pbuffer side (softgl's largest framebuffer, GL_MAX_VIEWPORT_DIMS).
-pub const MAX_PBUFFER_SIDE: c_int = 16384;
+/// Largest pbuffer side and size (what the drawable module allocates).
+pub const MAX_PBUFFER_SIDE: c_int = 4096;
+pub const MAX_PBUFFER_PIXELS: c_int = MAX_PBUFFER_SIDE * MAX_PBUFFER_SIDE;
 
 /// What a config needs to know of an X visual (the fields of XVisualInfo).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -75,6 +78,11 @@ fn mask_bits(m: u64) -> c_int {
     (m.count_ones() as c_int).min(8)
 }
 
+/// Red + green + blue bits of a visual.
+fn colour_bits(v: &VisualDesc) -> c_int {
+    mask_bits(v.red_mask) + mask_bits(v.green_mask) + mask_bits(v.blue_mask)
+}
+
 impl FbConfig {
     /// The config with id `id` on a visual, None if `id` does not name one.
     pub fn decode(visual: VisualDesc, id: c_int) -> Option<FbConfig> {
@@ -83,6 +91,9 @@ impl FbConfig {
         }
         let v = id as u64 % VARIANTS;
         let depth = *DEPTHS.get(((v >> 1) & 3) as usize)?;
+        if v & 32 == 0 && visual.depth > colour_bits(&visual) {
+            return None;
+        }
         Some(FbConfig {
             visual,
             double_buffered: v & 1 != 0,
@@ -115,8 +126,7 @@ impl FbConfig {
     /// double-buffered with depth 24, stencil 8 and accumulation (the richest config, what
     /// Mesa's Xlib driver gives a plain visual), alpha when the visual has alpha planes.
     pub fn default_for(visual: VisualDesc) -> FbConfig {
-        let colour =
-            mask_bits(visual.red_mask) + mask_bits(visual.green_mask) + mask_bits(visual.blue_mask);
+        let colour = colour_bits(&visual);
         FbConfig {
             visual,
             double_buffered: true,
@@ -165,7 +175,7 @@ impl FbConfig {
             | GLX_TRANSPARENT_BLUE_VALUE
             | GLX_TRANSPARENT_ALPHA_VALUE => 0,
             GLX_MAX_PBUFFER_WIDTH | GLX_MAX_PBUFFER_HEIGHT => MAX_PBUFFER_SIDE,
-            GLX_MAX_PBUFFER_PIXELS => MAX_PBUFFER_SIDE * MAX_PBUFFER_SIDE / 4,
+            GLX_MAX_PBUFFER_PIXELS => MAX_PBUFFER_PIXELS,
             GLX_VISUAL_ID => v.visualid as c_int,
             GLX_SCREEN => v.screen,
             _ => return None,
@@ -482,9 +492,10 @@ mod tests {
     }
 
     #[test]
-    fn every_usable_visual_gets_48_configs_with_unique_decodable_ids() {
+    fn every_usable_visual_gets_its_configs_with_unique_decodable_ids() {
         let configs = all_configs(&xvfb());
-        assert_eq!(configs.len(), 3 * 48);
+        // 48 for each 24-bit visual; the 32-bit visual only with alpha.
+        assert_eq!(configs.len(), 2 * 48 + 24);
         let mut ids: Vec<c_int> = configs.iter().map(|c| c.id()).collect();
         ids.sort();
         ids.dedup();
@@ -501,6 +512,15 @@ mod tests {
             assert_eq!(c.attrib(GLX_RENDER_TYPE), Some(GLX_RGBA_BIT));
         }
         assert!(configs.iter().all(|c| c.visual.class != PSEUDO_COLOR));
+        // GLX_BUFFER_SIZE is never below the visual's depth.
+        assert!(configs
+            .iter()
+            .all(|c| c.attrib(GLX_BUFFER_SIZE).unwrap() >= c.visual.depth));
+        assert_eq!(
+            FbConfig::decode(xvfb()[3], (0x24 * 64 + 1) as c_int),
+            None,
+            "a 32-bit visual without alpha"
+        );
         // Another visual's id, an unused variant, garbage: not configs of this visual.
         let v = xvfb()[0];
         assert_eq!(FbConfig::decode(v, (0x22 * 64) as c_int), None);
@@ -623,7 +643,7 @@ mod tests {
             pairs(&[(GLX_MAX_PBUFFER_WIDTH, 99999)])
                 .choose(&configs)
                 .len(),
-            144
+            configs.len()
         );
         assert_eq!(Request::from_pairs(&[(0x7777, 1)]), None);
         assert_eq!(Request::from_pairs(&[(GLX_LEVEL, GLX_DONT_CARE)]), None);

@@ -4,7 +4,7 @@
 //! (a small integer handed to C as a pointer, looked up, never dereferenced), and this module
 //! keeps what GLX adds to it: the FBConfig it was made for, its display and screen, and
 //! whether glXDestroyContext was called while it was current (section 3.3.7: the context is
-//! then destroyed when it stops being current).
+//! then destroyed when it stops being current; until then its handle stays valid).
 //!
 //! Making a context current binds its `CapiContext` to this thread (`current::set_current`,
 //! which refuses a context current on another thread: BadAccess) and records a
@@ -24,7 +24,9 @@ use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
 use gl::enums::*;
 
 use super::config::FbConfig;
-use super::interim::{self as drawable, GlxDrawable};
+use x11_dl::xlib::{Display, XID};
+
+use super::interim::{self as drawable, GlxDrawable, SurfaceFormat};
 use crate::current::{self, with_current, CapiContext};
 
 /// What GLX knows of a context besides its GL state.
@@ -49,16 +51,18 @@ fn contexts() -> MutexGuard<'static, HashMap<usize, GlxContextInfo>> {
         .unwrap_or_else(|e| e.into_inner())
 }
 
-/// A GLX context's info, None when `id` is not a live GLX context (GLXBadContext).
+/// A GLX context's info, None when `id` is not a GLX context (GLXBadContext). A context
+/// destroyed while current stays valid until it is released (as with Mesa: piglit's
+/// glx-destroycontext-3 makes it current again and destroys it twice).
 pub fn info(id: usize) -> Option<GlxContextInfo> {
-    contexts().get(&id).copied().filter(|i| !i.destroyed)
+    contexts().get(&id).copied()
 }
 
 /// What a current GLX context is bound to.
 pub struct GlxBinding {
     pub dpy: usize,
-    pub draw_id: u64,
-    pub read_id: u64,
+    pub draw_id: XID,
+    pub read_id: XID,
     pub draw: Arc<GlxDrawable>,
     pub read: Arc<GlxDrawable>,
 }
@@ -67,9 +71,40 @@ pub struct GlxBinding {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum MakeCurrentError {
     BadContext,
-    BadDrawable,
+    /// GLXBadDrawable, for this drawable.
+    BadDrawable(XID),
     BadMatch,
     BadAccess,
+}
+
+/// What a drawable made for `config` (whose X visual is `visual`) holds.
+pub fn surface_format(config: &FbConfig, visual: usize) -> SurfaceFormat {
+    SurfaceFormat {
+        depth_bits: config.depth_bits,
+        stencil_bits: config.stencil_bits,
+        accum_bits: config.accum_bits,
+        alpha_bits: config.alpha_bits,
+        double_buffered: config.double_buffered,
+        visual,
+        x_depth: config.visual.depth,
+        fbconfig_id: config.id(),
+    }
+}
+
+/// The GLX drawable `xid` names on `dpy`; a plain X window gets its implicit drawable, made
+/// for `format`.
+fn drawable_for(
+    dpy: usize,
+    xid: XID,
+    format: SurfaceFormat,
+) -> Result<Arc<GlxDrawable>, MakeCurrentError> {
+    let d = dpy as *mut Display;
+    if let Some(s) = drawable::lookup(d, xid) {
+        return Ok(s);
+    }
+    // SAFETY: `dpy` is the application's open display (non-null: checked by the entry point).
+    unsafe { drawable::implicit_window(d, xid, format) }
+        .map_err(|_| MakeCurrentError::BadDrawable(xid))
 }
 
 /// Creates a context for `config` (None when `share` is given but is not a GLX context).
@@ -102,7 +137,7 @@ pub fn create(
 /// glXDestroyContext: now, or when it stops being current. False for a bad handle.
 pub fn destroy(id: usize) -> bool {
     let mut map = contexts();
-    let Some(i) = map.get_mut(&id).filter(|i| !i.destroyed) else {
+    let Some(i) = map.get_mut(&id) else {
         return false;
     };
     if i.bound {
@@ -133,7 +168,7 @@ fn released(id: usize) {
 }
 
 /// glXMakeContextCurrent. `ctx` 0 releases the current context (draw and read must be None).
-pub fn make_current(dpy: usize, draw: u64, read: u64, ctx: usize) -> Result<(), MakeCurrentError> {
+pub fn make_current(dpy: usize, draw: XID, read: XID, ctx: usize) -> Result<(), MakeCurrentError> {
     let old = current_glx();
     if ctx == 0 {
         if draw != 0 || read != 0 {
@@ -151,13 +186,12 @@ pub fn make_current(dpy: usize, draw: u64, read: u64, ctx: usize) -> Result<(), 
     if draw == 0 || read == 0 {
         return Err(MakeCurrentError::BadMatch);
     }
-    let format = drawable::SurfaceFormat::of(&info.config, info.visual);
-    let draw_s =
-        drawable::lookup_or_window(dpy, draw, &format).ok_or(MakeCurrentError::BadDrawable)?;
+    let format = surface_format(&info.config, info.visual);
+    let draw_s = drawable_for(dpy, draw, format)?;
     let read_s = if read == draw {
         draw_s.clone()
     } else {
-        drawable::lookup_or_window(dpy, read, &format).ok_or(MakeCurrentError::BadDrawable)?
+        drawable_for(dpy, read, format)?
     };
     if old != Some(ctx) {
         with_current((), |c| c.glx_flush());
@@ -217,9 +251,11 @@ impl CapiContext {
             None => false,
         };
         let Some(b) = &self.glx else { return };
-        if front || !b.draw.double_buffered() {
+        if front || !b.draw.format.double_buffered {
             self.gl.finish();
-            b.draw.present_front();
+            // A failed put (the window is gone) has no GL error; the next make-current or
+            // swap reports the bad drawable.
+            let _ = b.draw.present_front();
         }
     }
 
@@ -229,7 +265,7 @@ impl CapiContext {
         self.rendered = false;
         self.gl.finish();
         if let Some(b) = &self.glx {
-            b.draw.swap_buffers();
+            let _ = b.draw.swap_buffers();
         }
         self.glx_bind(false);
     }

@@ -6,14 +6,10 @@
 //! FBConfig ids (see `config`), drawables are XIDs looked up in the drawable table. None of
 //! them is ever dereferenced, so a bad handle cannot crash.
 //!
-//! Errors. A server-side GLX reports the X errors of the spec (BadMatch, GLXBadContext, ...)
-//! through Xlib's error handler. softgl's GLX is client-side (like Mesa's Xlib driver), and a
-//! client library has no supported way to queue an X error, so like Mesa's Xlib driver it
-//! reports failures by return value only: the NULL / False / None / 0 the spec gives for a
-//! failing call (glXCreate* return NULL or None, glXMakeCurrent False, glXGetConfig and
-//! glXGetFBConfigAttrib their GLX_BAD_* codes, glXQueryContext GLX_BAD_CONTEXT /
-//! GLX_BAD_ATTRIBUTE), and nothing else changes. The error each failure stands for is named
-//! in the code (`MakeCurrentError`, comments).
+//! Errors: a failing call returns what the spec says (NULL / False / None, or the GLX_BAD_*
+//! code of glXGetConfig, glXGetFBConfigAttrib and glXQueryContext) and changes nothing, and
+//! the X error the spec names is reported to the application's error handler (`error`).
+//! A NULL display gives the failing return value only (there is nothing to report to).
 #![allow(non_snake_case)]
 
 use std::collections::HashMap;
@@ -26,6 +22,7 @@ use x11_dl::xlib::{Display, XVisualInfo, Xlib, XID};
 
 use super::config::*;
 use super::context::{self, MakeCurrentError};
+use super::error::{report, request, GlxError};
 use super::interim as drawable;
 use crate::current::with_current;
 use crate::generated::proc_table::Proc;
@@ -480,20 +477,40 @@ pub unsafe extern "C" fn glXGetConfig(
 
 // ---- Contexts (sections 3.3.7, 3.4) ----
 
+/// Creates a context for `c` (None: a bad config, reported as `bad_config`) for request
+/// `minor`.
 fn create_context(
     dpy: *mut Display,
     c: Option<(FbConfig, usize)>,
+    bad_config: GlxError,
     render_type: c_int,
     share: GLXContext,
+    minor: u8,
 ) -> GLXContext {
-    if dpy.is_null() || render_type != GLX_RGBA_TYPE {
-        return null_mut(); // BadValue (colour index contexts are not supported)
+    if dpy.is_null() {
+        return null_mut();
     }
     let Some((config, visual)) = c else {
-        return null_mut(); // GLXBadFBConfig / BadValue
+        report(dpy, bad_config, 0, minor);
+        return null_mut();
     };
-    context::create(dpy as usize, config, visual, render_type, ctx_id(share))
-        .map_or(null_mut(), |id| id as GLXContext) // BadContext for a bad share context
+    if render_type != GLX_RGBA_TYPE {
+        // Colour-index contexts do not exist in softgl (no config has GLX_COLOR_INDEX_BIT).
+        let e = if render_type == GLX_COLOR_INDEX_TYPE {
+            GlxError::BadMatch
+        } else {
+            GlxError::BadValue
+        };
+        report(dpy, e, render_type as XID, minor);
+        return null_mut();
+    }
+    match context::create(dpy as usize, config, visual, render_type, ctx_id(share)) {
+        Some(id) => id as GLXContext,
+        None => {
+            report(dpy, GlxError::GlxBadContext, share as XID, minor);
+            null_mut()
+        }
+    }
 }
 
 #[no_mangle]
@@ -510,7 +527,14 @@ pub unsafe extern "C" fn glXCreateContext(
         // SAFETY: a valid XVisualInfo (caller's contract).
         let info = unsafe { *vis };
         let c = visual_config(&desc(&info)).map(|c| (c, info.visual as usize));
-        create_context(dpy, c, GLX_RGBA_TYPE, share)
+        create_context(
+            dpy,
+            c,
+            GlxError::BadValue,
+            GLX_RGBA_TYPE,
+            share,
+            request::CREATE_CONTEXT,
+        )
     })
 }
 
@@ -526,7 +550,14 @@ pub extern "C" fn glXCreateNewContext(
         if dpy.is_null() {
             return null_mut();
         }
-        create_context(dpy, config_of(dpy, config), render_type, share)
+        create_context(
+            dpy,
+            config_of(dpy, config),
+            GlxError::GlxBadFbConfig,
+            render_type,
+            share,
+            request::CREATE_NEW_CONTEXT,
+        )
     })
 }
 
@@ -600,9 +631,25 @@ pub unsafe extern "C" fn glXCreateContextAttribsARB(
         }
         // SAFETY: None-terminated pairs (caller).
         let pairs = unsafe { read_pairs(attribs) };
+        let minor = request::CREATE_CONTEXT_ATTRIBS_ARB;
         match check_attribs(&pairs) {
-            Ok(rt) => create_context(dpy, config_of(dpy, config), rt, share),
-            Err(_) => null_mut(),
+            Ok(rt) => create_context(
+                dpy,
+                config_of(dpy, config),
+                GlxError::GlxBadFbConfig,
+                rt,
+                share,
+                minor,
+            ),
+            Err(e) => {
+                let e = match e {
+                    AttribsError::BadValue => GlxError::BadValue,
+                    AttribsError::BadMatch => GlxError::BadMatch,
+                    AttribsError::BadProfile => GlxError::GlxBadProfileArb,
+                };
+                report(dpy, e, 0, minor);
+                null_mut()
+            }
         }
     })
 }
@@ -610,23 +657,40 @@ pub unsafe extern "C" fn glXCreateContextAttribsARB(
 #[no_mangle]
 pub extern "C" fn glXDestroyContext(dpy: *mut Display, ctx: GLXContext) {
     contain((), || {
-        if !dpy.is_null() {
-            context::destroy(ctx_id(ctx)); // false: GLXBadContext
+        if !dpy.is_null() && !context::destroy(ctx_id(ctx)) {
+            report(
+                dpy,
+                GlxError::GlxBadContext,
+                ctx as XID,
+                request::DESTROY_CONTEXT,
+            );
         }
     })
 }
 
-fn make_current(dpy: *mut Display, draw: GLXDrawable, read: GLXDrawable, ctx: GLXContext) -> Bool {
+fn make_current(
+    dpy: *mut Display,
+    draw: GLXDrawable,
+    read: GLXDrawable,
+    ctx: GLXContext,
+    minor: u8,
+) -> Bool {
     contain(FALSE, || {
         if dpy.is_null() {
             return FALSE;
         }
         match context::make_current(dpy as usize, draw, read, ctx_id(ctx)) {
             Ok(()) => TRUE,
-            Err(MakeCurrentError::BadContext)
-            | Err(MakeCurrentError::BadDrawable)
-            | Err(MakeCurrentError::BadMatch)
-            | Err(MakeCurrentError::BadAccess) => FALSE,
+            Err(e) => {
+                let (e, resource) = match e {
+                    MakeCurrentError::BadContext => (GlxError::GlxBadContext, ctx as XID),
+                    MakeCurrentError::BadDrawable(d) => (GlxError::GlxBadDrawable, d),
+                    MakeCurrentError::BadMatch => (GlxError::BadMatch, draw),
+                    MakeCurrentError::BadAccess => (GlxError::BadAccess, ctx as XID),
+                };
+                report(dpy, e, resource, minor);
+                FALSE
+            }
         }
     })
 }
@@ -637,7 +701,7 @@ pub extern "C" fn glXMakeCurrent(
     drawable: GLXDrawable,
     ctx: GLXContext,
 ) -> Bool {
-    make_current(dpy, drawable, drawable, ctx)
+    make_current(dpy, drawable, drawable, ctx, request::MAKE_CURRENT)
 }
 
 #[no_mangle]
@@ -647,7 +711,7 @@ pub extern "C" fn glXMakeContextCurrent(
     read: GLXDrawable,
     ctx: GLXContext,
 ) -> Bool {
-    make_current(dpy, draw, read, ctx)
+    make_current(dpy, draw, read, ctx, request::MAKE_CONTEXT_CURRENT)
 }
 
 /// GLX_SGI_make_current_read.
@@ -658,7 +722,7 @@ pub extern "C" fn glXMakeCurrentReadSGI(
     read: GLXDrawable,
     ctx: GLXContext,
 ) -> Bool {
-    make_current(dpy, draw, read, ctx)
+    make_current(dpy, draw, read, ctx, request::MAKE_CONTEXT_CURRENT)
 }
 
 #[no_mangle]
@@ -700,8 +764,12 @@ pub extern "C" fn glXGetCurrentDisplay() -> *mut Display {
 #[no_mangle]
 pub extern "C" fn glXIsDirect(dpy: *mut Display, ctx: GLXContext) -> Bool {
     contain(FALSE, || {
-        if dpy.is_null() || context::info(ctx_id(ctx)).is_none() {
-            return FALSE; // GLXBadContext
+        if dpy.is_null() {
+            return FALSE;
+        }
+        if context::info(ctx_id(ctx)).is_none() {
+            report(dpy, GlxError::GlxBadContext, ctx as XID, request::IS_DIRECT);
+            return FALSE;
         }
         TRUE
     })
@@ -735,6 +803,17 @@ pub unsafe extern "C" fn glXQueryContext(
 
 // ---- Drawables (sections 3.3.4-3.3.6, 3.3.10) ----
 
+/// The drawable format of a config handle, reporting GLXBadFBConfig for a bad one.
+fn format_of(dpy: *mut Display, config: GLXFBConfig, minor: u8) -> Option<drawable::SurfaceFormat> {
+    match config_of(dpy, config) {
+        Some((c, visual)) => Some(context::surface_format(&c, visual)),
+        None => {
+            report(dpy, GlxError::GlxBadFbConfig, config as XID, minor);
+            None
+        }
+    }
+}
+
 #[no_mangle]
 pub unsafe extern "C" fn glXCreateWindow(
     dpy: *mut Display,
@@ -746,26 +825,38 @@ pub unsafe extern "C" fn glXCreateWindow(
         if dpy.is_null() {
             return 0;
         }
-        let Some((c, visual)) = config_of(dpy, config) else {
-            return 0; // GLXBadFBConfig
+        let minor = request::CREATE_WINDOW;
+        let Some(format) = format_of(dpy, config, minor) else {
+            return 0;
         };
-        let format = drawable::SurfaceFormat::of(&c, visual);
-        match drawable::create_window(dpy as usize, win, &format) {
-            Some(_) => win,
-            None => 0, // BadWindow
+        // SAFETY: the application's open display.
+        match unsafe { drawable::create_window(dpy, win, format) } {
+            Ok(id) => id,
+            Err(_) => {
+                report(dpy, GlxError::BadWindow, win, minor);
+                0
+            }
+        }
+    })
+}
+
+/// glXDestroyWindow, glXDestroyPixmap, glXDestroyGLXPixmap, glXDestroyPbuffer.
+fn destroy_drawable(dpy: *mut Display, d: GLXDrawable, error: GlxError, minor: u8) {
+    contain((), || {
+        // SAFETY: the application's open display.
+        if !dpy.is_null() && !unsafe { drawable::destroy(dpy, d) } {
+            report(dpy, error, d, minor);
         }
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glXDestroyWindow(dpy: *mut Display, win: GLXDrawable) {
-    contain((), || {
-        if !dpy.is_null() {
-            drawable::destroy(dpy as usize, win); // false: GLXBadWindow
-        }
-    })
+    destroy_drawable(dpy, win, GlxError::GlxBadWindow, request::DESTROY_WINDOW);
 }
 
+/// glXSwapBuffers (section 3.3.10): on the current context's draw drawable an implicit
+/// glFlush first; any other drawable of the display is swapped as it is.
 #[no_mangle]
 pub extern "C" fn glXSwapBuffers(dpy: *mut Display, d: GLXDrawable) {
     contain((), || {
@@ -775,9 +866,11 @@ pub extern "C" fn glXSwapBuffers(dpy: *mut Display, d: GLXDrawable) {
         let current = binding_field(|b| b.draw_id as usize) as GLXDrawable;
         if current == d && d != 0 {
             with_current((), |c| c.glx_swap());
-        } else if let Some(s) = drawable::lookup(dpy as usize, d) {
-            s.swap_buffers();
-        } // else GLXBadDrawable
+        } else if let Some(s) = drawable::lookup(dpy, d) {
+            let _ = s.swap_buffers();
+        } else {
+            report(dpy, GlxError::GlxBadDrawable, d, request::SWAP_BUFFERS);
+        }
     })
 }
 
@@ -805,6 +898,9 @@ pub extern "C" fn glXWaitX() {
     })
 }
 
+// Interim, until the drawable module (pixmaps, pbuffers, glXQueryDrawable) lands: GLX pixmaps
+// cannot be created yet (None, as when the server cannot allocate one).
+
 #[no_mangle]
 pub unsafe extern "C" fn glXCreatePixmap(
     _dpy: *mut Display,
@@ -816,7 +912,9 @@ pub unsafe extern "C" fn glXCreatePixmap(
 }
 
 #[no_mangle]
-pub extern "C" fn glXDestroyPixmap(_dpy: *mut Display, _pixmap: GLXDrawable) {}
+pub extern "C" fn glXDestroyPixmap(dpy: *mut Display, pixmap: GLXDrawable) {
+    destroy_drawable(dpy, pixmap, GlxError::GlxBadPixmap, request::DESTROY_PIXMAP);
+}
 
 #[no_mangle]
 pub extern "C" fn glXCreateGLXPixmap(
@@ -828,7 +926,14 @@ pub extern "C" fn glXCreateGLXPixmap(
 }
 
 #[no_mangle]
-pub extern "C" fn glXDestroyGLXPixmap(_dpy: *mut Display, _pixmap: GLXDrawable) {}
+pub extern "C" fn glXDestroyGLXPixmap(dpy: *mut Display, pixmap: GLXDrawable) {
+    destroy_drawable(
+        dpy,
+        pixmap,
+        GlxError::GlxBadPixmap,
+        request::DESTROY_GLX_PIXMAP,
+    );
+}
 
 #[no_mangle]
 pub unsafe extern "C" fn glXQueryDrawable(

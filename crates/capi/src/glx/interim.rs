@@ -1,7 +1,7 @@
-//! Interim window drawables, until the `drawable` / `present` modules land: a GLX drawable for
-//! an X window (explicit with glXCreateWindow or implicit at make-current), owning a
-//! `gl::SharedFramebuffer` sized like the window, presented with XPutImage. Windows only, no
-//! X error trapping. Owner: glx helper; replaced by `drawable` when it lands.
+//! Interim window drawables, until the `drawable` / `present` modules land (same API): a GLX
+//! drawable for an X window (explicit with glXCreateWindow or implicit at make-current),
+//! owning a `gl::SharedFramebuffer` sized like the window, presented with XPutImage. Windows
+//! only, no X error trapping. Owner: glx helper; deleted when `drawable` lands.
 
 use std::collections::HashMap;
 use std::os::raw::{c_char, c_int, c_uint, c_ulong};
@@ -9,9 +9,8 @@ use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
 
 use gl::framebuffer::ColorBuffer;
 use gl::{Framebuffer, FramebufferConfig, SharedFramebuffer};
-use x11_dl::xlib::{Display, XImage, GC};
+use x11_dl::xlib::{Display, Visual, XImage, GC, XID};
 
-use super::config::FbConfig;
 use super::entry::xlib;
 
 /// What a drawable's framebuffer is made of and how it is shown.
@@ -25,23 +24,13 @@ pub struct SurfaceFormat {
     pub visual: usize,
     pub x_depth: c_int,
     pub fbconfig_id: c_int,
-    pub masks: [u64; 3],
 }
 
-impl SurfaceFormat {
-    pub fn of(c: &FbConfig, visual: usize) -> SurfaceFormat {
-        SurfaceFormat {
-            depth_bits: c.depth_bits,
-            stencil_bits: c.stencil_bits,
-            accum_bits: c.accum_bits,
-            alpha_bits: c.alpha_bits,
-            double_buffered: c.double_buffered,
-            visual,
-            x_depth: c.visual.depth,
-            fbconfig_id: c.id(),
-            masks: [c.visual.red_mask, c.visual.green_mask, c.visual.blue_mask],
-        }
-    }
+/// Why creating a drawable failed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DrawableError {
+    NoDisplay,
+    BadWindow,
 }
 
 pub struct GlxDrawable {
@@ -89,21 +78,17 @@ fn geometry(dpy: usize, window: u64) -> Option<(u32, u32)> {
     (ok != 0).then_some((w, h))
 }
 
-/// A GLX drawable for window `xid` (made on first use for a plain X window).
-pub fn lookup_or_window(dpy: usize, xid: u64, format: &SurfaceFormat) -> Option<Arc<GlxDrawable>> {
-    if let Some(d) = table().get(&(dpy, xid)) {
-        return Some(d.clone());
-    }
-    create_window(dpy, xid, format)
+pub fn lookup(dpy: *mut Display, xid: XID) -> Option<Arc<GlxDrawable>> {
+    table().get(&(dpy as usize, xid)).cloned()
 }
 
-pub fn lookup(dpy: usize, xid: u64) -> Option<Arc<GlxDrawable>> {
-    table().get(&(dpy, xid)).cloned()
-}
-
-pub fn create_window(dpy: usize, xid: u64, format: &SurfaceFormat) -> Option<Arc<GlxDrawable>> {
-    let x = xlib()?;
-    let (w, h) = geometry(dpy, xid)?;
+fn new_window(
+    dpy: usize,
+    xid: XID,
+    format: SurfaceFormat,
+) -> Result<Arc<GlxDrawable>, DrawableError> {
+    let x = xlib().ok_or(DrawableError::NoDisplay)?;
+    let (w, h) = geometry(dpy, xid).ok_or(DrawableError::BadWindow)?;
     // SAFETY: an open display and an existing window (XGetGeometry succeeded).
     let gc = unsafe { (x.XCreateGC)(dpy as *mut Display, xid, 0, std::ptr::null_mut()) };
     let fb = Framebuffer::shared(FramebufferConfig {
@@ -119,22 +104,47 @@ pub fn create_window(dpy: usize, xid: u64, format: &SurfaceFormat) -> Option<Arc
         dpy,
         window: xid,
         gc: gc as usize,
-        format: *format,
+        format,
         fb,
     });
     table().insert((dpy, xid), d.clone());
-    Some(d)
+    Ok(d)
 }
 
-pub fn destroy(dpy: usize, xid: u64) -> bool {
-    table().remove(&(dpy, xid)).is_some()
+/// glXCreateWindow (the GLXWindow's id is the window's).
+///
+/// # Safety
+/// `dpy` is an open display.
+pub unsafe fn create_window(
+    dpy: *mut Display,
+    window: XID,
+    fmt: SurfaceFormat,
+) -> Result<XID, DrawableError> {
+    new_window(dpy as usize, window, fmt).map(|_| window)
+}
+
+/// glXMakeCurrent on a plain X window: its drawable, made on first use.
+///
+/// # Safety
+/// `dpy` is an open display.
+pub unsafe fn implicit_window(
+    dpy: *mut Display,
+    window: XID,
+    fmt: SurfaceFormat,
+) -> Result<Arc<GlxDrawable>, DrawableError> {
+    match lookup(dpy, window) {
+        Some(d) => Ok(d),
+        None => new_window(dpy as usize, window, fmt),
+    }
+}
+
+/// # Safety
+/// `dpy` is an open display.
+pub unsafe fn destroy(dpy: *mut Display, xid: XID) -> bool {
+    table().remove(&(dpy as usize, xid)).is_some()
 }
 
 impl GlxDrawable {
-    pub fn double_buffered(&self) -> bool {
-        self.format.double_buffered
-    }
-
     /// Resizes the framebuffer to the window's size; true when it changed.
     pub fn sync_size(&self) -> bool {
         let Some((w, h)) = geometry(self.dpy, self.window) else {
@@ -149,8 +159,8 @@ impl GlxDrawable {
     }
 
     /// Copies the front buffer to the window.
-    pub fn present_front(&self) {
-        let Some(x) = xlib() else { return };
+    pub fn present_front(&self) -> Result<(), u8> {
+        let Some(x) = xlib() else { return Ok(()) };
         let fb = self.fb.lock().unwrap_or_else(|e| e.into_inner());
         let (w, h) = (fb.width() as usize, fb.height() as usize);
         let mut rgba = vec![0u8; w * h * 4];
@@ -164,8 +174,11 @@ impl GlxDrawable {
             w * 4,
         );
         drop(fb);
+        // SAFETY: the format's visual is a Visual* of this display (from XGetVisualInfo).
+        let v = unsafe { &*(self.format.visual as *const Visual) };
+        let masks = [v.red_mask, v.green_mask, v.blue_mask];
         let shift = |m: u64| (m.trailing_zeros(), 8u32.saturating_sub(m.count_ones()));
-        let [r, g, b] = self.format.masks.map(shift);
+        let [r, g, b] = masks.map(shift);
         let mut px = vec![0u32; w * h];
         for (y, row) in px.chunks_exact_mut(w).enumerate() {
             let src = &rgba[(h - 1 - y) * w * 4..][..w * 4];
@@ -188,9 +201,9 @@ impl GlxDrawable {
             depth: self.format.x_depth,
             bytes_per_line: (w * 4) as c_int,
             bits_per_pixel: 32,
-            red_mask: self.format.masks[0] as c_ulong,
-            green_mask: self.format.masks[1] as c_ulong,
-            blue_mask: self.format.masks[2] as c_ulong,
+            red_mask: masks[0] as c_ulong,
+            green_mask: masks[1] as c_ulong,
+            blue_mask: masks[2] as c_ulong,
             obdata: std::ptr::null_mut(),
             // SAFETY: a table of nullable function pointers, filled by XInitImage.
             funcs: unsafe { std::mem::zeroed() },
@@ -199,7 +212,7 @@ impl GlxDrawable {
         // XInitImage fills its function table; the display, window and GC are live.
         unsafe {
             if (x.XInitImage)(&mut img) == 0 {
-                return;
+                return Err(8);
             }
             (x.XPutImage)(
                 self.dpy as *mut Display,
@@ -215,17 +228,18 @@ impl GlxDrawable {
             );
             (x.XFlush)(self.dpy as *mut Display);
         }
+        Ok(())
     }
 
     /// glXSwapBuffers: back to front, then present.
-    pub fn swap_buffers(&self) {
+    pub fn swap_buffers(&self) -> Result<(), u8> {
         if !self.format.double_buffered {
-            return;
+            return Ok(());
         }
         self.fb
             .lock()
             .unwrap_or_else(|e| e.into_inner())
             .swap_buffers();
-        self.present_front();
+        self.present_front()
     }
 }

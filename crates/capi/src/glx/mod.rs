@@ -15,12 +15,15 @@
 //! - `present`: copying a framebuffer's colour buffer into an X drawable;
 //! - `context`: GLX contexts, make-current with separate draw and read drawables;
 //! - `xfont`: glXUseXFont (bitmap display lists from X fonts);
-//! - `entry`: the exported `glX*` entry points.
+//! - `entry`: the exported `glX*` entry points;
+//! - `error`: the X errors of the GLX spec, reported to the application's error handler;
+//! - `interim`: window drawables until `drawable` lands.
 
 pub mod config;
 pub mod context;
 pub mod drawable;
 pub mod entry;
+pub mod error;
 pub mod interim;
 pub mod present;
 pub mod xfont;
