@@ -33,8 +33,8 @@ pub const TRUE_COLOR: c_int = 4;
 pub const DIRECT_COLOR: c_int = 5;
 
 /// Largest pbuffer side and size (what the drawable module allocates).
-pub const MAX_PBUFFER_SIDE: c_int = 4096;
-pub const MAX_PBUFFER_PIXELS: c_int = MAX_PBUFFER_SIDE * MAX_PBUFFER_SIDE;
+pub const MAX_PBUFFER_SIDE: c_int = super::drawable::MAX_PBUFFER_SIZE as c_int;
+pub const MAX_PBUFFER_PIXELS: c_int = super::drawable::MAX_PBUFFER_PIXELS as c_int;
 
 /// What a config needs to know of an X visual (the fields of XVisualInfo).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -26,7 +26,7 @@ use gl::enums::*;
 use super::config::FbConfig;
 use x11_dl::xlib::{Display, XID};
 
-use super::interim::{self as drawable, GlxDrawable, SurfaceFormat};
+use super::drawable::{self, DrawableError, GlxDrawable, SurfaceFormat};
 use crate::current::{self, with_current, CapiContext};
 
 /// What GLX knows of a context besides its GL state.
@@ -103,8 +103,11 @@ fn drawable_for(
         return Ok(s);
     }
     // SAFETY: `dpy` is the application's open display (non-null: checked by the entry point).
-    unsafe { drawable::implicit_window(d, xid, format) }
-        .map_err(|_| MakeCurrentError::BadDrawable(xid))
+    unsafe { drawable::implicit_window(d, xid, format) }.map_err(|e| match e {
+        // A window of another depth than the context's visual (section 3.3.7).
+        DrawableError::BadMatch => MakeCurrentError::BadMatch,
+        _ => MakeCurrentError::BadDrawable(xid),
+    })
 }
 
 /// Creates a context for `config` (None when `share` is given but is not a GLX context).

@@ -18,12 +18,14 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::null_mut;
 use std::sync::{Mutex, OnceLock};
 
-use x11_dl::xlib::{Display, XVisualInfo, Xlib, XID};
+use x11_dl::xlib::{Display, XVisualInfo, XID};
 
 use super::config::*;
 use super::context::{self, MakeCurrentError};
+use super::drawable::{self, DrawableError};
 use super::error::{report, request, GlxError};
-use super::interim as drawable;
+use super::xfont::{self, FontError};
+pub use super::xlib::xlib;
 use crate::current::with_current;
 use crate::generated::proc_table::Proc;
 
@@ -44,12 +46,6 @@ const VISUAL_SCREEN_MASK: i64 = 0x2;
 const VENDOR: &CStr = c"softgl";
 const VERSION: &CStr = c"1.4";
 const EXTENSIONS: &CStr = c"GLX_ARB_create_context GLX_ARB_create_context_profile GLX_ARB_get_proc_address GLX_EXT_visual_info GLX_SGI_make_current_read ";
-
-/// libX11, opened on first use.
-pub fn xlib() -> Option<&'static Xlib> {
-    static X: OnceLock<Option<Xlib>> = OnceLock::new();
-    X.get_or_init(|| Xlib::open().ok()).as_ref()
-}
 
 /// Runs `f` with panics contained (a panic must not unwind into C).
 fn contain<R>(default: R, f: impl FnOnce() -> R) -> R {
@@ -832,8 +828,8 @@ pub unsafe extern "C" fn glXCreateWindow(
         // SAFETY: the application's open display.
         match unsafe { drawable::create_window(dpy, win, format) } {
             Ok(id) => id,
-            Err(_) => {
-                report(dpy, GlxError::BadWindow, win, minor);
+            Err(e) => {
+                drawable_error(dpy, e, win, minor);
                 0
             }
         }
@@ -898,31 +894,83 @@ pub extern "C" fn glXWaitX() {
     })
 }
 
-// Interim, until the drawable module (pixmaps, pbuffers, glXQueryDrawable) lands: GLX pixmaps
-// cannot be created yet (None, as when the server cannot allocate one).
+/// The X error of a failed drawable creation.
+fn drawable_error(dpy: *mut Display, e: DrawableError, resource: XID, minor: u8) {
+    let e = match e {
+        DrawableError::NoDisplay => return,
+        DrawableError::BadWindow => GlxError::BadWindow,
+        DrawableError::BadPixmap => GlxError::BadPixmap,
+        DrawableError::BadMatch => GlxError::BadMatch,
+        DrawableError::BadAlloc => GlxError::BadAlloc,
+    };
+    report(dpy, e, resource, minor);
+}
 
+fn create_pixmap(
+    dpy: *mut Display,
+    format: drawable::SurfaceFormat,
+    pixmap: XID,
+    minor: u8,
+) -> GLXDrawable {
+    // SAFETY: the application's open display.
+    match unsafe { drawable::create_pixmap(dpy, pixmap, format) } {
+        Ok(id) => id,
+        Err(e) => {
+            drawable_error(dpy, e, pixmap, minor);
+            0
+        }
+    }
+}
+
+/// glXCreatePixmap (section 3.3.5). No attributes are defined, so `attribs` is not read.
 #[no_mangle]
 pub unsafe extern "C" fn glXCreatePixmap(
-    _dpy: *mut Display,
-    _config: GLXFBConfig,
-    _pixmap: c_ulong,
+    dpy: *mut Display,
+    config: GLXFBConfig,
+    pixmap: c_ulong,
     _attribs: *const c_int,
 ) -> GLXDrawable {
-    0
+    contain(0, || {
+        if dpy.is_null() {
+            return 0;
+        }
+        let minor = request::CREATE_PIXMAP;
+        match format_of(dpy, config, minor) {
+            Some(format) => create_pixmap(dpy, format, pixmap, minor),
+            None => 0,
+        }
+    })
+}
+
+/// glXCreateGLXPixmap (section 3.4.2): glXCreatePixmap with the visual's config.
+#[no_mangle]
+pub unsafe extern "C" fn glXCreateGLXPixmap(
+    dpy: *mut Display,
+    vis: *mut XVisualInfo,
+    pixmap: c_ulong,
+) -> GLXDrawable {
+    contain(0, || {
+        if dpy.is_null() {
+            return 0;
+        }
+        let minor = request::CREATE_GLX_PIXMAP;
+        // SAFETY: null or a valid XVisualInfo (caller's contract).
+        let Some(info) = (unsafe { vis.as_ref() }) else {
+            report(dpy, GlxError::BadValue, 0, minor);
+            return 0;
+        };
+        let Some(c) = visual_config(&desc(info)) else {
+            report(dpy, GlxError::BadValue, info.visualid, minor);
+            return 0;
+        };
+        let format = context::surface_format(&c, info.visual as usize);
+        create_pixmap(dpy, format, pixmap, minor)
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn glXDestroyPixmap(dpy: *mut Display, pixmap: GLXDrawable) {
     destroy_drawable(dpy, pixmap, GlxError::GlxBadPixmap, request::DESTROY_PIXMAP);
-}
-
-#[no_mangle]
-pub extern "C" fn glXCreateGLXPixmap(
-    _dpy: *mut Display,
-    _vis: *mut XVisualInfo,
-    _pixmap: c_ulong,
-) -> GLXDrawable {
-    0
 }
 
 #[no_mangle]
@@ -935,13 +983,146 @@ pub extern "C" fn glXDestroyGLXPixmap(dpy: *mut Display, pixmap: GLXDrawable) {
     );
 }
 
+/// glXCreatePbuffer (section 3.3.5): GLX_PBUFFER_WIDTH / HEIGHT (default 0),
+/// GLX_PRESERVED_CONTENTS (default True), GLX_LARGEST_PBUFFER (default False); any other
+/// attribute is BadValue.
+#[no_mangle]
+pub unsafe extern "C" fn glXCreatePbuffer(
+    dpy: *mut Display,
+    config: GLXFBConfig,
+    attribs: *const c_int,
+) -> GLXDrawable {
+    contain(0, || {
+        if dpy.is_null() {
+            return 0;
+        }
+        let minor = request::CREATE_PBUFFER;
+        let Some(format) = format_of(dpy, config, minor) else {
+            return 0;
+        };
+        let (mut w, mut h, mut preserved, mut largest) = (0, 0, true, false);
+        // SAFETY: None-terminated pairs (caller).
+        for (a, v) in unsafe { read_pairs(attribs) } {
+            match a {
+                GLX_PBUFFER_WIDTH => w = v.max(0) as u32,
+                GLX_PBUFFER_HEIGHT => h = v.max(0) as u32,
+                GLX_PRESERVED_CONTENTS => preserved = v != 0,
+                GLX_LARGEST_PBUFFER => largest = v != 0,
+                _ => {
+                    report(dpy, GlxError::BadValue, a as XID, minor);
+                    return 0;
+                }
+            }
+        }
+        // SAFETY: the application's open display.
+        match unsafe { drawable::create_pbuffer(dpy, format, w, h, preserved, largest) } {
+            Ok(id) => id,
+            Err(e) => {
+                drawable_error(dpy, e, 0, minor);
+                0
+            }
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXDestroyPbuffer(dpy: *mut Display, pbuf: GLXDrawable) {
+    destroy_drawable(dpy, pbuf, GlxError::GlxBadPbuffer, request::DESTROY_PBUFFER);
+}
+
+/// glXQueryDrawable (section 3.3.6): an attribute of table 3.5 of any GLX drawable (or of a
+/// window made current with glXMakeCurrent). `value` is left alone for other attributes.
 #[no_mangle]
 pub unsafe extern "C" fn glXQueryDrawable(
-    _dpy: *mut Display,
-    _d: GLXDrawable,
-    _attribute: c_int,
-    _value: *mut c_uint,
+    dpy: *mut Display,
+    d: GLXDrawable,
+    attribute: c_int,
+    value: *mut c_uint,
 ) {
+    contain((), || {
+        if dpy.is_null() {
+            return;
+        }
+        let Some(s) = drawable::lookup(dpy, d) else {
+            report(
+                dpy,
+                GlxError::GlxBadDrawable,
+                d,
+                request::GET_DRAWABLE_ATTRIBUTES,
+            );
+            return;
+        };
+        if let Some(v) = s.query(attribute as u32) {
+            // SAFETY: null or writable (caller).
+            unsafe { out(value, v) };
+        }
+    })
+}
+
+/// glXSelectEvent (section 3.3.8): only GLX_PBUFFER_CLOBBER_MASK exists; softgl's pbuffers
+/// are never clobbered, so no event is ever sent, but the mask is kept for
+/// glXGetSelectedEvent.
+#[no_mangle]
+pub extern "C" fn glXSelectEvent(dpy: *mut Display, d: GLXDrawable, mask: c_ulong) {
+    contain((), || {
+        if dpy.is_null() {
+            return;
+        }
+        match drawable::lookup(dpy, d) {
+            Some(s) => s.select_event(mask as u32),
+            None => report(
+                dpy,
+                GlxError::GlxBadDrawable,
+                d,
+                request::CHANGE_DRAWABLE_ATTRIBUTES,
+            ),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glXGetSelectedEvent(
+    dpy: *mut Display,
+    d: GLXDrawable,
+    mask: *mut c_ulong,
+) {
+    contain((), || {
+        if dpy.is_null() {
+            return;
+        }
+        match drawable::lookup(dpy, d) {
+            // SAFETY: null or writable (caller).
+            Some(s) => unsafe { out(mask, s.selected_event() as c_ulong) },
+            None => report(
+                dpy,
+                GlxError::GlxBadDrawable,
+                d,
+                request::GET_DRAWABLE_ATTRIBUTES,
+            ),
+        }
+    })
+}
+
+/// glXUseXFont (section 3.3.11) on the current context, with the font of its display.
+#[no_mangle]
+pub extern "C" fn glXUseXFont(font: c_ulong, first: c_int, count: c_int, list_base: c_int) {
+    contain((), || {
+        let dpy = binding_field(|b| b.dpy) as *mut Display;
+        if dpy.is_null() {
+            return; // no current GLX context: nothing to make lists in
+        }
+        // SAFETY: the display the current context was made current on.
+        let r = with_current(Ok(()), |c| unsafe {
+            xfont::use_x_font(c, dpy, font, first, count, list_base)
+        });
+        match r {
+            Ok(()) => {}
+            Err(FontError::BadFont) => report(dpy, GlxError::BadFont, font, request::USE_X_FONT),
+            Err(FontError::BadContextState) => {
+                report(dpy, GlxError::GlxBadContextState, 0, request::USE_X_FONT)
+            }
+        }
+    })
 }
 
 /// Every glX function but glXGetProcAddress[ARB] (which `procaddr` lists), for
@@ -1023,6 +1204,14 @@ pub static GLX_PROCS: &[(&str, Proc)] = &[
     ("glXQueryVersion", Proc(glXQueryVersion as *const ())),
     ("glXSwapBuffers", Proc(glXSwapBuffers as *const ())),
     ("glXWaitGL", Proc(glXWaitGL as *const ())),
+    ("glXUseXFont", Proc(glXUseXFont as *const ())),
+    ("glXCreatePbuffer", Proc(glXCreatePbuffer as *const ())),
+    ("glXDestroyPbuffer", Proc(glXDestroyPbuffer as *const ())),
+    ("glXSelectEvent", Proc(glXSelectEvent as *const ())),
+    (
+        "glXGetSelectedEvent",
+        Proc(glXGetSelectedEvent as *const ()),
+    ),
     ("glXWaitX", Proc(glXWaitX as *const ())),
 ];
 
@@ -1142,6 +1331,6 @@ mod tests {
             let f = unsafe { crate::procaddr::glXGetProcAddressARB(c.as_ptr() as *const u8) };
             assert_eq!(f.map(|f| f as *const ()), Some(p.0), "{name}");
         }
-        assert!(GLX_PROCS.len() >= 35);
+        assert!(GLX_PROCS.len() >= 40);
     }
 }

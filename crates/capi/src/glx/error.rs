@@ -21,7 +21,7 @@ use std::ffi::c_int;
 
 use x11_dl::xlib::{Display, XErrorEvent, XID};
 
-use super::entry::xlib;
+use super::xlib::xlib;
 
 /// An error the GLX spec names.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -29,11 +29,13 @@ pub enum GlxError {
     BadValue,
     BadWindow,
     BadPixmap,
+    BadFont,
     BadMatch,
     BadDrawable,
     BadAccess,
     BadAlloc,
     GlxBadContext,
+    GlxBadContextState,
     GlxBadDrawable,
     GlxBadPixmap,
     GlxBadFbConfig,
@@ -55,11 +57,13 @@ impl GlxError {
             BadValue => Code::Core(2),
             BadWindow => Code::Core(3),
             BadPixmap => Code::Core(4),
+            BadFont => Code::Core(7),
             BadMatch => Code::Core(8),
             BadDrawable => Code::Core(9),
             BadAccess => Code::Core(10),
             BadAlloc => Code::Core(11),
             GlxBadContext => Code::Glx(0),
+            GlxBadContextState => Code::Glx(1),
             GlxBadDrawable => Code::Glx(2),
             GlxBadPixmap => Code::Glx(3),
             GlxBadFbConfig => Code::Glx(9),

@@ -16,15 +16,13 @@
 //! - `context`: GLX contexts, make-current with separate draw and read drawables;
 //! - `xfont`: glXUseXFont (bitmap display lists from X fonts);
 //! - `entry`: the exported `glX*` entry points;
-//! - `error`: the X errors of the GLX spec, reported to the application's error handler;
-//! - `interim`: window drawables until `drawable` lands.
+//! - `error`: the X errors of the GLX spec, reported to the application's error handler.
 
 pub mod config;
 pub mod context;
 pub mod drawable;
 pub mod entry;
 pub mod error;
-pub mod interim;
 pub mod present;
 pub mod xfont;
 pub mod xlib;
