@@ -178,6 +178,11 @@ X11T_UNUSED static struct x11t_image x11_read_x(Display *dpy, Drawable d, int w,
     xi = XGetImage(dpy, d, 0, 0, (unsigned)w, (unsigned)h, AllPlanes, ZPixmap);
     if (!xi)
         x11_fail("XGetImage of drawable 0x%lx failed", (unsigned long)d);
+    if (!xi->red_mask && !xi->green_mask && !xi->blue_mask) {
+        /* A pixmap has no visual, so XGetImage leaves the masks 0: use the screen's. */
+        Visual *v = DefaultVisual(dpy, DefaultScreen(dpy));
+        xi->red_mask = v->red_mask, xi->green_mask = v->green_mask, xi->blue_mask = v->blue_mask;
+    }
     for (y = 0; y < h; y++)
         for (x = 0; x < w; x++) {
             unsigned long p = XGetPixel(xi, x, y);

@@ -308,6 +308,13 @@ thread_local! {
     };
 }
 
+/// Whether this thread's current-context slot is gone: the thread is ending (for the main
+/// thread: `exit` runs thread-local destructors before atexit handlers, where freeglut still
+/// makes its context current). Nothing can be made current then.
+pub fn thread_ending() -> bool {
+    CURRENT.try_with(|_| ()).is_err()
+}
+
 /// The handle of the context current on this thread.
 pub fn current_id() -> Option<usize> {
     CURRENT

@@ -1,13 +1,13 @@
-//! GLX under a private Xvfb: a C program that clears a window and reads it back through
-//! glReadPixels and XGetImage (`tests/glx/glx_window.c`), glxinfo's strings, and glxgears
-//! running for 2 seconds, all against `build/lib` (built by `scripts/build-lib.sh` when
-//! missing). Needs Xvfb, cc, glxinfo and glxgears (mesa-utils); set SOFTGL_NO_X=1 to skip
-//! on a machine without them.
+//! GLX under a private Xvfb (`xvfb::XServer`): a C program that clears a window and reads it
+//! back through glReadPixels and XGetImage and checks make-current rules and X errors
+//! (`tests/glx/glx_window.c`), glxinfo's strings, and glxgears running for 2 seconds, all
+//! against `build/lib` (built by `scripts/build-lib.sh` when missing). Needs Xvfb, cc,
+//! glxinfo and glxgears (mesa-utils).
 
-use std::io::Read;
-use std::os::fd::{AsRawFd, FromRawFd, OwnedFd};
+mod xvfb;
+
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Output, Stdio};
+use std::process::{Command, Output};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
@@ -25,76 +25,23 @@ fn lib_dir() -> PathBuf {
     lib
 }
 
-/// A private Xvfb, killed (by its pid) when dropped.
-struct Xvfb {
-    child: Child,
-    display: String,
+/// The server's display name, for the programs run on it.
+fn display_name(x: &xvfb::XServer) -> String {
+    // SAFETY: an open display; XDisplayString returns its NUL-terminated name.
+    let name = unsafe { std::ffi::CStr::from_ptr((x.x.XDisplayString)(x.dpy)) };
+    name.to_string_lossy().into_owned()
 }
 
-impl Xvfb {
-    fn start() -> Option<Xvfb> {
-        if std::env::var_os("SOFTGL_NO_X").is_some() {
-            eprintln!("SOFTGL_NO_X set: skipping the X tests");
-            return None;
-        }
-        let mut fds = [0; 2];
-        // SAFETY: pipe() writes two fds into the array.
-        assert_eq!(unsafe { libc::pipe(fds.as_mut_ptr()) }, 0);
-        // SAFETY: both fds are fresh and owned here.
-        let (r, w) = unsafe { (OwnedFd::from_raw_fd(fds[0]), OwnedFd::from_raw_fd(fds[1])) };
-        let wfd = w.as_raw_fd();
-        let mut cmd = Command::new("Xvfb");
-        cmd.args([
-            "-displayfd",
-            &wfd.to_string(),
-            "-screen",
-            "0",
-            "640x480x24",
-            "-nolisten",
-            "tcp",
-        ])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null());
-        // SAFETY: the closure only clears FD_CLOEXEC on an fd (async-signal-safe).
-        unsafe {
-            std::os::unix::process::CommandExt::pre_exec(&mut cmd, move || {
-                libc::fcntl(wfd, libc::F_SETFD, 0);
-                Ok(())
-            });
-        }
-        let child = cmd
-            .spawn()
-            .expect("Xvfb not found (install xvfb, or set SOFTGL_NO_X=1)");
-        drop(w);
-        let mut s = String::new();
-        std::fs::File::from(r)
-            .read_to_string(&mut s)
-            .expect("read display number");
-        let n = s.trim();
-        assert!(!n.is_empty(), "Xvfb did not report a display");
-        Some(Xvfb {
-            child,
-            display: format!(":{n}"),
-        })
-    }
-
-    fn run(&self, program: &Path, args: &[&str]) -> Output {
-        Command::new("timeout")
-            .args(["-k", "5", "20"])
-            .arg(program)
-            .args(args)
-            .env("DISPLAY", &self.display)
-            .env("LD_LIBRARY_PATH", lib_dir())
-            .output()
-            .expect("run program")
-    }
-}
-
-impl Drop for Xvfb {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
+/// Runs `program` on the server with softgl's libraries (20 s at most).
+fn run(display: &str, program: &Path, args: &[&str]) -> Output {
+    Command::new("timeout")
+        .args(["-k", "5", "20"])
+        .arg(program)
+        .args(args)
+        .env("DISPLAY", display)
+        .env("LD_LIBRARY_PATH", lib_dir())
+        .output()
+        .expect("run program")
 }
 
 fn compile(name: &str) -> PathBuf {
@@ -123,16 +70,19 @@ fn text(o: &Output) -> String {
 
 #[test]
 fn x_programs_on_softgl_glx() {
-    let Some(x) = Xvfb::start() else { return };
+    let Some(x) = xvfb::XServer::start() else {
+        return;
+    };
+    let display = display_name(&x);
 
-    let o = x.run(&compile("glx_window"), &[]);
+    let o = run(&display, &compile("glx_window"), &[]);
     let t = text(&o);
     assert!(
         o.status.success() && t.contains("0 failed"),
         "glx_window:\n{t}"
     );
 
-    let o = x.run(Path::new("glxinfo"), &[]);
+    let o = run(&display, Path::new("glxinfo"), &[]);
     let t = text(&o);
     assert!(o.status.success(), "glxinfo:\n{t}");
     for want in [
@@ -152,7 +102,7 @@ fn x_programs_on_softgl_glx() {
     let o = Command::new("timeout")
         // stdbuf: glxgears' -info lines would stay in its stdio buffer when it is killed.
         .args(["2", "stdbuf", "-oL", "glxgears", "-info"])
-        .env("DISPLAY", &x.display)
+        .env("DISPLAY", &display)
         .env("LD_LIBRARY_PATH", lib_dir())
         .env("vblank_mode", "0")
         .output()

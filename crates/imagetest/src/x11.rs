@@ -62,22 +62,23 @@ const LIT: Tolerance = Tolerance {
 /// Bitmap text and 1-pixel lines: pixel-exact in principle, a few rounded edges allowed.
 const EXACT: Tolerance = Tolerance::DEFAULT;
 
-const NO_GLX: Expect = Expect::Fail("softgl has no GLX yet (issue 3)");
+const NO_SHARING: Expect =
+    Expect::Fail("contexts do not share display lists and objects yet (share groups, issue 3)");
 
 /// The X11 programs (`tests/x11/<name>.c`, reference `tests/refs/x11/<name>.png`).
 pub const PROGRAMS: &[SceneSpec] = &[
-    program("glut_2d", EXACT, NO_GLX),
-    program("glut_lit", LIT, NO_GLX),
-    program("glut_text", EXACT, NO_GLX),
-    program("glx_frontback", EXACT, NO_GLX),
-    program("glx_pixmap", EXACT, NO_GLX),
-    program("glx_resize", EXACT, NO_GLX),
-    program("glx_share", EXACT, NO_GLX),
-    program("glx_threads", EXACT, NO_GLX),
+    program("glut_2d", EXACT, Expect::Pass),
+    program("glut_lit", LIT, Expect::Pass),
+    program("glut_text", EXACT, Expect::Pass),
+    program("glx_frontback", EXACT, Expect::Pass),
+    program("glx_pixmap", EXACT, Expect::Pass),
+    program("glx_resize", EXACT, Expect::Pass),
+    program("glx_share", EXACT, NO_SHARING),
+    program("glx_threads", EXACT, Expect::Pass),
 ];
 
 /// What softgl's glxgears test expects (crates/imagetest/tests/x11_programs.rs).
-pub const GLXGEARS: Expect = NO_GLX;
+pub const GLXGEARS: Expect = Expect::Pass;
 
 /// The reference of program `name`, relative to `tests/refs` (for [`Repo::reference`]).
 pub fn reference_name(name: &str) -> String {

@@ -75,6 +75,9 @@ pub enum MakeCurrentError {
     BadDrawable(XID),
     BadMatch,
     BadAccess,
+    /// The calling thread is ending (see `current::thread_ending`): no context can become
+    /// current, and there is no one left to report an error to.
+    ThreadEnding,
 }
 
 /// What a drawable made for `config` (whose X visual is `visual`) holds.
@@ -199,6 +202,9 @@ pub fn make_current(dpy: usize, draw: XID, read: XID, ctx: usize) -> Result<(), 
     if old != Some(ctx) {
         with_current((), |c| c.glx_flush());
         if !current::set_current(Some(ctx)) {
+            if current::thread_ending() {
+                return Err(MakeCurrentError::ThreadEnding);
+            }
             return Err(MakeCurrentError::BadAccess);
         }
         if let Some(i) = contexts().get_mut(&ctx) {

@@ -683,6 +683,7 @@ fn make_current(
                     MakeCurrentError::BadDrawable(d) => (GlxError::GlxBadDrawable, d),
                     MakeCurrentError::BadMatch => (GlxError::BadMatch, draw),
                     MakeCurrentError::BadAccess => (GlxError::BadAccess, ctx as XID),
+                    MakeCurrentError::ThreadEnding => return FALSE,
                 };
                 report(dpy, e, resource, minor);
                 FALSE
