@@ -185,6 +185,28 @@ int main(void) {
     XSync(dpy, False);
     check_x_pixels(80, 60, blue, "window after resize and swap");
 
+    /* glXCopyContext: the colour-buffer group (clear colour) reaches a second context, and
+     * a display list of the first is shared with a context created with it as share list. */
+    glNewList(7, GL_COMPILE);
+    glClearColor(0.0f, 1.0f, 1.0f, 1.0f);
+    glEndList();
+    GLXContext ctx2 = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, ctx, True);
+    CHECK(ctx2 != NULL, "no sharing context");
+    glXCopyContext(dpy, ctx, ctx2, GL_COLOR_BUFFER_BIT);
+    CHECK(last_error == -1, "glXCopyContext: X error %d", last_error);
+    glXCopyContext(dpy, ctx2, ctx, GL_COLOR_BUFFER_BIT);
+    expect_error(BadAccess, 10 /* X_GLXCopyContext */, "copy into a current context");
+    CHECK(glXMakeCurrent(dpy, win, ctx2), "make current ctx2");
+    GLfloat cc[4] = {0};
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, cc);
+    CHECK(cc[0] == 0.0f && cc[1] == 0.0f && cc[2] == 1.0f, "copied clear colour %g %g %g", cc[0], cc[1], cc[2]);
+    CHECK(glIsList(7), "display list not shared");
+    glCallList(7);
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, cc);
+    CHECK(cc[0] == 0.0f && cc[1] == 1.0f && cc[2] == 1.0f, "shared list's clear colour %g %g %g", cc[0], cc[1], cc[2]);
+    CHECK(glXMakeCurrent(dpy, win, ctx), "make current ctx again");
+    glXDestroyContext(dpy, ctx2);
+
     pthread_t t;
     pthread_create(&t, NULL, other_thread, NULL);
     pthread_join(t, NULL);

@@ -27,10 +27,10 @@ use super::config::FbConfig;
 use x11_dl::xlib::{Display, XID};
 
 use super::drawable::{self, DrawableError, GlxDrawable, SurfaceFormat};
-use crate::current::{self, with_current, CapiContext};
+use crate::current::{self, with_context, with_current, CapiContext};
 
 /// What GLX knows of a context besides its GL state.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct GlxContextInfo {
     pub config: FbConfig,
     /// The config's X Visual (a `Visual*` of `dpy`).
@@ -41,6 +41,8 @@ pub struct GlxContextInfo {
     pub bound: bool,
     /// glXDestroyContext was called while it was current.
     pub destroyed: bool,
+    /// The display lists and objects it shares (a later context's share list gets them).
+    pub share_group: gl::ShareGroup,
 }
 
 /// The GLX contexts by registry id.
@@ -55,7 +57,7 @@ fn contexts() -> MutexGuard<'static, HashMap<usize, GlxContextInfo>> {
 /// destroyed while current stays valid until it is released (as with Mesa: piglit's
 /// glx-destroycontext-3 makes it current again and destroys it twice).
 pub fn info(id: usize) -> Option<GlxContextInfo> {
-    contexts().get(&id).copied()
+    contexts().get(&id).cloned()
 }
 
 /// What a current GLX context is bound to.
@@ -121,10 +123,15 @@ pub fn create(
     render_type: i32,
     share: usize,
 ) -> Option<usize> {
-    if share != 0 && info(share).is_none() {
-        return None;
+    let group = match share {
+        0 => None,
+        s => Some(info(s)?.share_group),
+    };
+    let mut ctx = CapiContext::new(0, config.depth_bits, config.stencil_bits, config.accum_bits);
+    if let Some(g) = group {
+        ctx.gl = gl::Context::with_share_group(g);
     }
-    let ctx = CapiContext::new(0, config.depth_bits, config.stencil_bits, config.accum_bits);
+    let share_group = ctx.gl.share_group();
     let id = current::register(ctx);
     contexts().insert(
         id,
@@ -135,9 +142,46 @@ pub fn create(
             render_type,
             bound: false,
             destroyed: false,
+            share_group,
         },
     );
     Some(id)
+}
+
+/// Why glXCopyContext failed (the X error the spec names).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CopyError {
+    /// GLXBadContext, for this handle.
+    BadContext(usize),
+    /// `dst` is current to some thread, or `src` is current to another thread than the
+    /// caller (its state cannot be read while that thread may change it).
+    BadAccess,
+    /// The contexts are of different displays or screens.
+    BadMatch,
+}
+
+/// glXCopyContext (section 3.3.7): the attribute groups of `mask` from `src` into `dst`, with
+/// an implicit flush of `src` when it is current here.
+pub fn copy(src: usize, dst: usize, mask: u32) -> Result<(), CopyError> {
+    let s = info(src).ok_or(CopyError::BadContext(src))?;
+    let d = info(dst).ok_or(CopyError::BadContext(dst))?;
+    if d.bound {
+        return Err(CopyError::BadAccess);
+    }
+    if s.dpy != d.dpy || s.config.visual.screen != d.config.visual.screen {
+        return Err(CopyError::BadMatch);
+    }
+    if src == dst {
+        return Ok(());
+    }
+    let copied = with_context(src, false, |s| {
+        s.gl.finish();
+        with_context(dst, false, |d| {
+            d.gl.copy_state_from(&s.gl, mask);
+            true
+        })
+    });
+    copied.then_some(()).ok_or(CopyError::BadAccess)
 }
 
 /// glXDestroyContext: now, or when it stops being current. False for a bad handle.
@@ -234,8 +278,8 @@ impl CapiContext {
         let Some(b) = &self.glx else { return };
         let resized = b.draw.sync_size() | (!Arc::ptr_eq(&b.draw, &b.read) && b.read.sync_size());
         if force || resized {
-            let fb = b.draw.fb.clone();
-            self.gl.make_current(Some(fb));
+            let (draw, read) = (b.draw.fb.clone(), b.read.fb.clone());
+            self.gl.make_current_rw(Some(draw), Some(read));
         }
     }
 

@@ -21,7 +21,7 @@ use std::sync::{Mutex, OnceLock};
 use x11_dl::xlib::{Display, XVisualInfo, XID};
 
 use super::config::*;
-use super::context::{self, MakeCurrentError};
+use super::context::{self, CopyError, MakeCurrentError};
 use super::drawable::{self, DrawableError};
 use super::error::{report, request, GlxError};
 use super::xfont::{self, FontError};
@@ -772,6 +772,30 @@ pub extern "C" fn glXIsDirect(dpy: *mut Display, ctx: GLXContext) -> Bool {
     })
 }
 
+/// glXCopyContext (section 3.3.7), see `context::copy`.
+#[no_mangle]
+pub extern "C" fn glXCopyContext(
+    dpy: *mut Display,
+    src: GLXContext,
+    dst: GLXContext,
+    mask: c_ulong,
+) {
+    contain((), || {
+        if dpy.is_null() {
+            return;
+        }
+        let minor = request::COPY_CONTEXT;
+        match context::copy(ctx_id(src), ctx_id(dst), mask as u32) {
+            Ok(()) => {}
+            Err(CopyError::BadContext(id)) => {
+                report(dpy, GlxError::GlxBadContext, id as XID, minor)
+            }
+            Err(CopyError::BadAccess) => report(dpy, GlxError::BadAccess, dst as XID, minor),
+            Err(CopyError::BadMatch) => report(dpy, GlxError::BadMatch, dst as XID, minor),
+        }
+    })
+}
+
 #[no_mangle]
 pub unsafe extern "C" fn glXQueryContext(
     dpy: *mut Display,
@@ -1131,6 +1155,7 @@ pub extern "C" fn glXUseXFont(font: c_ulong, first: c_int, count: c_int, list_ba
 pub static GLX_PROCS: &[(&str, Proc)] = &[
     ("glXChooseFBConfig", Proc(glXChooseFBConfig as *const ())),
     ("glXChooseVisual", Proc(glXChooseVisual as *const ())),
+    ("glXCopyContext", Proc(glXCopyContext as *const ())),
     ("glXCreateContext", Proc(glXCreateContext as *const ())),
     (
         "glXCreateContextAttribsARB",
