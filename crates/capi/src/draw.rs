@@ -59,16 +59,25 @@ fn index_size(ty: u32) -> Option<usize> {
     }
 }
 
-/// Widens packed indices to u32.
-fn decode_indices(bytes: &[u8], size: usize) -> Vec<u32> {
-    bytes
-        .chunks_exact(size)
-        .map(|c| match size {
-            1 => c[0] as u32,
-            2 => u16::from_ne_bytes([c[0], c[1]]) as u32,
-            _ => u32::from_ne_bytes([c[0], c[1], c[2], c[3]]),
-        })
-        .collect()
+/// Widens packed indices to u32, in one loop per index size.
+fn decode_indices(bytes: &[u8], size: usize) -> Result<Vec<u32>, GlError> {
+    let mut out = Vec::new();
+    out.try_reserve_exact(bytes.len() / size)
+        .map_err(|_| GlError::OutOfMemory)?;
+    match size {
+        1 => out.extend(bytes.iter().map(|&b| b as u32)),
+        2 => out.extend(
+            bytes
+                .chunks_exact(2)
+                .map(|c| u16::from_ne_bytes([c[0], c[1]]) as u32),
+        ),
+        _ => out.extend(
+            bytes
+                .chunks_exact(4)
+                .map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]])),
+        ),
+    }
+    Ok(out)
 }
 
 /// The client arrays for the elements the indices refer to.
@@ -76,14 +85,17 @@ fn decode_indices(bytes: &[u8], size: usize) -> Vec<u32> {
 /// # Safety
 /// The application's arrays hold those elements.
 unsafe fn arrays_for(cx: &mut CapiContext, idx: &[u32]) -> Result<ClientArrays, GlError> {
-    let (Some(lo), Some(hi)) = (idx.iter().min(), idx.iter().max()) else {
+    if idx.is_empty() {
         return Ok(ClientArrays::default());
-    };
-    if *hi > i32::MAX as u32 {
+    }
+    let (lo, hi) = idx
+        .iter()
+        .fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
+    if hi > i32::MAX as u32 {
         return Err(GlError::OutOfMemory);
     }
     // SAFETY: caller's contract.
-    unsafe { copy_arrays(cx, *lo as i32, (*hi - *lo + 1) as i32) }
+    unsafe { copy_arrays(cx, lo as i32, (hi - lo + 1) as i32) }
 }
 
 /// # Safety
@@ -109,8 +121,10 @@ unsafe fn draw_elements(
                 size: (n * size) as isize,
             });
             if let Reply::Bytes(b) = r {
-                // SAFETY: caller's contract.
-                arrays = unsafe { arrays_for(cx, &decode_indices(&b, size)) };
+                arrays = decode_indices(&b, size).and_then(|idx| {
+                    // SAFETY: caller's contract.
+                    unsafe { arrays_for(cx, &idx) }
+                });
             }
         }
         arrays.map(|a| (Indices::Buffer { ty, offset }, a))
@@ -118,15 +132,17 @@ unsafe fn draw_elements(
         if n > 0 && indices.is_null() {
             return cx.null_pointer();
         }
-        // SAFETY: count indices at `indices` (caller's contract).
-        match unsafe { read_slice(indices as *const u8, n * size) } {
-            None => Err(GlError::OutOfMemory),
-            Some(b) => {
-                let idx = decode_indices(&b, size);
-                // SAFETY: caller's contract.
-                unsafe { arrays_for(cx, &idx) }.map(|a| (Indices::Client(idx), a))
-            }
-        }
+        let bytes: &[u8] = if n == 0 {
+            &[]
+        } else {
+            // SAFETY: `count` indices of `size` bytes are readable at the non-null `indices`
+            // (caller's contract); they are only read, during this call.
+            unsafe { std::slice::from_raw_parts(indices as *const u8, n * size) }
+        };
+        decode_indices(bytes, size).and_then(|idx| {
+            // SAFETY: caller's contract.
+            unsafe { arrays_for(cx, &idx) }.map(|a| (Indices::Client(idx), a))
+        })
     };
     match result {
         Ok((indices, arrays)) => {

@@ -60,6 +60,13 @@ impl Pipe {
                     self.line(s, at(n - 1), at(0), reset, t);
                 }
             }
+            GL_TRIANGLES if s.plain_fill() && !s.flat && !s.two_sided() && !t.is_select() => {
+                // The common case decided once for the batch: filled, smooth, one-sided.
+                for k in 0..n / 3 {
+                    let i = 3 * k;
+                    self.smooth_triangle(s, b, [at(i), at(i + 1), at(i + 2)], t);
+                }
+            }
             GL_TRIANGLES => {
                 for k in 0..n / 3 {
                     let i = 3 * k;

@@ -168,6 +168,30 @@ impl Pipe {
         self.polygon(s, batch, &[a, b, c], use_edges, prov, t);
     }
 
+    /// `triangle` for GL_TRIANGLES when the batch is known to be filled without offset,
+    /// smooth shaded, one-sided and not selected (`Pipe::run` checks that once).
+    #[inline]
+    pub(crate) fn smooth_triangle(
+        &mut self,
+        s: &Setup,
+        batch: &Batch,
+        [a, b, c]: [usize; 3],
+        t: &mut Target,
+    ) {
+        if self.codes[a] | self.codes[b] | self.codes[c] != 0 {
+            return self.polygon(s, batch, &[a, b, c], true, c, t);
+        }
+        let (va, vb, vc) = (&self.rv[a], &self.rv[b], &self.rv[c]);
+        if s.cull.is_some() {
+            let area2 = (vb.win[0] - va.win[0]) * (vc.win[1] - va.win[1])
+                - (vc.win[0] - va.win[0]) * (vb.win[1] - va.win[1]);
+            if culled(s, is_front(s, area2)) {
+                return;
+            }
+        }
+        t.triangle(va, vb, vc);
+    }
+
     /// A quadrilateral q0 q1 q2 q3 of GL_QUADS. Filled quads that need clipping, and all
     /// filled quads of DrawElements (`indexed`), are drawn as the triangles q0 q1 q3 and
     /// q1 q2 q3, as Mesa does, so colours inside match its images; otherwise it is a polygon

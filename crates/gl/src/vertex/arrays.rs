@@ -15,6 +15,10 @@ use crate::state::arrays::type_size;
 use crate::state::{ArrayPointer, ArrayState};
 use crate::types::{ArrayKind, ClientArrays};
 
+use std::ops::Range;
+
+use super::Batch;
+
 /// One enabled array: its bytes and where element `i` lives in them.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Source<'a> {
@@ -119,6 +123,48 @@ impl Source<'_> {
     }
 }
 
+impl Source<'_> {
+    /// Calls `out` with elements `lo..hi` in order (every one within the data: `hi <=
+    /// self.end()`), missing components from `default`: one loop per component type.
+    #[inline]
+    fn decode_range(&self, lo: u32, hi: u32, default: [f32; 4], mut out: impl FnMut([f32; 4])) {
+        let cs = type_size(self.ty);
+        let size = self.size.min(4);
+        let len = self.size * cs;
+        let start = self.offset + (lo - self.first_elem) as usize * self.stride;
+        let elems = (0..(hi - lo) as usize).map(|k| &self.bytes[start + k * self.stride..][..len]);
+        match (self.ty, self.normalize) {
+            (GL_FLOAT, _) => {
+                for e in elems {
+                    let mut o = default;
+                    for (o, b) in o.iter_mut().zip(e.chunks_exact(4)) {
+                        *o = f32::from_ne_bytes([b[0], b[1], b[2], b[3]]);
+                    }
+                    out(o);
+                }
+            }
+            (GL_UNSIGNED_BYTE, true) => {
+                for e in elems {
+                    let mut o = default;
+                    for (o, &b) in o.iter_mut().zip(e) {
+                        *o = b as f32 / 255.0;
+                    }
+                    out(o);
+                }
+            }
+            (ty, normalize) => {
+                for e in elems {
+                    let mut o = default;
+                    for (c, o) in o.iter_mut().enumerate().take(size) {
+                        *o = component(&e[c * cs..], ty, normalize);
+                    }
+                    out(o);
+                }
+            }
+        }
+    }
+}
+
 /// The enabled arrays of a draw call.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Fetcher<'a> {
@@ -150,6 +196,81 @@ impl Fetcher<'_> {
     /// One past the last element index the vertex array has data for (0 when disabled).
     pub(crate) fn vertex_end(&self) -> u64 {
         self.vertex.as_ref().map_or(0, Source::end)
+    }
+
+    /// True when every enabled array holds the elements `lo..hi`.
+    fn covers(&self, lo: u32, hi: u32) -> bool {
+        let fixed = [
+            &self.vertex,
+            &self.normal,
+            &self.color,
+            &self.secondary,
+            &self.index,
+            &self.fog,
+            &self.edge,
+        ];
+        fixed
+            .into_iter()
+            .chain(&self.tex)
+            .flatten()
+            .all(|s| s.first_elem <= lo && s.end() >= hi as u64)
+    }
+
+    /// Appends elements `lo..hi` to the batch, one array at a time (the caller checked
+    /// `covers`); the disabled arrays' columns keep their shared values. False when
+    /// memory is exhausted.
+    fn append_range(&self, b: &mut Batch, lo: u32, hi: u32) -> bool {
+        let Some(vertex) = &self.vertex else {
+            return true;
+        };
+        let add = (hi - lo) as usize;
+        let n = b.len();
+        if b.obj.try_reserve(add).is_err() {
+            return false;
+        }
+        let cap = n + add;
+        vertex.decode_range(lo, hi, [0.0, 0.0, 0.0, 1.0], |v| b.obj.push(v));
+        let unit = [0.0, 0.0, 0.0, 1.0];
+        let mut ok = true;
+        let mut fill = |src: &Option<Source>, col: &mut dyn FnMut(&Source) -> bool| {
+            if let Some(s) = src {
+                ok &= col(s);
+            }
+        };
+        fill(&self.color, &mut |s| {
+            b.color.append_with(n, cap, |out| {
+                s.decode_range(lo, hi, unit, |c| out.push(c));
+            })
+        });
+        fill(&self.secondary, &mut |s| {
+            b.secondary.append_with(n, cap, |out| {
+                s.decode_range(lo, hi, unit, |c| out.push([c[0], c[1], c[2], 1.0]));
+            })
+        });
+        fill(&self.normal, &mut |s| {
+            b.normal.append_with(n, cap, |out| {
+                s.decode_range(lo, hi, unit, |c| out.push([c[0], c[1], c[2]]));
+            })
+        });
+        fill(&self.fog, &mut |s| {
+            b.fog.append_with(n, cap, |out| {
+                s.decode_range(lo, hi, [0.0; 4], |c| out.push(c[0]));
+            })
+        });
+        fill(&self.edge, &mut |s| {
+            b.edge.append_with(n, cap, |out| {
+                s.decode_range(lo, hi, [0.0; 4], |c| out.push(c[0] != 0.0));
+            })
+        });
+        for (u, src) in self.tex.iter().enumerate() {
+            fill(src, &mut |s| {
+                b.tex[u].append_with(n, cap, |out| {
+                    s.decode_range(lo, hi, unit, |c| out.push(c));
+                })
+            });
+        }
+        b.columns_replaced();
+        ok
     }
 
     /// Applies element `i` of every enabled array to `a` (spec 2.8: like the gl* commands);
@@ -321,6 +442,48 @@ impl Context {
         }
     }
 
+    /// DrawArrays of the elements `range`: as `draw_array_range`, decoding each enabled
+    /// array a batch at a time in one loop when every array holds the whole range.
+    pub(crate) fn draw_array_span(&mut self, mode: u32, range: Range<u32>, arrays: &ClientArrays) {
+        if !self.state.arrays.vertex.enabled {
+            return;
+        }
+        if !self.with_array_fetcher(arrays, |f| f.covers(range.start, range.end)) {
+            return self.draw_array_range(mode, range, arrays);
+        }
+        self.refresh_setup();
+        self.begin_primitive(mode);
+        if !self.vertex.batch.sync(&self.state.current) {
+            self.set_error(GlError::OutOfMemory);
+            return self.end_primitive();
+        }
+        let mut i = range.start;
+        while i < range.end {
+            let buffers = read(&self.objects.buffers);
+            let f = fetcher(&self.state.arrays, &buffers, arrays);
+            let b = &mut self.vertex.batch;
+            // A polygon is drawn whole at End: it takes everything at once.
+            let room = if mode == GL_POLYGON {
+                range.len()
+            } else {
+                BATCH_CAP.saturating_sub(b.len()).max(1)
+            };
+            let hi = range.end.min(i.saturating_add(room as u32));
+            let ok = f.append_range(b, i, hi);
+            drop(buffers);
+            if !ok {
+                self.vertex.batch.clear();
+                self.set_error(GlError::OutOfMemory);
+                break;
+            }
+            i = hi;
+            if self.vertex.batch.len() >= BATCH_CAP && i < range.end {
+                self.flush_partial();
+            }
+        }
+        self.end_primitive();
+    }
+
     /// DrawArrays / DrawElements: Begin(mode), one ArrayElement per index, End. As in Mesa,
     /// the current values are left as they were. Elements are decoded a batch at a time.
     pub(crate) fn draw_array_range(
@@ -395,9 +558,11 @@ impl Context {
         self.begin_primitive(mode);
         let mut batch = std::mem::take(&mut self.vertex.batch);
         let mut ok = true;
-        {
-            let buffers = read(&self.objects.buffers);
-            let f = fetcher(&self.state.arrays, &buffers, arrays);
+        let buffers = read(&self.objects.buffers);
+        let f = fetcher(&self.state.arrays, &buffers, arrays);
+        if hi < u32::MAX && f.covers(lo, hi + 1) {
+            ok = batch.sync(&self.state.current) && f.append_range(&mut batch, lo, hi + 1);
+        } else {
             let mut a = self.current_attribs();
             let mut index = 0.0;
             let columns = f.columns();
@@ -411,6 +576,7 @@ impl Context {
                 }
             }
         }
+        drop(buffers);
         self.vertex.batch = batch;
         if ok {
             self.draw_indexed(&local);

@@ -194,6 +194,32 @@ impl<T: Same> Column<T> {
         true
     }
 
+    /// Switches to one value per vertex (the batch holds `n`) and lets `fill` append more,
+    /// up to `cap` in all. False when memory is exhausted.
+    pub(crate) fn append_with(
+        &mut self,
+        n: usize,
+        cap: usize,
+        fill: impl FnOnce(&mut Vec<T>),
+    ) -> bool {
+        if !self.varying {
+            self.per_vertex.clear();
+            if self.per_vertex.try_reserve(cap).is_err() {
+                return false;
+            }
+            self.per_vertex.resize(n, self.value);
+            self.varying = true;
+        } else if self
+            .per_vertex
+            .try_reserve(cap.saturating_sub(self.per_vertex.len()))
+            .is_err()
+        {
+            return false;
+        }
+        fill(&mut self.per_vertex);
+        true
+    }
+
     /// Appends vertex `x` (per-vertex columns only; capacity was reserved).
     #[inline(always)]
     fn push(&mut self, x: T) {
@@ -347,6 +373,15 @@ impl Batch {
             self.push_varying(a);
         }
         true
+    }
+
+    /// Makes every shared column hold `a`'s value (before vertices are appended column by
+    /// column). False when memory is exhausted.
+    pub(crate) fn sync(&mut self, a: &impl AttribSource) -> bool {
+        self.stale = ALL;
+        let ok = self.absorb(a);
+        self.stale = 0;
+        ok
     }
 
     /// Makes room for more vertices in the position and per-vertex columns.

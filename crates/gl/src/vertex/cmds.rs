@@ -122,7 +122,7 @@ impl Context {
         // keeps huge counts from looping over nothing).
         let end = self.with_array_fetcher(&arrays, |f| f.vertex_end());
         let last = (first as u64 + count as u64).min(end) as u32;
-        self.draw_array_range(mode, first as u32..last.max(first as u32), &arrays);
+        self.draw_array_span(mode, first as u32..last.max(first as u32), &arrays);
     }
     pub(crate) fn cmd_draw_elements(
         &mut self,

@@ -553,3 +553,57 @@ fn draw_arrays_stops_at_the_end_of_the_data() {
     });
     assert_eq!(probe(&c).points.len(), 2);
 }
+
+/// DrawArrays decodes whole arrays a batch at a time; the triangles must be exactly those of
+/// the same elements given one by one with ArrayElement, across batch flushes, for every
+/// fill mode (a polygon longer than a batch included).
+#[test]
+fn draw_arrays_matches_array_element() {
+    let n = 1000;
+    let pts: Vec<[f32; 2]> = (0..n)
+        .map(|i| {
+            let a = i as f32 / n as f32 * std::f32::consts::TAU;
+            [
+                a.cos() * 0.9,
+                a.sin() * 0.9 * if i % 2 == 0 { 1.0 } else { 0.5 },
+            ]
+        })
+        .collect();
+    for mode in [
+        GL_TRIANGLES,
+        GL_TRIANGLE_STRIP,
+        GL_TRIANGLE_FAN,
+        GL_QUAD_STRIP,
+        GL_POLYGON,
+    ] {
+        let (mut a, arrays) = grid_ctx(&pts);
+        a.state.arrays.normal.enabled = true;
+        a.state.arrays.normal.ty = GL_BYTE;
+        let normals: Vec<u8> = (0..n).flat_map(|i| [i as u8, 0, 127]).collect();
+        let mut arrays = arrays;
+        arrays.blocks.push((ArrayKind::Normal, normals));
+        let (mut b, _) = grid_ctx(&pts);
+        b.state.arrays = a.state.arrays.clone();
+        a.execute(C::DrawArrays {
+            mode,
+            first: 0,
+            count: n as i32,
+            arrays: arrays.clone(),
+        });
+        b.execute(C::Begin { mode });
+        for i in 0..n as i32 {
+            b.execute(C::ArrayElement {
+                i,
+                arrays: arrays.clone(),
+            });
+        }
+        b.execute(C::End);
+        let (ta, tb) = (&probe(&a).triangles, &probe(&b).triangles);
+        assert!(
+            ta.len() >= n / 3 - 1,
+            "mode {mode:#x}: {} triangles",
+            ta.len()
+        );
+        assert_eq!(ta, tb, "mode {mode:#x}");
+    }
+}
