@@ -499,6 +499,12 @@ impl Context {
         let mut index = 0.0;
         self.refresh_setup();
         self.begin_primitive(mode);
+        // A polygon is drawn whole at End: its batch is never flushed early.
+        let cap = if mode == GL_POLYGON {
+            usize::MAX
+        } else {
+            BATCH_CAP
+        };
         loop {
             // Decode straight into the batch until it is full, then flush it.
             let buffers = read(&self.objects.buffers);
@@ -510,7 +516,7 @@ impl Context {
             b.stale = ALL;
             let mut more = false;
             let mut oom = false;
-            while b.len() < BATCH_CAP {
+            while b.len() < cap {
                 let Some(i) = idx.next() else { break };
                 if let Some(v) = f.element(i, &mut a, &mut index) {
                     b.stale |= columns;
@@ -519,7 +525,7 @@ impl Context {
                         break;
                     }
                 }
-                more = b.len() >= BATCH_CAP;
+                more = b.len() >= cap;
             }
             drop(buffers);
             if oom {

@@ -607,3 +607,24 @@ fn draw_arrays_matches_array_element() {
         assert_eq!(ta, tb, "mode {mode:#x}");
     }
 }
+
+/// A polygon longer than a batch drawn from sparse indices (decoded element by element) is
+/// drawn whole.
+#[test]
+fn sparse_draw_elements_polygon_longer_than_a_batch() {
+    let n = 600;
+    let pts: Vec<[f32; 2]> = (0..10 * n)
+        .map(|i| {
+            let a = (i / 10) as f32 / n as f32 * std::f32::consts::TAU;
+            [a.cos() * 0.9, a.sin() * 0.9]
+        })
+        .collect();
+    let (mut c, arrays) = grid_ctx(&pts);
+    c.execute(C::DrawElements {
+        mode: GL_POLYGON,
+        count: n as i32,
+        indices: Indices::Client((0..n as u32).map(|i| 10 * i).collect()),
+        arrays,
+    });
+    assert_eq!(probe(&c).triangles.len(), n - 2);
+}
