@@ -47,6 +47,7 @@ pub const SCENES: &[SceneSpec] = &[
     scene("begin_modes", Expect::Pass),
     scene("blend", Expect::Pass),
     scene("clear_mask_scissor", Expect::Pass),
+    scene("clip_planes", Expect::Pass),
     scene("clipping", Expect::Pass),
     scene("cull_frontface", Expect::Pass),
     scene("depth_funcs", Expect::Pass),
@@ -54,6 +55,9 @@ pub const SCENES: &[SceneSpec] = &[
     scene("eval_curve", Expect::Pass),
     scene("eval_surface_color", Expect::Pass),
     scene("eval_surface_lit", Expect::Pass),
+    scene("fog_coord", Expect::Pass),
+    scene("fog_modes", Expect::Pass),
+    scene("fog_prims", Expect::Pass),
     scene("lines_flat", Expect::Pass),
     // Line rasterization may deviate from diamond-exit by one pixel (spec 3.4.1).
     loose("lines_stipple", 2, 2.0, Expect::Pass),

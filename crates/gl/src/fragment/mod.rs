@@ -9,10 +9,10 @@
 
 pub mod blend;
 pub mod compare;
+pub mod fog;
 pub mod logic;
 pub mod stencil;
 
-use crate::enums::*;
 use crate::framebuffer::Tile;
 use crate::raster::{RenderState, MAX_TEXTURE_UNITS};
 use compare::compare;
@@ -62,27 +62,8 @@ pub fn shade(st: &RenderState, a: &Attrs) -> [f32; 4] {
             *ci = (*ci + si).clamp(0.0, 1.0);
         }
     }
-    if let Some(fog) = &st.fog {
-        let z = a.fog;
-        let f = match fog.mode {
-            GL_LINEAR => {
-                let span = fog.end - fog.start;
-                if span == 0.0 {
-                    1.0
-                } else {
-                    (fog.end - z) / span
-                }
-            }
-            GL_EXP2 => {
-                let dz = fog.density * z;
-                (-(dz * dz)).exp()
-            }
-            _ => (-(fog.density * z.abs())).exp(),
-        };
-        let f = f.clamp(0.0, 1.0);
-        for (ci, fc) in c.iter_mut().zip(&fog.color).take(3) {
-            *ci = f * *ci + (1.0 - f) * fc;
-        }
+    if let Some(f) = &st.fog {
+        fog::apply(f, &mut c, a.fog);
     }
     c
 }

@@ -7,7 +7,7 @@ use crate::enums::*;
 use crate::framebuffer::{Framebuffer, FramebufferConfig};
 use crate::types::Reply;
 
-fn ctx() -> Context {
+pub(super) fn ctx() -> Context {
     let mut ctx = Context::new();
     let cfg = FramebufferConfig {
         width: 16,
@@ -51,7 +51,7 @@ fn read(
     b
 }
 
-fn clear_color(ctx: &mut Context, c: [f32; 4]) {
+pub(super) fn clear_color(ctx: &mut Context, c: [f32; 4]) {
     ctx.execute(C::ClearColor { c });
     ctx.execute(C::Clear {
         mask: GL_COLOR_BUFFER_BIT,

@@ -12,6 +12,8 @@ mod cmds;
 mod codec_tests;
 #[cfg(test)]
 mod fb_tests;
+#[cfg(test)]
+mod fog_tests;
 pub mod format;
 pub mod pack;
 pub mod pipeline;

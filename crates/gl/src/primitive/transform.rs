@@ -154,7 +154,7 @@ impl Pipe {
             },
             tex: shared_tex.unwrap_or_else(|| std::array::from_fn(|u| b.tex[u].get(i))),
             fog: if s.fog_coord_source {
-                b.fog.get(i)
+                b.fog.get(i).abs()
             } else {
                 0.0
             },
@@ -193,8 +193,9 @@ impl Pipe {
                     *t = mat_mul(m, t);
                 }
             }
+            // |c| per vertex, interpolated: see `fragment::fog` (as Mesa does).
             let fog = if s.fog_coord_source {
-                b.fog.get(i)
+                b.fog.get(i).abs()
             } else {
                 eye[2].abs()
             };
