@@ -7,18 +7,22 @@
 //! The renderer bins them; `Context::flush_rendering` (cmd_flush / cmd_finish / reads) draws them.
 //!
 //! Why binning: primitives are recorded in the bin of every 64x64 tile they touch, each with
-//! its `Arc<RenderState>`; triangles with just their vertices and a conservative box, so the
-//! calling thread does little per triangle. A flush sets the binned triangles up in parallel,
-//! then draws all tiles in parallel (rayon), each tile running its bin in submission order, so
-//! the image is the same for any number of threads. The scene flushes itself when it grows large; readers of
-//! the framebuffer (glReadPixels, glCopyPixels, occlusion query results, swaps) must call
-//! `Context::flush_rendering` first.
+//! its `Arc<RenderState>`; triangles with just their positions, colours and a conservative
+//! box (`scene`), so the calling thread does little per triangle. A scene is drawn by setting
+//! its triangles up in parallel, then drawing all tiles in parallel (rayon), each tile running
+//! its bin in submission order, so the image is the same for any number of threads. A scene
+//! that grows past `SCENE_TRIS` triangles is handed to a render thread (`pipeline`) and binning
+//! continues into the next scene while it is drawn. Readers of the framebuffer
+//! (glReadPixels, glCopyPixels, occlusion query results, swaps) must call
+//! `Context::flush_rendering` first, which waits for every scene.
 
 mod cmds;
 mod frags;
 mod kernel;
 mod line;
+mod pipeline;
 mod point;
+mod scene;
 pub mod setup;
 mod state;
 mod tile_tri;
@@ -26,15 +30,18 @@ mod tile_tri;
 #[cfg(test)]
 mod context_tests;
 #[cfg(test)]
+mod pipeline_tests;
+#[cfg(test)]
 mod tests;
 
 pub use state::{BlendState, FogState, RenderState, StencilState, TextureStage};
 
 use crate::fragment::Attrs;
-use crate::framebuffer::{SharedFramebuffer, Tile, TILE_SIZE};
+use crate::framebuffer::TILE_SIZE;
 use frags::{FragBatch, FragRec, FragSink};
-use rayon::prelude::*;
-use setup::TriSetup;
+use pipeline::Pipeline;
+pub(crate) use scene::BinEntry;
+use scene::{Scene, StateInfo, FRAGS};
 use std::sync::Arc;
 
 /// Worker threads the renderer draws tiles with (rayon's pool: all cores by default,
@@ -76,98 +83,23 @@ pub struct Fragment {
     pub fog: f32,
 }
 
-/// One primitive in a tile's bin: the index of its state in `Scene::states`, and of its
-/// triangle in `Scene::tris` or (with `FRAGS` set) of its fragments in `Scene::frags`. Plain
-/// words, so bins are cheap to fill and to clear.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct BinEntry {
-    state: u32,
-    pub(crate) item: u32,
-}
-
-/// A binned triangle's vertices and the index of its state.
-#[derive(Debug)]
-struct TriRecord {
-    v: [RasterVertex; 3],
-    state: u32,
-}
-
-/// `BinEntry::item`'s flag for fragment batches.
-const FRAGS: u32 = 1 << 31;
-
-/// Primitives binned since the last flush.
-#[derive(Debug, Default)]
-struct Scene {
-    fb: Option<SharedFramebuffer>,
-    tiles_x: u32,
-    tiles_y: u32,
-    states: Vec<Arc<RenderState>>,
-    /// Each state's write rectangle (`RenderState::write_rect`), parallel to `states`.
-    rects: Vec<[i32; 4]>,
-    /// Triangles as binned; set up at the flush, in parallel, into `tris`.
-    records: Vec<TriRecord>,
-    tris: Vec<Option<TriSetup>>,
-    frags: Vec<FragBatch>,
-    bins: Vec<Vec<BinEntry>>,
-    /// Bin entries recorded (the scene flushes itself past `SCENE_LIMIT`).
-    entries: usize,
-}
-
-impl Scene {
-    /// Empties the scene, keeping its allocations for the next frame.
-    fn reset(&mut self) {
-        self.bins.iter_mut().for_each(Vec::clear);
-        self.records.clear();
-        self.tris.clear();
-        self.frags.clear();
-        self.states.clear();
-        self.rects.clear();
-        self.entries = 0;
-    }
-}
-
-impl Scene {
-    /// Draws one tile's bin in submission order; returns the fragments that passed the depth
-    /// test. Consecutive triangles with the same state go to one fast-kernel run when the
-    /// state allows one.
-    fn draw_bin(&self, bin: &[BinEntry], t: &mut Tile) -> u64 {
-        let mut passed = 0;
-        let mut i = 0;
-        while i < bin.len() {
-            let e = bin[i];
-            let st = &self.states[e.state as usize];
-            if e.item & FRAGS != 0 {
-                passed += frags::draw(st, &self.frags[(e.item & !FRAGS) as usize], t);
-                i += 1;
-                continue;
-            }
-            let run = bin[i..]
-                .iter()
-                .position(|n| n.state != e.state || n.item & FRAGS != 0)
-                .unwrap_or(bin.len() - i);
-            let items = &bin[i..i + run];
-            match kernel::fast_key(st, t) {
-                Some(key) => passed += kernel::draw_run(st, key, &self.tris, items, t),
-                None => {
-                    for n in items {
-                        if let Some(tri) = &self.tris[n.item as usize] {
-                            passed += tile_tri::draw(st, tri, t);
-                        }
-                    }
-                }
-            }
-            i += run;
-        }
-        passed
-    }
-}
-
-/// Bin entries after which the scene is drawn.
+/// Bin entries after which the scene is handed off whatever its triangle count.
 const SCENE_LIMIT: usize = 1 << 20;
 
-#[derive(Debug, Default)]
+/// Triangles after which a scene is handed to the render thread (`pipeline`): large enough
+/// that a hand-off costs little next to drawing the scene, small enough that rendering starts
+/// early in a frame and the last scene, drawn while the calling thread waits, is short.
+const SCENE_TRIS: usize = 2048;
+
+#[derive(Debug)]
 pub struct Renderer {
     scene: Scene,
+    /// Emptied scenes for reuse (their allocations are kept).
+    spare: Vec<Scene>,
+    /// The render thread, once a scene was handed off.
+    pipeline: Option<Pipeline>,
+    /// Triangles after which the scene is handed off (`SCENE_TRIS`; tests use others).
+    scene_tris: usize,
     /// Samples (fragments) that passed the depth test since the renderer was created
     /// (spec 4.1.7), counted by the tile workers; occlusion queries (owner: objects) read
     /// differences of it after `Context::flush_rendering`.
@@ -176,31 +108,58 @@ pub struct Renderer {
     snapshot: Option<Arc<RenderState>>,
 }
 
+impl Default for Renderer {
+    fn default() -> Self {
+        Renderer {
+            scene: Scene::default(),
+            spare: Vec::new(),
+            pipeline: None,
+            scene_tris: SCENE_TRIS,
+            samples_passed: 0,
+            snapshot: None,
+        }
+    }
+}
+
 impl Renderer {
+    /// A renderer that hands scenes off after `n` triangles (at least 1), for tests.
+    #[cfg(test)]
+    pub(crate) fn with_scene_size(n: usize) -> Self {
+        Renderer {
+            scene_tris: n.max(1),
+            ..Default::default()
+        }
+    }
+
     /// Samples passed so far (see `samples_passed`); call `Context::flush_rendering` first.
     pub fn samples_passed(&self) -> u64 {
         self.samples_passed
     }
 
-    /// Makes `st`'s framebuffer the scene's (drawing what was binned for another one first);
-    /// returns the state's index in the scene, or None when there is nothing to draw into.
+    /// Makes `st`'s framebuffer the scene's (handing off what was binned for another one
+    /// first); returns the state's index in the scene, or None when there is nothing to
+    /// draw into.
     fn bind_state(&mut self, st: &Arc<RenderState>) -> Option<u32> {
         let fb = st.fb.as_ref()?;
         let tiles_x = st.fb_width.div_ceil(TILE_SIZE as u32);
         let tiles_y = st.fb_height.div_ceil(TILE_SIZE as u32);
         let same_fb = self.scene.fb.as_ref().is_some_and(|f| Arc::ptr_eq(f, fb));
-        if !same_fb
-            || self.scene.tiles_x != tiles_x
-            || self.scene.tiles_y != tiles_y
-            || self.scene.entries >= SCENE_LIMIT
-        {
-            self.flush();
+        if !same_fb || self.scene.tiles_x != tiles_x || self.scene.tiles_y != tiles_y {
+            if !same_fb {
+                self.hand_off();
+            } else {
+                // The framebuffer was resized: what was binned for the old size is drawn
+                // before anything for the new one is.
+                self.flush();
+            }
             self.scene.fb = Some(fb.clone());
             self.scene.tiles_x = tiles_x;
             self.scene.tiles_y = tiles_y;
             self.scene
                 .bins
                 .resize_with((tiles_x * tiles_y) as usize, Vec::new);
+        } else if self.scene.entries >= SCENE_LIMIT {
+            self.hand_off();
         }
         if let Some(last) = self.scene.states.last() {
             if Arc::ptr_eq(last, st) {
@@ -208,13 +167,13 @@ impl Renderer {
             }
         }
         self.scene.states.push(st.clone());
-        self.scene.rects.push(st.write_rect());
+        self.scene.info.push(StateInfo::new(st));
         Some(self.scene.states.len() as u32 - 1)
     }
 
     /// Bins a filled triangle (counter-clockwise or not: facing was decided by the vertex stage).
     /// Only a conservative box of its pixels is computed here; the setup into edge and plane
-    /// equations runs at the flush, for all binned triangles in parallel.
+    /// equations runs when the scene is drawn, for all its triangles in parallel.
     pub fn triangle(
         &mut self,
         st: &Arc<RenderState>,
@@ -225,25 +184,26 @@ impl Renderer {
         let Some(state) = self.bind_state(st) else {
             return;
         };
-        let rect = self.scene.rects[state as usize];
+        let rect = self.scene.info[state as usize].rect;
         let Some([x0, y0, x1, y1]) = setup::bin_box(rect, [v0, v1, v2]) else {
             return;
         };
-        let idx = self.scene.records.len() as u32;
+        let scene = &mut self.scene;
+        let idx = scene.triangles() as u32;
         let ts = TILE_SIZE as i32;
         for ty in y0 / ts..=(y1 - 1) / ts {
             for tx in x0 / ts..=(x1 - 1) / ts {
-                let b = (ty as u32 * self.scene.tiles_x + tx as u32) as usize;
-                if let Some(bin) = self.scene.bins.get_mut(b) {
+                let b = (ty as u32 * scene.tiles_x + tx as u32) as usize;
+                if let Some(bin) = scene.bins.get_mut(b) {
                     bin.push(BinEntry { state, item: idx });
-                    self.scene.entries += 1;
+                    scene.entries += 1;
                 }
             }
         }
-        self.scene.records.push(TriRecord {
-            v: [*v0, *v1, *v2],
-            state,
-        });
+        scene.record(state, [v0, v1, v2]);
+        if scene.triangles() >= self.scene_tris {
+            self.hand_off();
+        }
     }
 
     /// Bins the fragments a sink collected.
@@ -316,42 +276,49 @@ impl Renderer {
         self.bin_frags(st, per_tile);
     }
 
-    /// Draws everything binned so far into the scene's framebuffer.
-    pub fn flush(&mut self) {
-        let Some(fb) = self.scene.fb.clone() else {
-            return;
-        };
+    /// Hands the scene to the render thread (starting it if needed) and continues with an
+    /// empty one for the same framebuffer; waits first while `MAX_IN_FLIGHT` scenes are
+    /// queued. Without a render thread the scene is drawn here.
+    fn hand_off(&mut self) {
         if self.scene.entries == 0 {
             self.scene.reset();
             return;
         }
-        let scene = &mut self.scene;
-        let (states, records) = (&scene.states, &scene.records);
-        scene.tris.par_extend(
-            records
-                .par_iter()
-                .with_min_len(64)
-                .map(|r| setup::setup(&states[r.state as usize], &r.v[0], &r.v[1], &r.v[2])),
-        );
-        let mut guard = fb.lock().unwrap_or_else(|e| e.into_inner());
-        let (fbx, _) = guard.tile_grid();
-        let scene_ref = &self.scene;
-        let passed: u64 = guard
-            .tiles_mut()
-            .par_iter_mut()
-            .enumerate()
-            .map(|(i, t)| {
-                let (tx, ty) = (i as u32 % fbx, i as u32 / fbx);
-                if tx >= scene_ref.tiles_x || ty >= scene_ref.tiles_y {
-                    return 0;
-                }
-                let bin = &scene_ref.bins[(ty * scene_ref.tiles_x + tx) as usize];
-                scene_ref.draw_bin(bin, t)
-            })
-            .sum();
-        self.samples_passed += passed;
-        drop(guard);
-        self.scene.reset();
+        if self.pipeline.is_none() {
+            self.pipeline = Pipeline::start();
+        }
+        let Some(p) = self.pipeline.as_mut() else {
+            self.samples_passed += pipeline::draw_here(&mut self.scene);
+            return;
+        };
+        if p.in_flight() >= pipeline::MAX_IN_FLIGHT {
+            if let Some((s, passed)) = p.receive() {
+                self.samples_passed += passed;
+                self.spare.push(s);
+            }
+        }
+        let next = self.scene.same_target(self.spare.pop().unwrap_or_default());
+        let full = std::mem::replace(&mut self.scene, next);
+        if let Err(mut back) = p.send(full) {
+            self.samples_passed += pipeline::draw_here(&mut back);
+            self.spare.push(back);
+        }
+    }
+
+    /// Draws everything binned so far: waits for the scenes in flight and draws the current
+    /// one (on the calling thread's behalf by rayon's workers when nothing is in flight).
+    pub fn flush(&mut self) {
+        if self.pipeline.as_ref().is_some_and(|p| p.in_flight() > 0) {
+            self.hand_off();
+        } else {
+            self.samples_passed += pipeline::draw_here(&mut self.scene);
+        }
+        if let Some(p) = self.pipeline.as_mut() {
+            while let Some((s, passed)) = p.receive() {
+                self.samples_passed += passed;
+                self.spare.push(s);
+            }
+        }
     }
 }
 

@@ -3,10 +3,10 @@
 
 use super::*;
 use crate::enums::*;
-use crate::framebuffer::{ColorBuffer, Framebuffer, FramebufferConfig};
+use crate::framebuffer::{ColorBuffer, Framebuffer, FramebufferConfig, SharedFramebuffer};
 use proptest::prelude::*;
 
-fn fb(w: u32, h: u32) -> SharedFramebuffer {
+pub(super) fn fb(w: u32, h: u32) -> SharedFramebuffer {
     Framebuffer::shared(FramebufferConfig {
         width: w,
         height: h,
@@ -22,7 +22,7 @@ fn vtx(x: f32, y: f32, z: f32, c: [f32; 4]) -> RasterVertex {
     }
 }
 
-fn read(f: &SharedFramebuffer) -> Vec<u32> {
+pub(super) fn read(f: &SharedFramebuffer) -> Vec<u32> {
     let g = f.lock().unwrap();
     let (w, h) = (g.width(), g.height());
     let mut out = vec![0u8; (w * h * 4) as usize];
@@ -501,14 +501,8 @@ fn polygon_stipple_points_and_lines() {
     assert_eq!(lit, vec![0, 2, 4, 6, 8]);
 }
 
-/// A scene of random triangles with several states, drawn into a 200x150 framebuffer.
-fn render_scene(tris: &[[RasterVertex; 3]], level: simd::Level, threads: usize) -> Vec<u32> {
-    let f = fb(200, 150);
-    f.lock()
-        .unwrap()
-        .write_depth_f32(0, 0, 200, 150, &[1.0; 200 * 150]);
-    let mut base = RenderState::for_framebuffer(&f);
-    base.level = level;
+/// `base`, `base` with a depth test, and `base` with another depth test and blending.
+pub(super) fn three_states(base: RenderState) -> [Arc<RenderState>; 3] {
     let mut a = base.clone();
     a.depth_func = Some(GL_LESS);
     let mut b = base.clone();
@@ -518,7 +512,18 @@ fn render_scene(tris: &[[RasterVertex; 3]], level: simd::Level, threads: usize) 
         dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
         ..Default::default()
     });
-    let states = [Arc::new(base), Arc::new(a), Arc::new(b)];
+    [Arc::new(base), Arc::new(a), Arc::new(b)]
+}
+
+/// A scene of random triangles with several states, drawn into a 200x150 framebuffer.
+fn render_scene(tris: &[[RasterVertex; 3]], level: simd::Level, threads: usize) -> Vec<u32> {
+    let f = fb(200, 150);
+    f.lock()
+        .unwrap()
+        .write_depth_f32(0, 0, 200, 150, &[1.0; 200 * 150]);
+    let mut base = RenderState::for_framebuffer(&f);
+    base.level = level;
+    let states = three_states(base);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -531,7 +536,7 @@ fn render_scene(tris: &[[RasterVertex; 3]], level: simd::Level, threads: usize) 
     read(&f)
 }
 
-fn random_tris(seed: u32, n: usize) -> Vec<[RasterVertex; 3]> {
+pub(super) fn random_tris(seed: u32, n: usize) -> Vec<[RasterVertex; 3]> {
     let mut rnd = lcg(seed);
     (0..n)
         .map(|_| {

@@ -1,0 +1,90 @@
+//! Scene pipeline tests: a frame split into many scenes drawn by the render thread gives the
+//! image and occlusion count of one scene drawn at the flush; compact triangle records keep
+//! what the state reads.
+
+use super::tests::{fb, random_tris, read, three_states};
+use super::*;
+
+/// Draws `tris` (three states in turn, a point and a line after every fifth triangle) with
+/// scenes handed off every `scene` triangles (None: the default size); returns the image
+/// and the samples passed.
+fn draw(tris: &[[RasterVertex; 3]], scene: Option<usize>) -> (Vec<u32>, u64) {
+    let f = fb(200, 150);
+    f.lock()
+        .unwrap()
+        .write_depth_f32(0, 0, 200, 150, &[1.0; 200 * 150]);
+    let states = three_states(RenderState::for_framebuffer(&f));
+    let mut r = match scene {
+        Some(n) => Renderer::with_scene_size(n),
+        None => Renderer::default(),
+    };
+    for (i, t) in tris.iter().enumerate() {
+        let st = &states[i % 3];
+        r.triangle(st, &t[0], &t[1], &t[2]);
+        if i % 5 == 0 {
+            let mut p = t[1];
+            p.point_size = 3.0;
+            r.point(st, &p);
+            r.line(st, &t[0], &t[2], 0);
+        }
+    }
+    r.flush();
+    (read(&f), r.samples_passed())
+}
+
+#[test]
+fn many_scenes_draw_what_one_scene_draws() {
+    let tris = random_tris(11, 400);
+    let want = draw(&tris, None);
+    assert!(want.0.iter().filter(|&&p| p != 0).count() > 10000);
+    assert!(want.1 > 0);
+    for n in [1, 7, 64] {
+        assert!(draw(&tris, Some(n)) == want, "scenes of {n}");
+    }
+}
+
+/// Flushing in the middle of a frame and drawing on: the flush sees every earlier triangle.
+#[test]
+fn flush_waits_for_every_scene() {
+    let f = fb(64, 64);
+    let st = Arc::new(RenderState::for_framebuffer(&f));
+    let mut r = Renderer::with_scene_size(2);
+    let red = [1.0, 0.0, 0.0, 1.0];
+    let v = |x: f32, y: f32| RasterVertex {
+        win: [x, y, 0.5, 1.0],
+        color: red,
+        ..Default::default()
+    };
+    // One thin triangle per row: 64 scenes' worth of triangles, one row each.
+    for y in 0..64 {
+        let y = y as f32;
+        r.triangle(&st, &v(0.0, y), &v(64.0, y), &v(0.0, y + 1.0));
+        r.triangle(&st, &v(64.0, y), &v(64.0, y + 1.0), &v(0.0, y + 1.0));
+    }
+    r.flush();
+    assert!(read(&f).iter().all(|&p| p == 0xff00_00ff));
+    assert_eq!(r.samples_passed(), 64 * 64);
+}
+
+/// A state with colour sum reads the secondary colour: the record keeps whole vertices for it.
+#[test]
+fn records_keep_what_the_state_reads() {
+    let f = fb(16, 16);
+    let mut st = RenderState::for_framebuffer(&f);
+    st.color_sum = true;
+    let st = Arc::new(st);
+    let v = |x: f32, y: f32| RasterVertex {
+        win: [x, y, 0.5, 1.0],
+        color: [0.0, 0.0, 0.0, 1.0],
+        secondary: [0.0, 1.0, 0.0, 1.0],
+        ..Default::default()
+    };
+    let mut r = Renderer::with_scene_size(1);
+    r.triangle(&st, &v(0.0, 0.0), &v(40.0, 0.0), &v(0.0, 40.0));
+    r.flush();
+    assert!(
+        read(&f).iter().all(|&p| p == 0xff00_ff00),
+        "{:x}",
+        read(&f)[0]
+    );
+}
