@@ -299,7 +299,7 @@ impl Renderer {
         }
         let next = self.scene.same_target(self.spare.pop().unwrap_or_default());
         let full = std::mem::replace(&mut self.scene, next);
-        if let Err(mut back) = p.send(full) {
+        if let Some(mut back) = p.send(full) {
             self.samples_passed += pipeline::draw_here(&mut back);
             self.spare.push(back);
         }

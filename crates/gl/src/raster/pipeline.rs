@@ -82,15 +82,17 @@ impl Pipeline {
         self.in_flight
     }
 
-    /// Sends a scene to be drawn after those sent before; Err gives it back when the
-    /// render thread is gone.
-    pub(super) fn send(&mut self, scene: Scene) -> Result<(), Scene> {
+    /// Sends a scene to be drawn after those sent before; gives it back when the render
+    /// thread is gone.
+    pub(super) fn send(&mut self, scene: Scene) -> Option<Scene> {
         let Some(tx) = &self.to_thread else {
-            return Err(scene);
+            return Some(scene);
         };
-        tx.send(scene).map_err(|e| e.0)?;
+        if let Err(e) = tx.send(scene) {
+            return Some(e.0);
+        }
         self.in_flight += 1;
-        Ok(())
+        None
     }
 
     /// Waits for the oldest scene in flight; returns it (emptied) and its passed-fragment
