@@ -181,8 +181,15 @@ impl Renderer {
         v1: &RasterVertex,
         v2: &RasterVertex,
     ) {
-        let Some(state) = self.bind_state(st) else {
-            return;
+        // The scene's last state was bound to this scene's framebuffer and size: the same
+        // state needs no more checks while the scene is below its entry limit.
+        let last = self.scene.states.len().wrapping_sub(1);
+        let state = match self.scene.states.get(last) {
+            Some(s) if Arc::ptr_eq(s, st) && self.scene.entries < SCENE_LIMIT => last as u32,
+            _ => match self.bind_state(st) {
+                Some(state) => state,
+                None => return,
+            },
         };
         let rect = self.scene.info[state as usize].rect;
         let Some([x0, y0, x1, y1]) = setup::bin_box(rect, [v0, v1, v2]) else {
