@@ -141,6 +141,18 @@ pub fn f32_to_i32(x: f32) -> i32 {
     unsafe { c.to_int_unchecked::<i32>() }
 }
 
+/// Converts to u32 rounding toward zero after clamping to [0, max] (NaN gives 0; `max` is
+/// itself capped at the largest f32 below 2^31). Two compares and one conversion
+/// instruction per vector.
+#[inline(always)]
+pub fn f32_to_u32_clamped(x: f32, max: f32) -> u32 {
+    #[allow(clippy::manual_clamp)] // clamp would keep NaN
+    let c = x.max(0.0).min(max.min(2_147_483_520.0));
+    // SAFETY: f32::max returns the non-NaN operand, so `c` is finite and in [0, 2^31), which
+    // is what to_int_unchecked requires (NaN `max` makes the inner min return 2147483520).
+    unsafe { c.to_int_unchecked::<i32>() as u32 }
+}
+
 /// Runs `k` compiled for the current level.
 #[inline]
 pub fn dispatch<K: Kernel>(k: K) -> K::Output {
@@ -191,6 +203,16 @@ mod tests {
         assert_eq!(f32_to_i32(1e20), 2_147_483_520);
         assert_eq!(f32_to_i32(-1e20), -2_147_483_520);
         assert_eq!(f32_to_i32(f32::NAN), -2_147_483_520);
+    }
+
+    #[test]
+    fn clamped_unsigned_conversion() {
+        assert_eq!(f32_to_u32_clamped(1.9, 10.0), 1);
+        assert_eq!(f32_to_u32_clamped(-0.5, 10.0), 0);
+        assert_eq!(f32_to_u32_clamped(f32::NAN, 10.0), 0);
+        assert_eq!(f32_to_u32_clamped(11.5, 10.0), 10);
+        assert_eq!(f32_to_u32_clamped(1e20, f32::NAN), 2_147_483_520);
+        assert_eq!(f32_to_u32_clamped(1e20, f32::INFINITY), 2_147_483_520);
     }
 
     #[test]

@@ -19,7 +19,7 @@
 
 #![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
 
-use super::setup::TriSetup;
+use super::setup::{FixedPlane, TriSetup};
 use super::tile_tri::{TilePlane, TileTri};
 use super::{BinEntry, RenderState};
 use crate::enums::*;
@@ -140,8 +140,11 @@ struct Run<'a, const DF: u32, const DW: bool> {
 #[derive(Clone, Copy)]
 struct Planes {
     z: TilePlane,
+    /// Perspective-correct colour (SHADE 2).
     color: [TilePlane; 4],
     w: TilePlane,
+    /// Affine colour (SHADE 1).
+    fixed: [FixedPlane; 4],
     flat: u32,
     zmax: u32,
 }
@@ -153,6 +156,10 @@ struct Bufs {
     /// The tile's lower-left pixel.
     x0: i32,
     y0: i32,
+    /// Fragments that passed, per lane (summed once per run: a per-block horizontal sum
+    /// costs more than the block's shading; a lane counts at most one per block, and a run
+    /// has far fewer than 2^32 blocks).
+    passed: [u32; LANES],
 }
 
 impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
@@ -166,8 +173,8 @@ impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
             depth: std::mem::take(&mut self.tile.depth),
             x0: self.tile.x0,
             y0: self.tile.y0,
+            passed: [0; LANES],
         };
-        let mut passed = 0u64;
         let t = &*self.tile;
         let (tx1, ty1) = (t.x0 + t.w as i32, t.y0 + t.h as i32);
         for e in self.items {
@@ -193,15 +200,25 @@ impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
                 ([tt.x0, tt.y0, tt.x1, tt.y1], (!tt.narrow).then_some(tt))
             };
             let tp = |p| TilePlane::new(p, b.x0, b.y0);
+            let persp = tri.w.is_some() && tri.flat.is_none();
             let p = Planes {
-                z: tp(&tri.z),
-                color: tri.color.each_ref().map(tp),
-                w: tri.w.as_ref().map(tp).unwrap_or_default(),
+                z: if DF != D_OFF {
+                    tp(&tri.z)
+                } else {
+                    TilePlane::default()
+                },
+                color: if persp {
+                    tri.color.each_ref().map(tp)
+                } else {
+                    Default::default()
+                },
+                w: tri.w.as_ref().filter(|_| persp).map(tp).unwrap_or_default(),
+                fixed: tri.fixed,
                 flat: tri.flat.map(crate::fragment::pack).unwrap_or(0),
                 zmax: self.key.zmax,
             };
             let tt = tt.as_ref();
-            passed += match (tri.flat.is_some(), tri.w.is_some()) {
+            match (tri.flat.is_some(), tri.w.is_some()) {
                 (true, _) => triangle::<DF, DW, 0>(&p, tri, rect, tt, &mut b),
                 (false, false) => triangle::<DF, DW, 1>(&p, tri, rect, tt, &mut b),
                 (false, true) => triangle::<DF, DW, 2>(&p, tri, rect, tt, &mut b),
@@ -209,7 +226,7 @@ impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
         }
         self.tile.color[buf] = b.color;
         self.tile.depth = b.depth;
-        passed
+        b.passed.iter().map(|&n| n as u64).sum()
     }
 }
 
@@ -217,6 +234,20 @@ impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
 #[inline(always)]
 fn lane_xy<const BW: usize>(j: usize) -> (i32, i32) {
     ((j % BW) as i32, (j / BW) as i32)
+}
+
+/// Each fixed-point colour channel's offset in lane j of a block BW pixels wide from the
+/// block's first pixel (the same integers however the lanes are grouped: exact arithmetic).
+#[inline(always)]
+fn color_offsets<const BW: usize>(f: &[FixedPlane; 4]) -> [[i32; LANES]; 4] {
+    f.map(|p| {
+        let mut o = [0i32; LANES];
+        for j in 0..LANES {
+            let (lx, ly) = lane_xy::<BW>(j);
+            o[j] = p.dx.wrapping_mul(lx).wrapping_add(p.dy.wrapping_mul(ly));
+        }
+        o
+    })
 }
 
 /// Draws one triangle's part in the tile: the rectangle `rect` (x0, y0, x1, y1 exclusive)
@@ -229,12 +260,16 @@ fn triangle<const DF: u32, const DW: bool, const SHADE: u8>(
     rect: [i32; 4],
     spans: Option<&TileTri>,
     b: &mut Bufs,
-) -> u64 {
+) {
     const BW: usize = NARROW_W;
     const ROWS: i32 = (LANES / NARROW_W) as i32;
-    let mut passed = 0u64;
     let Some(tt) = spans else {
         let [x0, y0, x1, y1] = rect;
+        let co = if SHADE == 1 {
+            color_offsets::<BW>(&p.fixed)
+        } else {
+            [[0; LANES]; 4]
+        };
         // Per-lane offsets of each edge's value from the block's first pixel.
         let offs = tri.edges.map(|e| {
             let mut o = [0i32; LANES];
@@ -272,15 +307,20 @@ fn triangle<const DF: u32, const DW: bool, const SHADE: u8>(
                     }
                 }
                 if m.iter().fold(0, |a, &v| a | v) != 0 {
-                    passed += block::<BW, DF, DW, SHADE>(p, sx, sy, &m, b);
+                    block::<BW, DF, DW, SHADE>(p, &co, sx, sy, &m, b);
                 }
                 bx += BW as i32;
             }
             by += ROWS;
         }
-        return passed;
+        return;
     };
     let xmax = b.x0 + (TILE_SIZE - LANES) as i32;
+    let co = if SHADE == 1 {
+        color_offsets::<LANES>(&p.fixed)
+    } else {
+        [[0; LANES]; 4]
+    };
     for py in tt.y0..tt.y1 {
         let (s0, s1) = tt.span(py);
         let mut px = s0;
@@ -295,25 +335,27 @@ fn triangle<const DF: u32, const DW: bool, const SHADE: u8>(
                 m[j] = ((j as i32 >= lo) & ((j as i32) < hi)) as u32;
                 m[j] = m[j].wrapping_neg();
             }
-            passed += block::<LANES, DF, DW, SHADE>(p, start, py, &m, b);
+            block::<LANES, DF, DW, SHADE>(p, &co, start, py, &m, b);
             px += n;
         }
     }
-    passed
 }
 
 /// Shades, depth-tests and writes the block of BW x (LANES / BW) pixels whose first pixel
 /// is window (sx, sy), for the lanes set in `m` (all-ones words, so selects are bit
-/// operations); returns the lanes that passed. Values are the generic path's:
-/// (base + dy * row) + dx * column relative to the tile, for depth buffers of at most 24 bits.
+/// operations), counting the lanes that pass in `b.passed`. Values are the generic path's: depth and
+/// perspective-correct colour (base + dy * row) + dx * column relative to the tile (for depth
+/// buffers of at most 24 bits), affine colour the fixed-point plane at the block's first pixel
+/// plus the lane's offset `co`.
 #[inline(always)]
 fn block<const BW: usize, const DF: u32, const DW: bool, const SHADE: u8>(
     p: &Planes,
+    co: &[[i32; LANES]; 4],
     sx: i32,
     sy: i32,
     m: &[u32; LANES],
     b: &mut Bufs,
-) -> u64 {
+) {
     let (cx, cy) = (sx - b.x0, sy - b.y0);
     let mut rx = [0f32; LANES];
     let mut ry = [0f32; LANES];
@@ -324,28 +366,38 @@ fn block<const BW: usize, const DF: u32, const DW: bool, const SHADE: u8>(
     }
     let val = |t: &TilePlane, j: usize| (t.base + t.dy * ry[j]) + t.dx * rx[j];
     let mut zs = [0u32; LANES];
+    let zmax = p.zmax as f32;
     if DF != D_OFF {
         for j in 0..LANES {
-            let z = val(&p.z, j).max(0.0) + 0.5;
-            zs[j] = (simd::f32_to_i32(z) as u32).min(p.zmax);
+            // = depth_value: for z >= 0 the same sum, below (or NaN) both give 0, and
+            // truncating min(v, zmax) equals min(trunc(v), zmax) for integer zmax.
+            zs[j] = simd::f32_to_u32_clamped(val(&p.z, j) + 0.5, zmax);
         }
     }
     let mut cs = [p.flat; LANES];
-    if SHADE != 0 {
-        let mut inv = [1f32; LANES];
-        if SHADE == 2 {
+    if SHADE == 1 {
+        let chan = |ch: usize| {
+            let base = p.fixed[ch].at(sx, sy);
+            let mut out = [0u32; LANES];
             for j in 0..LANES {
-                inv[j] = 1.0 / val(&p.w, j);
+                out[j] = FixedPlane::unorm8(base.wrapping_add(co[ch][j]));
             }
+            out
+        };
+        let (r, g, bl, a) = (chan(0), chan(1), chan(2), chan(3));
+        for j in 0..LANES {
+            cs[j] = r[j] | g[j] << 8 | bl[j] << 16 | a[j] << 24;
+        }
+    }
+    if SHADE == 2 {
+        let mut inv = [1f32; LANES];
+        for j in 0..LANES {
+            inv[j] = 1.0 / val(&p.w, j);
         }
         let chan = |ch: usize| {
             let mut out = [0u32; LANES];
             for j in 0..LANES {
-                let mut v = val(&p.color[ch], j);
-                if SHADE == 2 {
-                    v *= inv[j];
-                }
-                out[j] = to_u8(v);
+                out[j] = to_u8(val(&p.color[ch], j) * inv[j]);
             }
             out
         };
@@ -378,15 +430,13 @@ fn block<const BW: usize, const DF: u32, const DW: bool, const SHADE: u8>(
     for r in 0..rows {
         col[r * BW..(r + 1) * BW].copy_from_slice(&b.color[i0 + r * TILE_SIZE..][..BW]);
     }
-    let mut count = 0u32;
     for j in 0..LANES {
         col[j] = (cs[j] & m[j]) | (col[j] & !m[j]);
-        count += m[j] & 1;
+        b.passed[j] = b.passed[j].wrapping_sub(m[j]);
     }
     for r in 0..rows {
         b.color[i0 + r * TILE_SIZE..][..BW].copy_from_slice(&col[r * BW..(r + 1) * BW]);
     }
-    count as u64
 }
 
 /// Index of window pixel (px, py) in the taken buffers.

@@ -4,6 +4,12 @@
 //! the triangle to the edge's right or above it, the rule Mesa applies in window
 //! coordinates), and plane equations for depth (linear in window space) and for the other
 //! attributes (perspective-correct through 1/w unless every vertex has the same w).
+//!
+//! When every vertex has the same w (all 2D and orthographic drawing) the primary colour is
+//! affine in window space and is interpolated in fixed point (`FixedPlane`): exact integer
+//! arithmetic, so the kernels can add per-lane offsets computed once per triangle and still
+//! give every pixel the same value in any block shape, tile, path or SIMD level. Only the
+//! planes the state needs are built (no depth plane without a depth test).
 
 use super::{RasterVertex, RenderState, MAX_TEXTURE_UNITS};
 
@@ -111,6 +117,59 @@ impl Plane {
     }
 }
 
+/// Fractional bits of `FixedPlane` values.
+pub const COLOR_FRAC: u32 = 16;
+/// The largest `FixedPlane` value before the shift (255.99.. in 8.16).
+pub const COLOR_FIXED_MAX: i32 = (256 << COLOR_FRAC) - 1;
+
+/// An affine colour channel in 8.16 fixed point scaled to 0..255, plus one half for rounding:
+/// the unorm8 value at pixel (px, py) is `clamp(at(px, py), 0, COLOR_FIXED_MAX) >> 16`.
+/// Values are computed with wrapping i32 arithmetic from the window origin: modulo 2^32 that
+/// equals the exact integer plane, and inside the triangle the exact value lies well within
+/// i32, so the wrapped result is exact there however it is grouped (tile, block or lane
+/// offsets).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FixedPlane {
+    pub c: i32,
+    pub dx: i32,
+    pub dy: i32,
+}
+
+impl FixedPlane {
+    /// The fixed-point plane of a colour plane (values in [0, 1]), anchored at pixel (ax, ay)
+    /// near the triangle so the rounding of dx and dy is multiplied by small distances only.
+    fn color(p: &Plane, ax: i32, ay: i32) -> FixedPlane {
+        let s = 255.0 * (1u32 << COLOR_FRAC) as f64;
+        // Saturating f64 -> i64, then wrapping to i32 (only the value modulo 2^32 matters).
+        let fix = |v: f64| (v * s) as i64 as i32;
+        let (dx, dy) = (fix(p.dx), fix(p.dy));
+        let at_anchor = fix(p.at(ax, ay)).wrapping_add(1 << (COLOR_FRAC - 1));
+        FixedPlane {
+            c: at_anchor
+                .wrapping_sub(dx.wrapping_mul(ax))
+                .wrapping_sub(dy.wrapping_mul(ay)),
+            dx,
+            dy,
+        }
+    }
+
+    /// The value at pixel (px, py) before clamping and shifting.
+    #[inline(always)]
+    pub fn at(&self, px: i32, py: i32) -> i32 {
+        self.c
+            .wrapping_add(self.dx.wrapping_mul(px))
+            .wrapping_add(self.dy.wrapping_mul(py))
+    }
+
+    /// A value of `at` as unorm8.
+    #[inline(always)]
+    pub fn unorm8(v: i32) -> u32 {
+        #[allow(clippy::manual_clamp)] // max/min vectorize to one instruction each
+        let c = v.max(0).min(COLOR_FIXED_MAX);
+        (c >> COLOR_FRAC) as u32
+    }
+}
+
 /// The planes beyond depth and primary colour, for the generic path.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ExtraPlanes {
@@ -125,14 +184,16 @@ pub struct TriSetup {
     pub edges: [Edge; 3],
     /// Bounding box of covered pixels x0, y0, x1, y1 (exclusive), clipped to the write rect.
     pub bbox: [i32; 4],
-    /// At most `kernel::LANES` pixels wide, with edge values that fit i32 anywhere within
-    /// LANES pixels of the box (corner values below 2^29, steps below 2^23): the fast kernels
-    /// then test edges per lane in any tile (see `TileTri::narrow`).
+    /// At most `kernel::LANES` pixels wide and 64 tall before clipping, so edge values fit
+    /// i32 anywhere within 8 pixels of the box (below 2^28, steps below 2^23): the fast
+    /// kernels then test edges per lane in any tile (see `TileTri::narrow`).
     pub small: bool,
     /// Depth in depth-buffer units (z * (2^n - 1)).
     pub z: Plane,
-    /// Primary colour, multiplied by 1/w when `w` is present.
+    /// Primary colour multiplied by 1/w, when `w` is present (else unused).
     pub color: [Plane; 4],
+    /// Primary colour in fixed point, when `w` is absent and the colour is not flat.
+    pub fixed: [FixedPlane; 4],
     /// 1/w for perspective-correct interpolation; None when all vertices share w.
     pub w: Option<Plane>,
     /// Set when all three vertices have the same primary colour: the packed RGBA8 value.
@@ -264,19 +325,12 @@ pub fn setup(
         };
     }
 
-    let (bx0, by0, bx1, by1) = (
-        bbox[0] as i64,
-        bbox[1] as i64,
-        bbox[2] as i64 - 1,
-        bbox[3] as i64 - 1,
-    );
-    let corners = [(bx0, by0), (bx1, by0), (bx0, by1), (bx1, by1)];
-    let small = bbox[2] - bbox[0] <= super::kernel::LANES as i32
-        && edges.iter().all(|e| {
-            e.a.abs() < 1 << 23
-                && e.b.abs() < 1 << 23
-                && corners.iter().all(|&(px, py)| e.at(px, py).abs() < 1 << 29)
-        });
+    // Edge values fit i32 within 8 pixels of the box when the vertices span at most
+    // LANES + 1 by SMALL_H + 1 pixels (the extent before clipping counts: clipping does not
+    // shorten the edges): |E| <= |dx| * |Py - ya| + |dy| * |Px - xa| in subpixel units, at
+    // most (18 * 74 + 66 * 26) * 2^16 < 2^28, and |a|, |b| < 2^23.
+    const SMALL_H: i32 = 64;
+    let small = maxx - minx <= super::kernel::LANES as i32 && maxy - miny <= SMALL_H;
 
     let p = [0, 1, 2].map(|i| [v[i].win[0] as f64, v[i].win[1] as f64]);
     let (e1x, e1y) = (p[1][0] - p[0][0], p[1][1] - p[0][1]);
@@ -299,9 +353,13 @@ pub fn setup(
         ..Default::default()
     }
     .depth_max() as f64;
-    let z = pb.plane(
-        [v[0].win[2], v[1].win[2], v[2].win[2]].map(|z| z.clamp(0.0, 1.0) as f64 * depth_max),
-    );
+    let z = if st.depth_func.is_some() && st.depth_bits > 0 {
+        pb.plane(
+            [v[0].win[2], v[1].win[2], v[2].win[2]].map(|z| z.clamp(0.0, 1.0) as f64 * depth_max),
+        )
+    } else {
+        Plane::default()
+    };
 
     let ws = [v[0].win[3] as f64, v[1].win[3] as f64, v[2].win[3] as f64];
     let perspective = !(ws[0] == ws[1] && ws[1] == ws[2]) && ws.iter().all(|w| w.is_finite());
@@ -315,9 +373,15 @@ pub fn setup(
     };
     let flat = (v[0].color == v[1].color && v[1].color == v[2].color).then_some(v[0].color);
     let mut color = [Plane::default(); 4];
+    let mut fixed = [FixedPlane::default(); 4];
     if flat.is_none() {
-        for (c, pl) in color.iter_mut().enumerate() {
-            *pl = attr(|r, c| r.color[c], c);
+        for c in 0..4 {
+            let pl = attr(|r, c| r.color[c], c);
+            if perspective {
+                color[c] = pl;
+            } else {
+                fixed[c] = FixedPlane::color(&pl, bbox[0], bbox[1]);
+            }
         }
     }
     let extra = (st.color_sum || st.fog.is_some() || st.tex_units != 0).then(|| {
@@ -341,6 +405,7 @@ pub fn setup(
         small,
         z,
         color,
+        fixed,
         w: perspective.then(|| pb.plane(ws)),
         flat,
         extra,
@@ -374,6 +439,28 @@ mod tests {
                 let b = b.unwrap();
                 prop_assert!(b[0] <= t.bbox[0] && b[1] <= t.bbox[1], "{b:?} {:?}", t.bbox);
                 prop_assert!(b[2] >= t.bbox[2] && b[3] >= t.bbox[3], "{b:?} {:?}", t.bbox);
+            }
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn fixed_color_plane_matches_the_float_plane(
+            c in -2.0f64..2.0,
+            dx in -0.3f64..0.3,
+            dy in -0.3f64..0.3,
+            ax in -100i32..2000,
+            ay in -100i32..2000,
+            off in proptest::collection::vec((-70i32..70, -70i32..70), 8),
+        ) {
+            // A plane through [0, 1]-ish values near the anchor, sampled around it.
+            let p = Plane { c: c - dx * (ax as f64 + 0.5) - dy * (ay as f64 + 0.5), dx, dy };
+            let f = FixedPlane::color(&p, ax, ay);
+            for (ox, oy) in off {
+                let (px, py) = (ax + ox, ay + oy);
+                let want = (p.at(px, py).clamp(0.0, 1.0) * 255.0).round() as i64;
+                let got = FixedPlane::unorm8(f.at(px, py)) as i64;
+                prop_assert!((got - want).abs() <= 1, "{got} {want} at {px},{py}");
             }
         }
     }

@@ -9,7 +9,7 @@
 //! precision) + dy * row + dx * column in f32, the same arithmetic in the kernels and the
 //! generic path and at every SIMD level.
 
-use super::setup::{Edge, Plane, TriSetup};
+use super::setup::{Edge, FixedPlane, Plane, TriSetup};
 use super::RenderState;
 use crate::fragment::{self, Attrs};
 use crate::framebuffer::Tile;
@@ -157,9 +157,12 @@ fn generic(st: &RenderState, tri: &TriSetup, tt: &TileTri, t: &mut Tile) -> u64 
             let inv_w = w.as_ref().map(|w| 1.0 / val(w)).unwrap_or(1.0);
             let pv = |p: &TilePlane| val(p) * inv_w;
             let mut a = Attrs {
-                color: match tri.flat {
-                    Some(c) => c,
-                    None => color.each_ref().map(pv),
+                color: match (tri.flat, &w) {
+                    (Some(c), _) => c,
+                    (None, None) => tri
+                        .fixed
+                        .map(|f| FixedPlane::unorm8(f.at(px, py)) as f32 / 255.0),
+                    (None, Some(_)) => color.each_ref().map(pv),
                 },
                 ..Default::default()
             };
