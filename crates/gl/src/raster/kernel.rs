@@ -14,8 +14,11 @@
 //! blocks of 8x2 pixels placed at their bounding box, with per-lane integer edge tests
 //! (i32, the edge values are small there) and whole blocks outside an edge skipped; wider ones
 //! by row spans (exact integer spans, `TileTri::span`) in blocks of 16x1. Every lane does the
-//! same f32 operations in the same order as the generic path, so the block shape, the path and
-//! the SIMD level never change a bit.
+//! same f32 operations in the same order as the generic path for depth and perspective-correct
+//! colour, and affine colour is exact fixed point (`setup::FixedPlane`: the block's value plus
+//! a per-lane offset made once per triangle), so the block shape, the path and the SIMD level
+//! never change a bit. Masks are all-ones words built by integer arithmetic (no boolean
+//! vectors, which compilers pack and unpack around every use).
 
 #![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
 
@@ -39,6 +42,35 @@ const D_OFF: u32 = 0;
 #[inline(always)]
 fn depth_pass<const DF: u32>(z: u32, d: u32) -> bool {
     crate::fragment::compare::compare(DF, z, d)
+}
+
+/// All ones when a < b, for a, b below 2^31 (the sign of the difference): lane masks by
+/// integer arithmetic instead of comparisons, which compilers turn into boolean vectors
+/// and pack and unpack around every use.
+#[inline(always)]
+fn lt_mask(a: i32, b: i32) -> u32 {
+    (a.wrapping_sub(b) >> 31) as u32
+}
+
+/// All ones when lo <= v < hi, for values far from the i32 limits.
+#[inline(always)]
+fn in_mask(v: i32, lo: i32, hi: i32) -> u32 {
+    !((v.wrapping_sub(lo) | (hi - 1).wrapping_sub(v)) >> 31) as u32
+}
+
+/// The depth test as a lane mask (all ones: pass). z <= zmax < 2^24 and the buffer holds
+/// values up to its depth_max (every writer clamps), so the ordered functions can use the
+/// sign of the difference; the others compare.
+#[inline(always)]
+fn depth_mask<const DF: u32>(z: u32, d: u32) -> u32 {
+    let (z, d) = (z as i32, d as i32);
+    match DF {
+        GL_LESS => lt_mask(z, d),
+        GL_LEQUAL => !lt_mask(d, z),
+        GL_GREATER => lt_mask(d, z),
+        GL_GEQUAL => !lt_mask(z, d),
+        _ => (depth_pass::<DF>(z as u32, d as u32) as u32).wrapping_neg(),
+    }
 }
 
 /// What selects a fast kernel for a state: the colour buffer drawn into, the depth function
@@ -293,11 +325,15 @@ fn triangle<const DF: u32, const DW: bool, const SHADE: u8>(
             while bx < x1 {
                 let sx = bx.min(xmax);
                 let (xlo, xhi) = (bx - sx, x1 - sx);
-                let mut m = [0u32; LANES];
-                for j in 0..LANES {
-                    let (lx, ly) = lane_xy::<BW>(j);
-                    m[j] = ((lx >= xlo) & (lx < xhi) & (ly >= ylo) & (ly < yhi)) as u32;
-                    m[j] = m[j].wrapping_neg();
+                let mut m = [!0u32; LANES];
+                // Lanes outside the box need masking only where the write rectangle cut
+                // it (`TriSetup::clipped`) or the block was moved back over pixels drawn
+                // by its neighbour; elsewhere the edge tests reject them.
+                if tri.clipped || xlo > 0 || ylo > 0 {
+                    for j in 0..LANES {
+                        let (lx, ly) = lane_xy::<BW>(j);
+                        m[j] = in_mask(lx, xlo, xhi) & in_mask(ly, ylo, yhi);
+                    }
                 }
                 for (e, o) in tri.edges.iter().zip(&offs) {
                     // Fits i32: `TileTri::narrow`.
@@ -332,8 +368,7 @@ fn triangle<const DF: u32, const DW: bool, const SHADE: u8>(
             let (lo, hi) = (px - start, px - start + n);
             let mut m = [0u32; LANES];
             for j in 0..LANES {
-                m[j] = ((j as i32 >= lo) & ((j as i32) < hi)) as u32;
-                m[j] = m[j].wrapping_neg();
+                m[j] = in_mask(j as i32, lo, hi);
             }
             block::<LANES, DF, DW, SHADE>(p, &co, start, py, &m, b);
             px += n;
@@ -376,17 +411,10 @@ fn block<const BW: usize, const DF: u32, const DW: bool, const SHADE: u8>(
     }
     let mut cs = [p.flat; LANES];
     if SHADE == 1 {
-        let chan = |ch: usize| {
-            let base = p.fixed[ch].at(sx, sy);
-            let mut out = [0u32; LANES];
-            for j in 0..LANES {
-                out[j] = FixedPlane::unorm8(base.wrapping_add(co[ch][j]));
-            }
-            out
-        };
-        let (r, g, bl, a) = (chan(0), chan(1), chan(2), chan(3));
+        let base = p.fixed.map(|f| f.at(sx, sy));
+        let u = |ch: usize, j: usize| FixedPlane::unorm8(base[ch].wrapping_add(co[ch][j]));
         for j in 0..LANES {
-            cs[j] = r[j] | g[j] << 8 | bl[j] << 16 | a[j] << 24;
+            cs[j] = u(0, j) | u(1, j) << 8 | u(2, j) << 16 | u(3, j) << 24;
         }
     }
     if SHADE == 2 {
@@ -415,7 +443,7 @@ fn block<const BW: usize, const DF: u32, const DW: bool, const SHADE: u8>(
             dep[r * BW..(r + 1) * BW].copy_from_slice(&b.depth[i0 + r * TILE_SIZE..][..BW]);
         }
         for j in 0..LANES {
-            m[j] &= (depth_pass::<DF>(zs[j], dep[j]) as u32).wrapping_neg();
+            m[j] &= depth_mask::<DF>(zs[j], dep[j]);
         }
         if DW {
             for j in 0..LANES {

@@ -140,8 +140,14 @@ impl FixedPlane {
     /// near the triangle so the rounding of dx and dy is multiplied by small distances only.
     fn color(p: &Plane, ax: i32, ay: i32) -> FixedPlane {
         let s = 255.0 * (1u32 << COLOR_FRAC) as f64;
-        // Saturating f64 -> i64, then wrapping to i32 (only the value modulo 2^32 matters).
-        let fix = |v: f64| (v * s) as i64 as i32;
+        // Round to an integer modulo 2^32: adding 1.5 * 2^52 puts round(x) in the low
+        // mantissa bits for |x| < 2^51 (the clamp keeps NaN and huge values out), and the
+        // constant's low 32 bits are zero. Cheaper than the saturating `as` conversion.
+        let fix = |v: f64| {
+            #[allow(clippy::manual_clamp)] // clamp would keep NaN
+            let x = (v * s).max(-1e15).min(1e15);
+            (x + 6_755_399_441_055_744.0).to_bits() as i32
+        };
         let (dx, dy) = (fix(p.dx), fix(p.dy));
         let at_anchor = fix(p.at(ax, ay)).wrapping_add(1 << (COLOR_FRAC - 1));
         FixedPlane {
@@ -184,6 +190,10 @@ pub struct TriSetup {
     pub edges: [Edge; 3],
     /// Bounding box of covered pixels x0, y0, x1, y1 (exclusive), clipped to the write rect.
     pub bbox: [i32; 4],
+    /// Whether the write rectangle cut `bbox`. When not, the edge tests alone reject every
+    /// pixel outside it: a pixel beside the box has its centre strictly outside the
+    /// vertices' extent, so strictly outside some edge.
+    pub clipped: bool,
     /// At most `kernel::LANES` pixels wide and 64 tall before clipping, so edge values fit
     /// i32 anywhere within 8 pixels of the box (below 2^28, steps below 2^23): the fast
     /// kernels then test edges per lane in any tile (see `TileTri::narrow`).
@@ -310,6 +320,7 @@ pub fn setup(
     if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
         return None;
     }
+    let clipped = bbox != [minx, miny, maxx, maxy];
     let mut edges = [Edge { a: 0, b: 0, c: 0 }; 3];
     for (i, edge) in edges.iter_mut().enumerate() {
         let (a, b) = (i, (i + 1) % 3);
@@ -402,6 +413,7 @@ pub fn setup(
     Some(TriSetup {
         edges,
         bbox,
+        clipped,
         small,
         z,
         color,
