@@ -28,6 +28,7 @@ fn format(s: &XServer, double: bool) -> SurfaceFormat {
         double_buffered: double,
         visual: visual as usize,
         x_depth: depth,
+        buffer_size: 32,
         fbconfig_id: 42,
     }
 }
@@ -183,9 +184,54 @@ fn pixmap_rendering_lands_in_the_x_pixmap() {
     fill(&d, ColorBuffer::Front, 9);
     d.present_front().unwrap();
     assert_shows(&s, pixmap, 33, 65, 9);
+    // A second GLXPixmap of the same X pixmap is allowed (piglit glx-pixmap-multi) and has a
+    // framebuffer of its own that presents into the same pixmap.
     // SAFETY: open display.
-    let second = unsafe { drawable::create_pixmap(s.dpy, pixmap, fmt) };
-    assert_eq!(second, Err(DrawableError::BadAlloc));
+    let second = unsafe { drawable::create_pixmap(s.dpy, pixmap, fmt) }.unwrap();
+    assert_ne!(second, id);
+    let d2 = drawable::lookup(s.dpy, second).unwrap();
+    assert!(!std::sync::Arc::ptr_eq(&d, &d2));
+    fill(&d2, ColorBuffer::Front, 3);
+    d2.present_front().unwrap();
+    assert_shows(&s, pixmap, 33, 65, 3);
+}
+
+#[test]
+fn pixmap_of_the_configs_buffer_size_gets_alpha() {
+    let Some(s) = XServer::start() else { return };
+    // A config with destination alpha on the depth-24 visual: GLX_BUFFER_SIZE 32, and the
+    // application makes its pixmap that deep (piglit glx-visuals-depth -pixmap).
+    let fmt = format(&s, false);
+    assert_eq!((fmt.x_depth, fmt.buffer_size), (24, 32));
+    // SAFETY: open display.
+    let pixmap = unsafe {
+        let root = (s.x.XDefaultRootWindow)(s.dpy);
+        (s.x.XCreatePixmap)(s.dpy, root, 20, 10, 32)
+    };
+    // SAFETY: open display.
+    let id = unsafe { drawable::create_pixmap(s.dpy, pixmap, fmt) }.unwrap();
+    let d = drawable::lookup(s.dpy, id).unwrap();
+    assert_eq!(d.format.x_depth, 32);
+    fill(&d, ColorBuffer::Front, 6);
+    d.present_front().unwrap();
+    assert_shows(&s, pixmap, 20, 10, 6);
+    // SAFETY: the pixel's top byte is the alpha plane of the depth-32 pixmap; freed below.
+    unsafe {
+        let img = (s.x.XGetImage)(s.dpy, pixmap, 0, 0, 1, 1, !0, x11_dl::xlib::ZPixmap);
+        assert!(!img.is_null());
+        assert_eq!((s.x.XGetPixel)(img, 0, 0) as u32 >> 24, 255, "opaque alpha");
+        (s.x.XDestroyImage)(img);
+    }
+    // A depth that is neither the visual's nor the buffer size is BadMatch.
+    // SAFETY: open display.
+    unsafe {
+        let root = (s.x.XDefaultRootWindow)(s.dpy);
+        let p16 = (s.x.XCreatePixmap)(s.dpy, root, 4, 4, 16);
+        assert_eq!(
+            drawable::create_pixmap(s.dpy, p16, fmt),
+            Err(DrawableError::BadMatch)
+        );
+    }
 }
 
 #[test]

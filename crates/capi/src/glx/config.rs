@@ -6,7 +6,8 @@
 //! alpha 0/8 (softgl's colour buffers are RGBA8 whatever the visual, so destination alpha is
 //! always possible, as in Mesa's Xlib driver), except that a visual with more planes than
 //! colour bits (a 32-bit ARGB visual) only gets alpha 8: GLX_BUFFER_SIZE, the sum of the
-//! channel sizes, is never below the visual's depth (section 3.3.3). Every config supports windows, pixmaps and
+//! channel sizes, is never below the visual's depth (section 3.3.3). Visuals that differ only
+//! in their id get their configs listed once (see [`all_configs`]). Every config supports windows, pixmaps and
 //! pbuffers, RGBA rendering only (softgl has no colour-index mode), no caveat, no
 //! multisampling, no transparency, no aux buffers, no stereo.
 //!
@@ -193,10 +194,24 @@ impl FbConfig {
     }
 }
 
-/// Every config of the usable visuals, in visual order.
+/// Every config of the usable visuals, in visual order. Visuals that differ only in their id
+/// (same screen, depth, class and masks) give the same configs, so only the first of them
+/// gets configs listed: a server whose GLX adds one visual per server-side config (Xvfb has
+/// 390 such visuals) would otherwise list 48 configs for each, and programs that try every
+/// config (piglit's glx-visuals-*) would try the same 18,000 configs. The others' configs
+/// still decode (`FbConfig::decode`), for glXChooseVisual's and glXCreateContext's plain
+/// visuals.
 pub fn all_configs(visuals: &[VisualDesc]) -> Vec<FbConfig> {
     let mut out = Vec::new();
+    let mut seen: Vec<VisualDesc> = Vec::new();
+    let same = |a: &VisualDesc, b: &VisualDesc| {
+        VisualDesc { visualid: 0, ..*a } == VisualDesc { visualid: 0, ..*b }
+    };
     for v in visuals.iter().filter(|v| usable(v)) {
+        if seen.iter().any(|s| same(s, v)) {
+            continue;
+        }
+        seen.push(*v);
         for variant in 0..VARIANTS {
             let id = (v.visualid * VARIANTS + variant) as c_int;
             if let Some(c) = FbConfig::decode(*v, id) {
@@ -489,6 +504,30 @@ mod tests {
 
     fn pairs(p: &[(c_int, c_int)]) -> Request {
         Request::from_pairs(p).expect("valid list")
+    }
+
+    #[test]
+    fn visuals_differing_only_in_id_get_configs_once() {
+        let mut visuals = xvfb();
+        visuals.push(truecolor(0x389, 24));
+        visuals.push(VisualDesc {
+            class: DIRECT_COLOR,
+            ..truecolor(0x38a, 24)
+        });
+        visuals.push(truecolor(0x38b, 32));
+        visuals.push(truecolor(0x38c, 16));
+        visuals[7].red_mask = 0xf800;
+        visuals[7].green_mask = 0x7e0;
+        visuals[7].blue_mask = 0x1f;
+        let configs = all_configs(&visuals);
+        // The three duplicates add nothing; the 16-bit visual differs (depth and masks).
+        assert_eq!(configs.len(), 3 * 48 + 24);
+        assert!(configs
+            .iter()
+            .all(|c| ![0x389, 0x38a, 0x38b].contains(&c.visual.visualid)));
+        // A duplicate's configs still decode (for its XVisualInfo in glXCreateContext).
+        let dup = FbConfig::decode(visuals[4], (0x389 * 64 + 1) as c_int).unwrap();
+        assert_eq!(dup.visual.visualid, 0x389);
     }
 
     #[test]

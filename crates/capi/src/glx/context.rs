@@ -92,6 +92,7 @@ pub fn surface_format(config: &FbConfig, visual: usize) -> SurfaceFormat {
         double_buffered: config.double_buffered,
         visual,
         x_depth: config.visual.depth,
+        buffer_size: config.attrib(super::config::GLX_BUFFER_SIZE).unwrap_or(0),
         fbconfig_id: config.id(),
     }
 }
@@ -225,7 +226,7 @@ pub fn make_current(dpy: usize, draw: XID, read: XID, ctx: usize) -> Result<(), 
             return Err(MakeCurrentError::BadMatch);
         }
         if let Some(old) = old {
-            with_current((), |c| c.glx_flush());
+            with_current((), CapiContext::glx_release);
             with_current((), |c| c.glx = None);
             current::set_current(None);
             released(old);
@@ -244,7 +245,7 @@ pub fn make_current(dpy: usize, draw: XID, read: XID, ctx: usize) -> Result<(), 
         drawable_for(dpy, read, format)?
     };
     if old != Some(ctx) {
-        with_current((), |c| c.glx_flush());
+        with_current((), CapiContext::glx_release);
         if !current::set_current(Some(ctx)) {
             if current::thread_ending() {
                 return Err(MakeCurrentError::ThreadEnding);
@@ -310,6 +311,14 @@ impl CapiContext {
             // swap reports the bad drawable.
             let _ = b.draw.present_front();
         }
+    }
+
+    /// Before the context stops being current on this thread: its rendering is finished (so
+    /// that another context drawing to or reading from the same drawable sees it: piglit's
+    /// glx-multi-context-single-window) and a front buffer is presented.
+    pub fn glx_release(&mut self) {
+        self.glx_flush();
+        self.gl.finish();
     }
 
     /// glXSwapBuffers on the current context's draw drawable: implicit glFlush, swap,

@@ -58,8 +58,13 @@ pub struct SurfaceFormat {
     pub double_buffered: bool,
     /// The X `Visual*` of the FBConfig, as an address (0: none, e.g. a pbuffer-only config).
     pub visual: usize,
-    /// The visual's depth (the depth of windows and pixmaps it draws to).
+    /// The visual's depth (the depth of windows it draws to, and of pixmaps unless they have
+    /// `buffer_size`). A GLXPixmap's format holds its X pixmap's depth.
     pub x_depth: i32,
+    /// The config's GLX_BUFFER_SIZE: a pixmap may also have this depth (GLX 1.4 section 3.3.5
+    /// asks for "an X Pixmap of the depth specified by the desired GLXFBConfig", and a config
+    /// with destination alpha on a depth-24 visual has a buffer size of 32).
+    pub buffer_size: i32,
     pub fbconfig_id: i32,
 }
 
@@ -99,8 +104,7 @@ pub enum DrawableError {
     BadPixmap,
     /// Depth (or visual) of the X drawable does not match the format (BadMatch).
     BadMatch,
-    /// The window already has a GLXWindow / the pixmap a GLXPixmap, or the pbuffer is too
-    /// large (BadAlloc).
+    /// The window already has a GLXWindow, or the pbuffer is too large (BadAlloc).
     BadAlloc,
 }
 
@@ -414,7 +418,7 @@ unsafe fn check_x_drawable(
     id: XID,
     fmt: &SurfaceFormat,
     want_window: bool,
-) -> Result<(u32, u32), DrawableError> {
+) -> Result<(u32, u32, i32), DrawableError> {
     let bad = if want_window {
         DrawableError::BadWindow
     } else {
@@ -426,10 +430,12 @@ unsafe fn check_x_drawable(
     if unsafe { is_window(dpy, id) } != want_window {
         return Err(bad);
     }
-    if fmt.visual == 0 || depth as i32 != fmt.x_depth {
+    let depth = depth as i32;
+    let pixmap_depth = !want_window && depth == fmt.buffer_size;
+    if fmt.visual == 0 || (depth != fmt.x_depth && !pixmap_depth) {
         return Err(DrawableError::BadMatch);
     }
-    Ok((w, h))
+    Ok((w, h, depth))
 }
 
 fn register(d: GlxDrawable) -> Arc<GlxDrawable> {
@@ -460,7 +466,7 @@ pub unsafe fn create_window(
     // SAFETY: caller.
     unsafe { prepare(dpy)? };
     // SAFETY: `dpy` is open.
-    let (w, h) = unsafe { check_x_drawable(dpy, window, &fmt, true)? };
+    let (w, h, _) = unsafe { check_x_drawable(dpy, window, &fmt, true)? };
     if glx_window_of(&registry(), dpy as usize, window).is_some() {
         return Err(DrawableError::BadAlloc);
     }
@@ -496,7 +502,7 @@ pub unsafe fn implicit_window(
         }
     }
     // SAFETY: `dpy` is open.
-    let (w, h) = unsafe { check_x_drawable(dpy, window, &fmt, true)? };
+    let (w, h, _) = unsafe { check_x_drawable(dpy, window, &fmt, true)? };
     let kind = Kind::Window {
         window,
         implicit: true,
@@ -525,17 +531,12 @@ pub unsafe fn create_pixmap(
     // SAFETY: caller.
     unsafe { prepare(dpy)? };
     // SAFETY: `dpy` is open.
-    let (w, h) = unsafe { check_x_drawable(dpy, pixmap, &fmt, false)? };
-    let taken = registry()
-        .values()
-        .any(|d| d.dpy == dpy as usize && d.kind == Kind::Pixmap { pixmap });
-    if taken {
-        return Err(DrawableError::BadAlloc);
-    }
+    let (w, h, x_depth) = unsafe { check_x_drawable(dpy, pixmap, &fmt, false)? };
     // SAFETY: `dpy` is open.
     let xid = unsafe { xlib::alloc_id(dpy) }.ok_or(DrawableError::BadAlloc)?;
     let fmt = SurfaceFormat {
         double_buffered: false,
+        x_depth,
         ..fmt
     };
     register(GlxDrawable::new(
@@ -613,6 +614,25 @@ pub unsafe fn destroy(dpy: *mut Display, xid: XID) -> bool {
     // (caller).
     unsafe { d.release() };
     true
+}
+
+/// Whether `xid` is a GLXWindow (from glXCreateWindow) whose X window no longer exists.
+///
+/// # Safety
+/// `dpy` is an open display.
+pub unsafe fn x_window_gone(dpy: *mut Display, xid: XID) -> bool {
+    let Some(d) = lookup(dpy, xid) else {
+        return false;
+    };
+    let Kind::Window {
+        window,
+        implicit: false,
+    } = d.kind
+    else {
+        return false;
+    };
+    // SAFETY: caller.
+    d.is_live() && unsafe { geometry(dpy, window) }.is_none()
 }
 
 #[cfg(test)]

@@ -871,9 +871,26 @@ fn destroy_drawable(dpy: *mut Display, d: GLXDrawable, error: GlxError, minor: u
     })
 }
 
+/// glXDestroyWindow (section 3.3.4). A GLXWindow whose X window was destroyed first is gone
+/// as well (a server-side GLX frees it with the window): it is forgotten, and the call is
+/// GLXBadWindow, as for any id that is not a GLXWindow (piglit glx-window-life).
 #[no_mangle]
 pub extern "C" fn glXDestroyWindow(dpy: *mut Display, win: GLXDrawable) {
-    destroy_drawable(dpy, win, GlxError::GlxBadWindow, request::DESTROY_WINDOW);
+    contain((), || {
+        if dpy.is_null() {
+            return;
+        }
+        // SAFETY: the application's open display.
+        let (gone, destroyed) = unsafe {
+            (
+                drawable::x_window_gone(dpy, win),
+                drawable::destroy(dpy, win),
+            )
+        };
+        if gone || !destroyed {
+            report(dpy, GlxError::GlxBadWindow, win, request::DESTROY_WINDOW);
+        }
+    })
 }
 
 /// glXSwapBuffers (section 3.3.10): on the current context's draw drawable an implicit
