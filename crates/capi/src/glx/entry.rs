@@ -874,8 +874,11 @@ fn destroy_drawable(dpy: *mut Display, d: GLXDrawable, error: GlxError, minor: u
 /// glXDestroyWindow (section 3.3.4). A GLXWindow whose X window was destroyed first is gone
 /// as well (a server-side GLX frees it with the window): it is forgotten, and the call is
 /// GLXBadWindow, as for any id that is not a GLXWindow (piglit glx-window-life).
+///
+/// # Safety
+/// `dpy` is null or an open display.
 #[no_mangle]
-pub extern "C" fn glXDestroyWindow(dpy: *mut Display, win: GLXDrawable) {
+pub unsafe extern "C" fn glXDestroyWindow(dpy: *mut Display, win: GLXDrawable) {
     contain((), || {
         if dpy.is_null() {
             return;
