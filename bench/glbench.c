@@ -12,10 +12,16 @@
  *   fill_flat_z    8 full-screen quads back to front, flat shading, depth test (1024x768)
  *   fill_smooth_z  the same with Gouraud shading
  *   tri10          60000 triangles of 10 pixels each, smooth, depth test (1024x768)
+ *   lit_immediate  a lit sphere of 40960 triangles (one directional light with specular,
+ *                  smooth, depth test, perspective; 512x512), glNormal3fv + glVertex3fv
+ *   lit_drawelements  the same sphere with glDrawElements from vertex and normal arrays
+ *   lit_dlist      the same glNormal3fv + glVertex3fv calls compiled into a display list
+ *                  once, called each frame
  * Build: cc -O2 glbench.c -lOSMesa -lGL; run on softgl with LD_LIBRARY_PATH=<softgl>/build/lib.
  */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,7 +31,9 @@ static int W = 512, H = 512;
 static GLfloat *xy;   /* 2 floats per vertex */
 static GLubyte *rgba; /* 4 bytes per vertex */
 static GLuint *idx;
+static GLfloat *xyz, *nrm; /* lit workloads: 3 floats per vertex each */
 static int nverts, nidx, prims;
+static GLuint lit_list;
 
 static double now(void) {
     struct timespec ts;
@@ -118,6 +126,81 @@ static void make_tri10(int count) {
     }
 }
 
+/* A unit sphere of `slices` x `stacks` cells (two triangles each, poles included), shared
+ * vertices, indexed; normals are the positions. */
+static void make_sphere(int slices, int stacks) {
+    nverts = (slices + 1) * (stacks + 1);
+    nidx = slices * stacks * 6;
+    prims = slices * stacks * 2;
+    xyz = alloc(sizeof(GLfloat) * 3 * nverts);
+    nrm = alloc(sizeof(GLfloat) * 3 * nverts);
+    idx = alloc(sizeof(GLuint) * nidx);
+    for (int j = 0; j <= stacks; j++) {
+        float phi = 3.14159265f * j / stacks;
+        for (int i = 0; i <= slices; i++) {
+            float th = 2 * 3.14159265f * i / slices;
+            int v = j * (slices + 1) + i;
+            float p[3] = {sinf(phi) * cosf(th), cosf(phi), sinf(phi) * sinf(th)};
+            memcpy(xyz + 3 * v, p, sizeof p);
+            memcpy(nrm + 3 * v, p, sizeof p);
+        }
+    }
+    int k = 0;
+    for (int j = 0; j < stacks; j++) {
+        for (int i = 0; i < slices; i++) {
+            GLuint a = j * (slices + 1) + i, b = a + 1, c = a + slices + 2, d = a + slices + 1;
+            GLuint t[6] = {a, d, c, a, c, b}; /* counter-clockwise seen from outside */
+            memcpy(idx + k, t, sizeof t);
+            k += 6;
+        }
+    }
+}
+
+/* Perspective view of the sphere, one directional light with specular (shininess 32). */
+static void lit_setup(void) {
+    static const GLfloat pos[4] = {0.5f, 0.7f, 1.0f, 0.0f};
+    static const GLfloat diffuse[4] = {0.8f, 0.5f, 0.3f, 1.0f};
+    static const GLfloat specular[4] = {0.9f, 0.9f, 0.9f, 1.0f};
+    glViewport(0, 0, W, H);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-0.6, 0.6, -0.6, 0.6, 1.5, 10);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glTranslatef(0, 0, -3);
+    glRotatef(30, 1, 0.5f, 0);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, diffuse);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, specular);
+    glMaterialf(GL_FRONT, GL_SHININESS, 32);
+}
+
+static void lit_calls(void) {
+    glBegin(GL_TRIANGLES);
+    for (int k = 0; k < nidx; k++) {
+        glNormal3fv(nrm + 3 * idx[k]);
+        glVertex3fv(xyz + 3 * idx[k]);
+    }
+    glEnd();
+}
+
+static void frame_lit_immediate(void) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    lit_calls();
+}
+
+static void frame_lit_drawelements(void) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDrawElements(GL_TRIANGLES, nidx, GL_UNSIGNED_INT, idx);
+}
+
+static void frame_lit_dlist(void) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glCallList(lit_list);
+}
+
 static void ortho(void) {
     glViewport(0, 0, W, H);
     glMatrixMode(GL_PROJECTION);
@@ -185,9 +268,14 @@ int main(int argc, char **argv) {
     double seconds = argc > 2 ? atof(argv[2]) : 1.0;
     void (*frame)(void) = NULL;
     int depth = 0;
+    int lit = !strncmp(name, "lit_", 4);
     if (!strcmp(name, "fill_flat_z") || !strcmp(name, "fill_smooth_z") || !strcmp(name, "tri10")) {
         W = 1024;
         H = 768;
+        depth = 1;
+    }
+    if (lit) {
+        make_sphere(160, 128);
         depth = 1;
     }
     if (!strcmp(name, "immediate")) {
@@ -205,6 +293,12 @@ int main(int argc, char **argv) {
     } else if (!strcmp(name, "tri10")) {
         make_tri10(60000);
         frame = frame_tri10;
+    } else if (!strcmp(name, "lit_immediate")) {
+        frame = frame_lit_immediate;
+    } else if (!strcmp(name, "lit_drawelements")) {
+        frame = frame_lit_drawelements;
+    } else if (!strcmp(name, "lit_dlist")) {
+        frame = frame_lit_dlist;
     } else {
         fprintf(stderr, "glbench: unknown workload %s\n", name);
         return 2;
@@ -225,6 +319,20 @@ int main(int argc, char **argv) {
     }
     if (frame == frame_drawarrays || frame == frame_drawelements || frame == frame_tri10)
         arrays_on();
+    if (lit) {
+        lit_setup();
+        if (frame == frame_lit_drawelements) {
+            glEnableClientState(GL_VERTEX_ARRAY);
+            glEnableClientState(GL_NORMAL_ARRAY);
+            glVertexPointer(3, GL_FLOAT, 0, xyz);
+            glNormalPointer(GL_FLOAT, 0, nrm);
+        } else if (frame == frame_lit_dlist) {
+            lit_list = glGenLists(1);
+            glNewList(lit_list, GL_COMPILE);
+            lit_calls();
+            glEndList();
+        }
+    }
 
     for (int i = 0; i < 2; i++)
         frame();

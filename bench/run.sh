@@ -22,7 +22,7 @@ cd "$root"
 reps=${REPS:-5}
 secs=${SECONDS_PER_RUN:-1}
 workloads=("$@")
-[ ${#workloads[@]} -gt 0 ] || workloads=(immediate drawarrays drawelements fill_flat_z fill_smooth_z tri10 glxgears)
+[ ${#workloads[@]} -gt 0 ] || workloads=(immediate drawarrays drawelements fill_flat_z fill_smooth_z tri10 lit_immediate lit_drawelements lit_dlist glxgears)
 gears_secs=${GEARS_SECONDS:-6}
 
 lib=$root/build/lib
@@ -32,7 +32,7 @@ if [ ! -e "$lib/libOSMesa.so.8" ]; then
 fi
 out=${CARGO_TARGET_DIR:-$root/target}/bench
 mkdir -p "$out"
-cc -O2 -Wall -o "$out/glbench" bench/glbench.c -Wl,--no-as-needed -lOSMesa -lGL
+cc -O2 -Wall -o "$out/glbench" bench/glbench.c -Wl,--no-as-needed -lOSMesa -lGL -lm
 export GALLIUM_DRIVER=llvmpipe
 unset LP_NUM_THREADS
 

@@ -19,6 +19,8 @@ pub(crate) mod texgen;
 pub(crate) mod transform;
 
 #[cfg(test)]
+mod lighting_tests;
+#[cfg(test)]
 pub(crate) mod tests;
 
 pub(crate) use assemble::Carry;
