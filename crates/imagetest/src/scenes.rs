@@ -58,6 +58,12 @@ pub const SCENES: &[SceneSpec] = &[
     scene("fog_coord", Expect::Pass),
     scene("fog_modes", Expect::Pass),
     scene("fog_prims", Expect::Pass),
+    scene("light_color_material", Expect::Pass),
+    scene("light_many", Expect::Pass),
+    scene("light_material_begin_end", Expect::Pass),
+    scene("light_spot_edge", Expect::Pass),
+    scene("light_two_side", Expect::Pass),
+    scene("light_viewer_specular", Expect::Pass),
     scene("lines_flat", Expect::Pass),
     // Line rasterization may deviate from diamond-exit by one pixel (spec 3.4.1).
     loose("lines_stipple", 2, 2.0, Expect::Pass),

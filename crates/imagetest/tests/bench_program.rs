@@ -12,7 +12,7 @@ fn glbench_runs_every_workload_on_mesa() {
         .args(["-O1", "-Wall", "-Werror", "-o"])
         .arg(&exe)
         .arg(repo.root.join("bench/glbench.c"))
-        .args(["-Wl,--no-as-needed", "-lOSMesa", "-lGL"])
+        .args(["-Wl,--no-as-needed", "-lOSMesa", "-lGL", "-lm"])
         .output()
         .expect("running cc");
     assert!(
@@ -27,6 +27,9 @@ fn glbench_runs_every_workload_on_mesa() {
         "fill_flat_z",
         "fill_smooth_z",
         "tri10",
+        "lit_immediate",
+        "lit_drawelements",
+        "lit_dlist",
     ] {
         let out = Command::new(&exe)
             .args([w, "0.01"])

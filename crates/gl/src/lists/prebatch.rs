@@ -10,7 +10,7 @@ use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
 use crate::raster::MAX_TEXTURE_UNITS;
-use crate::vertex::{Batch, VertexAttribs, BATCH_CAP};
+use crate::vertex::{Batch, VertexAttribs};
 
 /// Attribute slots tracked per run: colour, secondary colour, normal, fog, edge flag, then
 /// one per texture unit.
@@ -129,9 +129,11 @@ fn build_run(items: &[Item]) -> Option<(PrimRun, usize)> {
 }
 
 impl Context {
-    /// Executes a pre-batched run: Begin, its vertices, End.
+    /// Executes a pre-batched run: Begin, its vertices, End. A run longer than a batch is
+    /// drawn as one batch too (as DrawElements draws its vertex range), so that replaying a
+    /// compiled mesh costs no per-vertex command.
     pub(crate) fn replay_prim(&mut self, run: &PrimRun) {
-        if self.vertex.in_begin_end() || run.batch.len() > BATCH_CAP {
+        if self.vertex.in_begin_end() {
             for cmd in &run.cmds {
                 self.execute_now(cmd.clone());
             }

@@ -3,6 +3,7 @@
 //! infinite viewer, spot lights and attenuation, separate specular colour and two-sided
 //! lighting (the back colours use the back material and the reversed normal).
 
+use super::lighting_batch::{FastLight, FastLights};
 use crate::enums::*;
 use crate::state::LightingState;
 
@@ -83,10 +84,14 @@ pub(crate) struct Lighting {
     model_ambient: [f32; 4],
     local_viewer: bool,
     pub two_side: bool,
-    separate_specular: bool,
+    pub(crate) separate_specular: bool,
     /// GL_COLOR_MATERIAL: (face, parameter) the vertex colour replaces.
-    color_material: Option<(u32, u32)>,
+    pub(crate) color_material: Option<(u32, u32)>,
     pub normals: NormalXform,
+    /// Every light infinite without a spot and an infinite viewer: the lights for
+    /// [`FastLights`], and those constants with the state's materials.
+    fast_src: Option<Vec<FastLight>>,
+    pub(crate) fast: Option<FastLights>,
 }
 
 pub(crate) fn dot3(a: &[f32; 3], b: &[f32; 3]) -> f32 {
@@ -109,7 +114,7 @@ fn rgb(c: &[f32; 4]) -> [f32; 3] {
 impl Lighting {
     /// The lighting snapshot of `l` with the modelview's normal matrix.
     pub fn new(l: &LightingState, normals: NormalXform) -> Self {
-        let lights = l
+        let lights: Vec<LightSrc> = l
             .lights
             .iter()
             .filter(|x| x.enabled)
@@ -138,7 +143,20 @@ impl Lighting {
                 shininess: m.shininess,
             }
         };
-        Lighting {
+        let fast_src = (!l.local_viewer
+            && lights
+                .iter()
+                .all(|x: &LightSrc| x.position[3] == 0.0 && x.spot_cos.is_none()))
+        .then(|| {
+            lights
+                .iter()
+                .map(|x| {
+                    let p = x.position;
+                    ([p[0], p[1], p[2]], x.ambient, x.diffuse, x.specular)
+                })
+                .collect()
+        });
+        let mut lit = Lighting {
             lights,
             mats: [mat(0), mat(1)],
             model_ambient: l.model_ambient,
@@ -149,7 +167,27 @@ impl Lighting {
                 .color_material
                 .then_some((l.color_material_face, l.color_material_mode)),
             normals,
+            fast_src,
+            fast: None,
+        };
+        if lit.color_material.is_none() && lit.fast_src.is_some() {
+            lit.fast = Some(lit.fast_lights(&[0.0; 4]));
         }
+        lit
+    }
+
+    /// The fast-case constants with the materials for vertex colour `color` (which only
+    /// matters with GL_COLOR_MATERIAL); only when `fast_src` is set.
+    pub(crate) fn fast_lights(&self, color: &[f32; 4]) -> FastLights {
+        let m = |f: usize| {
+            let m = self.material(f, color);
+            (m.ambient, m.diffuse, m.specular, m.emission, m.shininess)
+        };
+        FastLights::new(
+            self.fast_src.as_deref().unwrap_or_default(),
+            [m(0), m(1)],
+            &self.model_ambient,
+        )
     }
 
     /// The eye-space normal of an object-space normal.

@@ -157,21 +157,33 @@ fn case() -> impl Strategy<Value = Case> {
             scale,
         ),
         0u8..4,
-        [vert(), vert(), vert()],
+        ([vert(), vert(), vert()], prop::bool::ANY),
     )
         .prop_map(
-            |(lights, (m0, m1, amb), (lv, ts, sep), cm, (rot, scale), nm, verts)| Case {
-                lights,
-                mats: [m0, m1],
-                model_ambient: amb.map(|x| x * 0.5),
-                local_viewer: lv,
-                two_side: ts,
-                separate: sep,
-                color_material: cm,
-                rot,
-                scale,
-                normal_mode: nm,
-                verts,
+            |(lights, (m0, m1, amb), (lv, ts, sep), cm, (rot, scale), nm, (verts, fast))| {
+                let mut c = Case {
+                    lights,
+                    mats: [m0, m1],
+                    model_ambient: amb.map(|x| x * 0.5),
+                    local_viewer: lv,
+                    two_side: ts,
+                    separate: sep,
+                    color_material: cm,
+                    rot,
+                    scale,
+                    normal_mode: nm,
+                    verts,
+                };
+                if fast {
+                    // Half the cases: only infinite lights and an infinite viewer (the
+                    // batch path of `primitive::lighting_batch`).
+                    c.local_viewer = false;
+                    for l in &mut c.lights {
+                        l.position[3] = 0.0;
+                        l.spot = None;
+                    }
+                }
+                c
             },
         )
 }
@@ -552,6 +564,77 @@ proptest! {
                     (&want[v].0, "front")
                 };
                 check(&got[v], w, &format!("{what} of vertex {v}"))?;
+            }
+        }
+    }
+}
+
+/// glMaterial between glBegin and glEnd changes the material of the vertices after it only
+/// (spec 2.14.2), also across the batch flushes of a long strip (whose carried vertices keep
+/// their colours) and when the commands come from a display list.
+#[test]
+fn material_changes_inside_begin_end_light_later_vertices_only() {
+    let n = 1001;
+    let emission = |i: usize| [(i % 7) as f32 / 7.0, (i / 7 % 5) as f32 / 5.0, 0.5, 1.0];
+    let cmds = || {
+        let mut v = vec![C::Begin {
+            mode: GL_TRIANGLE_STRIP,
+        }];
+        for i in 0..n {
+            if i % 7 == 0 {
+                v.push(C::Material {
+                    face: GL_FRONT_AND_BACK,
+                    pname: GL_EMISSION,
+                    params: Params::F(emission(i)),
+                });
+            }
+            let x = -0.95 + 1.9 * i as f32 / n as f32;
+            let y = if i % 2 == 0 { -0.5 } else { 0.5 };
+            v.push(C::Vertex {
+                v: [x, y, 0.0, 1.0],
+            });
+        }
+        v.push(C::End);
+        v
+    };
+    for list in [false, true] {
+        let mut c = ctx();
+        c.state.viewport.viewport = [0, 0, 4000, 100];
+        c.execute(C::Enable { cap: GL_LIGHTING });
+        for pname in [GL_AMBIENT, GL_DIFFUSE] {
+            c.execute(C::Material {
+                face: GL_FRONT_AND_BACK,
+                pname,
+                params: Params::F([0.0, 0.0, 0.0, 1.0]),
+            });
+        }
+        if list {
+            c.execute(C::NewList {
+                list: 1,
+                mode: GL_COMPILE,
+            });
+        }
+        for cmd in cmds() {
+            c.execute(cmd);
+        }
+        if list {
+            c.execute(C::EndList);
+            c.execute(C::CallList { list: 1 });
+        }
+        let tris = &probe(&c).triangles;
+        assert_eq!(tris.len(), n - 2, "list {list}");
+        for t in tris {
+            for v in t {
+                // Window x = (x + 1) * 2000.
+                let i = ((v.win[0] / 2000.0 - 1.0 + 0.95) / 1.9 * n as f32).round() as usize;
+                let m = emission(i / 7 * 7);
+                for k in 0..3 {
+                    assert!(
+                        (v.color[k] - m[k]).abs() < 1e-6,
+                        "vertex {i}: {:?} vs {m:?}",
+                        v.color
+                    );
+                }
             }
         }
     }

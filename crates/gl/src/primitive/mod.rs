@@ -11,6 +11,7 @@ mod assemble;
 mod clip;
 pub(crate) mod feedback;
 pub(crate) mod lighting;
+pub(crate) mod lighting_batch;
 mod polygon;
 pub(crate) mod select;
 pub(crate) mod setup;
@@ -54,6 +55,9 @@ pub(crate) struct Pipe {
     pub(crate) rv: Vec<RasterVertex>,
     /// Back-face colours per vertex, with two-sided lighting only.
     pub(crate) back: Vec<[[f32; 4]; 2]>,
+    /// Front-face lit colours per vertex, with lighting only.
+    pub(crate) lit: Vec<[[f32; 4]; 2]>,
+    pub(crate) light_scratch: lighting_batch::LightScratch,
     poly_a: Vec<ClipVertex>,
     poly_b: Vec<ClipVertex>,
     win: Vec<RasterVertex>,

@@ -168,21 +168,22 @@ impl Pipe {
     fn attributes(&mut self, s: &Setup, b: &Batch) {
         let n = b.obj.len();
         let lit = s.lighting.as_deref();
+        if let Some(l) = lit {
+            l.light_batch(
+                b,
+                &self.eye,
+                &mut self.light_scratch,
+                &mut self.lit,
+                &mut self.back,
+            );
+        }
         self.rv.reserve(n);
         for i in 0..n {
             let obj = &b.obj[i];
             let eye = self.eye.get(i).copied().unwrap_or_default();
             let (color, secondary) = match lit {
                 None => (clamp01(b.color.get(i)), clamp01(b.secondary.get(i))),
-                Some(l) => {
-                    let n = l.eye_normal(&b.normal.get(i));
-                    let c = b.color.get(i);
-                    if l.two_side {
-                        let (p, q) = l.shade(&eye, &n, &c, 1);
-                        self.back.push([p, q]);
-                    }
-                    l.shade(&eye, &n, &c, 0)
-                }
+                Some(_) => (self.lit[i][0], self.lit[i][1]),
             };
             let mut tex = std::array::from_fn(|u| b.tex[u].get(i));
             if !s.texgen.is_empty() {

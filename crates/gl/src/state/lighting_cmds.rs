@@ -7,6 +7,7 @@ use super::lighting::{Material, MAX_LIGHTS};
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
+use crate::primitive::transform::mat_mul;
 use crate::types::Params;
 
 fn check_range(v: f32, lo: f32, hi: f32) -> GlResult<f32> {
@@ -114,11 +115,14 @@ impl Context {
         })
     }
 
-    /// Allowed between glBegin and glEnd (spec 2.6.3).
+    /// Allowed between glBegin and glEnd (spec 2.6.3), where it applies to the vertices
+    /// specified after it: the vertices before it are lit with the material they had.
     pub(crate) fn cmd_material(&mut self, face: u32, pname: u32, params: Params) {
         self.run(|c| {
             let faces = face_indices(face)?;
             check_material(pname, &params)?;
+            c.light_pending();
+            c.vertex.setup_dirty = true;
             for &f in faces {
                 set_material(&mut c.state.lighting.materials[f], pname, &params)?;
             }
@@ -127,6 +131,34 @@ impl Context {
             c.state.track_color_material();
             Ok(())
         })
+    }
+
+    /// Between Begin and End, before the material changes: lights the batch's vertices that
+    /// are not lit yet with the material current when they were specified, keeping the
+    /// colours in `Batch::lit` for the pipeline (spec 2.14.2).
+    fn light_pending(&mut self) {
+        if !self.vertex.in_begin_end() || !self.state.lighting.enabled {
+            return;
+        }
+        self.refresh_setup();
+        let v = &mut self.vertex;
+        let Some(l) = v.setup.lighting.as_deref() else {
+            return;
+        };
+        let b = &mut v.batch;
+        for i in b.lit.len()..b.len() {
+            let eye = mat_mul(&v.setup.modelview, &b.obj[i]);
+            let n = l.eye_normal(&b.normal.get(i));
+            let c = b.color.get(i);
+            let (p, q) = l.shade(&eye, &n, &c, 0);
+            let back = if l.two_side {
+                let (p, q) = l.shade(&eye, &n, &c, 1);
+                [p, q]
+            } else {
+                [p, q]
+            };
+            b.lit.push([[p, q], back]);
+        }
     }
 
     pub(crate) fn cmd_color_material(&mut self, face: u32, mode: u32) {

@@ -298,6 +298,11 @@ pub struct Batch {
     pub(crate) stale: u32,
     /// Columns with one value per vertex.
     varying: u32,
+    /// Lit colours (`[front, back]`, each primary and secondary) of the first `lit.len()`
+    /// vertices, when the material changed between Begin and End after they were specified
+    /// (spec 2.14.2: each vertex is lit with the material current at its glVertex; see
+    /// `primitive::lighting_batch`).
+    pub(crate) lit: Vec<[[[f32; 4]; 2]; 2]>,
 }
 
 impl Default for Batch {
@@ -313,6 +318,7 @@ impl Default for Batch {
             edge: Column::shared(a.edge),
             stale: ALL,
             varying: 0,
+            lit: Vec::new(),
         }
     }
 }
@@ -326,6 +332,7 @@ impl Batch {
     /// current values they follow are still tracked by `stale`).
     pub(crate) fn clear(&mut self) {
         self.obj.clear();
+        self.lit.clear();
         self.for_each_column(|c| c.clear());
     }
 
@@ -333,6 +340,7 @@ impl Batch {
     /// current values may have changed in any way).
     pub(crate) fn reset(&mut self) {
         self.obj.clear();
+        self.lit.clear();
         self.for_each_column(|c| c.reset());
         self.varying = 0;
         self.stale = ALL;
@@ -473,6 +481,9 @@ impl Batch {
     /// Keeps only the vertices at `keep` (in that order), e.g. the last two of a strip.
     pub(crate) fn keep(&mut self, keep: &[usize]) {
         keep_at(&mut self.obj, keep);
+        // `keep` is increasing: the lit vertices kept are again the first ones.
+        let lit = keep.iter().take_while(|&&k| k < self.lit.len()).count();
+        keep_at(&mut self.lit, &keep[..lit]);
         self.for_each_column(|c| c.keep_dyn(keep));
     }
 
