@@ -68,6 +68,8 @@ const NO_TEXTURING: Expect = Expect::Fail("texture sampling is not implemented y
 
 /// The X11 programs (`tests/x11/<name>.c`, reference `tests/refs/x11/<name>.png`).
 pub const PROGRAMS: &[SceneSpec] = &[
+    // glxgears' picture at a fixed angle: flat-shaded lit quads, one smooth cylinder per gear.
+    program("gears", LIT, Expect::Pass),
     program("glut_2d", EXACT, Expect::Pass),
     program("glut_lit", LIT, Expect::Pass),
     program("glut_text", EXACT, Expect::Pass),

@@ -204,11 +204,28 @@ impl Lighting {
             v.clear();
             v.resize(count.next_multiple_of(CHUNK), 0.0);
         }
-        for (k, i) in (from..n).enumerate() {
-            let e = self.eye_normal(&b.normal.per_vertex[i]);
-            s.nx[k] = e[0];
-            s.ny[k] = e[1];
-            s.nz[k] = e[2];
+        // Eye normals (spec 2.11.3) in straight passes: the matrix, then the scaling.
+        let nm = &self.normals;
+        let m = &nm.matrix;
+        for (k, o) in b.normal.per_vertex[from..n].iter().enumerate() {
+            s.nx[k] = m[0][0] * o[0] + m[0][1] * o[1] + m[0][2] * o[2];
+            s.ny[k] = m[1][0] * o[0] + m[1][1] * o[1] + m[1][2] * o[2];
+            s.nz[k] = m[2][0] * o[0] + m[2][1] * o[1] + m[2][2] * o[2];
+        }
+        if nm.normalize {
+            for k in 0..count {
+                let l = (s.nx[k] * s.nx[k] + s.ny[k] * s.ny[k] + s.nz[k] * s.nz[k]).sqrt();
+                let r = if l > 0.0 { 1.0 / l } else { 1.0 };
+                s.nx[k] *= r;
+                s.ny[k] *= r;
+                s.nz[k] *= r;
+            }
+        } else if nm.rescale != 1.0 {
+            for k in 0..count {
+                s.nx[k] *= nm.rescale;
+                s.ny[k] *= nm.rescale;
+                s.nz[k] *= nm.rescale;
+            }
         }
         let faces_lit = if self.two_side { 2 } else { 1 };
         let mut out = [[[0.0f32; CHUNK]; 6]; 2];
@@ -256,11 +273,9 @@ fn chunk(
             let ndl = sign * (nx[j] * vp[0] + ny[j] * vp[1] + nz[j] * vp[2]);
             let nh = (sign * (nx[j] * h[0] + ny[j] * h[1] + nz[j] * h[2])).max(0.0);
             let diff = ndl.max(0.0);
-            let spec = if ndl > 0.0 {
-                powf_fast(nh, face.shininess)
-            } else {
-                0.0
-            };
+            // f_i of eq. 2.2, as a select so that the loop vectorizes.
+            let lit = if ndl > 0.0 { 1.0 } else { 0.0 };
+            let spec = lit * powf_fast(nh, face.shininess);
             for k in 0..3 {
                 o[k][j] += diff * d[k];
                 o[3 + k][j] += spec * sp[k];
