@@ -21,6 +21,9 @@ pub(crate) type LitPair = [[f32; 4]; 2];
 /// An infinite light without a spot: direction, ambient, diffuse, specular.
 pub(crate) type FastLight = ([f32; 3], [f32; 3], [f32; 3], [f32; 3]);
 
+/// A face's material: ambient, diffuse, specular, emission, shininess.
+pub(crate) type FaceMaterial = ([f32; 4], [f32; 4], [f32; 4], [f32; 4], f32);
+
 /// Vertices per structure-of-arrays chunk.
 const CHUNK: usize = 8;
 
@@ -52,7 +55,7 @@ impl FastLights {
     /// emission, shininess).
     pub(crate) fn new(
         lights: &[FastLight],
-        mats: [([f32; 4], [f32; 4], [f32; 4], [f32; 4], f32); 2],
+        mats: [FaceMaterial; 2],
         model_ambient: &[f32; 4],
     ) -> Self {
         let vp: Vec<[f32; 3]> = lights.iter().map(|l| normalized(l.0)).collect();
@@ -163,12 +166,12 @@ impl Lighting {
         match fast {
             Some(f) => self.light_fast(f, b, pre, scratch, front, back),
             None => {
-                for i in pre..n {
+                for (i, e) in eye.iter().enumerate().take(n).skip(pre) {
                     let nrm = self.eye_normal(&b.normal.get(i));
                     let c = b.color.get(i);
-                    front.push(pair(self.shade(&eye[i], &nrm, &c, 0)));
+                    front.push(pair(self.shade(e, &nrm, &c, 0)));
                     if self.two_side {
-                        back.push(pair(self.shade(&eye[i], &nrm, &c, 1)));
+                        back.push(pair(self.shade(e, &nrm, &c, 1)));
                     }
                 }
             }

@@ -214,15 +214,9 @@ impl Case {
         (m, inv)
     }
 
-    /// The middle vertex's eye position (spots aim at it).
+    /// The centre of the triangle in eye coordinates (spots aim at it).
     fn target(&self) -> V3 {
-        let mut t = [0.0; 3];
-        for v in &self.verts {
-            for k in 0..3 {
-                t[k] += v.0[k] as f64 / 3.0;
-            }
-        }
-        t
+        std::array::from_fn(|k| self.verts.iter().map(|v| v.0[k] as f64 / 3.0).sum())
     }
 
     /// Eye-space light position, spot direction, cos(cutoff) of light `l`.
@@ -483,13 +477,12 @@ impl Case {
     }
 }
 
+/// Primary and secondary colour of a vertex as it reached the renderer.
+type Colors = ([f32; 4], [f32; 4]);
+
 /// Draws the case's triangle in the order `order` and returns, per case vertex, the colours
 /// that reached the renderer and whether the triangle was back-facing.
-fn draw(
-    c: &mut Context,
-    case: &Case,
-    order: [usize; 3],
-) -> Option<(Vec<([f32; 4], [f32; 4])>, bool)> {
+fn draw(c: &mut Context, case: &Case, order: [usize; 3]) -> Option<(Vec<Colors>, bool)> {
     c.vertex.probe = Some(Probe::default());
     c.execute(C::Begin { mode: GL_TRIANGLES });
     for &i in &order {
@@ -508,7 +501,7 @@ fn draw(
     if area.abs() < 1.0 {
         return None; // degenerate: facing is not decided like the sign here
     }
-    let mut out = vec![([0.0; 4], [0.0; 4]); 3];
+    let mut out: Vec<Colors> = vec![([0.0; 4], [0.0; 4]); 3];
     for (k, &i) in order.iter().enumerate() {
         out[i] = (t[k].color, t[k].secondary);
     }
