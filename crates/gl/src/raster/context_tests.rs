@@ -35,6 +35,18 @@ fn error(c: &mut Context) -> u32 {
     }
 }
 
+/// Window coordinates = object coordinates on a 64x64 framebuffer.
+fn pixel_ortho(c: &mut Context) {
+    c.execute(C::Ortho {
+        l: 0.0,
+        r: 64.0,
+        b: 0.0,
+        t: 64.0,
+        n: -1.0,
+        f: 1.0,
+    });
+}
+
 #[test]
 fn clear_honours_scissor_masks_and_validates() {
     let (mut c, fb) = setup(80, 70, 16);
@@ -128,14 +140,7 @@ fn triangles_through_the_pipeline_with_depth() {
         mode: GL_PROJECTION,
     });
     c.execute(C::LoadIdentity);
-    c.execute(C::Ortho {
-        l: 0.0,
-        r: 64.0,
-        b: 0.0,
-        t: 64.0,
-        n: -1.0,
-        f: 1.0,
-    });
+    pixel_ortho(&mut c);
     c.execute(C::MatrixMode { mode: GL_MODELVIEW });
     c.execute(C::LoadIdentity);
     c.execute(C::Enable { cap: GL_DEPTH_TEST });
@@ -156,5 +161,35 @@ fn triangles_through_the_pipeline_with_depth() {
     c.execute(C::Finish);
     assert_eq!(pixel(&fb, 5, 5), [255, 0, 0, 255]);
     assert_eq!(pixel(&fb, 60, 60), [0, 0, 0, 0]);
+    assert_eq!(error(&mut c), GL_NO_ERROR);
+}
+
+/// A state change while scenes are in flight does not wait for the framebuffer the render
+/// thread draws into: the new snapshot takes the configuration the scenes in flight were
+/// binned with. (With the framebuffer locked here, locking it again would never return.)
+#[test]
+fn state_changes_do_not_wait_for_the_scene_being_drawn() {
+    let (mut c, fb) = setup(64, 64, 0);
+    c.renderer = crate::raster::Renderer::with_scene_size(1);
+    pixel_ortho(&mut c);
+    let tri = |c: &mut Context, y: f32, col: [f32; 4]| {
+        c.execute(C::Color { c: col });
+        c.execute(C::Begin { mode: GL_TRIANGLES });
+        for (x, y) in [(0.0, y), (64.0, y), (0.0, y + 32.0)] {
+            c.execute(C::Vertex {
+                v: [x, y, 0.0, 1.0],
+            });
+        }
+        c.execute(C::End);
+    };
+    tri(&mut c, 0.0, [1.0, 0.0, 0.0, 1.0]);
+    let guard = fb.lock().unwrap();
+    c.execute(C::Disable { cap: GL_DITHER });
+    c.execute(C::ShadeModel { mode: GL_FLAT });
+    tri(&mut c, 32.0, [0.0, 1.0, 0.0, 1.0]);
+    drop(guard);
+    c.execute(C::Finish);
+    assert_eq!(pixel(&fb, 2, 2), [255, 0, 0, 255]);
+    assert_eq!(pixel(&fb, 2, 34), [0, 255, 0, 255]);
     assert_eq!(error(&mut c), GL_NO_ERROR);
 }

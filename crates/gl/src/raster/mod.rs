@@ -37,12 +37,12 @@ mod tests;
 pub use state::{BlendState, FogState, RenderState, StencilState, TextureStage};
 
 use crate::fragment::Attrs;
-use crate::framebuffer::TILE_SIZE;
+use crate::framebuffer::{FramebufferConfig, SharedFramebuffer, TILE_SIZE};
 use frags::{FragBatch, FragRec, FragSink};
 use pipeline::Pipeline;
 pub(crate) use scene::BinEntry;
 use scene::{Scene, StateInfo, FRAGS};
-use std::sync::Arc;
+use std::sync::{Arc, TryLockError};
 
 /// Worker threads the renderer draws tiles with (rayon's pool: all cores by default,
 /// RAYON_NUM_THREADS overrides).
@@ -106,6 +106,9 @@ pub struct Renderer {
     pub(crate) samples_passed: u64,
     /// The last snapshot, reused while the render state is clean.
     snapshot: Option<Arc<RenderState>>,
+    /// The framebuffer and configuration the last snapshot was made with
+    /// (`Context::bound_fb_config`).
+    fb_config: Option<(SharedFramebuffer, FramebufferConfig)>,
 }
 
 impl Default for Renderer {
@@ -117,6 +120,7 @@ impl Default for Renderer {
             scene_tris: SCENE_TRIS,
             samples_passed: 0,
             snapshot: None,
+            fb_config: None,
         }
     }
 }
@@ -339,10 +343,38 @@ impl crate::context::Context {
         }
         self.render_state_dirty = false;
         let mut st = RenderState::from_state(&self.state);
-        st.set_framebuffer(self.fb.clone());
+        let config = self.bound_fb_config();
+        self.renderer.fb_config = self.fb.clone().zip(config);
+        st.set_framebuffer_with(self.renderer.fb_config.clone());
         let st = Arc::new(st);
         self.renderer.snapshot = Some(st.clone());
         st
+    }
+
+    /// The bound framebuffer's configuration (size, buffer depths). While scenes are in
+    /// flight and the framebuffer is locked (by the render thread drawing one), it is the one
+    /// the last render-state snapshot read: the snapshots of the scenes in flight were made
+    /// with it, and a resize through this context (make-current) first waits for every scene.
+    /// So a state change between primitives does not wait for the scene being drawn.
+    pub(crate) fn bound_fb_config(&self) -> Option<FramebufferConfig> {
+        let fb = self.fb.as_ref()?;
+        let busy = self
+            .renderer
+            .pipeline
+            .as_ref()
+            .is_some_and(|p| p.in_flight() > 0);
+        let cached = match &self.renderer.fb_config {
+            Some((f, c)) if busy && Arc::ptr_eq(f, fb) => Some(*c),
+            _ => None,
+        };
+        Some(match fb.try_lock() {
+            Ok(g) => *g.config(),
+            Err(TryLockError::Poisoned(e)) => *e.into_inner().config(),
+            Err(TryLockError::WouldBlock) => match cached {
+                Some(c) => c,
+                None => *fb.lock().unwrap_or_else(|e| e.into_inner()).config(),
+            },
+        })
     }
 
     /// Draws everything binned so far into the bound framebuffer.

@@ -4,7 +4,7 @@
 //! tile workers never touch the live `State`.
 
 use crate::enums::*;
-use crate::framebuffer::SharedFramebuffer;
+use crate::framebuffer::{FramebufferConfig, SharedFramebuffer};
 use std::fmt;
 use std::sync::Arc;
 
@@ -256,9 +256,19 @@ impl RenderState {
 
     /// Points the snapshot at `fb`, copying its size and buffer depths.
     pub fn set_framebuffer(&mut self, fb: Option<SharedFramebuffer>) {
-        if let Some(f) = &fb {
-            let g = f.lock().unwrap_or_else(|e| e.into_inner());
-            let c = *g.config();
+        let fb = fb.map(|f| {
+            let c = *f.lock().unwrap_or_else(|e| e.into_inner()).config();
+            (f, c)
+        });
+        self.set_framebuffer_with(fb);
+    }
+
+    /// `set_framebuffer` with the framebuffer's configuration already read.
+    pub(crate) fn set_framebuffer_with(
+        &mut self,
+        fb: Option<(SharedFramebuffer, FramebufferConfig)>,
+    ) {
+        if let Some((_, c)) = &fb {
             self.fb_width = c.width;
             self.fb_height = c.height;
             self.depth_bits = c.depth_bits;
@@ -271,7 +281,7 @@ impl RenderState {
             self.fb_width = 0;
             self.fb_height = 0;
         }
-        self.fb = fb;
+        self.fb = fb.map(|(f, _)| f);
     }
 
     /// The rectangle x0, y0, x1, y1 (exclusive) that fragments may be written in: the

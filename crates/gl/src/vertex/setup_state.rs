@@ -30,14 +30,8 @@ impl Context {
         let pt = &st.point;
         let atten = pt.distance_attenuation;
         let depth_bits = self
-            .fb
-            .as_ref()
-            .map(|f| {
-                f.lock()
-                    .unwrap_or_else(|e| e.into_inner())
-                    .config()
-                    .depth_bits
-            })
+            .bound_fb_config()
+            .map(|c| c.depth_bits)
             .filter(|&b| b > 0)
             .unwrap_or(24)
             .min(24);
