@@ -244,6 +244,11 @@ pub unsafe extern "C" fn glMultiDrawArrays(
         else {
             return cx.null_pointer();
         };
+        // A negative count anywhere is INVALID_VALUE and nothing is drawn (the command is
+        // ignored as a whole, spec 2.5), not just the ranges after it.
+        if counts.iter().any(|&c| c < 0) {
+            return cx.error(GlError::InvalidValue);
+        }
         for (f, c) in firsts.into_iter().zip(counts) {
             // SAFETY: caller's contract.
             match unsafe { copy_arrays(cx, f, c) } {
@@ -282,6 +287,9 @@ pub unsafe extern "C" fn glMultiDrawElements(
         else {
             return cx.null_pointer();
         };
+        if counts.iter().any(|&c| c < 0) {
+            return cx.error(GlError::InvalidValue);
+        }
         for (c, i) in counts.into_iter().zip(lists) {
             // SAFETY: caller's contract.
             unsafe { draw_elements(cx, mode, c, ty, i) };

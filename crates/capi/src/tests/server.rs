@@ -341,6 +341,17 @@ fn element_buffer_indices_and_multi_draws() {
         if i == &vec![2, 3] && arrays.first == 2 && arrays.count == 2)
     );
     assert_eq!(glGetError(), GL_NO_ERROR);
+    // A negative count in any range: INVALID_VALUE, and no range is drawn (piglit
+    // gl-1.4-multidrawarrays-errors).
+    let bad = [2, -1];
+    // SAFETY: 2 ranges each; the negative count is rejected before any index list is read.
+    unsafe {
+        glMultiDrawArrays(GL_POINTS, firsts.as_ptr(), bad.as_ptr(), 2);
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+        glMultiDrawElements(GL_POINTS, bad.as_ptr(), GL_UNSIGNED_INT, lists.as_ptr(), 2);
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+    }
+    assert!(take_log().is_empty());
 }
 
 #[test]

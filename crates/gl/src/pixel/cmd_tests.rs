@@ -309,3 +309,29 @@ fn absurd_sizes_give_out_of_memory_not_a_crash() {
         None
     );
 }
+
+#[test]
+fn bitmap_at_a_position_just_below_a_whole_pixel_starts_on_it() {
+    // The raster position 2 - 2e-5 (what glRasterPos2f(2, ...) can become after the
+    // transforms) puts the bitmap's corner at pixel 2, not 1 (piglit gl-1.0-scissor-bitmap);
+    // a position well inside pixel 1 still floors to 1.
+    for (x, want) in [(2.0 - 2e-5, 2usize), (1.9, 1)] {
+        let mut ctx = ctx_with(small());
+        ctx.state.current.raster_pos = [x, 0.0, 0.5, 1.0];
+        ctx.execute(C::Color {
+            c: [1.0, 1.0, 1.0, 1.0],
+        });
+        ctx.execute(C::Bitmap {
+            w: 1,
+            h: 1,
+            xorig: 0.0,
+            yorig: 0.0,
+            xmove: 0.0,
+            ymove: 0.0,
+            data: Some(vec![0x80]),
+        });
+        let px = read(&mut ctx, 8, 1, GL_RED, GL_UNSIGNED_BYTE, 8);
+        let lit: Vec<usize> = (0..8).filter(|&i| px[i] != 0).collect();
+        assert_eq!(lit, vec![want], "raster x {x}");
+    }
+}

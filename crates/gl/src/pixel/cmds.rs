@@ -112,8 +112,13 @@ impl Context {
                 let pos = self.state.current.raster_pos;
                 // Clamped so that the window arithmetic below cannot overflow.
                 const FAR: f32 = (1u64 << 40) as f32;
-                let x0 = (pos[0] - xorig).floor().clamp(-FAR, FAR) as i64;
-                let y0 = (pos[1] - yorig).floor().clamp(-FAR, FAR) as i64;
+                // Spec 3.7: the corner is floor(raster position - origin). A position meant to
+                // be a whole pixel often arrives a rounding error below it from the
+                // transforms (242 as 241.99998), so, as Mesa does, a small epsilon is added
+                // before the floor.
+                const EPSILON: f32 = 1e-4;
+                let x0 = (pos[0] - xorig + EPSILON).floor().clamp(-FAR, FAR) as i64;
+                let y0 = (pos[1] - yorig + EPSILON).floor().clamp(-FAR, FAR) as i64;
                 let base = raster_fragment(self);
                 let mut frags = Vec::new();
                 // Only the part of the bitmap inside the window makes fragments.

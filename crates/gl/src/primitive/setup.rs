@@ -36,6 +36,26 @@ impl Default for PointParams {
 }
 
 impl PointParams {
+    /// The parameters for glPointSize `size`, POINT_SIZE_MIN/MAX and the attenuation. Without
+    /// attenuation the derived size is the same for every vertex: `size` clamped to
+    /// [min, max] (the clamp of spec 3.3 applies whatever the coefficients).
+    pub fn new(size: f32, min: f32, max: f32, atten: [f32; 3]) -> PointParams {
+        let mut p = PointParams {
+            size,
+            min,
+            max,
+            atten: (atten != [1.0, 0.0, 0.0]).then_some(atten),
+        };
+        if p.atten.is_none() {
+            p.size = p.clamp(size);
+        }
+        p
+    }
+
+    fn clamp(&self, s: f32) -> f32 {
+        s.clamp(self.min, self.max.max(self.min))
+    }
+
     /// The derived size for a vertex at eye-space distance `d` (spec 3.3 eq. 3.1).
     pub fn derived(&self, d: f32) -> f32 {
         match self.atten {
@@ -47,7 +67,7 @@ impl PointParams {
                 } else {
                     self.size
                 };
-                s.clamp(self.min, self.max.max(self.min))
+                self.clamp(s)
             }
         }
     }
@@ -113,7 +133,7 @@ impl Default for Setup {
             point: PointParams::default(),
             fog_coord_source: false,
             fog: false,
-            depth_r: 1.0 / 16_777_216.0,
+            depth_r: 3.0 / 16_777_216.0,
             lighting: None,
             texgen: Vec::new(),
             texgen_normals: None,

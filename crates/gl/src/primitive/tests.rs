@@ -383,7 +383,7 @@ fn polygon_offset_adds_slope_and_units() {
     });
     c.execute(C::End);
     let t = &probe(&c).triangles[0];
-    let dz = 1.0 / 50.0 + 2.0 / 16_777_216.0;
+    let dz = 1.0 / 50.0 + 2.0 * 3.0 / 16_777_216.0;
     assert_close(t[0].win[2], 0.0 + dz);
     assert_close(t[1].win[2], 1.0); // clamped
                                     // Offset applies to lines only with GL_POLYGON_OFFSET_LINE.
@@ -665,4 +665,29 @@ fn texture_coordinate_generation() {
     let t = probe(&c).points[0].tex[0];
     assert_close(t[0], 0.5);
     assert_close(t[1], 0.5);
+}
+
+#[test]
+fn point_size_is_clamped_to_min_and_max_without_attenuation() {
+    // Spec 3.3: the derived size is clamped to [POINT_SIZE_MIN, POINT_SIZE_MAX] whatever the
+    // attenuation coefficients, also the default (1, 0, 0) (piglit point-attenuation).
+    for (size, min, max, want) in [
+        (9.0, 1.0, 1.0, 1.0),
+        (2.0, 5.0, 8.0, 5.0),
+        (3.0, 1.0, 8.0, 3.0),
+    ] {
+        let mut c = ctx();
+        c.execute(C::PointSize { size });
+        c.execute(C::PointParameter {
+            pname: GL_POINT_SIZE_MIN,
+            params: crate::types::Params::F([min, 0.0, 0.0, 0.0]),
+        });
+        c.execute(C::PointParameter {
+            pname: GL_POINT_SIZE_MAX,
+            params: crate::types::Params::F([max, 0.0, 0.0, 0.0]),
+        });
+        draw(&mut c, GL_POINTS, &[[0.0, 0.0]], None);
+        assert_eq!(probe(&c).points.len(), 1);
+        assert_close(probe(&c).points[0].point_size, want);
+    }
 }

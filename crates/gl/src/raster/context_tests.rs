@@ -176,6 +176,47 @@ fn state_changes_do_not_wait_for_the_scene_being_drawn() {
         c.execute(C::Color { c: col });
         c.execute(C::Begin { mode: GL_TRIANGLES });
         for (x, y) in [(0.0, y), (64.0, y), (0.0, y + 32.0)] {
+#[test]
+fn draw_buffer_left_is_front_and_back() {
+    // Table 4.4: GL_LEFT names both left buffers of a double-buffered drawable.
+    let fb = Framebuffer::shared(FramebufferConfig {
+        width: 8,
+        height: 8,
+        double_buffered: true,
+        ..Default::default()
+    });
+    let mut c = Context::new();
+    c.make_current(Some(fb.clone()));
+    c.execute(C::DrawBuffer { buf: GL_LEFT });
+    c.execute(C::ClearColor {
+        c: [1.0, 0.0, 1.0, 1.0],
+    });
+    c.execute(C::Clear {
+        mask: GL_COLOR_BUFFER_BIT,
+    });
+    assert_eq!(error(&mut c), GL_NO_ERROR);
+    for buf in [ColorBuffer::Front, ColorBuffer::Back] {
+        let mut p = [0u8; 4];
+        fb.lock().unwrap().read_rgba8(buf, 3, 3, 1, 1, &mut p, 4);
+        assert_eq!(p, [255, 0, 255, 255], "{buf:?}");
+    }
+}
+
+#[test]
+fn color_sum_without_lighting_adds_the_secondary_colour() {
+    // Spec 3.9: with lighting disabled, GL_COLOR_SUM adds the secondary colour (piglit
+    // draw-batch); disabled, it is ignored.
+    for (sum, want) in [(true, [255, 51, 51, 255]), (false, [255, 0, 0, 255])] {
+        let (mut c, fb) = setup(8, 8, 0);
+        if sum {
+            c.execute(C::Enable { cap: GL_COLOR_SUM });
+        }
+        c.execute(C::Color {
+            c: [1.0, 0.0, 0.0, 1.0],
+        });
+        c.execute(C::SecondaryColor { c: [0.2, 0.2, 0.2] });
+        c.execute(C::Begin { mode: GL_QUADS });
+        for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
             c.execute(C::Vertex {
                 v: [x, y, 0.0, 1.0],
             });
@@ -192,4 +233,85 @@ fn state_changes_do_not_wait_for_the_scene_being_drawn() {
     assert_eq!(pixel(&fb, 2, 2), [255, 0, 0, 255]);
     assert_eq!(pixel(&fb, 2, 34), [0, 255, 0, 255]);
     assert_eq!(error(&mut c), GL_NO_ERROR);
+        c.execute(C::Finish);
+        assert_eq!(pixel(&fb, 4, 4), want, "COLOR_SUM {sum}");
+    }
+}
+
+#[test]
+fn one_unit_of_polygon_offset_is_resolvable_at_every_depth() {
+    // Spec 3.5.5: r is the smallest offset guaranteed to give a resolvable difference. A quad
+    // drawn again with units = 1 must lose GL_LESS and win GL_GREATER against itself, near
+    // and far (piglit gl-1.4-polygon-offset, polygon-mode-offset).
+    let fb = Framebuffer::shared(FramebufferConfig {
+        width: 8,
+        height: 8,
+        depth_bits: 24,
+        ..Default::default()
+    });
+    for z in [-0.9f32, 0.0, 0.3, 0.9, 0.999] {
+        for (func, want) in [(GL_LESS, [255, 0, 0, 255]), (GL_GREATER, [0, 255, 0, 255])] {
+            let mut c = Context::new();
+            c.make_current(Some(fb.clone()));
+            c.execute(C::Enable { cap: GL_DEPTH_TEST });
+            c.execute(C::Clear {
+                mask: GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
+            });
+            let quad = |c: &mut Context, col: [f32; 4]| {
+                c.execute(C::Color { c: col });
+                c.execute(C::Begin { mode: GL_QUADS });
+                for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                    c.execute(C::Vertex { v: [x, y, z, 1.0] });
+                }
+                c.execute(C::End);
+            };
+            quad(&mut c, [1.0, 0.0, 0.0, 1.0]);
+            c.execute(C::DepthFunc { func });
+            c.execute(C::Enable {
+                cap: GL_POLYGON_OFFSET_FILL,
+            });
+            c.execute(C::PolygonOffset {
+                factor: 0.0,
+                units: 1.0,
+            });
+            quad(&mut c, [0.0, 1.0, 0.0, 1.0]);
+            c.execute(C::Finish);
+            assert_eq!(pixel(&fb, 4, 4), want, "z {z} func {func:#x}");
+        }
+    }
+}
+
+#[test]
+fn a_quad_at_the_clear_depth_passes_gl_equal() {
+    // The depth a triangle writes at window z and the value glClearDepth(z) stores agree,
+    // also above 0.5 where 24-bit depth values exceed f32's integer precision (piglit
+    // depthstencil-default_fb-clear).
+    let fb = Framebuffer::shared(FramebufferConfig {
+        width: 8,
+        height: 8,
+        depth_bits: 24,
+        ..Default::default()
+    });
+    for z in [0.75f32, 0.5, 0.625, 0.875, 0.9375, 0.25] {
+        let mut c = Context::new();
+        c.make_current(Some(fb.clone()));
+        c.execute(C::ClearDepth { d: z as f64 });
+        c.execute(C::Clear {
+            mask: GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
+        });
+        c.execute(C::Enable { cap: GL_DEPTH_TEST });
+        c.execute(C::DepthFunc { func: GL_EQUAL });
+        c.execute(C::Color {
+            c: [0.0, 1.0, 0.0, 1.0],
+        });
+        c.execute(C::Begin { mode: GL_QUADS });
+        for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+            c.execute(C::Vertex {
+                v: [x, y, 2.0 * z - 1.0, 1.0],
+            });
+        }
+        c.execute(C::End);
+        c.execute(C::Finish);
+        assert_eq!(pixel(&fb, 4, 4), [0, 255, 0, 255], "depth {z}");
+    }
 }

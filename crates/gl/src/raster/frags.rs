@@ -13,6 +13,9 @@ pub struct FragRec {
     pub y: i32,
     pub z: u32,
     pub color: [f32; 4],
+    /// Antialiasing coverage (spec 3.12), multiplied into the alpha after texturing, colour
+    /// sum and fog; 1 for aliased primitives.
+    pub cov: f32,
 }
 
 /// Fragments of one primitive inside one tile. `attrs` is empty when the state needs nothing
@@ -48,6 +51,11 @@ impl FragSink {
 
     /// Adds a fragment at window (x, y); fragments outside the write rectangle are dropped.
     pub fn push(&mut self, x: i32, y: i32, z: u32, a: &Attrs) {
+        self.push_covered(x, y, z, a, 1.0);
+    }
+
+    /// Adds a fragment of an antialiased primitive covering `cov` of its pixel.
+    pub fn push_covered(&mut self, x: i32, y: i32, z: u32, a: &Attrs, cov: f32) {
         let r = self.rect;
         if x < r[0] || y < r[1] || x >= r[2] || y >= r[3] {
             return;
@@ -60,11 +68,16 @@ impl FragSink {
                 &mut self.per_tile.last_mut().expect("just pushed").1
             }
         };
+        let mut color = a.color;
+        if !self.full {
+            color[3] *= cov;
+        }
         batch.recs.push(FragRec {
             x,
             y,
             z,
-            color: a.color,
+            color,
+            cov,
         });
         if self.full {
             batch.attrs.push(*a);
@@ -80,7 +93,11 @@ pub fn draw(st: &RenderState, b: &FragBatch, t: &mut Tile) -> u64 {
             continue;
         }
         let c = match b.attrs.get(i) {
-            Some(a) => fragment::shade(st, a),
+            Some(a) => {
+                let mut c = fragment::shade(st, a);
+                c[3] *= r.cov;
+                c
+            }
             None => r.color,
         };
         if fragment::process(st, t, r.x, r.y, r.z, c) {

@@ -404,9 +404,12 @@ fn block<const BW: usize, const DF: u32, const DW: bool, const SHADE: u8>(
     let zmax = p.zmax as f32;
     if DF != D_OFF {
         for j in 0..LANES {
-            // = depth_value: for z >= 0 the same sum, below (or NaN) both give 0, and
-            // truncating min(v, zmax) equals min(trunc(v), zmax) for integer zmax.
-            zs[j] = simd::f32_to_u32_clamped(val(&p.z, j) + 0.5, zmax);
+            // = depth_value: rounded to nearest as `depth_to_fixed` does (glClear, pixel
+            // paths); from 2^23 up every f32 is a whole number already and adding 0.5 would
+            // round again. Truncating min(v, zmax) equals min(trunc(v), zmax) for integer zmax.
+            let v = val(&p.z, j);
+            let half = if v < 8_388_608.0 { 0.5 } else { 0.0 };
+            zs[j] = simd::f32_to_u32_clamped(v + half, zmax);
         }
     }
     let mut cs = [p.flat; LANES];

@@ -125,6 +125,9 @@ pub struct RenderState {
     pub line_stipple: Option<(u32, u16)>,
     /// Line width (already clamped to the supported range).
     pub line_width: f32,
+    /// GL_POINT_SMOOTH and GL_LINE_SMOOTH (spec 3.3.1, 3.4.3): coverage-weighted alpha.
+    pub point_smooth: bool,
+    pub line_smooth: bool,
     /// Secondary colour is added (spec 3.9: GL_COLOR_SUM or lighting with separate specular).
     pub color_sum: bool,
     /// Fog when GL_FOG is enabled.
@@ -171,6 +174,8 @@ impl Default for RenderState {
             polygon_stipple: None,
             line_stipple: None,
             line_width: 1.0,
+            point_smooth: false,
+            line_smooth: false,
             color_sum: false,
             fog: None,
             tex_units: 0,
@@ -185,9 +190,10 @@ impl RenderState {
     pub fn from_state(s: &crate::state::State) -> RenderState {
         let ops = &s.color_ops;
         let (draw_front, draw_back) = match s.color_buffer.draw_buffer {
-            GL_FRONT | GL_FRONT_LEFT | GL_LEFT => (true, false),
+            GL_FRONT | GL_FRONT_LEFT => (true, false),
             GL_BACK | GL_BACK_LEFT => (false, true),
-            GL_FRONT_AND_BACK => (true, true),
+            // Table 4.4: LEFT is the front left and the back left buffer.
+            GL_FRONT_AND_BACK | GL_LEFT => (true, true),
             _ => (false, false),
         };
         let st = &s.stencil;
@@ -233,7 +239,15 @@ impl RenderState {
                 s.line.stipple_pattern,
             )),
             line_width: s.line.width,
-            color_sum: s.lighting.enabled && s.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR,
+            point_smooth: s.point.smooth,
+            line_smooth: s.line.smooth,
+            // Spec 3.9: with lighting the sum is always applied (the secondary colour is zero
+            // unless SEPARATE_SPECULAR_COLOR, so it is skipped then); without, GL_COLOR_SUM.
+            color_sum: if s.lighting.enabled {
+                s.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR
+            } else {
+                s.fog.color_sum
+            },
             fog: fog.enabled.then_some(FogState {
                 mode: fog.mode,
                 density: fog.density,

@@ -203,7 +203,10 @@ fn generic(st: &RenderState, tri: &TriSetup, tt: &TileTri, t: &mut Tile) -> u64 
 #[inline(always)]
 pub fn depth_value(z: f32, zmax: u32) -> u32 {
     if zmax <= 1 << 24 {
-        (simd::f32_to_i32(z.max(0.0) + 0.5) as u32).min(zmax)
+        // From 2^23 up every f32 is whole: adding 0.5 would round a second time.
+        let z = z.max(0.0);
+        let half = if z < 8_388_608.0 { 0.5 } else { 0.0 };
+        (simd::f32_to_i32(z + half) as u32).min(zmax)
     } else {
         (z as f64).clamp(0.0, zmax as f64).round() as u32
     }

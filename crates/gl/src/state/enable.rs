@@ -133,7 +133,14 @@ pub(crate) fn global_caps() -> impl Iterator<Item = u32> {
 }
 
 impl Context {
+    /// glEnable/glDisable. The spec names the client arrays only for glEnableClientState,
+    /// but Mesa (and the drivers of its time) also accept them here, and programs (piglit's
+    /// line-flat-clip-color among them) rely on it, so they are set as glEnableClientState
+    /// would.
     fn set_cap(&mut self, cap: u32, on: bool) {
+        if cap_ref(&self.state, cap).is_none() && client_cap(&self.state, cap).is_some() {
+            return self.set_client_cap(cap, on);
+        }
         match cap_mut(&mut self.state, cap) {
             Some(f) => *f = on,
             None => return self.set_error(GlError::InvalidEnum),

@@ -60,12 +60,7 @@ impl Context {
                 line: pg.offset_line,
                 point: pg.offset_point,
             },
-            point: PointParams {
-                size: pt.size,
-                min: pt.size_min,
-                max: pt.size_max,
-                atten: (atten != [1.0, 0.0, 0.0]).then_some(atten),
-            },
+            point: PointParams::new(pt.size, pt.size_min, pt.size_max, atten),
             fog_coord_source: st.fog.coord_src == GL_FOG_COORDINATE,
             fog: st.fog.enabled,
             texgen_normals: texgen
@@ -74,7 +69,11 @@ impl Context {
                 .any(|(mode, _)| *mode != GL_OBJECT_LINEAR && *mode != GL_EYE_LINEAR)
                 .then(|| normals.clone()),
             texgen,
-            depth_r: 1.0 / (1u32 << depth_bits) as f32,
+            // Three depth-buffer steps: window z is computed and interpolated in f32, whose
+            // spacing in [0.5, 1) is 2^-24, so the smallest depth difference the pipeline
+            // always resolves is a little over two 24-bit steps (piglit gl-1.4-polygon-offset
+            // measures 2.1 at the far plane); spec 3.5.5 asks r to be guaranteed resolvable.
+            depth_r: 3.0 / (1u32 << depth_bits) as f32,
             lighting: st
                 .lighting
                 .enabled

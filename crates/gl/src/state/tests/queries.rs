@@ -937,3 +937,25 @@ fn map2_points_are_stored_u_major_like_mesa() {
     assert_eq!(r, Reply::Doubles(vec![2.0, 3.0]));
     no_error(&mut c);
 }
+
+#[test]
+fn enable_accepts_client_arrays_as_mesa_does() {
+    // glEnable(GL_VERTEX_ARRAY) is glEnableClientState(GL_VERTEX_ARRAY) (Mesa's behaviour;
+    // piglit's line-flat-clip-color relies on it); other unknown caps stay INVALID_ENUM.
+    let mut c = ctx();
+    for array in [GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY] {
+        run(&mut c, C::Enable { cap: array });
+        no_error(&mut c);
+        assert!(enabled(&mut c, array), "{array:#x}");
+        run(&mut c, C::Disable { cap: array });
+        no_error(&mut c);
+        assert!(!enabled(&mut c, array), "{array:#x}");
+    }
+    run(
+        &mut c,
+        C::Enable {
+            cap: GL_VERTEX_ARRAY_POINTER,
+        },
+    );
+    assert_eq!(error(&mut c), GL_INVALID_ENUM);
+}
