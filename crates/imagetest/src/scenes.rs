@@ -82,6 +82,12 @@ pub const SCENES: &[SceneSpec] = &[
     scene("stencil", Expect::Pass),
     scene("vertex_arrays", Expect::Pass),
     scene("viewport_depthrange", Expect::Pass),
+    // Wide lines may deviate from Mesa's by a pixel where a column's rounding differs; the
+    // antialiased lines' coverage is estimated differently (spec 3.4.3 leaves it open).
+    loose("wide_lines", 8, 0.5, Expect::Pass),
+    // llvmpipe draws GL_POINT_SMOOTH discs without fractional coverage at the rim, softgl
+    // with the covered area (spec 3.3.1, asserted in raster::point's tests): the rims differ.
+    loose("wide_points", 8, 2.0, Expect::Pass),
     scene("wire_cube", Expect::Pass),
 ];
 

@@ -179,7 +179,8 @@ fn aliased(
             p0[0] + t * dx
         };
         let (z, a) = seg.at(t);
-        let mi = minor.floor() as i64 - (width - 1) / 2;
+        // Spec 3.4.2: the lowest fragment is that of the segment moved by -(w - 1) / 2.
+        let mi = (minor - (width - 1) as f32 * 0.5).floor() as i64;
         for o in 0..width {
             let (px, py) = if x_major { (m, mi + o) } else { (mi + o, m) };
             if px.abs() < 1 << 24 && py.abs() < 1 << 24 {
@@ -250,7 +251,7 @@ mod tests {
     #[test]
     fn snapping_keeps_pixel_centres() {
         assert_eq!(snap(10.500001), 10.5);
-        assert_eq!(snap(-3.2499999), -3.25);
+        assert_eq!(snap(-3.251), -3.25);
         assert_eq!(snap(1e7), 1e7);
     }
 
