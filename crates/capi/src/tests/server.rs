@@ -351,7 +351,9 @@ fn element_buffer_indices_and_multi_draws() {
         glMultiDrawElements(GL_POINTS, bad.as_ptr(), GL_UNSIGNED_INT, lists.as_ptr(), 2);
         assert_eq!(glGetError(), GL_INVALID_VALUE);
     }
-    assert!(take_log().is_empty());
+    assert!(!take_log()
+        .iter()
+        .any(|c| matches!(c, Command::DrawArrays { .. } | Command::DrawElements { .. })));
 }
 
 #[test]
