@@ -176,6 +176,24 @@ fn state_changes_do_not_wait_for_the_scene_being_drawn() {
         c.execute(C::Color { c: col });
         c.execute(C::Begin { mode: GL_TRIANGLES });
         for (x, y) in [(0.0, y), (64.0, y), (0.0, y + 32.0)] {
+            c.execute(C::Vertex {
+                v: [x, y, 0.0, 1.0],
+            });
+        }
+        c.execute(C::End);
+    };
+    tri(&mut c, 0.0, [1.0, 0.0, 0.0, 1.0]);
+    let guard = fb.lock().unwrap();
+    c.execute(C::Disable { cap: GL_DITHER });
+    c.execute(C::ShadeModel { mode: GL_FLAT });
+    tri(&mut c, 32.0, [0.0, 1.0, 0.0, 1.0]);
+    drop(guard);
+    c.execute(C::Finish);
+    assert_eq!(pixel(&fb, 2, 2), [255, 0, 0, 255]);
+    assert_eq!(pixel(&fb, 2, 34), [0, 255, 0, 255]);
+    assert_eq!(error(&mut c), GL_NO_ERROR);
+}
+
 #[test]
 fn draw_buffer_left_is_front_and_back() {
     // Table 4.4: GL_LEFT names both left buffers of a double-buffered drawable.
@@ -222,17 +240,6 @@ fn color_sum_without_lighting_adds_the_secondary_colour() {
             });
         }
         c.execute(C::End);
-    };
-    tri(&mut c, 0.0, [1.0, 0.0, 0.0, 1.0]);
-    let guard = fb.lock().unwrap();
-    c.execute(C::Disable { cap: GL_DITHER });
-    c.execute(C::ShadeModel { mode: GL_FLAT });
-    tri(&mut c, 32.0, [0.0, 1.0, 0.0, 1.0]);
-    drop(guard);
-    c.execute(C::Finish);
-    assert_eq!(pixel(&fb, 2, 2), [255, 0, 0, 255]);
-    assert_eq!(pixel(&fb, 2, 34), [0, 255, 0, 255]);
-    assert_eq!(error(&mut c), GL_NO_ERROR);
         c.execute(C::Finish);
         assert_eq!(pixel(&fb, 4, 4), want, "COLOR_SUM {sum}");
     }
