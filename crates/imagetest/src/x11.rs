@@ -62,10 +62,6 @@ const LIT: Tolerance = Tolerance {
 /// Bitmap text and 1-pixel lines: pixel-exact in principle, a few rounded edges allowed.
 const EXACT: Tolerance = Tolerance::DEFAULT;
 
-/// glx_share's lists are shared, but its texture shows white: softgl does not sample
-/// textures yet (the texturing issue).
-const NO_TEXTURING: Expect = Expect::Fail("texture sampling is not implemented yet");
-
 /// The X11 programs (`tests/x11/<name>.c`, reference `tests/refs/x11/<name>.png`).
 pub const PROGRAMS: &[SceneSpec] = &[
     // glxgears' picture at a fixed angle: flat-shaded lit quads, one smooth cylinder per gear.
@@ -76,7 +72,7 @@ pub const PROGRAMS: &[SceneSpec] = &[
     program("glx_frontback", EXACT, Expect::Pass),
     program("glx_pixmap", EXACT, Expect::Pass),
     program("glx_resize", EXACT, Expect::Pass),
-    program("glx_share", EXACT, NO_TEXTURING),
+    program("glx_share", EXACT, Expect::Pass),
     program("glx_threads", EXACT, Expect::Pass),
 ];
 

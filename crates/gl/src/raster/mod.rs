@@ -336,13 +336,17 @@ impl Renderer {
 impl crate::context::Context {
     /// The render-state snapshot for the current GL state (rebuilt when dirty).
     pub(crate) fn render_state(&mut self) -> Arc<RenderState> {
-        if !self.render_state_dirty {
+        if !self.render_state_dirty
+            && self.textures.stage_generation == crate::texture::generation()
+        {
             if let Some(s) = &self.renderer.snapshot {
                 return s.clone();
             }
         }
         self.render_state_dirty = false;
         let mut st = RenderState::from_state(&self.state);
+        self.textures.stage_generation = crate::texture::generation();
+        (st.texture, st.tex_units) = self.texture_stage();
         let config = self.bound_fb_config();
         self.renderer.fb_config = self.fb.clone().zip(config);
         st.set_framebuffer_with(self.renderer.fb_config.clone());

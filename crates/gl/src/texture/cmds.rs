@@ -372,6 +372,7 @@ impl Context {
             let kind = Kind::of_bind_target(target).ok_or(GlError::InvalidEnum)?;
             let obj = self.active_object(kind).ok_or(GlError::InvalidOperation)?;
             let r = write(&obj).params.set(pname, &params);
+            super::bump_generation();
             r
         })();
         self.texture_result(r);
@@ -594,6 +595,7 @@ impl Context {
         for (name, p) in textures.iter().zip(priorities) {
             if let Some(o) = self.textures.named(*name) {
                 write(&o).params.priority = p.clamp(0.0, 1.0);
+                super::bump_generation();
             }
         }
     }

@@ -2,18 +2,29 @@
 //!
 //! `Textures` holds the texture objects: the named ones belong to the context's share group
 //! (`crate::share`), the default objects (name 0) of each target and the proxy state to the
-//! context. Bindings per unit are `State::texture` fields (owner: state). Sampling comes
-//! later; it reads images through `Context::bound_texture` and `TexImage`'s texel accessors.
+//! context. Bindings per unit are `State::texture` fields (owner: state).
+//!
+//! Sampling (spec 3.8.6-3.8.15) happens on the tile workers, after the draw that binned a
+//! primitive returned: `stage::TexStage` snapshots the images (shared `Arc`s, copied on write
+//! by later image commands) and parameters of every enabled, complete unit, so changing or
+//! deleting a texture after a draw cannot change what that draw samples.
 
 mod cmds;
+pub mod complete;
+pub mod env;
 pub mod format;
 pub mod image;
 mod mipmap;
 pub mod params;
+pub mod sample;
+#[cfg(test)]
+mod sample_tests;
+pub mod stage;
 #[cfg(test)]
 mod tests;
 
 use std::collections::HashMap;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, RwLock};
 
 pub use format::{BaseFormat, Dims, ImageTarget, Kind};
@@ -23,14 +34,32 @@ pub use params::TexParams;
 use crate::objects::Names;
 use crate::share::{lock, read, write};
 
+/// Counts changes to any texture object of any context (images, parameters). A context's
+/// render-state snapshot records the count it was built at and is rebuilt when it moved: a
+/// context sharing textures sees another context's changes without a state change of its
+/// own (GLX 1.4 section 2.5). A process-wide counter, so changes in unrelated share groups
+/// only cost a rebuild of the snapshot.
+static GENERATION: AtomicU64 = AtomicU64::new(0);
+
+/// Records that some texture object changed.
+pub(crate) fn bump_generation() {
+    GENERATION.fetch_add(1, Ordering::Release);
+}
+
+/// The current change count (see `GENERATION`).
+pub(crate) fn generation() -> u64 {
+    GENERATION.load(Ordering::Acquire)
+}
+
 /// One texture object: its target (fixed at first bind), parameters and images, per face
-/// (6 for cube maps) and level.
+/// (6 for cube maps) and level. Images are shared with the render-state snapshots that sample
+/// them and copied on write (`image_mut`).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct TextureObject {
     /// The kind it was first bound as (None until then).
     pub kind: Option<Kind>,
     pub params: TexParams,
-    pub faces: Vec<Vec<Option<TexImage>>>,
+    pub faces: Vec<Vec<Option<Arc<TexImage>>>>,
 }
 
 impl TextureObject {
@@ -43,6 +72,11 @@ impl TextureObject {
 
     /// The image of `face`/`level`, if one was specified.
     pub fn image(&self, face: usize, level: usize) -> Option<&TexImage> {
+        self.faces.get(face)?.get(level)?.as_deref()
+    }
+
+    /// The shared image of `face`/`level` (what a sampler snapshot holds).
+    pub fn image_arc(&self, face: usize, level: usize) -> Option<&Arc<TexImage>> {
         self.faces.get(face)?.get(level)?.as_ref()
     }
 
@@ -54,11 +88,19 @@ impl TextureObject {
         if levels.len() <= level {
             levels.resize_with(level + 1, || None);
         }
-        levels[level] = img;
+        levels[level] = img.map(Arc::new);
+        bump_generation();
     }
 
+    /// The image of `face`/`level` for changing its texels: copied first if a snapshot still
+    /// samples it.
     pub(crate) fn image_mut(&mut self, face: usize, level: usize) -> Option<&mut TexImage> {
-        self.faces.get_mut(face)?.get_mut(level)?.as_mut()
+        bump_generation();
+        self.faces
+            .get_mut(face)?
+            .get_mut(level)?
+            .as_mut()
+            .map(Arc::make_mut)
     }
 }
 
@@ -98,6 +140,8 @@ pub struct Textures {
     /// The named object bound on each (unit, kind), at `unit * 4 + kind`, with its name: what
     /// that binding uses as long as the binding still names it.
     held: Vec<Option<(u32, TexRef)>>,
+    /// `generation()` when the current render-state snapshot's texture stage was built.
+    pub(crate) stage_generation: u64,
 }
 
 impl Default for Textures {
@@ -119,6 +163,7 @@ impl Textures {
             defaults: objects_of_each_kind(),
             proxies: objects_of_each_kind(),
             held: Vec::new(),
+            stage_generation: 0,
         }
     }
 
@@ -182,6 +227,7 @@ impl Textures {
         for (unit, kind, name, params) in &saved.0 {
             if let Some(o) = self.resolve(*unit, *kind, *name) {
                 write(&o).params = params.clone();
+                bump_generation();
             }
         }
     }
@@ -190,7 +236,6 @@ impl Textures {
 impl crate::context::Context {
     /// The texture object bound to `kind` on texture unit `unit` (the default object when 0
     /// is bound) — what a sampler reads.
-    #[allow(dead_code)] // read by the sampler (later milestone) and tests
     pub(crate) fn bound_texture(&self, unit: usize, kind: Kind) -> TexRef {
         let name = self
             .state

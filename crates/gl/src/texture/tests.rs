@@ -39,7 +39,7 @@ fn tex_image(
     });
 }
 
-fn tex2d(ctx: &mut Context, ifmt: u32, w: i32, h: i32, format: u32, data: Vec<u8>) {
+pub(super) fn tex2d(ctx: &mut Context, ifmt: u32, w: i32, h: i32, format: u32, data: Vec<u8>) {
     tex_image(
         ctx,
         GL_TEXTURE_2D,
