@@ -80,6 +80,13 @@ pub const SCENES: &[SceneSpec] = &[
     scene("shading_flat_smooth", Expect::Pass),
     scene("smooth_triangle", Expect::Pass),
     scene("stencil", Expect::Pass),
+    scene("tex_3d_slices", Expect::Pass),
+    scene("tex_cube_map", Expect::Pass),
+    scene("tex_env_modes", Expect::Pass),
+    // λ may be approximated (spec 3.8.8: any f between max and sum of the derivatives);
+    // llvmpipe's per-2x2-quad λ moves some mipmap band edges by a pixel row.
+    loose("tex_mipmap_perspective", 2, 4.0, Expect::Pass),
+    scene("tex_multitexture", Expect::Pass),
     scene("vertex_arrays", Expect::Pass),
     scene("viewport_depthrange", Expect::Pass),
     // Wide lines may deviate from Mesa's by a pixel where a column's rounding differs; the

@@ -150,28 +150,42 @@ pub fn is_mipmap_filter(f: u32) -> bool {
     !matches!(f, GL_NEAREST | GL_LINEAR)
 }
 
+/// floor(x) as an integer, saturating (NaN: 0), without a library call (x86-64's baseline
+/// has no rounding instruction).
+#[inline(always)]
+fn ifloor(x: f32) -> i32 {
+    let t = x as i32;
+    t.saturating_sub((x < t as f32) as i32)
+}
+
+/// x - floor(x) and floor(x), for the linear weights.
+#[inline(always)]
+fn split(u: f32) -> (i32, f32) {
+    let i = ifloor(u);
+    (i, u - i as f32)
+}
+
 /// The texel index of coordinate `s` along a dimension of `n` texels for NEAREST (eq.
 /// 3.19-3.21 after the wrap mode, spec 3.8.7). May be -1 or n (border) for CLAMP_TO_BORDER.
 #[inline]
 fn nearest_index(s: f32, n: i32, nf: f32, wrap: u32) -> i32 {
     match wrap {
-        GL_REPEAT => ((s * nf).floor() as i32).rem_euclid(n),
+        GL_REPEAT => ifloor(s * nf) & (n - 1),
         GL_CLAMP_TO_BORDER => {
             let lim = 0.5 / nf;
-            ((s.clamp(-lim, 1.0 + lim) * nf).floor() as i32).clamp(-1, n)
+            ifloor(s.clamp(-lim, 1.0 + lim) * nf).clamp(-1, n)
         }
-        GL_MIRRORED_REPEAT => ((mirror(s) * nf).floor() as i32).clamp(0, n - 1),
+        GL_MIRRORED_REPEAT => ifloor(mirror(s) * nf).clamp(0, n - 1),
         // CLAMP (s in [0, 1], i = n - 1 at s = 1) and CLAMP_TO_EDGE give the same texel.
-        _ => ((s * nf).floor() as i32).clamp(0, n - 1),
+        _ => ifloor(s * nf).clamp(0, n - 1),
     }
 }
 
 /// mirror(f) of MIRRORED_REPEAT (spec 3.8.7).
 #[inline]
 fn mirror(s: f32) -> f32 {
-    let fl = s.floor();
-    let f = s - fl;
-    if (fl as i64) & 1 != 0 {
+    let (fl, f) = split(s);
+    if fl & 1 != 0 {
         1.0 - f
     } else {
         f
@@ -182,14 +196,11 @@ fn mirror(s: f32) -> f32 {
 /// texels (spec 3.8.8, i0, i1, α). Indices outside [0, n) address the border.
 #[inline]
 fn linear_indices(s: f32, n: i32, nf: f32, wrap: u32) -> (i32, i32, f32) {
-    let split = |u: f32| {
-        let f = u.floor();
-        (f as i32, u - f)
-    };
     match wrap {
         GL_REPEAT => {
             let (i0, a) = split(s * nf - 0.5);
-            (i0.rem_euclid(n), (i0.wrapping_add(1)).rem_euclid(n), a)
+            // Sizes are powers of two: the mask is the Euclidean remainder.
+            (i0 & (n - 1), i0.wrapping_add(1) & (n - 1), a)
         }
         GL_CLAMP => {
             let (i0, a) = split(s.clamp(0.0, 1.0) * nf - 0.5);
@@ -214,9 +225,35 @@ fn linear_indices(s: f32, n: i32, nf: f32, wrap: u32) -> (i32, i32, f32) {
     }
 }
 
-#[inline]
+#[inline(always)]
 fn lerp4(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
-    [0, 1, 2, 3].map(|i| a[i] + (b[i] - a[i]) * t)
+    [
+        a[0] + (b[0] - a[0]) * t,
+        a[1] + (b[1] - a[1]) * t,
+        a[2] + (b[2] - a[2]) * t,
+        a[3] + (b[3] - a[3]) * t,
+    ]
+}
+
+/// An RGBA8 texel as floats in [0, 1].
+#[inline(always)]
+fn unorm4(t: [u8; 4]) -> [f32; 4] {
+    const K: f32 = 1.0 / 255.0;
+    [
+        t[0] as f32 * K,
+        t[1] as f32 * K,
+        t[2] as f32 * K,
+        t[3] as f32 * K,
+    ]
+}
+
+/// The RGBA8 texel at index `at` of `v` (0 outside: never for in-range indices).
+#[inline(always)]
+fn rgba8_at(v: &[u8], at: usize) -> [f32; 4] {
+    match v.get(at * 4..at * 4 + 4) {
+        Some(&[r, g, b, a]) => unorm4([r, g, b, a]),
+        _ => [0.0; 4],
+    }
 }
 
 /// The cube map face (0..6: +X, -X, +Y, -Y, +Z, -Z) and its (sc, tc, |ma|) for direction `r`
@@ -343,7 +380,11 @@ impl Sampler {
             let d = if self.needs_lod {
                 let at = |d: [f32; 4]| {
                     let q1 = q + d[3];
-                    [0, 1, 2].map(|i| (tc[i] + d[i]) / q1 - st[i])
+                    [
+                        (tc[0] + d[0]) / q1 - st[0],
+                        (tc[1] + d[1]) / q1 - st[1],
+                        (tc[2] + d[2]) / q1 - st[2],
+                    ]
                 };
                 [at(dx), at(dy)]
             } else {
@@ -373,7 +414,8 @@ impl Sampler {
                     let d = if lambda <= 0.5 {
                         0
                     } else {
-                        ((lambda + 0.5).ceil() - 1.0).min(q as f32) as usize
+                        // ceil(λ + 1/2) - 1 = -floor(-λ - 1/2) - 1.
+                        ((0i32.saturating_sub(ifloor(-lambda - 0.5)) - 1).max(0) as usize).min(q)
                     };
                     self.filter(&levels[d], st, self.min, r_ref)
                 }
@@ -381,8 +423,7 @@ impl Sampler {
                     if lambda >= q as f32 {
                         self.filter(&levels[q], st, self.min, r_ref)
                     } else {
-                        let d1 = lambda.floor();
-                        let f = lambda - d1;
+                        let (d1, f) = split(lambda);
                         let d1 = d1 as usize;
                         let t1 = self.filter(&levels[d1], st, self.min, r_ref);
                         let t2 = self.filter(&levels[d1 + 1], st, self.min, r_ref);
@@ -430,15 +471,7 @@ impl Sampler {
         if !self.depth {
             if inside {
                 if let Texels::Rgba8(v) = &l.img.texels {
-                    if let Some(t) = v.get(at * 4..at * 4 + 4) {
-                        const K: f32 = 1.0 / 255.0;
-                        return [
-                            t[0] as f32 * K,
-                            t[1] as f32 * K,
-                            t[2] as f32 * K,
-                            t[3] as f32 * K,
-                        ];
-                    }
+                    return rgba8_at(v, at);
                 }
             }
             return self.border;
@@ -452,6 +485,37 @@ impl Sampler {
             None => d,
         };
         [r, 0.0, 0.0, r]
+    }
+
+    /// The common case of 2D LINEAR: four colour texels of the image proper (no border
+    /// texel, no border colour), read straight from the texel array. None when an index is
+    /// outside the image or the texture is a depth texture.
+    #[inline(always)]
+    fn bilinear_inside(
+        &self,
+        l: &Level,
+        i: [i32; 2],
+        j: [i32; 2],
+        a: f32,
+        b: f32,
+    ) -> Option<[f32; 4]> {
+        let (w, h) = (l.size[0], l.size[1]);
+        let inside = |v: i32, n: i32| (0..n).contains(&v);
+        if self.depth || !(inside(i[0], w) && inside(i[1], w) && inside(j[0], h) && inside(j[1], h))
+        {
+            return None;
+        }
+        let Texels::Rgba8(v) = &l.img.texels else {
+            return None;
+        };
+        let bd = l.border[0] as usize;
+        let x = [i[0] as usize + bd, i[1] as usize + bd];
+        let y = [j[0] as usize + bd, j[1] as usize + bd].map(|y| y * l.stride[0]);
+        let t00 = rgba8_at(v, y[0] + x[0]);
+        let t10 = rgba8_at(v, y[0] + x[1]);
+        let t01 = rgba8_at(v, y[1] + x[0]);
+        let t11 = rgba8_at(v, y[1] + x[1]);
+        Some(lerp4(lerp4(t00, t10, a), lerp4(t01, t11, a), b))
     }
 
     /// One level read at normalized coordinates `st` with `f` (spec 3.8.8 NEAREST, LINEAR).
@@ -481,6 +545,11 @@ impl Sampler {
                     return row(0, 0);
                 }
                 let (j0, j1, b) = linear_indices(st[1], l.size[1], l.sizef[1], w[1]);
+                if self.dims == 2 {
+                    if let Some(t) = self.bilinear_inside(l, [i0, i1], [j0, j1], a, b) {
+                        return t;
+                    }
+                }
                 let plane = |k: i32| lerp4(row(j0, k), row(j1, k), b);
                 if self.dims == 2 {
                     return plane(0);
