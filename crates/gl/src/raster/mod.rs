@@ -381,6 +381,14 @@ impl crate::context::Context {
         })
     }
 
+    /// Forgets the current render-state snapshot (rebuilt at the next draw): called before
+    /// texels change in place, so that only images binned primitives still sample are
+    /// copied on write.
+    pub(crate) fn forget_render_state(&mut self) {
+        self.renderer.snapshot = None;
+        self.render_state_dirty = true;
+    }
+
     /// Draws everything binned so far into the bound framebuffer.
     pub(crate) fn flush_rendering(&mut self) {
         self.renderer.flush();

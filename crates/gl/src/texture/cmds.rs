@@ -322,6 +322,7 @@ impl Context {
         });
         let dim = size.map(|s| s as usize);
         let three_d = it.kind == Kind::T3D;
+        self.forget_render_state();
         if let (
             ImageSource::Client {
                 data: Some(bytes), ..
