@@ -23,6 +23,8 @@ pub(crate) mod transform;
 mod lighting_tests;
 #[cfg(test)]
 pub(crate) mod tests;
+#[cfg(test)]
+mod texgen_tests;
 
 pub(crate) use assemble::Carry;
 pub(crate) use setup::Setup;
