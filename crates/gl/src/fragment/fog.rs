@@ -26,29 +26,69 @@
 use crate::enums::*;
 use crate::raster::FogState;
 
-/// The fog factor f (spec 3.10, equations 3.26-3.28) of fog coordinate `c`, clamped to [0, 1].
-/// LINEAR with e = s (undefined in the spec) gives 1, no fog.
+/// e^(-x) for x >= 0 in plain f32 lane arithmetic (no libm call, no branch, so that lane
+/// loops vectorize at every SIMD level): 2^y with y = -x log2(e) split by round-to-nearest into
+/// an integer k, set as the exponent bits, and f in [-0.5, 0.5], whose 2^f is a degree-6 Taylor
+/// polynomial (error below 2e-7, far under an 8-bit level; relative error below 4e-6, from
+/// rounding y). Results below 2^-126 are 0; a
+/// NaN gives 0.
+#[inline(always)]
+pub fn exp_neg(x: f32) -> f32 {
+    const ROUND: f32 = 12_582_912.0; // 1.5 * 2^23: adding it rounds to an integer
+    #[allow(clippy::manual_clamp)] // clamp would keep NaN
+    let y = (-x * std::f32::consts::LOG2_E).max(-127.0).min(0.0);
+    let t = y + ROUND;
+    let k = t.to_bits() as i32 - ROUND.to_bits() as i32; // in [-127, 0]
+    let g = (y - (t - ROUND)) * std::f32::consts::LN_2;
+    let p = 1.0
+        + g * (1.0
+            + g * (1.0 / 2.0
+                + g * (1.0 / 6.0 + g * (1.0 / 24.0 + g * (1.0 / 120.0 + g * (1.0 / 720.0))))));
+    f32::from_bits(((k + 127) as u32) << 23) * p
+}
+
+/// Equation 3.28, (e - c) / (e - s); e = s (undefined in the spec) gives 1, no fog.
+#[inline(always)]
+fn linear(fog: &FogState, c: f32) -> f32 {
+    let span = fog.end - fog.start;
+    if span == 0.0 {
+        1.0
+    } else {
+        (fog.end - c) / span
+    }
+}
+
+/// Equation 3.26, exp(-d c).
+#[inline(always)]
+fn exp(fog: &FogState, c: f32) -> f32 {
+    exp_neg(fog.density * c)
+}
+
+/// Equation 3.27, exp(-(d c)^2).
+#[inline(always)]
+fn exp2(fog: &FogState, c: f32) -> f32 {
+    let dc = fog.density * c;
+    exp_neg(dc * dc)
+}
+
+/// Clamps f to [0, 1]; max/min rather than clamp: a NaN gives 0 (the fog colour), never a NaN
+/// colour.
+#[inline(always)]
+fn clamp01(f: f32) -> f32 {
+    #[allow(clippy::manual_clamp)]
+    f.max(0.0).min(1.0)
+}
+
+/// The fog factor f (spec 3.10, equations 3.26-3.28) of fog coordinate `c` (taken as |c|),
+/// clamped to [0, 1].
 #[inline(always)]
 pub fn factor(fog: &FogState, c: f32) -> f32 {
     let c = c.abs();
-    let f = match fog.mode {
-        GL_LINEAR => {
-            let span = fog.end - fog.start;
-            if span == 0.0 {
-                1.0
-            } else {
-                (fog.end - c) / span
-            }
-        }
-        GL_EXP2 => {
-            let dc = fog.density * c;
-            (-(dc * dc)).exp()
-        }
-        _ => (-(fog.density * c)).exp(),
-    };
-    // max/min rather than clamp: a NaN coordinate gives 0 (the fog colour), never a NaN colour.
-    #[allow(clippy::manual_clamp)]
-    f.max(0.0).min(1.0)
+    clamp01(match fog.mode {
+        GL_LINEAR => linear(fog, c),
+        GL_EXP2 => exp2(fog, c),
+        _ => exp(fog, c),
+    })
 }
 
 /// Blends colour `c` with the fog colour by factor `f` (R, G and B only).
@@ -66,10 +106,16 @@ pub fn apply(fog: &FogState, c: &mut [f32; 4], coord: f32) {
 }
 
 /// Fogs `N` fragments at once: `rgb` holds the red, green and blue lanes, `coord` the fog
-/// coordinates. The same operations in the same order as [`apply`], per lane.
+/// coordinates. The mode is chosen once, then every lane runs the same operations in the same
+/// order as [`apply`] (bit-identical results), in loops without calls or branches per lane.
 #[inline(always)]
 pub fn apply_lanes<const N: usize>(fog: &FogState, rgb: &mut [[f32; N]; 3], coord: &[f32; N]) {
-    let f: [f32; N] = std::array::from_fn(|l| factor(fog, coord[l]));
+    let mut f = coord.map(f32::abs);
+    match fog.mode {
+        GL_LINEAR => f.iter_mut().for_each(|x| *x = clamp01(linear(fog, *x))),
+        GL_EXP2 => f.iter_mut().for_each(|x| *x = clamp01(exp2(fog, *x))),
+        _ => f.iter_mut().for_each(|x| *x = clamp01(exp(fog, *x))),
+    }
     for (ch, fc) in rgb.iter_mut().zip(&fog.color) {
         for (x, f) in ch.iter_mut().zip(&f) {
             *x = f * *x + (1.0 - f) * fc;
@@ -115,6 +161,23 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn exp_neg_is_accurate_over_the_range() {
+        for i in 0..=20_000 {
+            let x = (i as f32 * 0.005) as f64; // 0 .. 100
+            let got = exp_neg(x as f32) as f64;
+            let want = (-x).exp();
+            assert!(
+                (got - want).abs() <= (4e-6 * want).min(2e-7) + 1e-37,
+                "exp(-{x}): {got} vs {want}"
+            );
+        }
+        assert_eq!(exp_neg(0.0), 1.0);
+        assert_eq!(exp_neg(200.0), 0.0);
+        assert_eq!(exp_neg(f32::INFINITY), 0.0);
+        assert_eq!(exp_neg(f32::NAN), 0.0);
     }
 
     #[test]
