@@ -86,14 +86,17 @@ verdict=$(mktemp)
 trap 'rm -f "$current" "$verdict"' EXIT
 if judge > "$verdict"; then cat "$verdict"; exit 0; fi
 # A loaded machine can push a slow test over its timeout: run the regressed tests once more,
-# alone, and judge again with their new results; what still regresses fails the run.
+# alone and with a longer timeout (RERUN_TIMEOUT, default 60 s: texture-heavy tests such as
+# lodbias take 6-7 s on a quiet 2-core machine and over 10 s under load), and judge again with
+# their new results; what still regresses fails the run. More than 10 regressions are real
+# and are not rerun.
 regressed=$(sed -n 's/^REGRESSED [a-z]* -> [a-z]*: //p' "$verdict")
-if [ -z "$regressed" ]; then cat "$verdict"; exit 1; fi
+if [ -z "$regressed" ] || [ "$(wc -l <<<"$regressed")" -gt 10 ]; then cat "$verdict"; exit 1; fi
 grep '^REGRESSED' "$verdict"
 echo "piglit: running the $(wc -l <<<"$regressed") regressed test(s) again, one at a time"
 regex=$(sed 's/[][\\.^$*+?(){}|]/\\&/g; s/.*/^&'$'\t''/' <<<"$regressed" | paste -sd'|')
 again=$out.again
-JOBS=1 TEST_TIMEOUT=${TEST_TIMEOUT:-10} "$oracle/piglit-gl1.sh" -t "$regex" -o "$again" build/lib |
+JOBS=1 TEST_TIMEOUT=${RERUN_TIMEOUT:-60} "$oracle/piglit-gl1.sh" -t "$regex" -o "$again" build/lib |
     grep -v '^pass ' || true
 awk -F'\t' 'FNR == NR { if (FNR > 1) redo[$1] = $1 "\t" $2 "\t" $5 "\t" $6; next }
              { print ($1 in redo) ? redo[$1] : $0 }' "$again" "$current" > "$verdict"

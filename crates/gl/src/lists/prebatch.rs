@@ -10,7 +10,7 @@ use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
 use crate::raster::MAX_TEXTURE_UNITS;
-use crate::vertex::{Batch, VertexAttribs};
+use crate::vertex::{Batch, VertexAttribs, BATCH_CAP};
 
 /// Attribute slots tracked per run: colour, secondary colour, normal, fog, edge flag, then
 /// one per texture unit.
@@ -129,9 +129,9 @@ fn build_run(items: &[Item]) -> Option<(PrimRun, usize)> {
 }
 
 impl Context {
-    /// Executes a pre-batched run: Begin, its vertices, End. A run longer than a batch is
-    /// drawn as one batch too (as DrawElements draws its vertex range), so that replaying a
-    /// compiled mesh costs no per-vertex command.
+    /// Executes a pre-batched run: Begin, its vertices, End, copying the run's columns into
+    /// the batch a batch at a time, so that replaying a compiled mesh costs no per-vertex
+    /// command.
     pub(crate) fn replay_prim(&mut self, run: &PrimRun) {
         if self.vertex.in_begin_end() {
             for cmd in &run.cmds {
@@ -142,28 +142,50 @@ impl Context {
         self.refresh_setup();
         self.begin_primitive(run.mode);
         let cur = self.current_attribs();
-        let b = &mut self.vertex.batch;
         let src = &run.batch;
         let n = src.len();
         let f = &run.first_set;
-        let mut ok = b.obj.try_reserve(n).is_ok();
-        if ok {
-            b.obj.extend_from_slice(&src.obj);
-            ok &= b.color.replay(&src.color, n, f[COLOR], cur.color);
-            ok &= b
-                .secondary
-                .replay(&src.secondary, n, f[SECONDARY], cur.secondary);
-            ok &= b.normal.replay(&src.normal, n, f[NORMAL], cur.normal);
-            ok &= b.fog.replay(&src.fog, n, f[FOG], cur.fog);
-            ok &= b.edge.replay(&src.edge, n, f[EDGE], cur.edge);
-            for u in 0..MAX_TEXTURE_UNITS {
-                ok &= b.tex[u].replay(&src.tex[u], n, f[TEX0 + u], cur.tex[u]);
+        // Batch-sized chunks, flushed like immediate mode's vertices (strips carry their last
+        // vertices over): a whole mesh in one batch would not fit in the caches.
+        let mut lo = 0;
+        while lo < n {
+            let b = &mut self.vertex.batch;
+            let have = b.len();
+            let room = if run.mode == GL_POLYGON {
+                n
+            } else {
+                BATCH_CAP.saturating_sub(have).max(1)
+            };
+            let hi = n.min(lo + room);
+            let r = (lo, hi);
+            let mut ok = b.obj.try_reserve(hi - lo).is_ok();
+            if ok {
+                b.obj.extend_from_slice(&src.obj[lo..hi]);
+                ok &= b
+                    .color
+                    .replay_range(&src.color, r, have, f[COLOR], cur.color);
+                ok &=
+                    b.secondary
+                        .replay_range(&src.secondary, r, have, f[SECONDARY], cur.secondary);
+                ok &= b
+                    .normal
+                    .replay_range(&src.normal, r, have, f[NORMAL], cur.normal);
+                ok &= b.fog.replay_range(&src.fog, r, have, f[FOG], cur.fog);
+                ok &= b.edge.replay_range(&src.edge, r, have, f[EDGE], cur.edge);
+                for u in 0..MAX_TEXTURE_UNITS {
+                    ok &= b.tex[u].replay_range(&src.tex[u], r, have, f[TEX0 + u], cur.tex[u]);
+                }
             }
-        }
-        b.columns_replaced();
-        if !ok {
-            b.reset();
-            self.set_error(GlError::OutOfMemory);
+            b.columns_replaced();
+            if !ok {
+                b.reset();
+                self.set_error(GlError::OutOfMemory);
+                break;
+            }
+            lo = hi;
+            if lo < n && self.vertex.batch.len() >= BATCH_CAP {
+                self.flush_partial();
+            }
         }
         self.end_primitive();
         // The values the run set are current after it.

@@ -251,3 +251,54 @@ fn array_draws_keep_the_array_layout_of_compile_time() {
     assert_eq!(p[0].win[..2], [75.0, 75.0]);
     assert_eq!(c.state.arrays.vertex.ty, GL_SHORT, "restored");
 }
+
+/// Runs longer than a batch are replayed a batch at a time: every mode gives the same
+/// primitives (positions, colours, edge flags, strip parity) as the commands executed
+/// directly, with the colour first set in the middle of the run and an edge flag later.
+#[test]
+fn long_prebatched_runs_equal_direct_execution() {
+    // The ten modes are the enums 0 (GL_POINTS) to 9 (GL_POLYGON).
+    for mode in GL_POINTS..=GL_POLYGON {
+        let n = 1203;
+        let mut cmds = vec![C::Begin { mode }];
+        for i in 0..n {
+            if i >= 700 {
+                cmds.push(C::Color {
+                    c: [(i % 7) as f32 / 7.0, 0.5, (i % 3) as f32 / 3.0, 1.0],
+                });
+            }
+            if i == 901 {
+                cmds.push(C::EdgeFlag { flag: false });
+            }
+            let a = i as f32 * 0.37;
+            let r = 0.2 + (i % 5) as f32 * 0.15;
+            cmds.push(C::Vertex {
+                v: [r * a.cos(), r * a.sin(), 0.0, 1.0],
+            });
+        }
+        cmds.push(C::End);
+        let start = [0.25, 0.75, 0.5, 1.0];
+        let mut direct = ctx();
+        direct.execute(C::Color { c: start });
+        for cmd in cmds.iter().cloned() {
+            direct.execute(cmd);
+        }
+        let mut listed = ctx();
+        define(&mut listed, 1, GL_COMPILE, cmds);
+        assert!(matches!(
+            listed.lists.get(1).unwrap()[0],
+            super::Item::Prim(_)
+        ));
+        listed.execute(C::Color { c: start });
+        listed.execute(C::CallList { list: 1 });
+        let (d, l) = (probe(&direct), probe(&listed));
+        assert!(
+            d.points.len() + d.lines.len() + d.triangles.len() > 0,
+            "mode {mode:#x}"
+        );
+        assert_eq!(d.points, l.points, "mode {mode:#x}");
+        assert_eq!(d.lines, l.lines, "mode {mode:#x}");
+        assert_eq!(d.triangles, l.triangles, "mode {mode:#x}");
+        assert_eq!(direct.state.current.color, listed.state.current.color);
+    }
+}

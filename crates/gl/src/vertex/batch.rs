@@ -252,26 +252,43 @@ impl<T: Same> Column<T> {
         self.varying = false;
     }
 
-    /// Becomes vertices `0..n` of a display-list run (see `lists::prebatch`): `cur` (the value
-    /// current when the run is replayed) for vertices before `first_set`, `src`'s after.
-    /// False when memory is exhausted.
-    pub(crate) fn replay(&mut self, src: &Column<T>, n: usize, first_set: usize, cur: T) -> bool {
-        if first_set >= n {
-            *self = Column::shared(cur);
-            return true;
+    /// Appends vertices `lo..hi` of a display-list run after the `n` the batch holds (see
+    /// `lists::prebatch`): `cur` for run vertices before `first_set`, `src`'s from there on.
+    /// The column stays shared while every value equals its shared one. False when memory is
+    /// exhausted.
+    pub(crate) fn replay_range(
+        &mut self,
+        src: &Column<T>,
+        (lo, hi): (usize, usize),
+        n: usize,
+        first_set: usize,
+        cur: T,
+    ) -> bool {
+        let constant = if first_set >= hi {
+            Some(cur)
+        } else if first_set <= lo && !src.varying {
+            Some(src.value)
+        } else {
+            None
+        };
+        let cap = n + (hi - lo);
+        match constant {
+            Some(x) => {
+                if !self.absorb(x, n, cap) {
+                    return false;
+                }
+                if self.varying {
+                    if self.per_vertex.try_reserve(hi - lo).is_err() {
+                        return false;
+                    }
+                    self.per_vertex.resize(cap, x);
+                }
+                true
+            }
+            None => self.append_with(n, cap, |v| {
+                v.extend((lo..hi).map(|i| if i < first_set { cur } else { src.get(i) }));
+            }),
         }
-        if first_set == 0 && !src.varying {
-            *self = Column::shared(src.value);
-            return true;
-        }
-        self.per_vertex.clear();
-        if self.per_vertex.try_reserve(n).is_err() {
-            return false;
-        }
-        self.per_vertex.resize(first_set, cur);
-        self.per_vertex.extend((first_set..n).map(|i| src.get(i)));
-        self.varying = true;
-        true
     }
 }
 
