@@ -396,8 +396,12 @@ def params_body(m, params):
                f"{pname}, {value}) }}) else {{\n"
                f"            return cx.null_pointer();\n        }};\n")
     else:
+        # A multi-valued pname is INVALID_ENUM (spec 2.14.2), raised by the server so that the
+        # Begin/End rule comes first and a list being compiled holds the error (spec 5.4).
+        material = "true" if fam == "Material" else "false"
         pre = (f"        let Some(vals) = scalar_param(pnames::{table}, {pname}, {value}) else {{\n"
-               f"            return cx.error(GlError::InvalidEnum);\n        }};\n")
+               f"            cx.execute(Command::ScalarFormError {{ material: {material} }});\n"
+               f"            return;\n        }};\n")
     return pre, f"{fam} {{ {assign}, params: Params::{variant}(vals) }}"
 
 

@@ -480,6 +480,15 @@ pub enum Command {
     CallListsError {
         error: crate::error::GlError,
     },
+    /// A scalar-form parameter call (glLightf, glMaterialf, glTexGenf, glTexParameterf, ...)
+    /// naming a multi-valued pname: INVALID_ENUM (spec 2.14.2). Only the C ABI knows which
+    /// form was called, so it sends this in place of the failed call: the Begin/End rule
+    /// (spec 2.6.3) comes first, as for the command it stands for (`material`: Material is
+    /// allowed between Begin and End), and a list being compiled holds it and raises the
+    /// error when the list runs (spec 5.4), not at compile time.
+    ScalarFormError {
+        material: bool,
+    },
     GetString {
         name: u32,
     },
@@ -780,6 +789,7 @@ impl Command {
                 | Command::CallList { .. }
                 | Command::CallLists { .. }
                 | Command::CallListsError { .. }
+                | Command::ScalarFormError { material: true }
                 | Command::EvalCoord1 { .. }
                 | Command::EvalCoord2 { .. }
                 | Command::EvalPoint1 { .. }
@@ -1032,6 +1042,7 @@ impl Command {
             Command::InterleavedArrays { .. } => "InterleavedArrays",
             Command::GetError => "GetError",
             Command::CallListsError { .. } => "CallListsError",
+            Command::ScalarFormError { .. } => "ScalarFormError",
             Command::GetString { .. } => "GetString",
             Command::GetBooleanv { .. } => "GetBooleanv",
             Command::GetIntegerv { .. } => "GetIntegerv",

@@ -584,6 +584,10 @@ impl Context {
                 self.set_error(error);
                 Reply::None
             }
+            Command::ScalarFormError { .. } => {
+                self.set_error(crate::error::GlError::InvalidEnum);
+                Reply::None
+            }
             Command::GetString { name } => self.cmd_get_string(name),
             Command::GetBooleanv { pname } => self.cmd_get_booleanv(pname),
             Command::GetIntegerv { pname } => self.cmd_get_integerv(pname),

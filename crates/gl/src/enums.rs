@@ -145,6 +145,8 @@ pub const GL_TEXTURE: u32 = 0x1702;
 pub const GL_COLOR: u32 = 0x1800;
 pub const GL_DEPTH: u32 = 0x1801;
 pub const GL_STENCIL: u32 = 0x1802;
+/// EXT_packed_depth_stencil / GL 3.0: accepted by glCopyPixels only (see `pixel::cmds`).
+pub const GL_DEPTH_STENCIL: u32 = 0x84F9;
 pub const GL_STENCIL_INDEX: u32 = 0x1901;
 pub const GL_DEPTH_COMPONENT: u32 = 0x1902;
 pub const GL_RED: u32 = 0x1903;

@@ -70,7 +70,8 @@ pub extern "C" fn glScissor(x: i32, y: i32, width: i32, height: i32) {
 pub extern "C" fn glTexParameterf(target: u32, pname: u32, param: f32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::TEX_PARAMETER, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::TexParameter {
             target,
@@ -100,7 +101,8 @@ pub unsafe extern "C" fn glTexParameterfv(target: u32, pname: u32, params: *cons
 pub extern "C" fn glTexParameteri(target: u32, pname: u32, param: i32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::TEX_PARAMETER, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::TexParameter {
             target,
@@ -1723,7 +1725,8 @@ pub extern "C" fn glColorMaterial(face: u32, mode: u32) {
 pub extern "C" fn glFogf(pname: u32, param: f32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::FOG, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::Fog {
             pname,
@@ -1750,7 +1753,8 @@ pub unsafe extern "C" fn glFogfv(pname: u32, params: *const f32) {
 pub extern "C" fn glFogi(pname: u32, param: i32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::FOG, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::Fog {
             pname,
@@ -1777,7 +1781,8 @@ pub unsafe extern "C" fn glFogiv(pname: u32, params: *const i32) {
 pub extern "C" fn glLightf(light: u32, pname: u32, param: f32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::LIGHT, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::Light {
             light,
@@ -1806,7 +1811,8 @@ pub unsafe extern "C" fn glLightfv(light: u32, pname: u32, params: *const f32) {
 pub extern "C" fn glLighti(light: u32, pname: u32, param: i32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::LIGHT, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::Light {
             light,
@@ -1835,7 +1841,8 @@ pub unsafe extern "C" fn glLightiv(light: u32, pname: u32, params: *const i32) {
 pub extern "C" fn glLightModelf(pname: u32, param: f32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::LIGHT_MODEL, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::LightModel {
             pname,
@@ -1862,7 +1869,8 @@ pub unsafe extern "C" fn glLightModelfv(pname: u32, params: *const f32) {
 pub extern "C" fn glLightModeli(pname: u32, param: i32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::LIGHT_MODEL, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::LightModel {
             pname,
@@ -1896,7 +1904,8 @@ pub extern "C" fn glLineStipple(factor: i32, pattern: u16) {
 pub extern "C" fn glMaterialf(face: u32, pname: u32, param: f32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::MATERIAL, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: true });
+            return;
         };
         cx.execute(Command::Material {
             face,
@@ -1925,7 +1934,8 @@ pub unsafe extern "C" fn glMaterialfv(face: u32, pname: u32, params: *const f32)
 pub extern "C" fn glMateriali(face: u32, pname: u32, param: i32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::MATERIAL, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: true });
+            return;
         };
         cx.execute(Command::Material {
             face,
@@ -1961,7 +1971,8 @@ pub extern "C" fn glShadeModel(mode: u32) {
 pub extern "C" fn glTexEnvf(target: u32, pname: u32, param: f32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::TEX_ENV, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::TexEnv {
             target,
@@ -1990,7 +2001,8 @@ pub unsafe extern "C" fn glTexEnvfv(target: u32, pname: u32, params: *const f32)
 pub extern "C" fn glTexEnvi(target: u32, pname: u32, param: i32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::TEX_ENV, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::TexEnv {
             target,
@@ -2019,7 +2031,8 @@ pub unsafe extern "C" fn glTexEnviv(target: u32, pname: u32, params: *const i32)
 pub extern "C" fn glTexGend(coord: u32, pname: u32, param: f64) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::TEX_GEN, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::TexGen {
             coord,
@@ -2048,7 +2061,8 @@ pub unsafe extern "C" fn glTexGendv(coord: u32, pname: u32, params: *const f64) 
 pub extern "C" fn glTexGenf(coord: u32, pname: u32, param: f32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::TEX_GEN, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::TexGen {
             coord,
@@ -2077,7 +2091,8 @@ pub unsafe extern "C" fn glTexGenfv(coord: u32, pname: u32, params: *const f32) 
 pub extern "C" fn glTexGeni(coord: u32, pname: u32, param: i32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::TEX_GEN, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::TexGen {
             coord,
@@ -3127,7 +3142,8 @@ pub extern "C" fn glBlendFuncSeparate(
 pub extern "C" fn glPointParameterf(pname: u32, param: f32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::POINT_PARAMETER, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::PointParameter {
             pname,
@@ -3155,7 +3171,8 @@ pub unsafe extern "C" fn glPointParameterfv(pname: u32, params: *const f32) {
 pub extern "C" fn glPointParameteri(pname: u32, param: i32) {
     with_current((), |cx| {
         let Some(vals) = scalar_param(pnames::POINT_PARAMETER, pname, param) else {
-            return cx.error(GlError::InvalidEnum);
+            cx.execute(Command::ScalarFormError { material: false });
+            return;
         };
         cx.execute(Command::PointParameter {
             pname,

@@ -277,8 +277,14 @@ fn scalar_forms_reject_vector_pnames_and_null_vectors_are_invalid_value() {
     glFogf(GL_FOG_COLOR, 1.0);
     glTexGenf(GL_S, GL_EYE_PLANE, 1.0);
     glPointParameterfEXT(GL_POINT_DISTANCE_ATTENUATION, 1.0);
-    assert!(take_log().is_empty());
-    assert_eq!(take_errors(), vec![GlError::InvalidEnum; 4]);
+    glMaterialf(GL_FRONT, GL_AMBIENT, 1.0);
+    // The server raises INVALID_ENUM (after the Begin/End rule; compiled into lists).
+    assert_eq!(
+        take_log(),
+        [false, false, false, false, true]
+            .map(|material| Command::ScalarFormError { material })
+            .to_vec()
+    );
     // SAFETY: null is checked before any read.
     unsafe {
         glLightfv(GL_LIGHT0, GL_AMBIENT, std::ptr::null());

@@ -92,6 +92,37 @@ fn list_errors() {
 }
 
 #[test]
+fn scalar_form_errors_follow_the_begin_end_rule_and_are_compiled() {
+    // glLightModelf(GL_LIGHT_MODEL_AMBIENT, x) as the C ABI sends it (spec 2.14.2).
+    let bad = C::ScalarFormError { material: false };
+    let bad_material = C::ScalarFormError { material: true };
+    let mut c = ctx();
+    c.execute(bad.clone());
+    assert_eq!(c.error.take(), Some(GlError::InvalidEnum));
+    // Between Begin and End the Begin/End rule wins, except for Material (allowed there).
+    for (cmd, want) in [
+        (bad.clone(), GlError::InvalidOperation),
+        (bad_material.clone(), GlError::InvalidEnum),
+    ] {
+        c.execute(C::Begin { mode: GL_POINTS });
+        c.execute(cmd);
+        c.execute(C::End);
+        assert_eq!(c.error.take(), Some(want));
+    }
+    // Compiled without an error; raised each time the list runs.
+    define(&mut c, 7, GL_COMPILE, vec![bad.clone()]);
+    assert_eq!(c.error.take(), None);
+    c.execute(C::CallList { list: 7 });
+    assert_eq!(c.error.take(), Some(GlError::InvalidEnum));
+    c.execute(C::Begin { mode: GL_POINTS });
+    c.execute(C::CallList { list: 7 });
+    c.execute(C::End);
+    assert_eq!(c.error.take(), Some(GlError::InvalidOperation));
+    define(&mut c, 8, GL_COMPILE_AND_EXECUTE, vec![bad]);
+    assert_eq!(c.error.take(), Some(GlError::InvalidEnum));
+}
+
+#[test]
 fn nesting_is_limited_and_self_calls_terminate() {
     let mut c = ctx();
     // List 1 draws a point and calls itself: 64 levels deep, then the call is ignored.

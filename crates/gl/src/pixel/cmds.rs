@@ -186,19 +186,28 @@ impl Context {
         self.pixel_result(r);
     }
 
+    /// CopyPixels (spec 4.3.3). Besides GL 1.5's COLOR, DEPTH and STENCIL, the type may be
+    /// GL_DEPTH_STENCIL (EXT_packed_depth_stencil, GL 3.0), as Mesa accepts without
+    /// advertising the extension (piglit's fbo-depthstencil copypixels default_fb uses it): both
+    /// rectangles are read before either is written, then the depth groups are drawn as
+    /// fragments and the stencil groups written as for STENCIL (4.3.1), i.e. the same as a
+    /// DEPTH copy followed by a STENCIL copy of the same source.
     pub(crate) fn cmd_copy_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, ty: u32) {
         let r = (|| {
-            let kind = match ty {
-                GL_COLOR => GroupKind::Color,
-                GL_DEPTH => GroupKind::Depth,
-                GL_STENCIL => GroupKind::Stencil,
+            let kinds: &[GroupKind] = match ty {
+                GL_COLOR => &[GroupKind::Color],
+                GL_DEPTH => &[GroupKind::Depth],
+                GL_STENCIL => &[GroupKind::Stencil],
+                GL_DEPTH_STENCIL => &[GroupKind::Depth, GroupKind::Stencil],
                 _ => return Err(GlError::InvalidEnum),
             };
             if w < 0 || h < 0 {
                 return Err(GlError::InvalidValue);
             }
-            self.check_read_buffer_for(kind)?;
-            self.check_buffer_for(kind)?;
+            for &kind in kinds {
+                self.check_read_buffer_for(kind)?;
+                self.check_buffer_for(kind)?;
+            }
             if self.vertex.render_mode() != GL_RENDER {
                 self.raster_feedback(GL_COPY_PIXEL_TOKEN);
                 return Ok(());
@@ -206,9 +215,19 @@ impl Context {
             if !self.state.current.raster_valid || self.fb.is_none() || self.read_fb.is_none() {
                 return Ok(());
             }
-            let g = self.read_groups(kind, x, y, w as usize, h as usize)?;
-            let g = transfer(&self.state.pixel_transfer, &self.state.pixel_maps, kind, g);
-            self.draw_groups(w as usize, h as usize, g);
+            let mut read = Vec::with_capacity(kinds.len());
+            for &kind in kinds {
+                let g = self.read_groups(kind, x, y, w as usize, h as usize)?;
+                read.push(transfer(
+                    &self.state.pixel_transfer,
+                    &self.state.pixel_maps,
+                    kind,
+                    g,
+                ));
+            }
+            for g in read {
+                self.draw_groups(w as usize, h as usize, g);
+            }
             Ok(())
         })();
         self.pixel_result(r);

@@ -468,3 +468,76 @@ fn read_buffer_selects_back_and_outside_pixels_do_not_crash() {
     });
     assert_eq!(c.error.take(), None);
 }
+
+#[test]
+fn copy_pixels_depth_stencil_copies_both_from_an_overlapping_source() {
+    let mut c = ctx();
+    c.execute(C::ClearDepth { d: 0.0 });
+    c.execute(C::ClearStencil { s: 0 });
+    c.execute(C::Clear {
+        mask: GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT,
+    });
+    c.execute(C::Enable { cap: GL_DEPTH_TEST });
+    c.execute(C::DepthFunc { func: GL_ALWAYS });
+    pos(&mut c, 0.0, 0.0);
+    let depths: Vec<u8> = [0.25f32, 0.5, 0.75]
+        .iter()
+        .flat_map(|z| z.to_ne_bytes())
+        .collect();
+    c.execute(C::DrawPixels {
+        w: 3,
+        h: 1,
+        format: GL_DEPTH_COMPONENT,
+        ty: GL_FLOAT,
+        data: Some(depths),
+    });
+    c.execute(C::DrawPixels {
+        w: 3,
+        h: 1,
+        format: GL_STENCIL_INDEX,
+        ty: GL_UNSIGNED_BYTE,
+        data: Some(vec![0x11, 0x22, 0x33]),
+    });
+    // The destination starts one pixel right of the source: both buffers come from the
+    // source as it was before the copy.
+    pos(&mut c, 1.0, 0.0);
+    c.execute(C::CopyPixels {
+        x: 0,
+        y: 0,
+        w: 3,
+        h: 1,
+        ty: GL_DEPTH_STENCIL,
+    });
+    assert_eq!(c.error.take(), None);
+    assert_eq!(
+        read(&mut c, 0, 0, 4, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, 4),
+        vec![0x11, 0x11, 0x22, 0x33]
+    );
+    let z = read(&mut c, 0, 0, 4, 1, GL_DEPTH_COMPONENT, GL_FLOAT, 16);
+    let z: Vec<f32> = z
+        .chunks_exact(4)
+        .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
+        .collect();
+    for (got, want) in z.iter().zip([0.25f32, 0.25, 0.5, 0.75]) {
+        assert!((got - want).abs() < 1e-6, "{z:?}");
+    }
+    // Without a stencil buffer DEPTH_STENCIL is INVALID_OPERATION and copies nothing.
+    let mut n = Context::new();
+    n.make_current(Some(Framebuffer::shared(FramebufferConfig {
+        width: 4,
+        height: 4,
+        stencil_bits: 0,
+        ..Default::default()
+    })));
+    n.execute(C::CopyPixels {
+        x: 0,
+        y: 0,
+        w: 1,
+        h: 1,
+        ty: GL_DEPTH_STENCIL,
+    });
+    assert_eq!(
+        n.error.take(),
+        Some(crate::error::GlError::InvalidOperation)
+    );
+}

@@ -176,9 +176,18 @@ impl PixelDesc {
     /// Validates `format`/`ty` as every pixel command does (spec 3.6.4): unknown enums and
     /// BITMAP with a non-index format give INVALID_ENUM; a packed type whose component count
     /// does not match the format gives INVALID_OPERATION (table 3.8).
+    ///
+    /// The spec does not order the two errors. A packed type with a format that is not a
+    /// format of table 3.8 (e.g. GL_RG, a GL 3.0 format) gives INVALID_OPERATION, as Mesa
+    /// does and piglit's draw-pixels expects: the type is checked first.
     pub fn new(format: u32, ty: u32) -> GlResult<PixelDesc> {
-        let f = PixelFormat::from_gl(format).ok_or(GlError::InvalidEnum)?;
         let t = PixelType::from_gl(ty).ok_or(GlError::InvalidEnum)?;
+        let Some(f) = PixelFormat::from_gl(format) else {
+            return Err(match t {
+                PixelType::Packed(_) => GlError::InvalidOperation,
+                _ => GlError::InvalidEnum,
+            });
+        };
         match t {
             PixelType::Bitmap
                 if !matches!(f, PixelFormat::ColorIndex | PixelFormat::StencilIndex) =>
@@ -256,6 +265,20 @@ mod tests {
     #[test]
     fn format_type_errors() {
         assert_eq!(PixelDesc::new(0x1234, GL_FLOAT), Err(GlError::InvalidEnum));
+        // GL_RG (0x8227) is no GL 1.5 format: with a packed type the mismatch wins.
+        assert_eq!(
+            PixelDesc::new(0x8227, GL_UNSIGNED_SHORT_5_6_5),
+            Err(GlError::InvalidOperation)
+        );
+        assert_eq!(
+            PixelDesc::new(0x8227, GL_UNSIGNED_INT_8_8_8_8),
+            Err(GlError::InvalidOperation)
+        );
+        assert_eq!(
+            PixelDesc::new(0x8227, GL_UNSIGNED_BYTE),
+            Err(GlError::InvalidEnum)
+        );
+        assert_eq!(PixelDesc::new(0x8227, 0x1234), Err(GlError::InvalidEnum));
         assert_eq!(PixelDesc::new(GL_RGB, 0x1234), Err(GlError::InvalidEnum));
         assert_eq!(PixelDesc::new(GL_RGB, GL_BITMAP), Err(GlError::InvalidEnum));
         assert!(PixelDesc::new(GL_STENCIL_INDEX, GL_BITMAP).is_ok());

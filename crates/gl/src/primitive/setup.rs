@@ -56,7 +56,8 @@ impl PointParams {
         s.clamp(self.min, self.max.max(self.min))
     }
 
-    /// The derived size for a vertex at eye-space distance `d` (spec 3.3 eq. 3.1).
+    /// The derived size for a vertex at eye-space distance `d` (spec 3.3 eq. 3.1; the caller
+    /// passes |z_e| as Mesa does).
     pub fn derived(&self, d: f32) -> f32 {
         match self.atten {
             None => self.size,

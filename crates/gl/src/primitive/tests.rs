@@ -691,3 +691,39 @@ fn point_size_is_clamped_to_min_and_max_without_attenuation() {
         assert_close(probe(&c).points[0].point_size, want);
     }
 }
+
+#[test]
+fn point_attenuation_uses_the_eye_z_distance() {
+    // As Mesa and piglit's point-attenuation: d = |z_e|, so a vertex off the eye's axis gets
+    // the size of one on the axis at the same depth. Size 9 with attenuation (1, 0, 1) at
+    // z_e = -2: 9 / sqrt(1 + 4); the Euclidean distance sqrt(8) would give 9 / sqrt(9) = 3.
+    let mut c = ctx();
+    c.execute(C::MatrixMode {
+        mode: GL_PROJECTION,
+    });
+    c.execute(C::Ortho {
+        l: -10.0,
+        r: 10.0,
+        b: -10.0,
+        t: 10.0,
+        n: -10.0,
+        f: 10.0,
+    });
+    c.execute(C::PointSize { size: 9.0 });
+    c.execute(C::PointParameter {
+        pname: GL_POINT_DISTANCE_ATTENUATION,
+        params: crate::types::Params::F([1.0, 0.0, 1.0, 0.0]),
+    });
+    c.execute(C::Begin { mode: GL_POINTS });
+    for y in [0.0, -2.0] {
+        c.execute(C::Vertex {
+            v: [0.0, y, -2.0, 1.0],
+        });
+    }
+    c.execute(C::End);
+    let p = probe(&c);
+    assert_eq!(p.points.len(), 2);
+    for pt in &p.points {
+        assert_close(pt.point_size, 9.0 / 5.0f32.sqrt());
+    }
+}

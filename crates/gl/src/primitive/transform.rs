@@ -201,8 +201,9 @@ impl Pipe {
                 eye[2].abs()
             };
             let point_size = if s.point.atten.is_some() {
-                let d = (eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]).sqrt();
-                s.point.derived(d)
+                // The distance is |z_e|, as Mesa computes it (and piglit's point-attenuation
+                // expects), not the Euclidean eye distance of spec 3.3: see ARCHITECTURE.md.
+                s.point.derived(eye[2].abs())
             } else {
                 s.point.size
             };
