@@ -70,6 +70,7 @@ pub const SCENES: &[SceneSpec] = &[
     scene("logic_op", Expect::Pass),
     scene("matrix_stack", Expect::Pass),
     scene("perspective_quad", Expect::Pass),
+    scene("points_attenuation", Expect::Pass),
     scene("points_sizes", Expect::Pass),
     scene("polygon_mode_edgeflag", Expect::Pass),
     // The minimum resolvable depth difference r is implementation-dependent (spec 3.5.5).
