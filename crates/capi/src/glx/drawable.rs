@@ -31,7 +31,7 @@ use gl::framebuffer::ColorBuffer;
 use gl::{Framebuffer, FramebufferConfig, SharedFramebuffer};
 use x11_dl::xlib::{Display, Visual, XID};
 
-use super::present::{convert, swap_and_convert, PixelLayout, Presenter, PutPath};
+use super::present::{convert, PixelLayout, Presenter, PutPath};
 use super::xlib::{self, BAD_ALLOC, BAD_DRAWABLE, BAD_MATCH, BAD_PIXMAP, BAD_WINDOW};
 
 /// glXQueryDrawable attributes (GLX 1.4 table 3.5) and glXSelectEvent's one mask bit.
@@ -270,25 +270,20 @@ impl GlxDrawable {
         }
     }
 
-    /// glXSwapBuffers (GLX 1.4 section 3.3.10): the back buffer becomes the front buffer and
-    /// is presented (the copy and the conversion in one pass, `present::swap_and_convert`).
-    /// No effect on a single-buffered drawable or a pixmap (which are always single-buffered:
-    /// GLX 1.4 section 3.3.5). Call it with the rendering finished.
+    /// glXSwapBuffers (GLX 1.4 section 3.3.10): the back buffer becomes the front buffer (the
+    /// two are exchanged, `Framebuffer::swap_buffers`) and is presented. No effect on a
+    /// single-buffered drawable or a pixmap (which are always single-buffered: GLX 1.4 section
+    /// 3.3.5). Call it with the rendering finished.
     pub fn swap_buffers(&self) -> Result<(), u8> {
         if !self.format.double_buffered || matches!(self.kind, Kind::Pixmap { .. }) {
             return Ok(());
         }
         let mut fb = self.lock_fb();
-        let mut swapped = false;
+        fb.swap_buffers();
         let size = (fb.width(), fb.height());
-        let r = self.put(size, |layout, dst, stride| {
-            swap_and_convert(&mut fb, layout, dst, stride);
-            swapped = true;
-        });
-        if !swapped {
-            fb.swap_buffers();
-        }
-        r
+        self.put(size, |layout, dst, stride| {
+            convert(&fb, ColorBuffer::Front, layout, dst, stride)
+        })
     }
 
     /// glXQueryDrawable (GLX 1.4 section 3.3.6, table 3.5); None for other attributes.

@@ -190,6 +190,11 @@ impl simd::Kernel for Band<'_> {
             let in_tile = (rows - 1 - xr) * TILE_SIZE;
             let n = row_bytes.min(out.len());
             for (t, seg) in self.tiles.iter().zip(out[..n].chunks_mut(TILE_SIZE * bpp)) {
+                if let Some(v) = t.pending().color[self.buffer] {
+                    // A deferred clear: the value converted once, its bytes repeated.
+                    fill_pixels(seg, layout, v | fill);
+                    continue;
+                }
                 let src = &t.color[self.buffer][in_tile..in_tile + t.w as usize];
                 if bgra {
                     let (px, _) = seg.as_chunks_mut::<4>();
@@ -219,6 +224,31 @@ impl simd::Kernel for Band<'_> {
                 }
             }
         }
+    }
+}
+
+/// Fills `seg` with the X pixel of framebuffer word `p`.
+#[inline(always)]
+fn fill_pixels(seg: &mut [u8], layout: &PixelLayout, p: u32) {
+    let v = if layout.is_bgra8() {
+        rgba_to_bgra(p)
+    } else {
+        layout.pixel(p)
+    };
+    if layout.bytes_per_pixel == 4 {
+        let b = if layout.msb_first {
+            v.to_be_bytes()
+        } else {
+            v.to_le_bytes()
+        };
+        seg.as_chunks_mut::<4>().0.fill(b);
+    } else {
+        let b = if layout.msb_first {
+            (v as u16).to_be_bytes()
+        } else {
+            (v as u16).to_le_bytes()
+        };
+        seg.as_chunks_mut::<2>().0.fill(b);
     }
 }
 
@@ -259,38 +289,6 @@ pub fn convert(
         .par_chunks(tiles_x as usize)
         .zip(bands)
         .for_each(|(tiles, (rows, out))| {
-            simd::dispatch(Band {
-                tiles,
-                buffer,
-                rows,
-                out,
-                p,
-            });
-        });
-}
-
-/// glXSwapBuffers' copy of the back buffer into the front one (as
-/// `Framebuffer::swap_buffers`), fused with the conversion of the new front buffer into
-/// `dst` (as [`convert`]): each row of tiles is copied and converted while it is in the cache.
-pub fn swap_and_convert(fb: &mut Framebuffer, layout: &PixelLayout, dst: &mut [u8], stride: usize) {
-    if !fb.config().double_buffered {
-        return convert(fb, ColorBuffer::Front, layout, dst, stride);
-    }
-    if stride == 0 {
-        return fb.swap_buffers();
-    }
-    let (tiles_x, tiles_y) = fb.tile_grid();
-    let p = BandParams::of(fb, layout, stride);
-    let buffer = ColorBuffer::Front.index();
-    let bands = bands(dst, stride, fb.height() as usize, tiles_y as usize);
-    fb.tiles_mut()
-        .par_chunks_mut(tiles_x as usize)
-        .zip(bands)
-        .for_each(|(tiles, (rows, out))| {
-            for t in tiles.iter_mut() {
-                let (f, b) = t.color.split_at_mut(1);
-                f[0].copy_from_slice(&b[0]);
-            }
             simd::dispatch(Band {
                 tiles,
                 buffer,
@@ -444,7 +442,7 @@ impl Presenter {
     }
 
     /// Fills a `width` x `height` image for the drawable's visual with `fill(layout, pixels,
-    /// stride)` (`convert` or `swap_and_convert`) and puts it at the top-left of `drawable`.
+    /// stride)` (`convert`) and puts it at the top-left of `drawable`.
     /// Err: the X error code (BadDrawable for a destroyed window, BadMatch for a visual softgl
     /// cannot convert to, BadAlloc when memory for the image ran out); `fill` is not called
     /// when the image could not be made.
@@ -741,14 +739,9 @@ mod tests {
     }
 
     #[test]
-    fn swap_and_convert_equals_swap_then_convert() {
+    fn deferred_clears_convert_like_written_pixels() {
+        use gl::framebuffer::clear::ClearValues;
         let (w, h) = (200u32, 130u32);
-        let mut data = Vec::new();
-        for y in 0..h {
-            for x in 0..w {
-                data.extend_from_slice(&[(x * 7) as u8, (y * 3) as u8, (x + y) as u8, 9]);
-            }
-        }
         let make = || {
             let mut fb = Framebuffer::new(FramebufferConfig {
                 width: w,
@@ -756,26 +749,46 @@ mod tests {
                 double_buffered: true,
                 ..Default::default()
             });
+            let mut data = Vec::new();
+            for y in 0..h {
+                for x in 0..w {
+                    data.extend_from_slice(&[(x * 7) as u8, (y * 3) as u8, (x + y) as u8, 9]);
+                }
+            }
             fb.write_rgba8(ColorBuffer::Back, 0, 0, w, h, &data, w as usize * 4);
+            // Whole tiles of the back buffer deferred, a partial one written, then a swap.
+            let c = ClearValues {
+                color: Some((pack_rgba8([10, 20, 30, 40]), !0, [false, true])),
+                ..Default::default()
+            };
+            fb.clear([0, 0, 150, 100], &c);
+            fb.swap_buffers();
             fb
         };
-        let mut expect = make();
-        expect.swap_buffers();
+        let lazy = make();
+        assert!(lazy.tiles()[0].pending().color[0].is_some(), "deferred");
+        let mut eager = make();
+        eager.materialize();
+        assert!(eager.tiles()[0].pending().is_empty());
         for layout in [
             PixelLayout::new([0xff0000, 0xff00, 0xff], 24, 32, false).unwrap(),
             PixelLayout::new([0xf800, 0x7e0, 0x1f], 16, 16, false).unwrap(),
+            PixelLayout::new([0xff0000, 0xff00, 0xff], 32, 32, true).unwrap(),
         ] {
             let stride = w as usize * layout.bytes_per_pixel + 4;
             let mut want = vec![1u8; stride * h as usize];
-            convert(&expect, ColorBuffer::Front, &layout, &mut want, stride);
+            convert(&eager, ColorBuffer::Front, &layout, &mut want, stride);
             let mut got = vec![1u8; stride * h as usize];
-            let mut fused = make();
-            swap_and_convert(&mut fused, &layout, &mut got, stride);
+            convert(&lazy, ColorBuffer::Front, &layout, &mut got, stride);
             assert!(got == want, "{layout:?}");
-            let mut front = vec![0u8; data.len()];
-            fused.read_rgba8(ColorBuffer::Front, 0, 0, w, h, &mut front, w as usize * 4);
-            assert!(front == data, "front holds the back buffer");
         }
+        // X row 0 is GL row 129 (not cleared): the pattern; GL row 0 (X row 129) is cleared.
+        let layout = PixelLayout::new([0xff0000, 0xff00, 0xff], 24, 32, false).unwrap();
+        let mut out = vec![0u8; w as usize * 4 * h as usize];
+        convert(&lazy, ColorBuffer::Front, &layout, &mut out, w as usize * 4);
+        let last = (h as usize - 1) * w as usize * 4;
+        assert_eq!(&out[last..last + 4], [30, 20, 10, 40]);
+        assert_eq!(&out[4..8], [(1 + 129) as u8, (129 * 3) as u8, 7, 9]);
     }
 
     #[test]

@@ -3,7 +3,17 @@
 //! bindings. Pixels of the rectangle outside the framebuffer are skipped (spec 4.3.2: their
 //! values are undefined; we leave the caller's memory untouched).
 
-use super::{ColorBuffer, Framebuffer, Tile, TILE_SIZE};
+use super::{ColorBuffer, Framebuffer, Run, Tile, TILE_SIZE};
+
+/// Depth pixels `i..i + n` of a tile (None without a depth buffer).
+fn depth_run(t: &Tile, i: usize, n: usize) -> Option<Run<'_, u32>> {
+    (t.depth.len() >= i + n).then(|| t.depth_run(i, n))
+}
+
+/// Stencil pixels `i..i + n` of a tile (None without a stencil buffer).
+fn stencil_run(t: &Tile, i: usize, n: usize) -> Option<Run<'_, u8>> {
+    (t.stencil.len() >= i + n).then(|| t.stencil_run(i, n))
+}
 
 /// Packs RGBA8 bytes into the framebuffer's colour word.
 #[inline]
@@ -67,6 +77,7 @@ impl Framebuffer {
                     &mut self.tiles[((py / ts) as u32 * tiles_x + (px / ts) as u32) as usize];
                 let end = x1.min(tile.x0 + ts);
                 let i = tile.index(px, py);
+                tile.materialize();
                 f(
                     tile,
                     i,
@@ -117,12 +128,14 @@ impl Framebuffer {
         }
         let fill = self.alpha_fill();
         self.runs(x, y, w, h, |t, i, cx, cy, n| {
-            let src = &t.color[buffer.index()][i..i + n];
             let start = cy * stride + cx * 4;
             if let Some(dst) = out.get_mut(start..start + n * 4) {
-                for (d, s) in dst.chunks_exact_mut(4).zip(src) {
-                    d.copy_from_slice(&unpack_rgba8(s | fill));
-                }
+                let mut px = dst.chunks_exact_mut(4);
+                t.color_run(buffer.index(), i, n).for_each(|s| {
+                    if let Some(d) = px.next() {
+                        d.copy_from_slice(&unpack_rgba8(s | fill));
+                    }
+                });
             }
         });
     }
@@ -171,33 +184,36 @@ impl Framebuffer {
         self.runs(x, y, w, h, |t, i, cx, cy, n| {
             let start = (cy * w as usize + cx) * 4;
             if let Some(dst) = out.get_mut(start..start + n * 4) {
-                for (d, s) in dst
-                    .chunks_exact_mut(4)
-                    .zip(&t.color[buffer.index()][i..i + n])
-                {
-                    for (dc, sc) in d.iter_mut().zip(unpack_rgba8(s | fill)) {
-                        *dc = sc as f32 / 255.0;
+                let mut px = dst.chunks_exact_mut(4);
+                t.color_run(buffer.index(), i, n).for_each(|s| {
+                    if let Some(d) = px.next() {
+                        for (dc, sc) in d.iter_mut().zip(unpack_rgba8(s | fill)) {
+                            *dc = sc as f32 / 255.0;
+                        }
                     }
-                }
+                });
             }
         });
     }
 
-    /// Reads one value per pixel of a single-channel buffer through `conv`, `w` per row.
+    /// Reads one value per pixel of a single-channel buffer through `conv`, `w` per row
+    /// (`plane(tile, i, n)`: the buffer's run; nothing for an empty buffer).
     fn read_plane<S: Copy, D>(
         &self,
         (x, y, w, h): (i32, i32, u32, u32),
         out: &mut [D],
-        plane: impl Fn(&Tile) -> &[S],
+        plane: impl for<'t> Fn(&'t Tile, usize, usize) -> Option<Run<'t, S>>,
         conv: impl Fn(S) -> D,
     ) {
         self.runs(x, y, w, h, |t, i, cx, cy, n| {
             let start = cy * w as usize + cx;
-            if let (Some(dst), Some(src)) = (out.get_mut(start..start + n), plane(t).get(i..i + n))
-            {
-                for (d, s) in dst.iter_mut().zip(src) {
-                    *d = conv(*s);
-                }
+            if let (Some(dst), Some(src)) = (out.get_mut(start..start + n), plane(t, i, n)) {
+                let mut it = dst.iter_mut();
+                src.for_each(|s| {
+                    if let Some(d) = it.next() {
+                        *d = conv(s);
+                    }
+                });
             }
         });
     }
@@ -225,13 +241,13 @@ impl Framebuffer {
     /// bottom-to-top, `w` per row). Without a depth buffer nothing is written.
     pub fn read_depth_u32(&self, x: i32, y: i32, w: u32, h: u32, out: &mut [u32]) {
         let bits = self.config.depth_bits as u32;
-        self.read_plane((x, y, w, h), out, |t| &t.depth, |d| widen_depth(d, bits));
+        self.read_plane((x, y, w, h), out, depth_run, |d| widen_depth(d, bits));
     }
 
     /// Reads depth values as floats in [0,1] (spec 4.3.2: d / (2^n - 1)).
     pub fn read_depth_f32(&self, x: i32, y: i32, w: u32, h: u32, out: &mut [f32]) {
         let max = self.config.depth_max() as f64;
-        self.read_plane((x, y, w, h), out, |t| &t.depth, |d| (d as f64 / max) as f32);
+        self.read_plane((x, y, w, h), out, depth_run, |d| (d as f64 / max) as f32);
     }
 
     /// Writes depth values given as floats in [0,1] (clamped), `w` per row.
@@ -247,7 +263,7 @@ impl Framebuffer {
 
     /// Reads stencil values, `w` per row. Without a stencil buffer nothing is written.
     pub fn read_stencil(&self, x: i32, y: i32, w: u32, h: u32, out: &mut [u8]) {
-        self.read_plane((x, y, w, h), out, |t| &t.stencil, |s| s);
+        self.read_plane((x, y, w, h), out, stencil_run, |s| s);
     }
 
     /// Writes stencil values under `mask` (the stencil writemask), `w` per row.

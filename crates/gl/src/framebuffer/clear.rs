@@ -1,6 +1,10 @@
 //! glClear's buffer writes (spec 4.2.3): every pixel of the rectangle (the scissor box when
 //! scissoring, else the whole framebuffer) gets the clear value, under the colour
 //! writemask, depth writemask and stencil writemask. Tiles are cleared in parallel.
+//!
+//! A buffer of a tile that the rectangle covers entirely, cleared with a full writemask, is
+//! not written: the value is recorded as a deferred clear (see `tile`), so a frame's clear
+//! costs nothing in the tiles it then draws nothing into.
 
 use super::{Framebuffer, Tile, TILE_SIZE};
 use rayon::prelude::*;
@@ -21,8 +25,20 @@ pub struct ClearValues {
 impl Framebuffer {
     /// Runs `f(tile, x0, y0, x1, y1)` in parallel for every tile meeting the rectangle
     /// x0, y0, x1, y1 (exclusive, window coordinates), with the part inside the tile as
-    /// tile-relative coordinates.
+    /// tile-relative coordinates. The tiles' deferred clears are written first.
     pub fn par_tiles_in(
+        &mut self,
+        rect: [i32; 4],
+        f: impl Fn(&mut Tile, usize, usize, usize, usize) + Sync + Send,
+    ) {
+        self.par_tiles_in_deferred(rect, |t, x0, y0, x1, y1| {
+            t.materialize();
+            f(t, x0, y0, x1, y1)
+        });
+    }
+
+    /// `par_tiles_in` without writing the deferred clears.
+    fn par_tiles_in_deferred(
         &mut self,
         rect: [i32; 4],
         f: impl Fn(&mut Tile, usize, usize, usize, usize) + Sync + Send,
@@ -48,7 +64,13 @@ impl Framebuffer {
     /// Clears `rect` (x0, y0, x1, y1 exclusive).
     pub fn clear(&mut self, rect: [i32; 4], v: &ClearValues) {
         let v = *v;
-        self.par_tiles_in(rect, move |t, x0, y0, x1, y1| {
+        self.par_tiles_in_deferred(rect, move |t, x0, y0, x1, y1| {
+            let whole = (x0, y0, x1, y1) == (0, 0, t.w as usize, t.h as usize);
+            let v = if whole { defer(t, v) } else { v };
+            if v == ClearValues::default() {
+                return;
+            }
+            t.materialize();
             for y in y0..y1 {
                 let r = y * TILE_SIZE + x0..y * TILE_SIZE + x1;
                 if let Some((c, mask, bufs)) = v.color {
@@ -76,5 +98,115 @@ impl Framebuffer {
                 }
             }
         });
+    }
+}
+
+/// Records the clears of `v` that cover the whole tile `t` with a full writemask as deferred,
+/// and returns what is left to write.
+fn defer(t: &mut Tile, mut v: ClearValues) -> ClearValues {
+    if let Some((c, mask, bufs)) = v.color {
+        if mask == !0 {
+            for (b, on) in bufs.iter().enumerate() {
+                if *on && !t.color[b].is_empty() {
+                    t.defer_color(b, c);
+                }
+            }
+            v.color = None;
+        }
+    }
+    if let Some(d) = v.depth {
+        if !t.depth.is_empty() {
+            t.defer_depth(d);
+        }
+        v.depth = None;
+    }
+    if let Some((s, 0xff)) = v.stencil {
+        if !t.stencil.is_empty() {
+            t.defer_stencil(s);
+        }
+        v.stencil = None;
+    }
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::framebuffer::access::pack_rgba8;
+    use crate::framebuffer::{ColorBuffer, FramebufferConfig};
+
+    fn fb() -> Framebuffer {
+        Framebuffer::new(FramebufferConfig {
+            width: 100,
+            height: 70,
+            double_buffered: true,
+            ..Default::default()
+        })
+    }
+
+    fn color(f: &Framebuffer, b: ColorBuffer, x: i32, y: i32) -> [u8; 4] {
+        let mut p = [0u8; 4];
+        f.read_rgba8(b, x, y, 1, 1, &mut p, 4);
+        p
+    }
+
+    fn all(c: [u8; 4], d: u32, s: u8) -> ClearValues {
+        ClearValues {
+            color: Some((pack_rgba8(c), !0, [false, true])),
+            depth: Some(d),
+            stencil: Some((s, 0xff)),
+            accum: None,
+        }
+    }
+
+    #[test]
+    fn whole_tiles_are_deferred_and_read_as_cleared() {
+        let mut f = fb();
+        f.clear([0, 0, 100, 70], &all([1, 2, 3, 4], 77, 5));
+        // Every tile lies inside the rectangle: nothing was written, all is pending.
+        assert!(f
+            .tiles()
+            .iter()
+            .all(|t| t.pending().color[1] == Some(pack_rgba8([1, 2, 3, 4]))
+                && t.pending().depth == Some(77)
+                && t.pending().stencil == Some(5)
+                && t.pending().color[0].is_none()));
+        assert_eq!(color(&f, ColorBuffer::Back, 99, 69), [1, 2, 3, 4]);
+        assert_eq!(color(&f, ColorBuffer::Front, 99, 69), [0, 0, 0, 0]);
+        let mut d = [0u32; 3];
+        f.read_depth_u32(63, 10, 3, 1, &mut d);
+        assert_eq!(d, [widen(77); 3]);
+        let mut s = [0u8; 2];
+        f.read_stencil(0, 0, 2, 1, &mut s);
+        assert_eq!(s, [5, 5]);
+        // A partial clear over pending values writes them first.
+        f.clear([10, 10, 20, 20], &all([9, 9, 9, 9], 1, 2));
+        assert!(f.tiles()[0].pending().is_empty());
+        assert_eq!(color(&f, ColorBuffer::Back, 15, 15), [9, 9, 9, 9]);
+        assert_eq!(color(&f, ColorBuffer::Back, 25, 25), [1, 2, 3, 4]);
+        f.read_depth_u32(5, 5, 1, 1, &mut d[..1]);
+        assert_eq!(d[0], widen(77));
+        // A masked clear of a whole tile is written under its mask.
+        let masked = ClearValues {
+            color: Some((pack_rgba8([200, 200, 200, 200]), 0xff, [false, true])),
+            stencil: Some((0xfa, 0x0f)),
+            ..Default::default()
+        };
+        f.clear([64, 0, 100, 64], &masked);
+        assert_eq!(color(&f, ColorBuffer::Back, 70, 5), [200, 2, 3, 4]);
+        f.read_stencil(70, 5, 1, 1, &mut s[..1]);
+        assert_eq!(s[0], 0x0a);
+        // Direct access writes every pending clear; swap exchanges pending values too.
+        f.clear([0, 0, 100, 70], &all([7, 7, 7, 7], 3, 3));
+        f.swap_buffers();
+        assert_eq!(color(&f, ColorBuffer::Front, 50, 50), [7, 7, 7, 7]);
+        let t = &mut f.tiles_mut()[0];
+        assert!(t.pending().is_empty());
+        assert_eq!(t.color[0][0], pack_rgba8([7, 7, 7, 7]));
+        assert_eq!((t.depth[4095], t.stencil[0]), (3, 3));
+    }
+
+    fn widen(d: u32) -> u32 {
+        crate::framebuffer::access::widen_depth(d, 24)
     }
 }

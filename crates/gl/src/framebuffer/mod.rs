@@ -15,7 +15,7 @@ pub mod accum;
 pub mod clear;
 mod tile;
 
-pub use tile::{Tile, TILE_SIZE};
+pub use tile::{Pending, Run, Tile, TILE_SIZE};
 
 use std::sync::{Arc, Mutex};
 
@@ -130,14 +130,31 @@ impl Framebuffer {
         (self.tiles_x, self.tiles_y)
     }
 
-    /// The tiles, row by row from the bottom.
+    /// The tiles, row by row from the bottom. Their buffers may have deferred clears: read
+    /// them through `Tile::color_run` and friends, or see `Tile::pending`.
     pub fn tiles(&self) -> &[Tile] {
         &self.tiles
     }
 
-    /// The tiles, for the renderer's workers.
+    /// The tiles with every deferred clear written, for code that reads or writes their
+    /// buffers directly.
     pub fn tiles_mut(&mut self) -> &mut [Tile] {
+        self.materialize();
         &mut self.tiles
+    }
+
+    /// The tiles as they are, deferred clears included: for the renderer, which calls
+    /// `Tile::materialize` on each tile it draws into (and leaves the others cleared for free).
+    pub fn tiles_mut_deferred(&mut self) -> &mut [Tile] {
+        &mut self.tiles
+    }
+
+    /// Writes every deferred clear (in parallel).
+    pub fn materialize(&mut self) {
+        use rayon::prelude::*;
+        if self.tiles.iter().any(|t| !t.pending().is_empty()) {
+            self.tiles.par_iter_mut().for_each(Tile::materialize);
+        }
     }
 
     /// Changes the size; contents become undefined (they are cleared to zero).
@@ -171,15 +188,16 @@ impl Framebuffer {
         buffer == ColorBuffer::Front || self.config.double_buffered
     }
 
-    /// glXSwapBuffers: the back buffer's contents become the front buffer's. The back buffer
-    /// keeps its contents (undefined after a swap per GLX; keeping them is what Mesa does).
+    /// glXSwapBuffers: the back buffer's contents become the front buffer's, by exchanging
+    /// the two buffers (no pixel is copied). The back buffer then holds the old front buffer:
+    /// GLX 1.4 section 3.3.10 leaves its contents undefined after a swap, and this is what a
+    /// page-flipping driver shows too.
     pub fn swap_buffers(&mut self) {
         if !self.config.double_buffered {
             return;
         }
         for t in &mut self.tiles {
-            let (front, back) = t.color.split_at_mut(1);
-            front[0].copy_from_slice(&back[0]);
+            t.swap_colors();
         }
     }
 }

@@ -1,6 +1,15 @@
 //! One tile of the framebuffer: every buffer's pixels for a TILE_SIZE x TILE_SIZE square.
 //! Tiles at the right and top edges are partly outside the framebuffer; only `w` x `h` of
 //! their pixels are used. Rows inside a tile are always TILE_SIZE pixels apart.
+//!
+//! Deferred clears: a glClear that covers a whole tile with a full writemask (spec 4.2.3: every
+//! pixel gets the clear value) only records the value in [`Pending`]; the pixels are written
+//! by [`Tile::materialize`] when something draws into the tile, or never, when the tile is
+//! cleared again or presented first (the presentation converts the value once). Whoever reads
+//! or writes a buffer's pixels directly calls `materialize` first, or reads through
+//! [`Tile::color_run`] / [`Tile::depth_run`] / [`Tile::stencil_run`], which see the pending
+//! value. `Framebuffer::tiles_mut` materializes every tile; only the renderer takes tiles
+//! without (`Framebuffer::tiles_mut_deferred`) and materializes the ones it draws into.
 
 use super::FramebufferConfig;
 
@@ -8,6 +17,21 @@ use super::FramebufferConfig;
 pub const TILE_SIZE: usize = 64;
 /// Pixels stored per tile.
 pub const TILE_PIXELS: usize = TILE_SIZE * TILE_SIZE;
+
+/// Clear values recorded for a whole tile and not yet written (see the module docs).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Pending {
+    /// Front and back colour.
+    pub color: [Option<u32>; 2],
+    pub depth: Option<u32>,
+    pub stencil: Option<u8>,
+}
+
+impl Pending {
+    pub fn is_empty(&self) -> bool {
+        *self == Pending::default()
+    }
+}
 
 #[derive(Clone, Debug)]
 pub struct Tile {
@@ -26,6 +50,33 @@ pub struct Tile {
     pub stencil: Vec<u8>,
     /// Accumulation RGBA, signed 16-bit fixed point: 32767 is 1.0 (empty without one).
     pub accum: Vec<[i16; 4]>,
+    /// Clears not yet written into `color`, `depth`, `stencil`.
+    pending: Pending,
+}
+
+/// A run of one buffer's pixels: stored values, or `n` copies of a pending clear value.
+#[derive(Clone, Copy, Debug)]
+pub enum Run<'a, T> {
+    Data(&'a [T]),
+    Fill(T, usize),
+}
+
+impl<'a, T: Copy> Run<'a, T> {
+    fn of(data: &'a [T], pending: Option<T>, i: usize, n: usize) -> Self {
+        match pending {
+            Some(v) => Run::Fill(v, n),
+            None => Run::Data(&data[i..i + n]),
+        }
+    }
+
+    /// Calls `f` on each value of the run, in order.
+    #[inline]
+    pub fn for_each(self, f: impl FnMut(T)) {
+        match self {
+            Run::Data(d) => d.iter().copied().for_each(f),
+            Run::Fill(v, n) => std::iter::repeat_n(v, n).for_each(f),
+        }
+    }
 }
 
 impl Tile {
@@ -40,6 +91,7 @@ impl Tile {
             depth: vec![0; sized(config.depth_bits > 0)],
             stencil: vec![0; sized(config.stencil_bits > 0)],
             accum: vec![[0; 4]; sized(config.accum_bits > 0)],
+            pending: Pending::default(),
         }
     }
 
@@ -47,5 +99,69 @@ impl Tile {
     #[inline]
     pub fn index(&self, x: i32, y: i32) -> usize {
         (y - self.y0) as usize * TILE_SIZE + (x - self.x0) as usize
+    }
+
+    /// The clears recorded for this tile and not yet written.
+    pub fn pending(&self) -> &Pending {
+        &self.pending
+    }
+
+    /// Writes the pending clears into the buffers (before anything reads or writes them
+    /// directly).
+    #[inline]
+    pub fn materialize(&mut self) {
+        if self.pending.is_empty() {
+            return;
+        }
+        let p = std::mem::take(&mut self.pending);
+        for (b, c) in p.color.iter().enumerate() {
+            if let Some(v) = c {
+                self.color[b].fill(*v);
+            }
+        }
+        if let Some(d) = p.depth {
+            self.depth.fill(d);
+        }
+        if let Some(s) = p.stencil {
+            self.stencil.fill(s);
+        }
+    }
+
+    /// Records a clear of colour buffer `b` (0 front, 1 back) for the whole tile.
+    pub(super) fn defer_color(&mut self, b: usize, v: u32) {
+        self.pending.color[b] = Some(v);
+    }
+
+    pub(super) fn defer_depth(&mut self, v: u32) {
+        self.pending.depth = Some(v);
+    }
+
+    pub(super) fn defer_stencil(&mut self, v: u8) {
+        self.pending.stencil = Some(v);
+    }
+
+    /// glXSwapBuffers' exchange of the front and back colour buffers (with their pending
+    /// clears).
+    pub(super) fn swap_colors(&mut self) {
+        self.color.swap(0, 1);
+        self.pending.color.swap(0, 1);
+    }
+
+    /// Colour buffer `b`'s pixels `i..i + n`.
+    #[inline]
+    pub fn color_run(&self, b: usize, i: usize, n: usize) -> Run<'_, u32> {
+        Run::of(&self.color[b], self.pending.color[b], i, n)
+    }
+
+    /// Depth pixels `i..i + n`.
+    #[inline]
+    pub fn depth_run(&self, i: usize, n: usize) -> Run<'_, u32> {
+        Run::of(&self.depth, self.pending.depth, i, n)
+    }
+
+    /// Stencil pixels `i..i + n`.
+    #[inline]
+    pub fn stencil_run(&self, i: usize, n: usize) -> Run<'_, u8> {
+        Run::of(&self.stencil, self.pending.stencil, i, n)
     }
 }

@@ -153,7 +153,7 @@ impl Scene {
         let (fbx, _) = guard.tile_grid();
         let scene: &Scene = self;
         guard
-            .tiles_mut()
+            .tiles_mut_deferred()
             .par_iter_mut()
             .enumerate()
             .map(|(i, t)| {
@@ -162,6 +162,11 @@ impl Scene {
                     return 0;
                 }
                 let bin = &scene.bins[(ty * scene.tiles_x + tx) as usize];
+                if bin.is_empty() {
+                    return 0;
+                }
+                // A deferred glClear of this tile is written now, while the tile is drawn.
+                t.materialize();
                 scene.draw_bin(bin, t)
             })
             .sum()
