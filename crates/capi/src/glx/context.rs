@@ -276,8 +276,17 @@ impl CapiContext {
     /// (Re)binds the GL context to its drawables' framebuffers, after syncing their sizes
     /// with the X drawables (`force`: even when the size did not change).
     pub fn glx_bind(&mut self, force: bool) {
+        self.glx_follow(None, force);
+    }
+
+    /// `glx_bind`, with the draw window's size when it is known already (`draw_size`).
+    fn glx_follow(&mut self, draw_size: Option<(u32, u32)>, force: bool) {
         let Some(b) = &self.glx else { return };
-        let resized = b.draw.sync_size() | (!Arc::ptr_eq(&b.draw, &b.read) && b.read.sync_size());
+        let draw = match draw_size {
+            Some(size) => b.draw.follow_size(size),
+            None => b.draw.sync_size(),
+        };
+        let resized = draw | (!Arc::ptr_eq(&b.draw, &b.read) && b.read.sync_size());
         if force || resized {
             let (draw, read) = (b.draw.fb.clone(), b.read.fb.clone());
             self.gl.make_current_rw(Some(draw), Some(read));
@@ -326,9 +335,9 @@ impl CapiContext {
     pub fn glx_swap(&mut self) {
         self.rendered = false;
         self.gl.finish();
-        if let Some(b) = &self.glx {
-            let _ = b.draw.swap_buffers();
-        }
-        self.glx_bind(false);
+        let Some(b) = &self.glx else { return };
+        // The swap asks for the window's size (None: it did not).
+        let size = b.draw.swap_buffers().ok().flatten();
+        self.glx_follow(size, false);
     }
 }

@@ -31,7 +31,7 @@ use gl::framebuffer::ColorBuffer;
 use gl::{Framebuffer, FramebufferConfig, SharedFramebuffer};
 use x11_dl::xlib::{Display, Visual, XID};
 
-use super::present::{convert, PixelLayout, Presenter, PutPath};
+use super::present::{Presenter, PutPath};
 use super::xlib::{self, BAD_ALLOC, BAD_DRAWABLE, BAD_MATCH, BAD_PIXMAP, BAD_WINDOW};
 
 /// glXQueryDrawable attributes (GLX 1.4 table 3.5) and glXSelectEvent's one mask bit.
@@ -225,6 +225,12 @@ impl GlxDrawable {
         let Some((w, h, _)) = (unsafe { geometry(self.dpy as *mut Display, window) }) else {
             return false;
         };
+        self.follow_size((w, h))
+    }
+
+    /// Resizes the framebuffer to `size` (the window's, as the server reported it) when it
+    /// differs; true when it did. As `sync_size`, with no rendering pending.
+    pub fn follow_size(&self, (w, h): (u32, u32)) -> bool {
         let mut fb = self.lock_fb();
         if (fb.width(), fb.height()) == (w, h) {
             return false;
@@ -233,22 +239,18 @@ impl GlxDrawable {
         true
     }
 
-    /// Copies the front colour buffer into the X window or pixmap (nothing for a pbuffer).
-    /// Call it with the rendering finished (`gl::Context::finish`). Err: the X error of the
-    /// put (e.g. BadDrawable when the window was destroyed, or the drawable was).
+    /// Copies the front colour buffer into the X window or pixmap (nothing for a pbuffer),
+    /// waiting for the server to have it. Call it with the rendering finished
+    /// (`gl::Context::finish`). Err: the X error of the put (e.g. BadDrawable when the window
+    /// was destroyed, or the drawable was).
     pub fn present_front(&self) -> Result<(), u8> {
         let fb = self.lock_fb();
-        self.put((fb.width(), fb.height()), |layout, dst, stride| {
-            convert(&fb, ColorBuffer::Front, layout, dst, stride)
-        })
+        self.put(&fb, true)
     }
 
-    /// Puts an image of `size` filled by `fill` into the X drawable (see `Presenter::present`).
-    fn put(
-        &self,
-        size: (u32, u32),
-        fill: impl FnOnce(&PixelLayout, &mut [u8], usize),
-    ) -> Result<(), u8> {
+    /// Puts the front buffer of `fb` (this drawable's) into the X drawable (see
+    /// `Presenter::present`; `wait`: for the server to have handled it).
+    fn put(&self, fb: &Framebuffer, wait: bool) -> Result<(), u8> {
         let Some(target) = self.x_drawable() else {
             return Ok(());
         };
@@ -264,26 +266,41 @@ impl GlxDrawable {
                 target,
                 self.format.visual as *mut Visual,
                 self.format.x_depth,
-                size,
-                fill,
+                fb,
+                ColorBuffer::Front,
+                wait,
             )
         }
     }
 
-    /// glXSwapBuffers (GLX 1.4 section 3.3.10): the back buffer becomes the front buffer (the
-    /// two are exchanged, `Framebuffer::swap_buffers`) and is presented. No effect on a
-    /// single-buffered drawable or a pixmap (which are always single-buffered: GLX 1.4 section
-    /// 3.3.5). Call it with the rendering finished.
-    pub fn swap_buffers(&self) -> Result<(), u8> {
+    /// glXSwapBuffers (GLX 1.4 section 3.3.10): the back buffer becomes the front buffer
+    /// (`Framebuffer::swap_buffers`, which leaves the back buffer as it was, as Mesa does) and
+    /// is presented. No effect on a single-buffered drawable or a pixmap (which are always
+    /// single-buffered: GLX 1.4 section 3.3.5). Call it with the rendering finished.
+    ///
+    /// Returns the window's size (None for a pbuffer or without effect), for the caller to
+    /// follow (`follow_size`) after the frame is shown. Asking for it first is the swap's one
+    /// round trip to the server: it also completes the previous swap's put, so that this put
+    /// is not waited for — the server copies the frame while the next one is drawn.
+    pub fn swap_buffers(&self) -> Result<Option<(u32, u32)>, u8> {
         if !self.format.double_buffered || matches!(self.kind, Kind::Pixmap { .. }) {
-            return Ok(());
+            return Ok(None);
         }
         let mut fb = self.lock_fb();
         fb.swap_buffers();
-        let size = (fb.width(), fb.height());
-        self.put(size, |layout, dst, stride| {
-            convert(&fb, ColorBuffer::Front, layout, dst, stride)
-        })
+        let Kind::Window { window, .. } = self.kind else {
+            return Ok(None);
+        };
+        if !self.is_live() {
+            return Err(BAD_DRAWABLE);
+        }
+        // SAFETY: a live drawable's display is open.
+        let size = unsafe {
+            self.presenter()
+                .window_size(self.dpy as *mut Display, window)
+        }?;
+        self.put(&fb, false)?;
+        Ok(Some(size))
     }
 
     /// glXQueryDrawable (GLX 1.4 section 3.3.6, table 3.5); None for other attributes.
@@ -329,24 +346,8 @@ unsafe fn geometry(dpy: *mut Display, id: XID) -> Option<(u32, u32, u32)> {
     if id == 0 {
         return None;
     }
-    let (mut root, mut x, mut y, mut w, mut h, mut border, mut depth) = (0, 0, 0, 0, 0, 0, 0);
-    // SAFETY: `dpy` is open (caller); errors of a bad id are trapped.
-    let (ok, err) = unsafe {
-        xlib::trap(dpy, |xl| {
-            (xl.XGetGeometry)(
-                dpy,
-                id,
-                &mut root,
-                &mut x,
-                &mut y,
-                &mut w,
-                &mut h,
-                &mut border,
-                &mut depth,
-            )
-        })
-    };
-    (ok != 0 && err.is_none()).then_some((w, h, depth))
+    // SAFETY: `dpy` is open (caller).
+    unsafe { xlib::geometry(dpy, id, 0) }.0
 }
 
 /// Whether `id` is a window (rather than a pixmap): windows have attributes.

@@ -15,21 +15,30 @@
 //! u32 shuffles per tile row, with a special case for the usual `0xff0000/0xff00/0xff` masks.
 //!
 //! Each drawable keeps its `XImage` (and shared-memory segment) and GC between frames
-//! ([`Presenter`]), recreating the image when the framebuffer's size changes. `XSync` after
-//! the put (inside an error trap, `super::xlib::trap`) makes the server finish reading the
-//! segment before the next frame overwrites it, and turns an error such as a window destroyed
-//! behind GLX's back (BadDrawable) into an `Err` instead of the application's error handler
-//! ending the program. `SOFTGL_XSHM=0` turns MIT-SHM off.
+//! ([`Presenter`]), recreating the image when the framebuffer's size changes, and remembers
+//! which tiles of the image hold a deferred clear's value ([`convert_cached`]): a background
+//! that stays cleared from frame to frame is converted once.
+//!
+//! Synchronisation: the server must have read the segment before the next frame overwrites
+//! it, and an error such as a window destroyed behind GLX's back (BadDrawable) must become an
+//! `Err` instead of the application's error handler ending the program. A front-buffer present
+//! waits for its put (`XSync` inside an error trap, `super::xlib::trap`). glXSwapBuffers does
+//! not: its one round trip is the window-size query that comes first
+//! ([`Presenter::window_size`]), which also completes the previous swap's put (the server
+//! handles requests in order) and traps its error; the put itself is only flushed, so the
+//! server copies the frame while the application draws the next one. Any other present first
+//! waits for an unfinished put (unless a later reply shows it is done). `SOFTGL_XSHM=0` turns
+//! MIT-SHM off.
 
 use std::os::raw::{c_char, c_int, c_uint};
 use std::ptr;
 
-use gl::framebuffer::{ColorBuffer, Framebuffer, Tile, TILE_SIZE};
+use gl::framebuffer::{ColorBuffer, Framebuffer, Run, Tile, TILE_SIZE};
 use rayon::prelude::*;
 use x11_dl::xlib::{Display, LSBFirst, Visual, XImage, Xlib, ZPixmap};
 use x11_dl::xshm::XShmSegmentInfo;
 
-use super::xlib::{self, BAD_ALLOC, BAD_MATCH};
+use super::xlib::{self, BAD_ALLOC, BAD_DRAWABLE, BAD_MATCH};
 
 /// One channel of an X pixel: its mask's lowest bit and width.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -164,6 +173,10 @@ impl<'a> BandParams<'a> {
 /// (`simd::Kernel`: the loops are compiled for each level and auto-vectorized).
 struct Band<'a> {
     tiles: &'a [Tile],
+    /// Per tile of the band: the framebuffer word that the tile's part of `out` is filled with
+    /// (None: anything else). Read to skip tiles already holding their deferred clear's value,
+    /// and updated.
+    shown: &'a mut [Option<u32>],
     buffer: usize,
     /// X rows of the band (the tile row's rows inside the framebuffer).
     rows: usize,
@@ -185,17 +198,34 @@ impl simd::Kernel for Band<'_> {
         } = self.p;
         let bpp = layout.bytes_per_pixel;
         let bgra = layout.is_bgra8();
+        // What each tile of the band shows after this conversion; tiles that already show it
+        // are skipped.
+        let mut skip = [false; MAX_TILES_X];
+        for (i, (t, shown)) in self.tiles.iter().zip(self.shown.iter_mut()).enumerate() {
+            let now = match t.color_view(self.buffer) {
+                Run::Fill(v, _) => Some(v | fill),
+                Run::Data(_) => None,
+            };
+            skip[i] = now.is_some() && now == *shown;
+            *shown = now;
+        }
         for (xr, out) in self.out.chunks_mut(stride).enumerate() {
             // X rows go down, GL rows up: the band's first X row is the tile row's top row.
             let in_tile = (rows - 1 - xr) * TILE_SIZE;
             let n = row_bytes.min(out.len());
-            for (t, seg) in self.tiles.iter().zip(out[..n].chunks_mut(TILE_SIZE * bpp)) {
-                if let Some(v) = t.pending().color[self.buffer] {
-                    // A deferred clear: the value converted once, its bytes repeated.
-                    fill_pixels(seg, layout, v | fill);
+            let segs = out[..n].chunks_mut(TILE_SIZE * bpp);
+            for ((t, seg), skip) in self.tiles.iter().zip(segs).zip(skip) {
+                if skip {
                     continue;
                 }
-                let src = &t.color[self.buffer][in_tile..in_tile + t.w as usize];
+                let src = match t.color_view(self.buffer) {
+                    Run::Data(d) => &d[in_tile..in_tile + t.w as usize],
+                    Run::Fill(v, _) => {
+                        // A deferred clear: the value converted once, its bytes repeated.
+                        fill_pixels(seg, layout, v | fill);
+                        continue;
+                    }
+                };
                 if bgra {
                     let (px, _) = seg.as_chunks_mut::<4>();
                     for (d, s) in px.iter_mut().zip(src) {
@@ -226,6 +256,9 @@ impl simd::Kernel for Band<'_> {
         }
     }
 }
+
+/// Tiles across the widest framebuffer (16384 pixels).
+const MAX_TILES_X: usize = 16384 / TILE_SIZE;
 
 /// Fills `seg` with the X pixel of framebuffer word `p`.
 #[inline(always)]
@@ -278,6 +311,22 @@ pub fn convert(
     dst: &mut [u8],
     stride: usize,
 ) {
+    let mut shown = Vec::new();
+    convert_cached(fb, buffer, layout, dst, stride, &mut shown);
+}
+
+/// [`convert`] into an image that keeps what it showed: `shown` has one entry per tile of
+/// `fb` (resized to that, with None, when it has not) saying which framebuffer word the tile's
+/// part of `dst` is filled with (None: anything else). A tile with a deferred clear of that
+/// value is not written again; `shown` is updated. Whoever writes `dst` otherwise resets it.
+pub fn convert_cached(
+    fb: &Framebuffer,
+    buffer: ColorBuffer,
+    layout: &PixelLayout,
+    dst: &mut [u8],
+    stride: usize,
+    shown: &mut Vec<Option<u32>>,
+) {
     if !fb.has_buffer(buffer) || stride == 0 {
         return;
     }
@@ -285,12 +334,15 @@ pub fn convert(
     let p = BandParams::of(fb, layout, stride);
     let buffer = buffer.index();
     let bands = bands(dst, stride, fb.height() as usize, tiles_y as usize);
+    shown.resize(fb.tiles().len(), None);
     fb.tiles()
         .par_chunks(tiles_x as usize)
+        .zip(shown.par_chunks_mut(tiles_x as usize))
         .zip(bands)
-        .for_each(|(tiles, (rows, out))| {
+        .for_each(|((tiles, shown), (rows, out))| {
             simd::dispatch(Band {
                 tiles,
+                shown,
                 buffer,
                 rows,
                 out,
@@ -315,6 +367,8 @@ struct Target {
     height: u32,
     layout: PixelLayout,
     memory: Memory,
+    /// What each tile's part of the image holds (see [`convert_cached`]).
+    shown: Vec<Option<u32>>,
 }
 
 impl Target {
@@ -363,6 +417,9 @@ impl Target {
 pub struct Presenter {
     gc: usize,
     target: Option<Target>,
+    /// The serial of the last put that was not waited for (0: none): the server may still be
+    /// reading the image's shared memory, and its error may still be unread.
+    unsynced: u64,
     /// False once MIT-SHM failed for this drawable, or when it is turned off.
     use_shm: bool,
 }
@@ -378,6 +435,7 @@ impl Default for Presenter {
         Presenter {
             gc: 0,
             target: None,
+            unsynced: 0,
             use_shm: !env_off,
         }
     }
@@ -419,6 +477,7 @@ impl Presenter {
             t.free_local();
         }
         self.gc = 0;
+        self.unsynced = 0;
     }
 
     /// Frees everything, server-side resources included.
@@ -441,11 +500,31 @@ impl Presenter {
         }
     }
 
-    /// Fills a `width` x `height` image for the drawable's visual with `fill(layout, pixels,
-    /// stride)` (`convert`) and puts it at the top-left of `drawable`.
-    /// Err: the X error code (BadDrawable for a destroyed window, BadMatch for a visual softgl
-    /// cannot convert to, BadAlloc when memory for the image ran out); `fill` is not called
-    /// when the image could not be made.
+    /// The size of X window `window` (XGetGeometry), in one round trip that also completes
+    /// the last put: after it the server has read the image, and an error of that put is
+    /// returned here (with the window gone: BadDrawable).
+    ///
+    /// # Safety
+    /// `dpy` is an open display and `window` an XID of it (checked by the server, trapped).
+    pub unsafe fn window_size(&mut self, dpy: *mut Display, window: u64) -> Result<(u32, u32), u8> {
+        let also = std::mem::take(&mut self.unsynced);
+        // SAFETY: `dpy` is open (caller).
+        match unsafe { xlib::geometry(dpy, window, also) } {
+            (_, Some(code)) => Err(code),
+            (None, None) => Err(BAD_DRAWABLE),
+            (Some((w, h, _)), None) => Ok((w, h)),
+        }
+    }
+
+    /// Converts `buffer` of `fb` into an image for the drawable's visual (of the
+    /// framebuffer's size) and puts it at the top-left of `drawable`. Err: the X error code
+    /// (BadDrawable for a destroyed window, BadMatch for a visual softgl cannot convert to,
+    /// BadAlloc when memory for the image ran out).
+    ///
+    /// `wait`: the put is waited for (XSync) and its error returned. Else it is only flushed:
+    /// the server copies the image while the application goes on, and the next present (or
+    /// [`Self::window_size`], which glXSwapBuffers calls first) makes sure the copy is done
+    /// before the image is written again, and reports the put's error.
     ///
     /// # Safety
     /// `dpy` is an open display, `visual` a visual of it (of depth `depth`), and `drawable` an
@@ -457,12 +536,16 @@ impl Presenter {
         drawable: u64,
         visual: *mut Visual,
         depth: i32,
-        (w, h): (u32, u32),
-        fill: impl FnOnce(&PixelLayout, &mut [u8], usize),
+        fb: &Framebuffer,
+        buffer: ColorBuffer,
+        wait: bool,
     ) -> Result<(), u8> {
         let Some(x) = xlib::xlib() else {
             return Err(BAD_MATCH);
         };
+        let (w, h) = (fb.width(), fb.height());
+        // SAFETY: as this function's contract.
+        unsafe { self.complete(x, dpy) }?;
         if self
             .target
             .as_ref()
@@ -484,32 +567,64 @@ impl Presenter {
         };
         let layout = t.layout;
         let stride = t.stride();
-        fill(&layout, t.pixels(), stride);
+        let mut shown = std::mem::take(&mut t.shown);
+        convert_cached(fb, buffer, &layout, t.pixels(), stride, &mut shown);
+        t.shown = shown;
         let image = t.image;
         let shm = matches!(t.memory, Memory::Shm(_));
+        let put = |x: &Xlib, gc: usize| {
+            // SAFETY: `dpy` is open and `drawable` one of its XIDs; `image` is a live XImage
+            // of `visual`/`depth` whose memory holds the converted frame.
+            unsafe {
+                match (shm, xlib::xext()) {
+                    (true, Some(xe)) => {
+                        (xe.XShmPutImage)(dpy, drawable, gc as _, image, 0, 0, 0, 0, w, h, 0);
+                    }
+                    _ => {
+                        (x.XPutImage)(dpy, drawable, gc as _, image, 0, 0, 0, 0, w, h);
+                    }
+                }
+            }
+        };
+        if !wait && self.gc != 0 {
+            // SAFETY: `dpy` is open (caller); XFlush only sends the buffered requests.
+            unsafe {
+                self.unsynced = xlib::next_request(dpy);
+                put(x, self.gc);
+                (x.XFlush)(dpy);
+            }
+            return Ok(());
+        }
         let gc = &mut self.gc;
-        // SAFETY: `dpy` is open and `drawable` one of its XIDs (errors are trapped); `image`
-        // is a live XImage of `visual`/`depth` whose memory holds the converted frame.
+        // SAFETY: `dpy` is open and `drawable` one of its XIDs (errors are trapped).
         let ((), err) = unsafe {
             xlib::trap(dpy, |x| {
                 if *gc == 0 {
                     *gc = (x.XCreateGC)(dpy, drawable, 0, ptr::null_mut()) as usize;
                 }
-                if *gc == 0 {
-                    return;
-                }
-                match (shm, xlib::xext()) {
-                    (true, Some(xe)) => {
-                        (xe.XShmPutImage)(dpy, drawable, *gc as _, image, 0, 0, 0, 0, w, h, 0);
-                    }
-                    _ => {
-                        (x.XPutImage)(dpy, drawable, *gc as _, image, 0, 0, 0, 0, w, h);
-                    }
+                if *gc != 0 {
+                    put(x, *gc);
                 }
             })
         };
         // A failed XCreateGC leaves `gc` 0 (tried again next frame); a failed put keeps a
         // good GC for the next one.
+        err.map_or(Ok(()), Err)
+    }
+
+    /// Waits for the last put that was not waited for, unless the server is known to have
+    /// handled it already (a reply to a later request has arrived); Err: its X error.
+    ///
+    /// # Safety
+    /// `dpy` is the open display of that put.
+    unsafe fn complete(&mut self, x: &Xlib, dpy: *mut Display) -> Result<(), u8> {
+        let serial = std::mem::take(&mut self.unsynced);
+        // SAFETY: `dpy` is open (caller).
+        if serial == 0 || unsafe { (x.XLastKnownRequestProcessed)(dpy) } as u64 >= serial {
+            return Ok(());
+        }
+        // SAFETY: `dpy` is open (caller); the trap's XSync waits for the put.
+        let ((), err) = unsafe { xlib::trap_with(dpy, true, serial, |_| ()) };
         err.map_or(Ok(()), Err)
     }
 
@@ -578,6 +693,7 @@ impl Presenter {
             height: h,
             layout: layout.expect("checked above"),
             memory: Memory::Heap(data),
+            shown: Vec::new(),
         })
     }
 
@@ -667,6 +783,7 @@ impl Presenter {
             height: h,
             layout,
             memory: Memory::Shm(info),
+            shown: Vec::new(),
         })
     }
 }
@@ -789,6 +906,66 @@ mod tests {
         let last = (h as usize - 1) * w as usize * 4;
         assert_eq!(&out[last..last + 4], [30, 20, 10, 40]);
         assert_eq!(&out[4..8], [(1 + 129) as u8, (129 * 3) as u8, 7, 9]);
+    }
+
+    #[test]
+    fn cached_conversion_equals_a_fresh_one_frame_after_frame() {
+        use gl::framebuffer::clear::ClearValues;
+        let (w, h) = (200u32, 130u32);
+        let mut fb = Framebuffer::new(FramebufferConfig {
+            width: w,
+            height: h,
+            double_buffered: true,
+            alpha_bits: 0,
+            ..Default::default()
+        });
+        let layout = PixelLayout::new([0xff0000, 0xff00, 0xff], 24, 32, false).unwrap();
+        let stride = w as usize * 4;
+        let mut image = vec![0u8; stride * h as usize];
+        let mut shown = Vec::new();
+        let clear = |fb: &mut Framebuffer, c: [u8; 4], rect: [i32; 4]| {
+            let v = ClearValues {
+                color: Some((pack_rgba8(c), !0, [false, true])),
+                ..Default::default()
+            };
+            fb.clear(rect, &v);
+        };
+        let all = [0, 0, w as i32, h as i32];
+        // Frames: the same clear (skipped tiles), drawn tiles, a new clear colour, a partial
+        // clear, a swap without a clear (the back buffer stays a copy).
+        let frames: [&dyn Fn(&mut Framebuffer); 7] = [
+            &|fb| clear(fb, [1, 2, 3, 4], all),
+            &|fb| clear(fb, [1, 2, 3, 4], all),
+            &|fb| {
+                clear(fb, [1, 2, 3, 4], all);
+                fb.write_rgba8(ColorBuffer::Back, 60, 10, 2, 1, &[9; 8], 8);
+            },
+            &|fb| clear(fb, [1, 2, 3, 4], all),
+            &|fb| clear(fb, [5, 6, 7, 8], all),
+            &|fb| clear(fb, [0, 0, 0, 0], [0, 0, 100, 100]),
+            &|_| {},
+        ];
+        for (i, frame) in frames.iter().enumerate() {
+            frame(&mut fb);
+            fb.swap_buffers();
+            convert_cached(
+                &fb,
+                ColorBuffer::Front,
+                &layout,
+                &mut image,
+                stride,
+                &mut shown,
+            );
+            let mut fresh = vec![0xeeu8; image.len()];
+            convert(&fb, ColorBuffer::Front, &layout, &mut fresh, stride);
+            assert!(image == fresh, "frame {i}");
+            // Every tile is whole-cleared except in frame 2 (tile 0 drawn into).
+            let fill = pack_rgba8([1, 2, 3, 0xff]);
+            if i < 4 {
+                assert_eq!(shown[0], (i != 2).then_some(fill), "frame {i}");
+                assert_eq!(shown[1], Some(fill), "frame {i}");
+            }
+        }
     }
 
     #[test]

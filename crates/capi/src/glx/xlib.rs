@@ -9,8 +9,8 @@
 //! glXCreateWindow with an invalid window is BadWindow; MIT-SHM attaching fails on a remote
 //! display). Xlib reports errors asynchronously to one process-global handler, whose default
 //! exits the program. [`trap`] serialises trapping with a mutex, installs its own handler,
-//! runs the requests, `XSync`s (so every reply or error of those requests has arrived) and
-//! restores the previous handler. Errors of *other* requests (earlier ones on the same
+//! runs the requests, `XSync`s (so every reply or error of those requests has arrived; not
+//! needed when the last request has a reply, [`trap_with`]) and restores the previous handler. Errors of *other* requests (earlier ones on the same
 //! display, or any on another display) are passed on to the previous handler unchanged, so
 //! trapping never swallows an application's own errors.
 //!
@@ -124,10 +124,12 @@ pub unsafe fn alloc_id(dpy: *mut Display) -> Option<XID> {
     })
 }
 
-/// The display being trapped (0: none), the serial of its first trapped request, the first
-/// trapped error code (0: none) and the handler that was installed before.
+/// The display being trapped (0: none), the serial of its first trapped request, the serial
+/// of one earlier request that is trapped too (0: none, see [`trap_with`]), the first trapped
+/// error code (0: none) and the handler that was installed before.
 static TRAP_DISPLAY: AtomicUsize = AtomicUsize::new(0);
 static TRAP_SERIAL: AtomicUsize = AtomicUsize::new(0);
+static TRAP_ALSO: AtomicUsize = AtomicUsize::new(0);
 static TRAP_CODE: AtomicU8 = AtomicU8::new(0);
 type ErrorHandler = unsafe extern "C" fn(*mut Display, *mut XErrorEvent) -> c_int;
 static PREVIOUS: Mutex<Option<ErrorHandler>> = Mutex::new(None);
@@ -141,8 +143,10 @@ unsafe extern "C" fn trap_handler(dpy: *mut Display, ev: *mut XErrorEvent) -> c_
     }
     // SAFETY: Xlib passes a valid event for the duration of the call.
     let e = unsafe { *ev };
+    let serial = e.serial as usize;
     if dpy as usize == TRAP_DISPLAY.load(Ordering::Acquire)
-        && e.serial as usize >= TRAP_SERIAL.load(Ordering::Acquire)
+        && (serial >= TRAP_SERIAL.load(Ordering::Acquire)
+            || (serial != 0 && serial == TRAP_ALSO.load(Ordering::Acquire)))
     {
         let _ = TRAP_CODE.compare_exchange(0, e.error_code, Ordering::AcqRel, Ordering::Relaxed);
         return 0;
@@ -163,6 +167,25 @@ unsafe extern "C" fn trap_handler(dpy: *mut Display, ev: *mut XErrorEvent) -> c_
 /// # Safety
 /// `dpy` is an open display, and `f` only makes requests that are sound on it.
 pub unsafe fn trap<R>(dpy: *mut Display, f: impl FnOnce(&Xlib) -> R) -> (R, Option<u8>) {
+    // SAFETY: as this function's contract.
+    unsafe { trap_with(dpy, true, 0, f) }
+}
+
+/// [`trap`], with a choice of how the errors are collected, and one more request trapped.
+/// `sync`: `XSync` after `f` (else `f`'s last request must be one with a reply, which Xlib
+/// waits for: every error of the requests before it has arrived by then, since the server
+/// handles a client's requests in order, and the round trip of an `XSync` is saved). `also`:
+/// the serial of one earlier request of ours whose error may still be unread (a put that was
+/// not waited for, see `present`), trapped too (0: none).
+///
+/// # Safety
+/// As [`trap`]; without `sync`, `f`'s last request is one that waits for its reply.
+pub unsafe fn trap_with<R>(
+    dpy: *mut Display,
+    sync: bool,
+    also: u64,
+    f: impl FnOnce(&Xlib) -> R,
+) -> (R, Option<u8>) {
     static LOCK: Mutex<()> = Mutex::new(());
     let l = libs().expect("trap is only called with libX11 loaded");
     let _guard = LOCK.lock().unwrap_or_else(|p| p.into_inner());
@@ -170,18 +193,63 @@ pub unsafe fn trap<R>(dpy: *mut Display, f: impl FnOnce(&Xlib) -> R) -> (R, Opti
     // SAFETY: `dpy` is open (caller).
     let serial = unsafe { (l.extra.next_request)(dpy) };
     TRAP_SERIAL.store(serial as usize, Ordering::Release);
+    TRAP_ALSO.store(also as usize, Ordering::Release);
     TRAP_DISPLAY.store(dpy as usize, Ordering::Release);
     // SAFETY: installing a handler with the signature Xlib expects; it stays valid forever.
     let prev = unsafe { (l.xlib.XSetErrorHandler)(Some(trap_handler)) };
     *PREVIOUS.lock().unwrap_or_else(|p| p.into_inner()) = prev;
     let r = f(&l.xlib);
-    // SAFETY: `dpy` is open; XSync makes every error of the requests above arrive now.
-    unsafe { (l.xlib.XSync)(dpy, 0) };
+    if sync {
+        // SAFETY: `dpy` is open; XSync makes every error of the requests above arrive now.
+        unsafe { (l.xlib.XSync)(dpy, 0) };
+    }
     // SAFETY: restores the handler that was installed before.
     unsafe { (l.xlib.XSetErrorHandler)(prev) };
     TRAP_DISPLAY.store(0, Ordering::Release);
+    TRAP_ALSO.store(0, Ordering::Release);
     let code = TRAP_CODE.swap(0, Ordering::AcqRel);
     (r, (code != 0).then_some(code))
+}
+
+/// The width, height and depth of window or pixmap `id` (XGetGeometry, trapped, in one round
+/// trip), and the trapped error (of it, or of the earlier request `also`, see [`trap_with`]).
+///
+/// # Safety
+/// `dpy` is an open display.
+pub unsafe fn geometry(
+    dpy: *mut Display,
+    id: XID,
+    also: u64,
+) -> (Option<(u32, u32, u32)>, Option<u8>) {
+    let (mut root, mut x, mut y, mut w, mut h, mut border, mut depth) = (0, 0, 0, 0, 0, 0, 0);
+    // SAFETY: `dpy` is open (caller); XGetGeometry waits for its reply, as `trap_with`
+    // requires without XSync; errors of a bad id are trapped.
+    let (ok, err) = unsafe {
+        trap_with(dpy, false, also, |xl| {
+            (xl.XGetGeometry)(
+                dpy,
+                id,
+                &mut root,
+                &mut x,
+                &mut y,
+                &mut w,
+                &mut h,
+                &mut border,
+                &mut depth,
+            )
+        })
+    };
+    ((ok != 0 && err.is_none()).then_some((w, h, depth)), err)
+}
+
+/// The serial of the next request on `dpy` (Xlib's `XNextRequest`).
+///
+/// # Safety
+/// `dpy` is an open display.
+pub unsafe fn next_request(dpy: *mut Display) -> u64 {
+    let Some(l) = libs() else { return 0 };
+    // SAFETY: `dpy` is open (caller).
+    unsafe { (l.extra.next_request)(dpy) as u64 }
 }
 
 /// Functions called with a display's address just before Xlib closes it.

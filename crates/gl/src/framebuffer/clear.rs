@@ -44,19 +44,8 @@ impl Framebuffer {
         f: impl Fn(&mut Tile, usize, usize, usize, usize) + Sync + Send,
     ) {
         self.tiles.par_iter_mut().for_each(|t| {
-            let x0 = rect[0].max(t.x0);
-            let y0 = rect[1].max(t.y0);
-            let x1 = rect[2].min(t.x0 + t.w as i32);
-            let y1 = rect[3].min(t.y0 + t.h as i32);
-            if x0 < x1 && y0 < y1 {
-                let (tx, ty) = (t.x0, t.y0);
-                f(
-                    t,
-                    (x0 - tx) as usize,
-                    (y0 - ty) as usize,
-                    (x1 - tx) as usize,
-                    (y1 - ty) as usize,
-                );
+            if let Some((x0, y0, x1, y1)) = part(t, rect) {
+                f(t, x0, y0, x1, y1);
             }
         });
     }
@@ -64,9 +53,24 @@ impl Framebuffer {
     /// Clears `rect` (x0, y0, x1, y1 exclusive).
     pub fn clear(&mut self, rect: [i32; 4], v: &ClearValues) {
         let v = *v;
+        // First, in one cheap pass on this thread, the whole tiles' deferred clears; the
+        // parallel pass (which defers them again, to the same values) only when something is
+        // left to write: a frame's full clear never wakes the workers.
+        let mut rest = false;
+        for t in &mut self.tiles {
+            if let Some(p) = part(t, rect) {
+                rest |= !whole(t, p) || defer(t, v) != ClearValues::default();
+            }
+        }
+        if !rest {
+            return;
+        }
         self.par_tiles_in_deferred(rect, move |t, x0, y0, x1, y1| {
-            let whole = (x0, y0, x1, y1) == (0, 0, t.w as usize, t.h as usize);
-            let v = if whole { defer(t, v) } else { v };
+            let v = if whole(t, (x0, y0, x1, y1)) {
+                defer(t, v)
+            } else {
+                v
+            };
             if v == ClearValues::default() {
                 return;
             }
@@ -101,12 +105,35 @@ impl Framebuffer {
     }
 }
 
+/// The part of `rect` (window coordinates, exclusive) inside tile `t`, in tile coordinates.
+fn part(t: &Tile, rect: [i32; 4]) -> Option<(usize, usize, usize, usize)> {
+    let x0 = rect[0].max(t.x0);
+    let y0 = rect[1].max(t.y0);
+    let x1 = rect[2].min(t.x0 + t.w as i32);
+    let y1 = rect[3].min(t.y0 + t.h as i32);
+    (x0 < x1 && y0 < y1).then(|| {
+        (
+            (x0 - t.x0) as usize,
+            (y0 - t.y0) as usize,
+            (x1 - t.x0) as usize,
+            (y1 - t.y0) as usize,
+        )
+    })
+}
+
+/// Whether `part` (tile coordinates) is all of tile `t`.
+fn whole(t: &Tile, part: (usize, usize, usize, usize)) -> bool {
+    part == (0, 0, t.w as usize, t.h as usize)
+}
+
 /// Records the clears of `v` that cover the whole tile `t` with a full writemask as deferred,
 /// and returns what is left to write.
 fn defer(t: &mut Tile, mut v: ClearValues) -> ClearValues {
     if let Some((c, mask, bufs)) = v.color {
         if mask == !0 {
-            for (b, on) in bufs.iter().enumerate() {
+            // The back buffer first: a back buffer that is a copy of the front one is then
+            // cleared, not copied, when both are.
+            for (b, on) in bufs.iter().enumerate().rev() {
                 if *on && !t.color[b].is_empty() {
                     t.defer_color(b, c);
                 }

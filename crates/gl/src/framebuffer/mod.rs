@@ -13,6 +13,8 @@
 pub mod access;
 pub mod accum;
 pub mod clear;
+#[cfg(test)]
+mod swap_tests;
 mod tile;
 
 pub use tile::{Pending, Run, Tile, TILE_SIZE};
@@ -188,10 +190,11 @@ impl Framebuffer {
         buffer == ColorBuffer::Front || self.config.double_buffered
     }
 
-    /// glXSwapBuffers: the back buffer's contents become the front buffer's, by exchanging
-    /// the two buffers (no pixel is copied). The back buffer then holds the old front buffer:
-    /// GLX 1.4 section 3.3.10 leaves its contents undefined after a swap, and this is what a
-    /// page-flipping driver shows too.
+    /// glXSwapBuffers: the back buffer's contents become the front buffer's, and the back
+    /// buffer keeps them, as Mesa's copy does (GLX 1.4 section 3.3.10 leaves the back buffer
+    /// undefined; programs and piglit read it back). No pixel is copied: the buffers are
+    /// exchanged and the back one marked as a copy of the front one, written only when it is
+    /// drawn into before being cleared (see `tile`).
     pub fn swap_buffers(&mut self) {
         if !self.config.double_buffered {
             return;

@@ -10,6 +10,13 @@
 //! [`Tile::color_run`] / [`Tile::depth_run`] / [`Tile::stencil_run`], which see the pending
 //! value. `Framebuffer::tiles_mut` materializes every tile; only the renderer takes tiles
 //! without (`Framebuffer::tiles_mut_deferred`) and materializes the ones it draws into.
+//!
+//! Deferred copies: glXSwapBuffers exchanges the two colour buffers instead of copying the
+//! back one into the front one, and marks the back buffer as a copy of the new front buffer
+//! ([`Pending::back_is_front`]). The back buffer then reads as the front buffer, which is what
+//! Mesa's swap (a copy) leaves, and the 16 KiB of the copy are only written when something
+//! draws into or writes the tile before a full clear of the back buffer: a frame that starts
+//! with glClear, as nearly every double-buffered program's does, never copies.
 
 use super::FramebufferConfig;
 
@@ -25,6 +32,9 @@ pub struct Pending {
     pub color: [Option<u32>; 2],
     pub depth: Option<u32>,
     pub stencil: Option<u8>,
+    /// The back colour buffer holds a copy of the front one (its own pixels and
+    /// `color[1]` are stale).
+    pub back_is_front: bool,
 }
 
 impl Pending {
@@ -106,18 +116,26 @@ impl Tile {
         &self.pending
     }
 
-    /// Writes the pending clears into the buffers (before anything reads or writes them
-    /// directly).
+    /// Writes the pending clears and copies into the buffers (before anything reads or writes
+    /// them directly).
     #[inline]
     pub fn materialize(&mut self) {
-        if self.pending.is_empty() {
-            return;
+        if !self.pending.is_empty() {
+            self.write_pending();
         }
+    }
+
+    #[inline(never)]
+    fn write_pending(&mut self) {
         let p = std::mem::take(&mut self.pending);
         for (b, c) in p.color.iter().enumerate() {
             if let Some(v) = c {
                 self.color[b].fill(*v);
             }
+        }
+        if p.back_is_front {
+            let (front, back) = self.color.split_at_mut(1);
+            back[0].copy_from_slice(&front[0]);
         }
         if let Some(d) = p.depth {
             self.depth.fill(d);
@@ -129,7 +147,30 @@ impl Tile {
 
     /// Records a clear of colour buffer `b` (0 front, 1 back) for the whole tile.
     pub(super) fn defer_color(&mut self, b: usize, v: u32) {
+        if b == 0 && self.pending.back_is_front {
+            // The back buffer keeps the front buffer's contents from before this clear.
+            self.resolve_back();
+        }
+        if b == 1 {
+            self.pending.back_is_front = false;
+        }
         self.pending.color[b] = Some(v);
+    }
+
+    /// Ends `back_is_front`: the back buffer gets the front buffer's contents (its pending
+    /// clear value, or a copy of its pixels).
+    fn resolve_back(&mut self) {
+        if !std::mem::take(&mut self.pending.back_is_front) {
+            return;
+        }
+        match self.pending.color[0] {
+            Some(v) => self.pending.color[1] = Some(v),
+            None => {
+                self.pending.color[1] = None;
+                let (front, back) = self.color.split_at_mut(1);
+                back[0].copy_from_slice(&front[0]);
+            }
+        }
     }
 
     pub(super) fn defer_depth(&mut self, v: u32) {
@@ -140,17 +181,50 @@ impl Tile {
         self.pending.stencil = Some(v);
     }
 
-    /// glXSwapBuffers' exchange of the front and back colour buffers (with their pending
-    /// clears).
+    /// glXSwapBuffers on a double-buffered tile: the front buffer gets the back buffer's
+    /// contents and the back buffer keeps them (as after a copy), by exchanging the two
+    /// buffers (with their pending clears) and marking the back one as a copy of the front.
     pub(super) fn swap_colors(&mut self) {
+        if self.pending.back_is_front {
+            // Both buffers already hold the same contents.
+            return;
+        }
         self.color.swap(0, 1);
         self.pending.color.swap(0, 1);
+        match self.pending.color[0] {
+            // A cleared front buffer: the back one is the same clear.
+            Some(v) => self.pending.color[1] = Some(v),
+            None => {
+                self.pending.color[1] = None;
+                self.pending.back_is_front = true;
+            }
+        }
+    }
+
+    /// Which colour buffer's storage holds buffer `b`'s contents.
+    #[inline]
+    fn color_source(&self, b: usize) -> usize {
+        if b == 1 && self.pending.back_is_front {
+            0
+        } else {
+            b
+        }
     }
 
     /// Colour buffer `b`'s pixels `i..i + n`.
     #[inline]
     pub fn color_run(&self, b: usize, i: usize, n: usize) -> Run<'_, u32> {
-        Run::of(&self.color[b], self.pending.color[b], i, n)
+        let s = self.color_source(b);
+        Run::of(&self.color[s], self.pending.color[s], i, n)
+    }
+
+    /// Colour buffer `b`'s whole storage (`TILE_PIXELS` words, rows `TILE_SIZE` apart), or its
+    /// pending clear value.
+    #[inline]
+    pub fn color_view(&self, b: usize) -> Run<'_, u32> {
+        let s = self.color_source(b);
+        let n = self.color[s].len();
+        Run::of(&self.color[s], self.pending.color[s], 0, n)
     }
 
     /// Depth pixels `i..i + n`.
