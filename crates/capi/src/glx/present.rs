@@ -620,7 +620,7 @@ impl Presenter {
     unsafe fn complete(&mut self, x: &Xlib, dpy: *mut Display) -> Result<(), u8> {
         let serial = std::mem::take(&mut self.unsynced);
         // SAFETY: `dpy` is open (caller).
-        if serial == 0 || unsafe { (x.XLastKnownRequestProcessed)(dpy) } as u64 >= serial {
+        if serial == 0 || u64::from(unsafe { (x.XLastKnownRequestProcessed)(dpy) }) >= serial {
             return Ok(());
         }
         // SAFETY: `dpy` is open (caller); the trap's XSync waits for the put.

@@ -249,7 +249,7 @@ pub unsafe fn geometry(
 pub unsafe fn next_request(dpy: *mut Display) -> u64 {
     let Some(l) = libs() else { return 0 };
     // SAFETY: `dpy` is open (caller).
-    unsafe { (l.extra.next_request)(dpy) as u64 }
+    u64::from(unsafe { (l.extra.next_request)(dpy) })
 }
 
 /// Functions called with a display's address just before Xlib closes it.

@@ -14,6 +14,8 @@ pub mod access;
 pub mod accum;
 pub mod clear;
 #[cfg(test)]
+mod gl_tests;
+#[cfg(test)]
 mod swap_tests;
 mod tile;
 

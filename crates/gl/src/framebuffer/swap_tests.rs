@@ -80,9 +80,9 @@ fn apply(fb: &mut Framebuffer, m: &mut Model, op: &Op) {
             let r = clip(r);
             for y in r[1]..r[3] {
                 for x in r[0]..r[2] {
-                    for b in 0..2 {
-                        if bufs[b] {
-                            let p = &mut m.color[b][idx(x, y)];
+                    for (buf, on) in m.color.iter_mut().zip(bufs) {
+                        if on {
+                            let p = &mut buf[idx(x, y)];
                             *p = (*p & !mask) | (color & mask);
                         }
                     }
