@@ -30,7 +30,7 @@
 //! waits for an unfinished put (unless a later reply shows it is done). `SOFTGL_XSHM=0` turns
 //! MIT-SHM off.
 
-use std::os::raw::{c_char, c_int, c_uint};
+use std::os::raw::{c_char, c_int, c_uint, c_ulong};
 use std::ptr;
 
 use gl::framebuffer::{ColorBuffer, Framebuffer, Run, Tile, TILE_SIZE};
@@ -419,7 +419,7 @@ pub struct Presenter {
     target: Option<Target>,
     /// The serial of the last put that was not waited for (0: none): the server may still be
     /// reading the image's shared memory, and its error may still be unread.
-    unsynced: u64,
+    unsynced: c_ulong,
     /// False once MIT-SHM failed for this drawable, or when it is turned off.
     use_shm: bool,
 }
@@ -620,7 +620,7 @@ impl Presenter {
     unsafe fn complete(&mut self, x: &Xlib, dpy: *mut Display) -> Result<(), u8> {
         let serial = std::mem::take(&mut self.unsynced);
         // SAFETY: `dpy` is open (caller).
-        if serial == 0 || u64::from(unsafe { (x.XLastKnownRequestProcessed)(dpy) }) >= serial {
+        if serial == 0 || unsafe { (x.XLastKnownRequestProcessed)(dpy) } >= serial {
             return Ok(());
         }
         // SAFETY: `dpy` is open (caller); the trap's XSync waits for the put.

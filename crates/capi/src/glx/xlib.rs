@@ -183,7 +183,7 @@ pub unsafe fn trap<R>(dpy: *mut Display, f: impl FnOnce(&Xlib) -> R) -> (R, Opti
 pub unsafe fn trap_with<R>(
     dpy: *mut Display,
     sync: bool,
-    also: u64,
+    also: c_ulong,
     f: impl FnOnce(&Xlib) -> R,
 ) -> (R, Option<u8>) {
     static LOCK: Mutex<()> = Mutex::new(());
@@ -219,7 +219,7 @@ pub unsafe fn trap_with<R>(
 pub unsafe fn geometry(
     dpy: *mut Display,
     id: XID,
-    also: u64,
+    also: c_ulong,
 ) -> (Option<(u32, u32, u32)>, Option<u8>) {
     let (mut root, mut x, mut y, mut w, mut h, mut border, mut depth) = (0, 0, 0, 0, 0, 0, 0);
     // SAFETY: `dpy` is open (caller); XGetGeometry waits for its reply, as `trap_with`
@@ -246,10 +246,10 @@ pub unsafe fn geometry(
 ///
 /// # Safety
 /// `dpy` is an open display.
-pub unsafe fn next_request(dpy: *mut Display) -> u64 {
+pub unsafe fn next_request(dpy: *mut Display) -> c_ulong {
     let Some(l) = libs() else { return 0 };
     // SAFETY: `dpy` is open (caller).
-    u64::from(unsafe { (l.extra.next_request)(dpy) })
+    unsafe { (l.extra.next_request)(dpy) }
 }
 
 /// Functions called with a display's address just before Xlib closes it.
