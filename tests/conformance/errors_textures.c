@@ -120,6 +120,9 @@ int main(void) {
     E("glCopyTexImage1D.bad_target", glCopyTexImage1D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 0));
     E("glCopyTexImage1D.npot", glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 0, 0, 3, 0));
     E("glCopyTexImage1D.bad_internalformat", glCopyTexImage1D(GL_TEXTURE_1D, 0, 0, 0, 0, 4, 0));
+    E("glCopyTexImage1D.component_count", glCopyTexImage1D(GL_TEXTURE_1D, 0, 3, 0, 0, 4, 0));
+    E("glCopyTexImage2D.component_count", glCopyTexImage2D(GL_TEXTURE_2D, 0, 4, 0, 0, 4, 4, 0));
+    E("glCopyTexImage2D.cube_component_count", glCopyTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_Z, 0, 1, 0, 0, 4, 4, 0));
     E("glCopyTexImage1D.ok", glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 0, 0, 4, 0));
     BE("glCopyTexImage1D.in_begin", glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 0, 0, 4, 0));
     E("glCopyTexSubImage2D.bad_target", glCopyTexSubImage2D(GL_TEXTURE_1D, 0, 0, 0, 0, 0, 1, 1));
@@ -179,6 +182,20 @@ int main(void) {
     E("glGetTexImage.bad_type", glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_BITMAP, px));
     E("glGetTexImage.packed_mismatch", glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE_3_3_2, px));
     E("glGetTexImage.ok", glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("glGetTexImage.depth_of_color", glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, px));
+    {
+        /* Depth images read back as DEPTH_COMPONENT (ARB_depth_texture), and only so. */
+        GLfloat d[4] = {0.0f, 0.25f, 0.5f, 1.0f}, got[4] = {-1, -1, -1, -1};
+        GLuint dt;
+        glGenTextures(1, &dt);
+        glBindTexture(GL_TEXTURE_2D, dt);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, 2, 2, 0, GL_DEPTH_COMPONENT, GL_FLOAT, d);
+        E("glGetTexImage.depth_ok", glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, got));
+        printf("glGetTexImage.depth_values %g %g %g %g\n", got[0], got[1], got[2], got[3]);
+        E("glGetTexImage.color_of_depth", glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+        glBindTexture(GL_TEXTURE_2D, t[0]);
+        glDeleteTextures(1, &dt);
+    }
     BE("glGetTexImage.in_begin", glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
 
     /* Residency and priorities */

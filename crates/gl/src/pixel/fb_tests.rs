@@ -315,7 +315,8 @@ fn copy_tex_image_reads_the_framebuffer() {
         h: 2,
         border: 0,
     });
-    assert_eq!(c.error.take(), Some(crate::error::GlError::InvalidValue));
+    // The 1.0 component counts are refused with INVALID_ENUM, as Mesa (texture::cmds).
+    assert_eq!(c.error.take(), Some(crate::error::GlError::InvalidEnum));
 }
 
 #[test]

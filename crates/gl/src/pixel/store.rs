@@ -253,7 +253,11 @@ pub fn image_size(
     ty: u32,
     three_d: bool,
 ) -> Option<usize> {
-    let desc = PixelDesc::new(format, ty).ok()?;
+    // Texture images also take DEPTH_STENCIL / UNSIGNED_INT_24_8 data (texture::depth_stencil).
+    let desc = match crate::texture::depth_stencil::layout_desc(format, ty) {
+        Some(desc) => desc.ok()?,
+        None => PixelDesc::new(format, ty).ok()?,
+    };
     Layout::new(modes, desc, w, h, d, three_d).map(|l| l.size())
 }
 

@@ -1,6 +1,7 @@
 //! The `texture` commands (spec 3.8.1-3.8.12, 6.1.4): image specification, parameters,
 //! objects, queries, with the errors of their man pages.
 
+use super::depth_stencil;
 use super::format::{BaseFormat, Dims, ImageTarget, Kind};
 use super::image::TexImage;
 use super::TexRef;
@@ -27,6 +28,41 @@ fn check_size(s: i32, border: i32) -> GlResult {
         }
     }
     Ok(())
+}
+
+/// Client texel data of an image command: its memory layout, and whether it is packed
+/// DEPTH_STENCIL / UNSIGNED_INT_24_8 data (`depth_stencil`; `desc` is then its layout).
+#[derive(Clone, Copy, Debug)]
+struct ClientTexels {
+    desc: PixelDesc,
+    packed_depth_stencil: bool,
+}
+
+/// Unpacked, transferred texels: the groups, and stencil indices for depth-stencil data.
+type Texels = (Groups, Option<Vec<f64>>);
+
+/// Stores stencil indices (their low 8 bits) into a depth-stencil `img` at texel offset `off`
+/// for a w*h*d region.
+fn store_stencil(img: &mut TexImage, off: [usize; 3], size: [usize; 3], s: &[f64]) {
+    let mut n = 0;
+    for k in 0..size[2] {
+        for j in 0..size[1] {
+            for i in 0..size[0] {
+                let v = s.get(n).copied().unwrap_or(0.0) as i64 & 0xFF;
+                img.store_stencil(off[0] + i, off[1] + j, off[2] + k, v as u8);
+                n += 1;
+            }
+        }
+    }
+}
+
+/// Stores unpacked, transferred texels into `img` at texel offset `off` (border included)
+/// for a w*h*d region.
+fn store_texels(img: &mut TexImage, off: [usize; 3], size: [usize; 3], t: &Texels) {
+    store_groups(img, off, size, &t.0);
+    if let Some(s) = &t.1 {
+        store_stencil(img, off, size, s);
+    }
 }
 
 /// Stores unpacked, transferred groups into `img` at texel offset `off` (border included)
@@ -135,18 +171,70 @@ impl Context {
         Ok(it)
     }
 
-    /// Validates format/type of an image from client memory for a texture of `base`.
-    fn texture_desc(&self, format: u32, ty: u32, base: Option<BaseFormat>) -> GlResult<PixelDesc> {
+    /// Validates format/type of an image from client memory for a texture of `base` (spec
+    /// 3.8.1): depth textures take depth data (DEPTH_COMPONENT, or DEPTH_STENCIL as Mesa),
+    /// other textures colour data, else INVALID_OPERATION; STENCIL_INDEX is no texture format
+    /// (INVALID_ENUM, after the depth check, so that depth textures answer it with
+    /// INVALID_OPERATION as Mesa and piglit teximage-errors).
+    fn texture_desc(&self, format: u32, ty: u32, base: BaseFormat) -> GlResult<ClientTexels> {
+        let depth_base = base == BaseFormat::Depth;
+        if let Some(desc) = depth_stencil::layout_desc(format, ty) {
+            let desc = desc?;
+            if !depth_base {
+                return Err(GlError::InvalidOperation);
+            }
+            return Ok(ClientTexels {
+                desc,
+                packed_depth_stencil: true,
+            });
+        }
+        if ty == depth_stencil::GL_UNSIGNED_INT_24_8 {
+            // A valid format with the depth-stencil type: a format/type mismatch.
+            PixelFormat::from_gl(format).ok_or(GlError::InvalidEnum)?;
+            return Err(GlError::InvalidOperation);
+        }
         let desc = PixelDesc::new(format, ty)?;
+        if depth_base != (desc.format == PixelFormat::DepthComponent) {
+            return Err(GlError::InvalidOperation);
+        }
         if desc.format == PixelFormat::StencilIndex {
             return Err(GlError::InvalidEnum);
         }
-        if let Some(b) = base {
-            if (b == BaseFormat::Depth) != (desc.format == PixelFormat::DepthComponent) {
-                return Err(GlError::InvalidOperation);
-            }
+        Ok(ClientTexels {
+            desc,
+            packed_depth_stencil: false,
+        })
+    }
+
+    /// Unpacks client texels (UNPACK modes) and applies pixel transfer: depth-stencil data
+    /// as depth groups (depth scale and bias) and stencil indices (index shift and offset,
+    /// stencil map). None when the data is short or memory runs out.
+    fn client_texels(
+        &self,
+        ct: ClientTexels,
+        size: [i32; 3],
+        three_d: bool,
+        data: Option<&[u8]>,
+    ) -> Option<Texels> {
+        if !ct.packed_depth_stencil {
+            return Some((self.unpack_transfer(ct.desc, size, three_d, data)?, None));
         }
-        Ok(desc)
+        let lay = Layout::new(
+            &self.state.unpack,
+            ct.desc,
+            size[0],
+            size[1],
+            size[2],
+            three_d,
+        )?;
+        let (depth, stencil) = depth_stencil::unpack(&lay, data.unwrap_or(&[]))?;
+        let (t, maps) = (&self.state.pixel_transfer, &self.state.pixel_maps);
+        let depth = transfer(t, maps, GroupKind::Depth, Groups::Depth(depth));
+        let stencil = match transfer(t, maps, GroupKind::Stencil, Groups::Index(stencil)) {
+            Groups::Index(v) => v,
+            _ => Vec::new(),
+        };
+        Some((depth, Some(stencil)))
     }
 
     /// After an image of `level` changed: regenerate the mipmaps if GENERATE_MIPMAP is set
@@ -176,12 +264,12 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         let desc = match &source {
-            ImageSource::Client { format, ty, .. } => {
-                Some(self.texture_desc(*format, *ty, Some(base))?)
-            }
+            ImageSource::Client { format, ty, .. } => Some(self.texture_desc(*format, *ty, base)?),
             ImageSource::Copy { .. } => None,
         };
-        if base == BaseFormat::Depth && !matches!(it.kind, Kind::T1D | Kind::T2D) {
+        // Spec 3.8.1 allows depth images for 1D and 2D targets only; cube map faces take
+        // them too, as Mesa (piglit copyteximage CUBE copies depth into every face).
+        if base == BaseFormat::Depth && it.kind == Kind::T3D {
             return Err(GlError::InvalidOperation);
         }
         let dims = it.kind.dims();
@@ -211,11 +299,12 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         let dim = size.map(|s| s as usize);
-        let mut img = TexImage::new(dim, border as usize, internalformat, base, it.proxy)?;
+        let recorded = super::format::recorded_internal_format(internalformat);
+        let mut img = TexImage::new(dim, border as usize, recorded, base, it.proxy)?;
         if !it.proxy {
-            let groups = match source {
+            let texels = match source {
                 ImageSource::Client { data, .. } => {
-                    let desc = desc.expect("client images have a desc");
+                    let ct = desc.expect("client images have a desc");
                     let three_d = dims == Dims::Three;
                     match data {
                         Some(bytes)
@@ -226,23 +315,26 @@ impl Context {
                                 [0; 3],
                                 size,
                                 three_d,
-                                desc,
+                                ct.desc,
                                 &bytes,
                             ) =>
                         {
                             None
                         }
                         Some(bytes) => Some(
-                            self.unpack_transfer(desc, size, three_d, Some(&bytes))
+                            self.client_texels(ct, size, three_d, Some(&bytes))
                                 .ok_or(GlError::OutOfMemory)?,
                         ),
                         None => None,
                     }
                 }
-                ImageSource::Copy { x, y } => Some(self.copy_groups(base, x, y, dim[0], dim[1])?),
+                ImageSource::Copy { x, y } => {
+                    let stencil = depth_stencil::has_stencil(recorded);
+                    Some(self.copy_texels(base, stencil, x, y, dim[0], dim[1])?)
+                }
             };
-            if let Some(g) = groups {
-                store_groups(&mut img, [0; 3], dim, &g);
+            if let Some(t) = texels {
+                store_texels(&mut img, [0; 3], dim, &t);
             }
         }
         write(&self.target_object(it)).set_image(it.face, level_u, Some(img));
@@ -250,28 +342,36 @@ impl Context {
         Ok(())
     }
 
-    /// Framebuffer groups for CopyTexImage/CopyTexSubImage, pixel transfer applied: depth
-    /// for depth textures, else colour.
-    fn copy_groups(
+    /// Framebuffer texels for CopyTexImage/CopyTexSubImage, pixel transfer applied: depth
+    /// for depth textures (and stencil indices too for depth-stencil ones, as Mesa), else
+    /// colour.
+    fn copy_texels(
         &mut self,
         base: BaseFormat,
+        stencil: bool,
         x: i32,
         y: i32,
         w: usize,
         h: usize,
-    ) -> GlResult<Groups> {
+    ) -> GlResult<Texels> {
         let kind = if base == BaseFormat::Depth {
             GroupKind::Depth
         } else {
             GroupKind::Color
         };
         let g = self.read_groups(kind, x, y, w, h)?;
-        Ok(transfer(
-            &self.state.pixel_transfer,
-            &self.state.pixel_maps,
-            kind,
-            g,
-        ))
+        let (t, maps) = (&self.state.pixel_transfer, &self.state.pixel_maps);
+        let g = transfer(t, maps, kind, g);
+        if !stencil {
+            return Ok((g, None));
+        }
+        let s = self.read_groups(GroupKind::Stencil, x, y, w, h)?;
+        let (t, maps) = (&self.state.pixel_transfer, &self.state.pixel_maps);
+        let s = match transfer(t, maps, GroupKind::Stencil, s) {
+            Groups::Index(v) => v,
+            _ => Vec::new(),
+        };
+        Ok((g, Some(s)))
     }
 
     fn tex_sub_image(
@@ -283,7 +383,7 @@ impl Context {
         source: ImageSource,
     ) -> GlResult {
         let it = self.image_target(target, level, false)?;
-        let (base, dims_img, border) = {
+        let (base, stencil, dims_img, border) = {
             let obj = self.target_object(it);
             let obj = read(&obj);
             let img = obj
@@ -291,14 +391,13 @@ impl Context {
                 .ok_or(GlError::InvalidOperation)?;
             (
                 img.base,
+                depth_stencil::has_stencil(img.internal_format),
                 [img.width, img.height, img.depth],
                 img.border as i32,
             )
         };
         let desc = match &source {
-            ImageSource::Client { format, ty, .. } => {
-                Some(self.texture_desc(*format, *ty, Some(base))?)
-            }
+            ImageSource::Client { format, ty, .. } => Some(self.texture_desc(*format, *ty, base)?),
             ImageSource::Copy { .. } => None,
         };
         let used = match it.kind.dims() {
@@ -327,7 +426,7 @@ impl Context {
             ImageSource::Client {
                 data: Some(bytes), ..
             },
-            Some(desc),
+            Some(ClientTexels { desc, .. }),
         ) = (&source, desc)
         {
             let (modes, transfer_modes) = (self.state.unpack, self.state.pixel_transfer);
@@ -350,19 +449,19 @@ impl Context {
                 return Ok(());
             }
         }
-        let groups = match source {
+        let texels = match source {
             ImageSource::Client { data, .. } => self
-                .unpack_transfer(
+                .client_texels(
                     desc.expect("client images have a desc"),
                     size,
                     three_d,
                     data.as_deref(),
                 )
                 .ok_or(GlError::OutOfMemory)?,
-            ImageSource::Copy { x, y } => self.copy_groups(base, x, y, dim[0], dim[1])?,
+            ImageSource::Copy { x, y } => self.copy_texels(base, stencil, x, y, dim[0], dim[1])?,
         };
         if let Some(img) = write(&self.target_object(it)).image_mut(it.face, level as usize) {
-            store_groups(img, start, dim, &groups);
+            store_texels(img, start, dim, &texels);
         }
         self.after_image_change(it, level as usize);
         Ok(())
@@ -434,9 +533,10 @@ impl Context {
             if matches!(target, GL_TEXTURE_3D) {
                 return Err(GlError::InvalidEnum);
             }
-            // CopyTexImage does not take the 1.0 component counts (spec 3.8.2).
+            // CopyTexImage does not take the 1.0 component counts (spec 3.8.2, which names no
+            // error): INVALID_ENUM, as Mesa (piglit copyteximage checks it).
             if (1..=4).contains(&internalformat) {
-                return Err(GlError::InvalidValue);
+                return Err(GlError::InvalidEnum);
             }
             let src = ImageSource::Copy { x, y };
             self.tex_image(target, level, internalformat as i32, [w, h, 1], border, src)
@@ -639,6 +739,11 @@ impl Context {
                 GL_TEXTURE_INTENSITY_SIZE => sizes[5],
                 GL_TEXTURE_DEPTH_SIZE => sizes[6],
                 GL_TEXTURE_COMPRESSED => 0,
+                // EXT_packed_depth_stencil's query, answered as Mesa does without the
+                // extension: 8 bits for depth-stencil images, else 0.
+                super::format::GL_TEXTURE_STENCIL_SIZE => img.as_ref().map_or(0, |i| {
+                    8 * depth_stencil::has_stencil(i.internal_format) as i32
+                }),
                 GL_TEXTURE_COMPRESSED_IMAGE_SIZE => return Err(GlError::InvalidOperation),
                 _ => return Err(GlError::InvalidEnum),
             })
@@ -659,25 +764,55 @@ impl Context {
                 return Err(GlError::InvalidEnum);
             }
             let it = self.image_target(target, level, false)?;
-            let desc = PixelDesc::new(format, ty)?;
-            if desc.format.kind() != GroupKind::Color {
-                return Err(GlError::InvalidEnum);
+            if let Some(desc) = depth_stencil::layout_desc(format, ty) {
+                return self.get_depth_stencil_image(it, level, desc?, &mut dest);
             }
+            let desc = PixelDesc::new(format, ty)?;
+            // Colour formats for colour images and, with ARB_depth_texture (core in 1.4 but
+            // left out of 6.1.4's text), DEPTH_COMPONENT for depth images, as Mesa.
+            let depth = match desc.format.kind() {
+                GroupKind::Color => false,
+                GroupKind::Depth => true,
+                _ => return Err(GlError::InvalidEnum),
+            };
             let pack_modes = self.state.pack;
             let obj = self.target_object(it);
             let obj = read(&obj);
             let Some(img) = obj.image(it.face, level as usize) else {
                 return Ok(());
             };
-            if img.base == BaseFormat::Depth {
+            if (img.base == BaseFormat::Depth) != depth {
                 return Err(GlError::InvalidOperation);
             }
             let (w, h, d) = (img.width, img.height, img.depth);
+            let lay = Layout::new(
+                &pack_modes,
+                desc,
+                w as i32,
+                h as i32,
+                d as i32,
+                it.kind == Kind::T3D,
+            )
+            .ok_or(GlError::InvalidValue)?;
+            let n = w * h * d;
+            if depth {
+                let mut values = Vec::new();
+                values
+                    .try_reserve_exact(n)
+                    .map_err(|_| GlError::OutOfMemory)?;
+                for k in 0..d {
+                    for j in 0..h {
+                        values.extend((0..w).map(|i| img.texel_depth(i, j, k)));
+                    }
+                }
+                pack(&lay, &mut dest, &Groups::Depth(values));
+                return Ok(());
+            }
             // Luminance is the red component here (L = R, as Mesa; packing would sum R+G+B).
             let lum_is_red = desc.format.channels().contains(&crate::pixel::format::LUM);
             let mut groups = Vec::new();
             groups
-                .try_reserve_exact(w * h * d)
+                .try_reserve_exact(n)
                 .map_err(|_| GlError::OutOfMemory)?;
             for k in 0..d {
                 for j in 0..h {
@@ -691,20 +826,44 @@ impl Context {
                     }
                 }
             }
-            let lay = Layout::new(
-                &pack_modes,
-                desc,
-                w as i32,
-                h as i32,
-                d as i32,
-                it.kind == Kind::T3D,
-            )
-            .ok_or(GlError::InvalidValue)?;
             pack(&lay, &mut dest, &Groups::Color(groups));
             Ok(())
         })();
         self.texture_result(r);
         Reply::Bytes(dest)
+    }
+
+    /// glGetTexImage with DEPTH_STENCIL / UNSIGNED_INT_24_8 (`desc` is its layout): the
+    /// depth and stencil of a depth-stencil image, INVALID_OPERATION for other images.
+    fn get_depth_stencil_image(
+        &self,
+        it: ImageTarget,
+        level: i32,
+        desc: PixelDesc,
+        dest: &mut [u8],
+    ) -> GlResult {
+        let obj = self.target_object(it);
+        let obj = read(&obj);
+        let Some(img) = obj.image(it.face, level as usize) else {
+            return Ok(());
+        };
+        if !depth_stencil::has_stencil(img.internal_format) {
+            return Err(GlError::InvalidOperation);
+        }
+        let (w, h, d) = (img.width, img.height, img.depth);
+        let lay = Layout::new(&self.state.pack, desc, w as i32, h as i32, d as i32, false)
+            .ok_or(GlError::InvalidValue)?;
+        let mut depth = Vec::new();
+        depth
+            .try_reserve_exact(w * h * d)
+            .map_err(|_| GlError::OutOfMemory)?;
+        for k in 0..d {
+            for j in 0..h {
+                depth.extend((0..w).map(|i| img.texel_depth(i, j, k)));
+            }
+        }
+        depth_stencil::pack(&lay, dest, &depth, &img.stencil);
+        Ok(())
     }
 
     /// No image is ever stored compressed: INVALID_OPERATION after the target/level checks.

@@ -1,9 +1,31 @@
 //! Texture internal formats (spec 3.8.1, tables 3.15-3.18): the base format an internal format
 //! maps to and the component resolutions softgl stores (8 bits per colour component; depth as
 //! float, reported with the requested depth bits). No specific compressed formats exist, so the
-//! generic compressed formats store their base format uncompressed.
+//! generic compressed formats store their base format uncompressed, and "internalformat is
+//! instead replaced by the corresponding base internal format" (spec 3.8.1): that is what
+//! GL_TEXTURE_INTERNAL_FORMAT reports for them.
 
 use crate::enums::*;
+
+/// GL_TEXTURE_STENCIL_SIZE of EXT_packed_depth_stencil (not in softgl's generated enums):
+/// glGetTexLevelParameter answers it with 0, as Mesa does without the extension.
+pub const GL_TEXTURE_STENCIL_SIZE: u32 = 0x88F1;
+
+/// The internal format a texture image records for `internalformat` (spec 3.8.1): a generic
+/// compressed format becomes its base internal format, since no specific compressed format is
+/// available; every other format is kept as given.
+pub fn recorded_internal_format(internalformat: i32) -> i32 {
+    let base = match internalformat as u32 {
+        GL_COMPRESSED_ALPHA => GL_ALPHA,
+        GL_COMPRESSED_LUMINANCE => GL_LUMINANCE,
+        GL_COMPRESSED_LUMINANCE_ALPHA => GL_LUMINANCE_ALPHA,
+        GL_COMPRESSED_INTENSITY => GL_INTENSITY,
+        GL_COMPRESSED_RGB => GL_RGB,
+        GL_COMPRESSED_RGBA => GL_RGBA,
+        _ => return internalformat,
+    };
+    base as i32
+}
 
 /// A base internal format (table 3.15).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,6 +75,10 @@ impl BaseFormat {
             | GL_COMPRESSED_INTENSITY => BaseFormat::Intensity,
             GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24
             | GL_DEPTH_COMPONENT32 => BaseFormat::Depth,
+            // Depth-stencil images: depth texels plus stencil indices (`depth_stencil`).
+            super::depth_stencil::GL_DEPTH_STENCIL | super::depth_stencil::GL_DEPTH24_STENCIL8 => {
+                BaseFormat::Depth
+            }
             _ => return None,
         })
     }
@@ -212,5 +238,22 @@ mod tests {
         assert_eq!(image_target_dims(GL_TEXTURE_CUBE_MAP), None);
         assert_eq!(Kind::T2D.max_level(), 11);
         assert_eq!(Kind::T3D.max_level(), 8);
+    }
+
+    #[test]
+    fn generic_compressed_formats_record_their_base_format() {
+        let pairs = [
+            (GL_COMPRESSED_ALPHA, GL_ALPHA),
+            (GL_COMPRESSED_LUMINANCE, GL_LUMINANCE),
+            (GL_COMPRESSED_LUMINANCE_ALPHA, GL_LUMINANCE_ALPHA),
+            (GL_COMPRESSED_INTENSITY, GL_INTENSITY),
+            (GL_COMPRESSED_RGB, GL_RGB),
+            (GL_COMPRESSED_RGBA, GL_RGBA),
+            (GL_RGB5, GL_RGB5),
+            (3, 3),
+        ];
+        for (given, recorded) in pairs {
+            assert_eq!(recorded_internal_format(given as i32), recorded as i32);
+        }
     }
 }

@@ -1,6 +1,7 @@
 //! One texture image (one level of one face): its size as specified (border included, as
 //! GL_TEXTURE_WIDTH reports it), internal format and texels (spec 3.8.1). Colour texels are
-//! RGBA8 with the internal components in the slots of table 6.1; depth texels are f32.
+//! RGBA8 with the internal components in the slots of table 6.1; depth texels are f32, and
+//! depth-stencil images (`depth_stencil`) keep a stencil index per texel beside them.
 
 use super::format::BaseFormat;
 use crate::error::{GlError, GlResult};
@@ -25,6 +26,9 @@ pub struct TexImage {
     pub internal_format: i32,
     pub base: BaseFormat,
     pub texels: Texels,
+    /// The stencil index of each texel (same order as the texels) of a depth-stencil image;
+    /// empty for every other image and for proxies.
+    pub stencil: Vec<u8>,
 }
 
 impl TexImage {
@@ -56,6 +60,13 @@ impl TexImage {
             v.resize(bytes, 0);
             Texels::Rgba8(v)
         };
+        let mut stencil = Vec::new();
+        if !proxy && super::depth_stencil::has_stencil(internal_format) {
+            stencil
+                .try_reserve_exact(n)
+                .map_err(|_| GlError::OutOfMemory)?;
+            stencil.resize(n, 0);
+        }
         Ok(TexImage {
             width: size[0],
             height: size[1],
@@ -64,6 +75,7 @@ impl TexImage {
             internal_format,
             base,
             texels,
+            stencil,
         })
     }
 
@@ -105,6 +117,14 @@ impl TexImage {
                 }
             }
             Texels::None => {}
+        }
+    }
+
+    /// Writes the stencil index of texel (i, j, k) (no-op for images without stencil).
+    pub(crate) fn store_stencil(&mut self, i: usize, j: usize, k: usize, s: u8) {
+        let at = self.index(i, j, k);
+        if let Some(t) = self.stencil.get_mut(at) {
+            *t = s;
         }
     }
 

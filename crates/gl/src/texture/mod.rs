@@ -11,6 +11,7 @@
 
 mod cmds;
 pub mod complete;
+pub mod depth_stencil;
 pub mod env;
 pub mod format;
 pub mod image;

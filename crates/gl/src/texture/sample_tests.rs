@@ -23,6 +23,7 @@ fn image(size: [usize; 3], border: usize, base: BaseFormat, texels: Vec<[u8; 4]>
         internal_format: GL_RGBA as i32,
         base,
         texels: Texels::Rgba8(texels.concat()),
+        stencil: Vec::new(),
     })
 }
 
@@ -330,6 +331,7 @@ fn depth_image(v: f32) -> Arc<TexImage> {
         internal_format: GL_DEPTH_COMPONENT as i32,
         base: BaseFormat::Depth,
         texels: Texels::Depth(vec![v]),
+        stencil: Vec::new(),
     })
 }
 
@@ -407,6 +409,30 @@ fn cube_map_face_selection() {
     assert_eq!(v([1.0, 0.5, 0.5, 1.0]), 10);
     assert_eq!(v([1.0, -0.5, 0.5, 1.0]), 30);
     assert_eq!(v([1.0, 0.5, -0.5, 1.0]), 20);
+}
+
+#[test]
+fn depth_cube_maps_read_each_face_as_luminance() {
+    // Depth cube maps (accepted as Mesa does, texture::cmds): face f holds depth f / 8.
+    let faces: Vec<Vec<Arc<TexImage>>> =
+        (0..6).map(|f| vec![depth_image(f as f32 / 8.0)]).collect();
+    let p = params(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE);
+    let s = Sampler::new(faces, 2, true, &p, 0.0).unwrap();
+    let dirs = [
+        [1.0, 0.2, -0.3],
+        [-1.0, 0.2, -0.3],
+        [0.1, 2.0, -0.3],
+        [0.1, -2.0, -0.3],
+        [0.1, 0.2, 3.0],
+        [0.1, 0.2, -3.0],
+    ];
+    for (f, d) in dirs.iter().enumerate() {
+        let v = f as f32 / 8.0;
+        close(
+            s.sample([d[0], d[1], d[2], 1.0], [0.0; 4], [0.0; 4]),
+            [v, v, v, 1.0],
+        );
+    }
 }
 
 fn object(levels: Vec<Arc<TexImage>>, p: TexParams) -> TextureObject {

@@ -55,12 +55,39 @@ pub(super) fn tex2d(ctx: &mut Context, ifmt: u32, w: i32, h: i32, format: u32, d
     );
 }
 
+/// A depth (or depth-stencil) image of level 0 from `data` in `format`/`ty`.
+#[allow(clippy::too_many_arguments)]
+fn tex_depth(
+    ctx: &mut Context,
+    target: u32,
+    ifmt: u32,
+    w: i32,
+    h: i32,
+    format: u32,
+    ty: u32,
+    data: Vec<u8>,
+) {
+    tex_image(ctx, target, 0, ifmt, w, h, 1, 0, format, ty, Some(data));
+}
+
 fn get_image(ctx: &mut Context, target: u32, level: i32, format: u32, n: usize) -> Vec<u8> {
+    get_image_as(ctx, target, level, format, GL_UNSIGNED_BYTE, n)
+}
+
+/// glGetTexImage into `n` bytes (0xEE before) of `format`/`ty`.
+fn get_image_as(
+    ctx: &mut Context,
+    target: u32,
+    level: i32,
+    format: u32,
+    ty: u32,
+    n: usize,
+) -> Vec<u8> {
     let r = ctx.execute(C::GetTexImage {
         target,
         level,
         format,
-        ty: GL_UNSIGNED_BYTE,
+        ty,
         dest: vec![0xEE; n],
     });
     let Reply::Bytes(b) = r else { panic!("{r:?}") };
@@ -772,4 +799,312 @@ fn rgba8_fast_path_matches_the_general_path() {
     assert_eq!(&after[24..28], &[1, 2, 3, 4]);
     assert_eq!(&after[..24], &fast[..24]);
     assert_eq!(err(&mut ctx), None);
+}
+
+#[test]
+fn copy_tex_image_refuses_component_counts_with_invalid_enum() {
+    let mut ctx = Context::new();
+    for (target, h) in [
+        (GL_TEXTURE_1D, 1),
+        (GL_TEXTURE_2D, 4),
+        (GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, 4),
+    ] {
+        for ifmt in 1..=4 {
+            ctx.execute(C::CopyTexImage {
+                target,
+                level: 0,
+                internalformat: ifmt,
+                x: 0,
+                y: 0,
+                w: 4,
+                h,
+                border: 0,
+            });
+            assert_eq!(
+                err(&mut ctx),
+                Some(GlError::InvalidEnum),
+                "{target:#x} {ifmt}"
+            );
+        }
+    }
+    // Nothing was specified.
+    assert_eq!(level_param(&mut ctx, GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 0);
+}
+
+#[test]
+fn generic_compressed_formats_report_their_base_format() {
+    let mut ctx = Context::new();
+    let cases = [
+        (GL_COMPRESSED_ALPHA, GL_ALPHA, GL_TEXTURE_ALPHA_SIZE),
+        (
+            GL_COMPRESSED_LUMINANCE,
+            GL_LUMINANCE,
+            GL_TEXTURE_LUMINANCE_SIZE,
+        ),
+        (
+            GL_COMPRESSED_LUMINANCE_ALPHA,
+            GL_LUMINANCE_ALPHA,
+            GL_TEXTURE_LUMINANCE_SIZE,
+        ),
+        (
+            GL_COMPRESSED_INTENSITY,
+            GL_INTENSITY,
+            GL_TEXTURE_INTENSITY_SIZE,
+        ),
+        (GL_COMPRESSED_RGB, GL_RGB, GL_TEXTURE_RED_SIZE),
+        (GL_COMPRESSED_RGBA, GL_RGBA, GL_TEXTURE_BLUE_SIZE),
+    ];
+    for (generic, base, size) in cases {
+        tex2d(&mut ctx, generic, 2, 2, GL_RGBA, vec![7; 16]);
+        assert_eq!(err(&mut ctx), None);
+        let lp = |ctx: &mut Context, p| level_param(ctx, GL_TEXTURE_2D, 0, p);
+        assert_eq!(lp(&mut ctx, GL_TEXTURE_INTERNAL_FORMAT), base as i32);
+        assert_eq!(lp(&mut ctx, GL_TEXTURE_COMPRESSED), 0);
+        assert_eq!(lp(&mut ctx, size), 8);
+    }
+    // The proxy records the same.
+    tex_image(
+        &mut ctx,
+        GL_PROXY_TEXTURE_2D,
+        0,
+        GL_COMPRESSED_RGB,
+        4,
+        4,
+        1,
+        0,
+        GL_RGB,
+        GL_UNSIGNED_BYTE,
+        None,
+    );
+    assert_eq!(
+        level_param(&mut ctx, GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT),
+        GL_RGB as i32
+    );
+}
+
+#[test]
+fn stencil_size_query_counts_depth_stencil_images_only() {
+    use super::depth_stencil::{GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8};
+    let mut ctx = Context::new();
+    let stencil_size = super::format::GL_TEXTURE_STENCIL_SIZE;
+    tex2d(&mut ctx, GL_RGBA8, 1, 1, GL_RGBA, vec![0; 4]);
+    assert_eq!(level_param(&mut ctx, GL_TEXTURE_2D, 0, stencil_size), 0);
+    let depth = |ctx: &mut Context, ifmt, format, ty| {
+        tex_depth(ctx, GL_TEXTURE_2D, ifmt, 1, 1, format, ty, vec![0; 4]);
+        assert_eq!(err(ctx), None);
+        let lp = |ctx: &mut Context, p| level_param(ctx, GL_TEXTURE_2D, 0, p);
+        (
+            lp(ctx, GL_TEXTURE_DEPTH_SIZE),
+            lp(ctx, stencil_size),
+            lp(ctx, GL_TEXTURE_INTERNAL_FORMAT) as u32,
+        )
+    };
+    let (ds, ui248) = (GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8);
+    let d24 = GL_DEPTH_COMPONENT24;
+    assert_eq!(
+        depth(&mut ctx, d24, GL_DEPTH_COMPONENT, GL_FLOAT),
+        (24, 0, d24)
+    );
+    assert_eq!(depth(&mut ctx, d24, ds, ui248), (24, 0, d24));
+    let d24s8 = GL_DEPTH24_STENCIL8;
+    assert_eq!(depth(&mut ctx, d24s8, ds, ui248), (24, 8, d24s8));
+    assert_eq!(
+        depth(&mut ctx, d24s8, GL_DEPTH_COMPONENT, GL_FLOAT),
+        (24, 8, d24s8)
+    );
+    assert_eq!(depth(&mut ctx, ds, ds, ui248), (24, 8, ds));
+    assert_eq!(
+        level_param(&mut ctx, GL_TEXTURE_2D, 0, GL_TEXTURE_RED_SIZE),
+        0
+    );
+}
+
+#[test]
+fn depth_stencil_formats_and_their_errors() {
+    use super::depth_stencil::{GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8};
+    let mut ctx = Context::new();
+    let mut t = |target, ifmt, format, ty| {
+        let (h, d) = if target == GL_TEXTURE_3D {
+            (4, 4)
+        } else if target == GL_TEXTURE_1D {
+            (1, 1)
+        } else {
+            (4, 1)
+        };
+        tex_image(&mut ctx, target, 0, ifmt, 4, h, d, 0, format, ty, None);
+        ctx.error.take()
+    };
+    let (ds, ui248) = (GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8);
+    let inv_op = Some(GlError::InvalidOperation);
+    for target in [GL_TEXTURE_1D, GL_TEXTURE_2D] {
+        // piglit teximage-errors' allowed and refused combinations, as Mesa answers them.
+        for ifmt in [
+            GL_DEPTH_COMPONENT16,
+            GL_DEPTH_COMPONENT24,
+            GL_DEPTH24_STENCIL8,
+        ] {
+            assert_eq!(t(target, ifmt, ds, ui248), None, "{ifmt:#x}");
+            assert_eq!(t(target, ifmt, GL_DEPTH_COMPONENT, GL_FLOAT), None);
+            assert_eq!(
+                t(target, ifmt, GL_STENCIL_INDEX, GL_INT),
+                inv_op,
+                "{ifmt:#x}"
+            );
+            assert_eq!(t(target, ifmt, GL_RGBA, GL_FLOAT), inv_op);
+            assert_eq!(
+                t(target, ifmt, ds, GL_UNSIGNED_BYTE),
+                Some(GlError::InvalidEnum)
+            );
+            assert_eq!(t(target, ifmt, GL_DEPTH_COMPONENT, ui248), inv_op);
+        }
+        assert_eq!(t(target, GL_RGBA8, ds, ui248), inv_op);
+        assert_eq!(t(target, GL_RGBA8, GL_DEPTH_COMPONENT, GL_FLOAT), inv_op);
+        assert_eq!(t(target, GL_RGBA8, GL_RGBA, ui248), inv_op);
+        // Colour textures keep refusing STENCIL_INDEX data as no format (exceptions.txt).
+        assert_eq!(
+            t(target, GL_RGBA8, GL_STENCIL_INDEX, GL_INT),
+            Some(GlError::InvalidEnum)
+        );
+    }
+    // No 3D depth textures (spec 3.8.1); cube map faces take depth images as in Mesa.
+    assert_eq!(t(GL_TEXTURE_3D, GL_DEPTH24_STENCIL8, ds, ui248), inv_op);
+    let depth = GL_DEPTH_COMPONENT;
+    assert_eq!(t(GL_TEXTURE_3D, depth, depth, GL_FLOAT), inv_op);
+    let face = GL_TEXTURE_CUBE_MAP_POSITIVE_X;
+    assert_eq!(t(face, GL_DEPTH24_STENCIL8, ds, ui248), None);
+    assert_eq!(t(face + 5, GL_DEPTH_COMPONENT16, depth, GL_FLOAT), None);
+}
+
+#[test]
+fn depth_stencil_texels_round_trip() {
+    use super::depth_stencil::{GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8};
+    let mut ctx = Context::new();
+    let raw = [0x400000BBu32, 0x7F000001, 0xC0000080, 0xFFFFFFFF];
+    let bytes: Vec<u8> = raw.iter().flat_map(|v| v.to_ne_bytes()).collect();
+    let get = |ctx: &mut Context, format, ty| {
+        get_image_as(ctx, GL_TEXTURE_2D, 0, format, ty, 16)
+            .chunks_exact(4)
+            .map(|c| u32::from_ne_bytes(c.try_into().unwrap()))
+            .collect::<Vec<u32>>()
+    };
+    for ifmt in [GL_DEPTH24_STENCIL8, GL_DEPTH_COMPONENT24] {
+        tex_depth(
+            &mut ctx,
+            GL_TEXTURE_2D,
+            ifmt,
+            2,
+            2,
+            GL_DEPTH_STENCIL,
+            GL_UNSIGNED_INT_24_8,
+            bytes.clone(),
+        );
+        assert_eq!(err(&mut ctx), None);
+        // The depth is the high 24 bits over 2^24 - 1.
+        let d: Vec<f32> = get(&mut ctx, GL_DEPTH_COMPONENT, GL_FLOAT)
+            .into_iter()
+            .map(f32::from_bits)
+            .collect();
+        let want = raw.map(|v| ((v >> 8) as f64 / 16_777_215.0) as f32);
+        assert_eq!(d, want, "{ifmt:#x}");
+        let packed = get(&mut ctx, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8);
+        if ifmt == GL_DEPTH24_STENCIL8 {
+            assert_eq!(err(&mut ctx), None);
+            assert_eq!(packed, raw.to_vec());
+        } else {
+            // No stencil to return (as Mesa).
+            assert_eq!(err(&mut ctx), Some(GlError::InvalidOperation));
+        }
+    }
+    // TexSubImage with depth-stencil data replaces both of one texel; depth data only the
+    // depth.
+    tex_depth(
+        &mut ctx,
+        GL_TEXTURE_2D,
+        GL_DEPTH24_STENCIL8,
+        2,
+        2,
+        GL_DEPTH_STENCIL,
+        GL_UNSIGNED_INT_24_8,
+        bytes.clone(),
+    );
+    let sub = |ctx: &mut Context, x, format, ty, data: Vec<u8>| {
+        ctx.execute(C::TexSubImage {
+            target: GL_TEXTURE_2D,
+            level: 0,
+            x,
+            y: 1,
+            z: 0,
+            w: 1,
+            h: 1,
+            d: 1,
+            format,
+            ty,
+            data: Some(data),
+        });
+        assert_eq!(err(ctx), None);
+    };
+    sub(
+        &mut ctx,
+        0,
+        GL_DEPTH_STENCIL,
+        GL_UNSIGNED_INT_24_8,
+        0x00000105u32.to_ne_bytes().to_vec(),
+    );
+    sub(
+        &mut ctx,
+        1,
+        GL_DEPTH_COMPONENT,
+        GL_FLOAT,
+        0.0f32.to_ne_bytes().to_vec(),
+    );
+    assert_eq!(
+        get(&mut ctx, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8),
+        vec![raw[0], raw[1], 0x00000105, 0x000000FF]
+    );
+}
+
+#[test]
+fn get_tex_image_returns_depth_components() {
+    let mut ctx = Context::new();
+    let values: Vec<f32> = (0..8).map(|i| i as f32 / 7.0).collect();
+    let bytes: Vec<u8> = values.iter().flat_map(|v| v.to_ne_bytes()).collect();
+    for (target, w, h) in [(GL_TEXTURE_1D, 8, 1), (GL_TEXTURE_2D, 4, 2)] {
+        tex_depth(
+            &mut ctx,
+            target,
+            GL_DEPTH_COMPONENT16,
+            w,
+            h,
+            GL_DEPTH_COMPONENT,
+            GL_FLOAT,
+            bytes.clone(),
+        );
+        assert_eq!(err(&mut ctx), None);
+        let b = get_image_as(&mut ctx, target, 0, GL_DEPTH_COMPONENT, GL_FLOAT, 32);
+        assert_eq!(err(&mut ctx), None);
+        let got: Vec<f32> = b
+            .chunks_exact(4)
+            .map(|c| f32::from_ne_bytes(c.try_into().unwrap()))
+            .collect();
+        assert_eq!(got, values, "{target:#x}");
+        // Unsigned short packing scales to 0..65535.
+        let b = get_image_as(
+            &mut ctx,
+            target,
+            0,
+            GL_DEPTH_COMPONENT,
+            GL_UNSIGNED_SHORT,
+            16,
+        );
+        assert_eq!(u16::from_ne_bytes([b[14], b[15]]), 65535);
+        assert_eq!(u16::from_ne_bytes([b[0], b[1]]), 0);
+        // A colour format for a depth image, or depth for a colour image: INVALID_OPERATION.
+        get_image(&mut ctx, target, 0, GL_RGBA, 128);
+        assert_eq!(err(&mut ctx), Some(GlError::InvalidOperation));
+    }
+    tex2d(&mut ctx, GL_RGBA8, 1, 1, GL_RGBA, vec![0; 4]);
+    get_image_as(&mut ctx, GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, 4);
+    assert_eq!(err(&mut ctx), Some(GlError::InvalidOperation));
+    get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_STENCIL_INDEX, 4);
+    assert_eq!(err(&mut ctx), Some(GlError::InvalidEnum));
 }
