@@ -15,8 +15,7 @@ use crate::error::{GlError, GlResult};
 use crate::pixel::format::PixelDesc;
 use crate::pixel::store::Layout;
 
-/// GL_DEPTH_STENCIL (format and base internal format).
-pub const GL_DEPTH_STENCIL: u32 = 0x84F9;
+// GL_DEPTH_STENCIL (format and base internal format) is in `crate::enums`.
 /// GL_UNSIGNED_INT_24_8 (type).
 pub const GL_UNSIGNED_INT_24_8: u32 = 0x84FA;
 /// GL_DEPTH24_STENCIL8 (sized internal format).

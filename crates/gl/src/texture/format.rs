@@ -76,9 +76,7 @@ impl BaseFormat {
             GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24
             | GL_DEPTH_COMPONENT32 => BaseFormat::Depth,
             // Depth-stencil images: depth texels plus stencil indices (`depth_stencil`).
-            super::depth_stencil::GL_DEPTH_STENCIL | super::depth_stencil::GL_DEPTH24_STENCIL8 => {
-                BaseFormat::Depth
-            }
+            GL_DEPTH_STENCIL | super::depth_stencil::GL_DEPTH24_STENCIL8 => BaseFormat::Depth,
             _ => return None,
         })
     }

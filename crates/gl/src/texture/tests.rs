@@ -884,7 +884,7 @@ fn generic_compressed_formats_report_their_base_format() {
 
 #[test]
 fn stencil_size_query_counts_depth_stencil_images_only() {
-    use super::depth_stencil::{GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8};
+    use super::depth_stencil::{GL_DEPTH24_STENCIL8, GL_UNSIGNED_INT_24_8};
     let mut ctx = Context::new();
     let stencil_size = super::format::GL_TEXTURE_STENCIL_SIZE;
     tex2d(&mut ctx, GL_RGBA8, 1, 1, GL_RGBA, vec![0; 4]);
@@ -921,7 +921,7 @@ fn stencil_size_query_counts_depth_stencil_images_only() {
 
 #[test]
 fn depth_stencil_formats_and_their_errors() {
-    use super::depth_stencil::{GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8};
+    use super::depth_stencil::{GL_DEPTH24_STENCIL8, GL_UNSIGNED_INT_24_8};
     let mut ctx = Context::new();
     let mut t = |target, ifmt, format, ty| {
         let (h, d) = if target == GL_TEXTURE_3D {
@@ -977,7 +977,7 @@ fn depth_stencil_formats_and_their_errors() {
 
 #[test]
 fn depth_stencil_texels_round_trip() {
-    use super::depth_stencil::{GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8};
+    use super::depth_stencil::{GL_DEPTH24_STENCIL8, GL_UNSIGNED_INT_24_8};
     let mut ctx = Context::new();
     let raw = [0x400000BBu32, 0x7F000001, 0xC0000080, 0xFFFFFFFF];
     let bytes: Vec<u8> = raw.iter().flat_map(|v| v.to_ne_bytes()).collect();
