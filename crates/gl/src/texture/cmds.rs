@@ -16,16 +16,13 @@ use crate::pixel::Groups;
 use crate::share::{lock, read, write};
 use crate::types::*;
 
-/// Checks one dimension of a texture image (spec 3.8.1, eq. 3.13-3.15): 0, or 2^n + 2*border.
+/// Checks one dimension of a texture image: 0, or a positive size plus 2*border. Spec 3.8.1
+/// (eq. 3.13-3.15) wants 2^n + 2*border; softgl takes any size as Mesa does (GL 2.0's
+/// non-power-of-two textures, which programs written against Mesa use without asking, and
+/// which piglit cubemap-mismatch and texsubimage-depth-formats need).
 fn check_size(s: i32, border: i32) -> GlResult {
-    if s < 0 {
+    if s < 0 || (s != 0 && s - 2 * border <= 0) {
         return Err(GlError::InvalidValue);
-    }
-    if s != 0 {
-        let inner = s - 2 * border;
-        if inner <= 0 || !(inner as u32).is_power_of_two() {
-            return Err(GlError::InvalidValue);
-        }
     }
     Ok(())
 }

@@ -69,9 +69,10 @@ pub fn levels(obj: &TextureObject, kind: Kind) -> Option<Vec<Vec<Arc<TexImage>>>
     if p.base_level > p.max_level {
         return None;
     }
-    // p - base = log2 of the largest dimension; q = min(p, MAX_LEVEL).
-    let largest = size0.iter().copied().max().unwrap_or(1);
-    let p_rel = largest.trailing_zeros() as usize;
+    // p - base = floor(log2) of the largest dimension (sizes need not be powers of two:
+    // each level is floor(size / 2), at least 1); q = min(p, MAX_LEVEL).
+    let largest = size0.iter().copied().max().unwrap_or(1).max(1);
+    let p_rel = largest.ilog2() as usize;
     let q_rel = p_rel.min((p.max_level - p.base_level) as usize);
     let mut faces = Vec::with_capacity(nfaces);
     for (f, b) in bases.iter().enumerate() {

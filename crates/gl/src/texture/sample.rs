@@ -22,7 +22,8 @@ use std::sync::Arc;
 #[derive(Clone, Debug)]
 pub struct Level {
     img: Arc<TexImage>,
-    /// Size without borders of each dimension (1 for dimensions the texture does not have).
+    /// Size without borders of each dimension (1 for dimensions the texture does not have);
+    /// not necessarily a power of two (`repeat`).
     size: [i32; 3],
     sizef: [f32; 3],
     /// Border width of each dimension (0 for absent dimensions).
@@ -170,7 +171,7 @@ fn split(u: f32) -> (i32, f32) {
 #[inline]
 fn nearest_index(s: f32, n: i32, nf: f32, wrap: u32) -> i32 {
     match wrap {
-        GL_REPEAT => ifloor(s * nf) & (n - 1),
+        GL_REPEAT => repeat(ifloor(s * nf), n),
         GL_CLAMP_TO_BORDER => {
             let lim = 0.5 / nf;
             ifloor(s.clamp(-lim, 1.0 + lim) * nf).clamp(-1, n)
@@ -178,6 +179,17 @@ fn nearest_index(s: f32, n: i32, nf: f32, wrap: u32) -> i32 {
         GL_MIRRORED_REPEAT => ifloor(mirror(s) * nf).clamp(0, n - 1),
         // CLAMP (s in [0, 1], i = n - 1 at s = 1) and CLAMP_TO_EDGE give the same texel.
         _ => ifloor(s * nf).clamp(0, n - 1),
+    }
+}
+
+/// Texel index `i` wrapped into [0, n) for REPEAT: the Euclidean remainder, a mask for the
+/// usual power-of-two sizes (sizes need not be powers of two, `cmds::check_size`).
+#[inline(always)]
+fn repeat(i: i32, n: i32) -> i32 {
+    if n & (n - 1) == 0 {
+        i & (n - 1)
+    } else {
+        i.rem_euclid(n)
     }
 }
 
@@ -199,8 +211,7 @@ fn linear_indices(s: f32, n: i32, nf: f32, wrap: u32) -> (i32, i32, f32) {
     match wrap {
         GL_REPEAT => {
             let (i0, a) = split(s * nf - 0.5);
-            // Sizes are powers of two: the mask is the Euclidean remainder.
-            (i0 & (n - 1), i0.wrapping_add(1) & (n - 1), a)
+            (repeat(i0, n), repeat(i0.wrapping_add(1), n), a)
         }
         GL_CLAMP => {
             let (i0, a) = split(s.clamp(0.0, 1.0) * nf - 0.5);

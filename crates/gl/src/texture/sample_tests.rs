@@ -435,6 +435,42 @@ fn depth_cube_maps_read_each_face_as_luminance() {
     }
 }
 
+#[test]
+fn non_power_of_two_sizes_repeat_and_complete() {
+    // 3 texels 0, 1/3 (85), 2/3 (170).
+    let row = image(
+        [3, 1, 1],
+        0,
+        BaseFormat::Rgba,
+        vec![grey(0), grey(85), grey(170)],
+    );
+    let t = |min, wrap, s: f32| {
+        let p = params(min, min, wrap);
+        at(&sampler(vec![row.clone()], 1, &p), [s, 0.0, 0.0])[0] * 255.0
+    };
+    // REPEAT is the Euclidean remainder: s = 1.5 -> 4.5 -> texel 4 mod 3 = 1; s = -0.1 ->
+    // -0.3 -> texel -1 mod 3 = 2.
+    assert!((t(GL_NEAREST, GL_REPEAT, 1.5) - 85.0).abs() < 1e-3);
+    assert!((t(GL_NEAREST, GL_REPEAT, -0.1) - 170.0).abs() < 1e-3);
+    // LINEAR between the last texel and the first: s = 1.0 -> u = 2.5 -> texels 2 and 0.
+    assert!((t(GL_LINEAR, GL_REPEAT, 1.0) - 85.0).abs() < 1e-3);
+    // s = 2/3 -> u = 1.5 -> texels 1 and 2 at 1/2.
+    assert!((t(GL_LINEAR, GL_REPEAT, 2.0 / 3.0) - 127.5).abs() < 1e-3);
+    assert!((t(GL_NEAREST, GL_MIRRORED_REPEAT, 1.1) - 170.0).abs() < 1e-3);
+    assert!((t(GL_NEAREST, GL_CLAMP_TO_EDGE, 0.99) - 170.0).abs() < 1e-3);
+    // A 5x3 base level's mipmap: 2x1, then 1x1 (each level floor(size / 2)).
+    let levels = vec![
+        image([5, 3, 1], 0, BaseFormat::Rgb, vec![grey(10); 15]),
+        image([2, 1, 1], 0, BaseFormat::Rgb, vec![grey(20); 2]),
+        image([1, 1, 1], 0, BaseFormat::Rgb, vec![grey(30)]),
+    ];
+    let mip = params(GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST, GL_REPEAT);
+    let got = complete::levels(&object(levels.clone(), mip.clone()), Kind::T2D).unwrap();
+    assert_eq!(got[0].len(), 3);
+    let wrong = vec![levels[0].clone(), levels[2].clone(), levels[2].clone()];
+    assert!(complete::levels(&object(wrong, mip), Kind::T2D).is_none());
+}
+
 fn object(levels: Vec<Arc<TexImage>>, p: TexParams) -> TextureObject {
     TextureObject {
         kind: Some(Kind::T2D),

@@ -258,8 +258,13 @@ fn tex_image_errors() {
     let (rgba, ub) = (GL_RGBA, GL_UNSIGNED_BYTE);
     assert_eq!(
         t(GL_TEXTURE_2D, 0, GL_RGBA, 3, 4, 1, 0, rgba, ub),
+        None,
+        "NPOT, as Mesa"
+    );
+    assert_eq!(
+        t(GL_TEXTURE_2D, 0, GL_RGBA, 2, 4, 1, 1, rgba, ub),
         Some(GlError::InvalidValue),
-        "NPOT"
+        "nothing inside the border"
     );
     assert_eq!(
         t(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 1, 2, rgba, ub),
@@ -1107,4 +1112,63 @@ fn get_tex_image_returns_depth_components() {
     assert_eq!(err(&mut ctx), Some(GlError::InvalidOperation));
     get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_STENCIL_INDEX, 4);
     assert_eq!(err(&mut ctx), Some(GlError::InvalidEnum));
+}
+
+#[test]
+fn non_power_of_two_images_and_their_mipmaps() {
+    let mut ctx = Context::new();
+    // piglit cubemap-mismatch: faces of different sizes, one of them 21x21.
+    for (face, size) in [(0, 64), (1, 32), (2, 21)] {
+        tex_image(
+            &mut ctx,
+            GL_TEXTURE_CUBE_MAP_POSITIVE_X + face,
+            0,
+            GL_RGBA,
+            size,
+            size,
+            1,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            None,
+        );
+        assert_eq!(err(&mut ctx), None);
+        let target = GL_TEXTURE_CUBE_MAP_POSITIVE_X + face;
+        assert_eq!(level_param(&mut ctx, target, 0, GL_TEXTURE_WIDTH), size);
+        assert_eq!(level_param(&mut ctx, target, 0, GL_TEXTURE_HEIGHT), size);
+    }
+    // A 5x3 image generates 2x1 and 1x1 levels: each level is floor(size / 2), the 2x2 box
+    // of the level above at (2i, 2j) (the last odd column/row is left out).
+    ctx.execute(C::TexParameter {
+        target: GL_TEXTURE_2D,
+        pname: GL_GENERATE_MIPMAP,
+        params: Params::I([1, 0, 0, 0]),
+    });
+    ctx.state.unpack.alignment = 1;
+    ctx.state.pack.alignment = 1;
+    #[rustfmt::skip]
+    let lum: Vec<u8> = vec![
+        10, 30, 50, 70, 90,
+        20, 40, 60, 80, 100,
+        0, 0, 0, 0, 200,
+    ];
+    tex2d(&mut ctx, GL_LUMINANCE, 5, 3, GL_LUMINANCE, lum);
+    assert_eq!(err(&mut ctx), None);
+    let size = |ctx: &mut Context, l| {
+        (
+            level_param(ctx, GL_TEXTURE_2D, l, GL_TEXTURE_WIDTH),
+            level_param(ctx, GL_TEXTURE_2D, l, GL_TEXTURE_HEIGHT),
+        )
+    };
+    assert_eq!(size(&mut ctx, 1), (2, 1));
+    assert_eq!(size(&mut ctx, 2), (1, 1));
+    assert_eq!(size(&mut ctx, 3), (0, 0));
+    assert_eq!(
+        get_image(&mut ctx, GL_TEXTURE_2D, 1, GL_LUMINANCE, 2),
+        vec![25, 65]
+    );
+    assert_eq!(
+        get_image(&mut ctx, GL_TEXTURE_2D, 2, GL_LUMINANCE, 1),
+        vec![45]
+    );
 }
