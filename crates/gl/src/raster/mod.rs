@@ -8,9 +8,9 @@
 //!
 //! Why binning: primitives are recorded in the bin of every 64x64 tile they touch, each with
 //! its `Arc<RenderState>`; triangles with just their positions, colours and a conservative
-//! box (`scene`), so the calling thread does little per triangle. A scene is drawn by setting
-//! its triangles up in parallel, then drawing all tiles in parallel (rayon), each tile running
-//! its bin in submission order, so the image is the same for any number of threads. A scene
+//! box (`scene`), so the calling thread does little per triangle. A scene is drawn by drawing
+//! all tiles in parallel (rayon), each tile setting up and running its bin in submission
+//! order, so the image is the same for any number of threads. A scene
 //! that grows past `SCENE_TRIS` triangles is handed to a render thread (`pipeline`) and binning
 //! continues into the next scene while it is drawn. Readers of the framebuffer
 //! (glReadPixels, glCopyPixels, occlusion query results, swaps) must call
@@ -177,7 +177,7 @@ impl Renderer {
 
     /// Bins a filled triangle (counter-clockwise or not: facing was decided by the vertex stage).
     /// Only a conservative box of its pixels is computed here; the setup into edge and plane
-    /// equations runs when the scene is drawn, for all its triangles in parallel.
+    /// equations runs when the scene is drawn, in the tiles that draw it.
     pub fn triangle(
         &mut self,
         st: &Arc<RenderState>,
@@ -195,23 +195,36 @@ impl Renderer {
                 None => return,
             },
         };
-        let rect = self.scene.info[state as usize].rect;
+        let rect = self.scene.info[state as usize].setup.rect;
         let Some([x0, y0, x1, y1]) = setup::bin_box(rect, [v0, v1, v2]) else {
             return;
         };
         let scene = &mut self.scene;
         let idx = scene.triangles() as u32;
         let ts = TILE_SIZE as i32;
-        for ty in y0 / ts..=(y1 - 1) / ts {
-            for tx in x0 / ts..=(x1 - 1) / ts {
-                let b = (ty as u32 * scene.tiles_x + tx as u32) as usize;
-                if let Some(bin) = scene.bins.get_mut(b) {
-                    bin.push(BinEntry { state, item: idx });
-                    scene.entries += 1;
+        let (tx0, ty0, tx1, ty1) = (x0 / ts, y0 / ts, (x1 - 1) / ts, (y1 - 1) / ts);
+        let entry = BinEntry { state, item: idx };
+        if tx0 == tx1 && ty0 == ty1 {
+            // The common case for small triangles: one tile.
+            let b = (ty0 as u32 * scene.tiles_x + tx0 as u32) as usize;
+            let Some(bin) = scene.bins.get_mut(b) else {
+                return;
+            };
+            bin.push(entry);
+            scene.entries += 1;
+            scene.record(state, [v0, v1, v2], false);
+        } else {
+            for ty in ty0..=ty1 {
+                for tx in tx0..=tx1 {
+                    let b = (ty as u32 * scene.tiles_x + tx as u32) as usize;
+                    if let Some(bin) = scene.bins.get_mut(b) {
+                        bin.push(entry);
+                        scene.entries += 1;
+                    }
                 }
             }
+            scene.record(state, [v0, v1, v2], true);
         }
-        scene.record(state, [v0, v1, v2]);
         if scene.triangles() >= self.scene_tris {
             self.hand_off();
         }

@@ -5,14 +5,24 @@
 //! record is what it copies per triangle. A triangle whose state reads only positions and
 //! primary colours (no colour sum, fog or texturing: what `setup` reads then) is recorded as
 //! those, 104 bytes instead of three whole `RasterVertex`es; other triangles keep their three
-//! vertices in `Scene::full`. Setup, which runs on the workers, rebuilds the vertices.
+//! vertices in `Scene::full`.
+//!
+//! Why setup in the tiles: a scene is drawn in one parallel phase. Each tile sets up the
+//! triangles of its bin itself, a chunk at a time into a per-thread scratch (in place: no
+//! large record returned or copied per triangle), and draws the chunk at once, so there is
+//! no separate parallel setup pass over the scene's triangles and no barrier between setting
+//! up and drawing. Most small triangles touch one tile; a triangle binned into several tiles
+//! is set up once, by the first of its tiles to reach it, into a shared slot (`OnceLock`)
+//! the others copy. Setup is a pure function of the record and the state, so which thread
+//! does it never changes a pixel.
 
 use super::frags::{self, FragBatch};
-use super::setup::{self, TriSetup};
+use super::setup::{self, SetupInput, SetupState, TriSetup};
 use super::{kernel, tile_tri, RasterVertex, RenderState};
 use crate::framebuffer::{SharedFramebuffer, Tile};
 use rayon::prelude::*;
-use std::sync::Arc;
+use std::cell::RefCell;
+use std::sync::{Arc, OnceLock};
 
 /// One primitive in a tile's bin: the index of its state in `Scene::states`, and of its
 /// triangle in `Scene::tris` or (with `FRAGS` set) of its fragments in `Scene::frags`. Plain
@@ -26,36 +36,52 @@ pub(crate) struct BinEntry {
 /// `BinEntry::item`'s flag for fragment batches.
 pub(super) const FRAGS: u32 = 1 << 31;
 
-/// `TriRecord::full` when the record's positions and colours are all the triangle needs.
-const NO_FULL: u32 = u32::MAX;
+/// `TriRecord::full` when the record's positions and colours are all the triangle needs, and
+/// `TriRecord::shared` for a triangle binned into one tile only.
+const NONE: u32 = u32::MAX;
 
-/// A binned triangle: window positions and primary colours of its vertices, its state, and
-/// (`full`, an index into `Scene::full`) its whole vertices when the state reads more.
+/// Triangles set up and drawn together by one kernel call: enough that the call's overhead
+/// is spread, few enough that their set-up records stay in the first-level cache.
+const CHUNK: usize = 32;
+
+/// A binned triangle: window positions and primary colours of its vertices, its state,
+/// (`full`, an index into `Scene::full`) its whole vertices when the state reads more, and
+/// (`shared`, an index into `Scene::shared`) the slot its setup is kept in when it was binned
+/// into several tiles.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct TriRecord {
     win: [[f32; 4]; 3],
     color: [[f32; 4]; 3],
-    state: u32,
     full: u32,
+    shared: u32,
 }
 
 /// What the scene keeps per state, parallel to `Scene::states`.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct StateInfo {
-    /// `RenderState::write_rect`.
-    pub(super) rect: [i32; 4],
-    /// Whether setup reads attributes beyond position and primary colour (colour sum, fog
-    /// and texture coordinates, see `setup::setup`).
-    full: bool,
+    /// What setup reads of the state (its `rect` is `RenderState::write_rect`).
+    pub(super) setup: SetupState,
 }
 
 impl StateInfo {
     pub(super) fn new(st: &RenderState) -> Self {
         StateInfo {
-            rect: st.write_rect(),
-            full: st.color_sum || st.fog.is_some() || st.tex_units != 0,
+            setup: SetupState::new(st),
         }
     }
+}
+
+/// A worker's set-up triangles of the chunk it is drawing, and their bin entries (indices
+/// into `tris`), as `kernel::draw_run` takes them. Kept per thread so that drawing does not
+/// allocate.
+#[derive(Default)]
+struct Scratch {
+    tris: Vec<Option<TriSetup>>,
+    items: Vec<BinEntry>,
+}
+
+thread_local! {
+    static SCRATCH: RefCell<Scratch> = RefCell::default();
 }
 
 /// Primitives binned since the scene was last handed off.
@@ -66,11 +92,14 @@ pub(super) struct Scene {
     pub(super) tiles_y: u32,
     pub(super) states: Vec<Arc<RenderState>>,
     pub(super) info: Vec<StateInfo>,
-    /// Triangles as binned; set up when the scene is drawn, in parallel, into `tris`.
+    /// Triangles as binned; set up by the tiles that draw them.
     records: Vec<TriRecord>,
     /// The whole vertices of the records that need them.
     full: Vec<[RasterVertex; 3]>,
-    tris: Vec<Option<TriSetup>>,
+    /// The setups of triangles binned into several tiles, made by the first tile that draws
+    /// one (None: it covers no pixel); `shared_len` of them are in use.
+    shared: Vec<OnceLock<Option<TriSetup>>>,
+    shared_len: usize,
     pub(super) frags: Vec<FragBatch>,
     pub(super) bins: Vec<Vec<BinEntry>>,
     /// Bin entries recorded (the scene is handed off past `SCENE_LIMIT`).
@@ -94,20 +123,30 @@ impl Scene {
         self.records.len()
     }
 
-    /// Records a triangle of state `state` (already binned under index `triangles()`).
+    /// Records a triangle of state `state` (already binned under index `triangles()`, into
+    /// several tiles when `shared`).
     #[inline]
-    pub(super) fn record(&mut self, state: u32, v: [&RasterVertex; 3]) {
-        let full = if self.info[state as usize].full {
+    pub(super) fn record(&mut self, state: u32, v: [&RasterVertex; 3], shared: bool) {
+        let full = if self.info[state as usize].setup.extra {
             self.full.push([*v[0], *v[1], *v[2]]);
             self.full.len() as u32 - 1
         } else {
-            NO_FULL
+            NONE
+        };
+        let shared = if shared {
+            if self.shared.len() == self.shared_len {
+                self.shared.push(OnceLock::new());
+            }
+            self.shared_len += 1;
+            self.shared_len as u32 - 1
+        } else {
+            NONE
         };
         self.records.push(TriRecord {
             win: [v[0].win, v[1].win, v[2].win],
             color: [v[0].color, v[1].color, v[2].color],
-            state,
             full,
+            shared,
         });
     }
 
@@ -116,16 +155,19 @@ impl Scene {
         self.bins.iter_mut().for_each(Vec::clear);
         self.records.clear();
         self.full.clear();
-        self.tris.clear();
+        self.shared[..self.shared_len]
+            .iter_mut()
+            .for_each(|s| drop(s.take()));
+        self.shared_len = 0;
         self.frags.clear();
         self.states.clear();
         self.info.clear();
         self.entries = 0;
     }
 
-    /// Sets the recorded triangles up (in parallel) and draws every tile's bin into the
-    /// scene's framebuffer (in parallel, on rayon's workers); returns the fragments that
-    /// passed the depth test.
+    /// Draws every tile's bin into the scene's framebuffer (in parallel, on rayon's
+    /// workers); returns the fragments that passed the depth test. Triangles are set up by
+    /// the tiles that draw them (one phase per scene, no barrier between setup and drawing).
     pub(super) fn draw(&mut self) -> u64 {
         let Some(fb) = self.fb.clone() else {
             return 0;
@@ -133,22 +175,6 @@ impl Scene {
         if self.entries == 0 {
             return 0;
         }
-        let (states, records, full) = (&self.states, &self.records, &self.full);
-        self.tris
-            .par_extend(records.par_iter().with_min_len(64).map(|r| {
-                let st = &states[r.state as usize];
-                match full.get(r.full as usize) {
-                    Some(v) => setup::setup(st, &v[0], &v[1], &v[2]),
-                    None => {
-                        let v = [0, 1, 2].map(|i| RasterVertex {
-                            win: r.win[i],
-                            color: r.color[i],
-                            ..Default::default()
-                        });
-                        setup::setup(st, &v[0], &v[1], &v[2])
-                    }
-                }
-            }));
         let mut guard = fb.lock().unwrap_or_else(|e| e.into_inner());
         let (fbx, _) = guard.tile_grid();
         let scene: &Scene = self;
@@ -167,15 +193,29 @@ impl Scene {
                 }
                 // A deferred glClear of this tile is written now, while the tile is drawn.
                 t.materialize();
-                scene.draw_bin(bin, t)
+                SCRATCH.with_borrow_mut(|s| scene.draw_bin(bin, t, s))
             })
             .sum()
     }
 
+    /// Sets triangle `item` up into `out`; false when it covers no pixel.
+    #[inline]
+    fn setup_into(&self, ss: &SetupState, item: u32, out: &mut TriSetup) -> bool {
+        let r = &self.records[item as usize];
+        let input = SetupInput {
+            win: &r.win,
+            color: &r.color,
+            full: self.full.get(r.full as usize),
+        };
+        setup::setup_into(ss, input, out)
+    }
+
     /// Draws one tile's bin in submission order; returns the fragments that passed the depth
-    /// test. Consecutive triangles with the same state go to one fast-kernel run when the
-    /// state allows one.
-    fn draw_bin(&self, bin: &[BinEntry], t: &mut Tile) -> u64 {
+    /// test. Consecutive triangles with the same state are set up and drawn in chunks, each
+    /// by one fast-kernel call when the state allows one. A triangle binned into this tile
+    /// only is set up here; one binned into several is set up once, by the first tile that
+    /// gets to it, and copied. Either way every tile sees the same setup.
+    fn draw_bin(&self, bin: &[BinEntry], t: &mut Tile, s: &mut Scratch) -> u64 {
         let mut passed = 0;
         let mut i = 0;
         while i < bin.len() {
@@ -190,13 +230,49 @@ impl Scene {
                 .iter()
                 .position(|n| n.state != e.state || n.item & FRAGS != 0)
                 .unwrap_or(bin.len() - i);
-            let items = &bin[i..i + run];
-            match kernel::fast_key(st, t) {
-                Some(key) => passed += kernel::draw_run(st, key, &self.tris, items, t),
-                None => {
-                    for n in items {
-                        if let Some(tri) = &self.tris[n.item as usize] {
-                            passed += tile_tri::draw(st, tri, t);
+            let ss = &self.info[e.state as usize].setup;
+            let key = kernel::fast_key(st, t);
+            for chunk in bin[i..i + run].chunks(CHUNK) {
+                s.items.clear();
+                for n in chunk {
+                    let k = s.items.len();
+                    if s.tris.len() == k {
+                        s.tris.push(Some(TriSetup::default()));
+                    }
+                    let out = s.tris[k].get_or_insert_with(TriSetup::default);
+                    let ok = match self
+                        .shared
+                        .get(self.records[n.item as usize].shared as usize)
+                    {
+                        None => self.setup_into(ss, n.item, out),
+                        Some(slot) => {
+                            let once = slot.get_or_init(|| {
+                                let mut tri = TriSetup::default();
+                                self.setup_into(ss, n.item, &mut tri).then_some(tri)
+                            });
+                            match once {
+                                Some(tri) => {
+                                    out.clone_from(tri);
+                                    true
+                                }
+                                None => false,
+                            }
+                        }
+                    };
+                    if ok {
+                        s.items.push(BinEntry {
+                            state: e.state,
+                            item: k as u32,
+                        });
+                    }
+                }
+                match key {
+                    Some(key) => passed += kernel::draw_run(st, key, &s.tris, &s.items, t),
+                    None => {
+                        for n in &s.items {
+                            if let Some(tri) = &s.tris[n.item as usize] {
+                                passed += tile_tri::draw(st, tri, t);
+                            }
                         }
                     }
                 }

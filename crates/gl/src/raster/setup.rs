@@ -21,7 +21,7 @@ const COORD_LIMIT: f32 = (1 << 20) as f32;
 
 /// An edge function E(px, py) = a*px + b*py + c for pixel (px, py); the pixel is inside the
 /// edge when E >= 0 (the fill rule's bias is folded into c).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Edge {
     pub a: i64,
     pub b: i64,
@@ -185,7 +185,7 @@ pub struct ExtraPlanes {
 }
 
 /// A set-up triangle, ready to be rasterized in any tile.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct TriSetup {
     pub edges: [Edge; 3],
     /// Bounding box of covered pixels x0, y0, x1, y1 (exclusive), clipped to the write rect.
@@ -260,14 +260,22 @@ impl PlaneBuilder {
 /// can be covered has floor(min x) <= px <= floor(max x).
 pub fn bin_box(rect: [i32; 4], v: [&RasterVertex; 3]) -> Option<[i32; 4]> {
     let (x, y) = (v.map(|v| v.win[0]), v.map(|v| v.win[1]));
-    if rect[0] >= rect[2] || rect[1] >= rect[3] || !x.iter().chain(&y).all(|c| c.is_finite()) {
+    // `abs() < INFINITY` is false for NaN too. The operands are finite from here on, so
+    // plain comparisons are min and max (cheaper than `f32::min`'s NaN rules).
+    let finite = |c: [f32; 3]| {
+        c[0].abs() < f32::INFINITY && c[1].abs() < f32::INFINITY && c[2].abs() < f32::INFINITY
+    };
+    if !(finite(x) && finite(y)) {
         return None;
     }
+    let min = |a: f32, b: f32| if a < b { a } else { b };
+    let max = |a: f32, b: f32| if a > b { a } else { b };
     // Clamped into the rectangle first (which is non-negative), truncation is floor.
-    let lo =
-        |c: [f32; 3], r0: i32, r1: i32| c[0].min(c[1]).min(c[2]).clamp(r0 as f32, r1 as f32) as i32;
+    let lo = |c: [f32; 3], r0: i32, r1: i32| {
+        min(max(min(min(c[0], c[1]), c[2]), r0 as f32), r1 as f32) as i32
+    };
     let hi = |c: [f32; 3], r0: i32, r1: i32| {
-        (c[0].max(c[1]).max(c[2]).clamp(r0 as f32, r1 as f32) as i32 + 1).min(r1)
+        (min(max(max(max(c[0], c[1]), c[2]), r0 as f32), r1 as f32) as i32 + 1).min(r1)
     };
     let b = [
         lo(x, rect[0], rect[2]),
@@ -278,6 +286,48 @@ pub fn bin_box(rect: [i32; 4], v: [&RasterVertex; 3]) -> Option<[i32; 4]> {
     (b[0] < b[2] && b[1] < b[3]).then_some(b)
 }
 
+/// What setup needs of a state, made once per state (`SetupState::new`) instead of once per
+/// triangle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SetupState {
+    /// `RenderState::write_rect`.
+    pub rect: [i32; 4],
+    /// The depth buffer's largest value when the state tests depth (a depth plane is built),
+    /// else None.
+    pub depth_max: Option<f64>,
+    /// Whether the state reads attributes beyond position and primary colour (colour sum,
+    /// fog or texturing): `ExtraPlanes` are built from the whole vertices.
+    pub extra: bool,
+    /// `RenderState::tex_units`.
+    pub tex_units: u32,
+}
+
+impl SetupState {
+    pub fn new(st: &RenderState) -> Self {
+        let depth_max = crate::framebuffer::FramebufferConfig {
+            depth_bits: st.depth_bits,
+            ..Default::default()
+        }
+        .depth_max() as f64;
+        SetupState {
+            rect: st.write_rect(),
+            depth_max: (st.depth_func.is_some() && st.depth_bits > 0).then_some(depth_max),
+            extra: st.color_sum || st.fog.is_some() || st.tex_units != 0,
+            tex_units: st.tex_units,
+        }
+    }
+}
+
+/// The vertex attributes setup reads: window positions and primary colours, and the whole
+/// vertices when the state needs more (`SetupState::extra`; without them the extra planes
+/// are zero).
+#[derive(Clone, Copy, Debug)]
+pub struct SetupInput<'a> {
+    pub win: &'a [[f32; 4]; 3],
+    pub color: &'a [[f32; 4]; 3],
+    pub full: Option<&'a [RasterVertex; 3]>,
+}
+
 /// Sets up a triangle; None when it covers no pixel (zero area, non-finite, or outside the
 /// write rectangle).
 pub fn setup(
@@ -286,23 +336,43 @@ pub fn setup(
     v1: &RasterVertex,
     v2: &RasterVertex,
 ) -> Option<TriSetup> {
-    let mut v = [v0, v1, v2];
+    let full = [*v0, *v1, *v2];
+    let input = SetupInput {
+        win: &full.map(|v| v.win),
+        color: &full.map(|v| v.color),
+        full: Some(&full),
+    };
+    let mut out = TriSetup::default();
+    setup_into(&SetupState::new(st), input, &mut out).then_some(out)
+}
+
+/// Sets a triangle up into `out` (in place: the record is large, and returning it by value
+/// costs a copy); false, with `out` left in an unspecified state, when it covers no pixel
+/// (zero area, non-finite, or outside the write rectangle). `out.extra`'s allocation is
+/// reused.
+#[allow(clippy::needless_range_loop)] // channels index several arrays alike
+pub fn setup_into(ss: &SetupState, input: SetupInput, out: &mut TriSetup) -> bool {
     let mut x = [0i64; 3];
     let mut y = [0i64; 3];
     for i in 0..3 {
-        x[i] = snap(v[i].win[0])?;
-        y[i] = snap(v[i].win[1])?;
+        match (snap(input.win[i][0]), snap(input.win[i][1])) {
+            (Some(sx), Some(sy)) => (x[i], y[i]) = (sx, sy),
+            _ => return false,
+        }
     }
     let area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
     if area == 0 {
-        return None;
+        return false;
     }
-    if area < 0 {
-        v.swap(1, 2);
+    // The vertex order that makes the triangle counter-clockwise.
+    let o = if area < 0 {
         x.swap(1, 2);
         y.swap(1, 2);
-    }
-    let rect = st.write_rect();
+        [0, 2, 1]
+    } else {
+        [0, 1, 2]
+    };
+    let rect = ss.rect;
     // The pixels whose centres (px + 1/2) lie within the vertices' extent.
     let half = ONE / 2;
     let first = |m: i64| ((m - half + ONE - 1) >> SUBPIXEL_BITS) as i32;
@@ -318,11 +388,24 @@ pub fn setup(
         maxy.min(rect[3]),
     ];
     if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
-        return None;
+        return false;
     }
-    let clipped = bbox != [minx, miny, maxx, maxy];
-    let mut edges = [Edge { a: 0, b: 0, c: 0 }; 3];
-    for (i, edge) in edges.iter_mut().enumerate() {
+    // Plain arrays rather than `map`, which is not always inlined.
+    let win = [&input.win[o[0]], &input.win[o[1]], &input.win[o[2]]];
+    let p = [
+        [win[0][0] as f64, win[0][1] as f64],
+        [win[1][0] as f64, win[1][1] as f64],
+        [win[2][0] as f64, win[2][1] as f64],
+    ];
+    let (e1x, e1y) = (p[1][0] - p[0][0], p[1][1] - p[0][1]);
+    let (e2x, e2y) = (p[2][0] - p[0][0], p[2][1] - p[0][1]);
+    let fa = e1x * e2y - e2x * e1y;
+    if fa == 0.0 || !fa.is_finite() {
+        return false;
+    }
+    out.bbox = bbox;
+    out.clipped = bbox != [minx, miny, maxx, maxy];
+    for (i, edge) in out.edges.iter_mut().enumerate() {
         let (a, b) = (i, (i + 1) % 3);
         let (dx, dy) = (x[b] - x[a], y[b] - y[a]);
         // E(P) = dx * (Py - ya) - dy * (Px - xa), P = (px * ONE + ONE/2, py * ONE + ONE/2).
@@ -341,15 +424,8 @@ pub fn setup(
     // shorten the edges): |E| <= |dx| * |Py - ya| + |dy| * |Px - xa| in subpixel units, at
     // most (18 * 74 + 66 * 26) * 2^16 < 2^28, and |a|, |b| < 2^23.
     const SMALL_H: i32 = 64;
-    let small = maxx - minx <= super::kernel::LANES as i32 && maxy - miny <= SMALL_H;
+    out.small = maxx - minx <= super::kernel::LANES as i32 && maxy - miny <= SMALL_H;
 
-    let p = [0, 1, 2].map(|i| [v[i].win[0] as f64, v[i].win[1] as f64]);
-    let (e1x, e1y) = (p[1][0] - p[0][0], p[1][1] - p[0][1]);
-    let (e2x, e2y) = (p[2][0] - p[0][0], p[2][1] - p[0][1]);
-    let fa = e1x * e2y - e2x * e1y;
-    if fa == 0.0 || !fa.is_finite() {
-        return None;
-    }
     let pb = PlaneBuilder {
         x0: p[0][0],
         y0: p[0][1],
@@ -359,69 +435,60 @@ pub fn setup(
         e2y,
         inv_area: 1.0 / fa,
     };
-    let depth_max = crate::framebuffer::FramebufferConfig {
-        depth_bits: st.depth_bits,
-        ..Default::default()
-    }
-    .depth_max() as f64;
-    let z = if st.depth_func.is_some() && st.depth_bits > 0 {
-        pb.plane(
-            [v[0].win[2], v[1].win[2], v[2].win[2]].map(|z| z.clamp(0.0, 1.0) as f64 * depth_max),
-        )
-    } else {
-        Plane::default()
+    out.z = match ss.depth_max {
+        Some(depth_max) => {
+            let z = |i: usize| win[i][2].clamp(0.0, 1.0) as f64 * depth_max;
+            pb.plane([z(0), z(1), z(2)])
+        }
+        None => Plane::default(),
     };
 
-    let ws = [v[0].win[3] as f64, v[1].win[3] as f64, v[2].win[3] as f64];
+    let ws = [win[0][3] as f64, win[1][3] as f64, win[2][3] as f64];
     let perspective = !(ws[0] == ws[1] && ws[1] == ws[2]) && ws.iter().all(|w| w.is_finite());
     let wq = if perspective { ws } else { [1.0; 3] };
-    let attr = |f: fn(&RasterVertex, usize) -> f32, c: usize| {
+    let plane = |v: [f32; 3]| {
         pb.plane([
-            f(v[0], c) as f64 * wq[0],
-            f(v[1], c) as f64 * wq[1],
-            f(v[2], c) as f64 * wq[2],
+            v[0] as f64 * wq[0],
+            v[1] as f64 * wq[1],
+            v[2] as f64 * wq[2],
         ])
     };
-    let flat = (v[0].color == v[1].color && v[1].color == v[2].color).then_some(v[0].color);
-    let mut color = [Plane::default(); 4];
-    let mut fixed = [FixedPlane::default(); 4];
-    if flat.is_none() {
+    let col = [&input.color[o[0]], &input.color[o[1]], &input.color[o[2]]];
+    out.flat = (col[0] == col[1] && col[1] == col[2]).then_some(*col[0]);
+    out.color = [Plane::default(); 4];
+    out.fixed = [FixedPlane::default(); 4];
+    if out.flat.is_none() {
         for c in 0..4 {
-            let pl = attr(|r, c| r.color[c], c);
+            let pl = plane([col[0][c], col[1][c], col[2][c]]);
             if perspective {
-                color[c] = pl;
+                out.color[c] = pl;
             } else {
-                fixed[c] = FixedPlane::color(&pl, bbox[0], bbox[1]);
+                out.fixed[c] = FixedPlane::color(&pl, bbox[0], bbox[1]);
             }
         }
     }
-    let extra = (st.color_sum || st.fog.is_some() || st.tex_units != 0).then(|| {
-        let mut e = ExtraPlanes {
-            secondary: [0, 1, 2, 3].map(|c| attr(|r, c| r.secondary[c], c)),
-            fog: attr(|r, _| r.fog, 0),
-            ..Default::default()
-        };
-        for u in 0..MAX_TEXTURE_UNITS {
-            if st.tex_units & (1 << u) != 0 {
+    out.w = perspective.then(|| pb.plane(ws));
+    match input.full.filter(|_| ss.extra) {
+        Some(full) => {
+            let v = [&full[o[0]], &full[o[1]], &full[o[2]]];
+            let e = out.extra.get_or_insert_with(Default::default);
+            for c in 0..4 {
+                e.secondary[c] = plane([v[0].secondary[c], v[1].secondary[c], v[2].secondary[c]]);
+            }
+            e.fog = plane([v[0].fog, v[1].fog, v[2].fog]);
+            for u in 0..MAX_TEXTURE_UNITS {
                 for c in 0..4 {
-                    e.tex[u][c] = attr(|r, k| r.tex[k / 4][k % 4], u * 4 + c);
+                    e.tex[u][c] = if ss.tex_units & (1 << u) != 0 {
+                        plane([v[0].tex[u][c], v[1].tex[u][c], v[2].tex[u][c]])
+                    } else {
+                        Plane::default()
+                    };
                 }
             }
         }
-        Box::new(e)
-    });
-    Some(TriSetup {
-        edges,
-        bbox,
-        clipped,
-        small,
-        z,
-        color,
-        fixed,
-        w: perspective.then(|| pb.plane(ws)),
-        flat,
-        extra,
-    })
+        None => out.extra = None,
+    }
+    true
 }
 
 #[cfg(test)]
