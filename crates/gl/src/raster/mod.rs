@@ -91,6 +91,11 @@ const SCENE_LIMIT: usize = 1 << 20;
 /// early in a frame and the last scene, drawn while the calling thread waits, is short.
 const SCENE_TRIS: usize = 2048;
 
+/// Tiles a triangle must be binned into for its setup to be shared between them (made once,
+/// copied by the others) rather than repeated by each: sharing costs a synchronised slot
+/// and a copy per tile, about as much as a setup for two tiles.
+const SHARE_TILES: i32 = 3;
+
 #[derive(Debug)]
 pub struct Renderer {
     scene: Scene,
@@ -202,9 +207,11 @@ impl Renderer {
         let scene = &mut self.scene;
         let idx = scene.triangles() as u32;
         let ts = TILE_SIZE as i32;
+        // The box is within the framebuffer: non-negative.
         let (tx0, ty0, tx1, ty1) = (x0 / ts, y0 / ts, (x1 - 1) / ts, (y1 - 1) / ts);
         let entry = BinEntry { state, item: idx };
-        if tx0 == tx1 && ty0 == ty1 {
+        let tiles = (tx1 - tx0 + 1) * (ty1 - ty0 + 1);
+        if tiles == 1 {
             // The common case for small triangles: one tile.
             let b = (ty0 as u32 * scene.tiles_x + tx0 as u32) as usize;
             let Some(bin) = scene.bins.get_mut(b) else {
@@ -223,7 +230,8 @@ impl Renderer {
                     }
                 }
             }
-            scene.record(state, [v0, v1, v2], true);
+            // Set up once and shared when that is cheaper than setting it up in each tile.
+            scene.record(state, [v0, v1, v2], tiles >= SHARE_TILES);
         }
         if scene.triangles() >= self.scene_tris {
             self.hand_off();

@@ -11,10 +11,11 @@
 //! triangles of its bin itself, a chunk at a time into a per-thread scratch (in place: no
 //! large record returned or copied per triangle), and draws the chunk at once, so there is
 //! no separate parallel setup pass over the scene's triangles and no barrier between setting
-//! up and drawing. Most small triangles touch one tile; a triangle binned into several tiles
-//! is set up once, by the first of its tiles to reach it, into a shared slot (`OnceLock`)
-//! the others copy. Setup is a pure function of the record and the state, so which thread
-//! does it never changes a pixel.
+//! up and drawing. Most small triangles touch one tile; a triangle binned into two is set up
+//! by both, and one binned into more (`SHARE_TILES`) is set up once, by the first of its
+//! tiles to reach it, into a shared slot (`OnceLock`) the others copy. Setup is a pure
+//! function of the record and the state, compiled per SIMD level with the same bits at
+//! every level, so which thread does it never changes a pixel.
 
 use super::frags::{self, FragBatch};
 use super::setup::{self, SetupInput, SetupState, TriSetup};
@@ -44,10 +45,10 @@ const NONE: u32 = u32::MAX;
 /// is spread, few enough that their set-up records stay in the first-level cache.
 const CHUNK: usize = 32;
 
-/// A binned triangle: window positions and primary colours of its vertices, its state,
+/// A binned triangle (its state is in its bin entries): window positions and primary colours,
 /// (`full`, an index into `Scene::full`) its whole vertices when the state reads more, and
 /// (`shared`, an index into `Scene::shared`) the slot its setup is kept in when it was binned
-/// into several tiles.
+/// into at least `SHARE_TILES` tiles.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct TriRecord {
     win: [[f32; 4]; 3],
@@ -96,8 +97,8 @@ pub(super) struct Scene {
     records: Vec<TriRecord>,
     /// The whole vertices of the records that need them.
     full: Vec<[RasterVertex; 3]>,
-    /// The setups of triangles binned into several tiles, made by the first tile that draws
-    /// one (None: it covers no pixel); `shared_len` of them are in use.
+    /// The shared setups of triangles binned into many tiles, made by the first tile that
+    /// draws one (None: it covers no pixel); `shared_len` of them are in use.
     shared: Vec<OnceLock<Option<TriSetup>>>,
     shared_len: usize,
     pub(super) frags: Vec<FragBatch>,
@@ -124,7 +125,7 @@ impl Scene {
     }
 
     /// Records a triangle of state `state` (already binned under index `triangles()`, into
-    /// several tiles when `shared`).
+    /// `SHARE_TILES` or more when `shared`).
     #[inline]
     pub(super) fn record(&mut self, state: u32, v: [&RasterVertex; 3], shared: bool) {
         let full = if self.info[state as usize].setup.extra {
@@ -199,7 +200,7 @@ impl Scene {
     }
 
     /// Sets triangle `item` up into `out`; false when it covers no pixel.
-    #[inline]
+    #[inline(always)]
     fn setup_into(&self, ss: &SetupState, item: u32, out: &mut TriSetup) -> bool {
         let r = &self.records[item as usize];
         let input = SetupInput {
@@ -210,10 +211,33 @@ impl Scene {
         setup::setup_into(ss, input, out)
     }
 
+    /// The setup of a triangle binned into many tiles (`TriRecord::shared`) into `out`:
+    /// made by the first tile that gets to it, copied by the others.
+    #[inline(never)]
+    fn shared_setup(
+        &self,
+        ss: &SetupState,
+        item: u32,
+        slot: &OnceLock<Option<TriSetup>>,
+        out: &mut TriSetup,
+    ) -> bool {
+        let once = slot.get_or_init(|| {
+            let mut tri = TriSetup::default();
+            self.setup_into(ss, item, &mut tri).then_some(tri)
+        });
+        match once {
+            Some(tri) => {
+                out.clone_from(tri);
+                true
+            }
+            None => false,
+        }
+    }
+
     /// Draws one tile's bin in submission order; returns the fragments that passed the depth
     /// test. Consecutive triangles with the same state are set up and drawn in chunks, each
-    /// by one fast-kernel call when the state allows one. A triangle binned into this tile
-    /// only is set up here; one binned into several is set up once, by the first tile that
+    /// by one fast-kernel call when the state allows one. A triangle binned into one tile
+    /// or two is set up here; one binned into more is set up once, by the first tile that
     /// gets to it, and copied. Either way every tile sees the same setup.
     fn draw_bin(&self, bin: &[BinEntry], t: &mut Tile, s: &mut Scratch) -> u64 {
         let mut passed = 0;
@@ -233,39 +257,12 @@ impl Scene {
             let ss = &self.info[e.state as usize].setup;
             let key = kernel::fast_key(st, t);
             for chunk in bin[i..i + run].chunks(CHUNK) {
-                s.items.clear();
-                for n in chunk {
-                    let k = s.items.len();
-                    if s.tris.len() == k {
-                        s.tris.push(Some(TriSetup::default()));
-                    }
-                    let out = s.tris[k].get_or_insert_with(TriSetup::default);
-                    let ok = match self
-                        .shared
-                        .get(self.records[n.item as usize].shared as usize)
-                    {
-                        None => self.setup_into(ss, n.item, out),
-                        Some(slot) => {
-                            let once = slot.get_or_init(|| {
-                                let mut tri = TriSetup::default();
-                                self.setup_into(ss, n.item, &mut tri).then_some(tri)
-                            });
-                            match once {
-                                Some(tri) => {
-                                    out.clone_from(tri);
-                                    true
-                                }
-                                None => false,
-                            }
-                        }
-                    };
-                    if ok {
-                        s.items.push(BinEntry {
-                            state: e.state,
-                            item: k as u32,
-                        });
-                    }
-                }
+                st.level.dispatch(SetupChunk {
+                    scene: self,
+                    ss,
+                    chunk,
+                    s,
+                });
                 match key {
                     Some(key) => passed += kernel::draw_run(st, key, &s.tris, &s.items, t),
                     None => {
@@ -280,5 +277,49 @@ impl Scene {
             i += run;
         }
         passed
+    }
+}
+
+/// Sets the triangles of a chunk of bin entries (all of one state) up into the scratch,
+/// compiled per SIMD level (`setup::setup_into`).
+struct SetupChunk<'a> {
+    scene: &'a Scene,
+    ss: &'a SetupState,
+    chunk: &'a [BinEntry],
+    s: &'a mut Scratch,
+}
+
+impl simd::Kernel for SetupChunk<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run(self) {
+        let SetupChunk {
+            scene,
+            ss,
+            chunk,
+            s,
+        } = self;
+        s.items.clear();
+        for n in chunk {
+            let k = s.items.len();
+            if s.tris.len() == k {
+                s.tris.push(Some(TriSetup::default()));
+            }
+            let out = s.tris[k].get_or_insert_with(TriSetup::default);
+            let ok = match scene
+                .shared
+                .get(scene.records[n.item as usize].shared as usize)
+            {
+                None => scene.setup_into(ss, n.item, out),
+                Some(slot) => scene.shared_setup(ss, n.item, slot, out),
+            };
+            if ok {
+                s.items.push(BinEntry {
+                    state: n.state,
+                    item: k as u32,
+                });
+            }
+        }
     }
 }

@@ -111,7 +111,7 @@ pub struct Plane {
 
 impl Plane {
     /// The value at the centre of pixel (px, py), in f64.
-    #[inline]
+    #[inline(always)]
     pub fn at(&self, px: i32, py: i32) -> f64 {
         self.c + self.dx * (px as f64 + 0.5) + self.dy * (py as f64 + 0.5)
     }
@@ -138,7 +138,15 @@ pub struct FixedPlane {
 impl FixedPlane {
     /// The fixed-point plane of a colour plane (values in [0, 1]), anchored at pixel (ax, ay)
     /// near the triangle so the rounding of dx and dy is multiplied by small distances only.
+    #[cfg(test)]
     fn color(p: &Plane, ax: i32, ay: i32) -> FixedPlane {
+        FixedPlane::colors([*p], ax, ay)[0]
+    }
+
+    /// `color` of N planes side by side (lane-wise, so that they vectorize; each lane gives
+    /// what `color` gives for its plane).
+    #[inline(always)]
+    fn colors<const N: usize>(p: [Plane; N], ax: i32, ay: i32) -> [FixedPlane; N] {
         let s = 255.0 * (1u32 << COLOR_FRAC) as f64;
         // Round to an integer modulo 2^32: adding 1.5 * 2^52 puts round(x) in the low
         // mantissa bits for |x| < 2^51 (the clamp keeps NaN and huge values out), and the
@@ -148,15 +156,19 @@ impl FixedPlane {
             let x = (v * s).max(-1e15).min(1e15);
             (x + 6_755_399_441_055_744.0).to_bits() as i32
         };
-        let (dx, dy) = (fix(p.dx), fix(p.dy));
-        let at_anchor = fix(p.at(ax, ay)).wrapping_add(1 << (COLOR_FRAC - 1));
-        FixedPlane {
-            c: at_anchor
-                .wrapping_sub(dx.wrapping_mul(ax))
-                .wrapping_sub(dy.wrapping_mul(ay)),
-            dx,
-            dy,
+        let mut out = [FixedPlane::default(); N];
+        for (o, p) in out.iter_mut().zip(&p) {
+            let (dx, dy) = (fix(p.dx), fix(p.dy));
+            let at_anchor = fix(p.at(ax, ay)).wrapping_add(1 << (COLOR_FRAC - 1));
+            *o = FixedPlane {
+                c: at_anchor
+                    .wrapping_sub(dx.wrapping_mul(ax))
+                    .wrapping_sub(dy.wrapping_mul(ay)),
+                dx,
+                dy,
+            };
         }
+        out
     }
 
     /// The value at pixel (px, py) before clamping and shifting.
@@ -211,22 +223,34 @@ pub struct TriSetup {
     pub extra: Option<Box<ExtraPlanes>>,
 }
 
-fn snap(v: f32) -> Option<i64> {
-    if !v.is_finite() {
+/// The six window coordinates x0, y0, x1, y1, x2, y2 snapped to subpixels (rounded half away
+/// from zero after clamping to +-COORD_LIMIT); None when one is not finite. Lane-wise over
+/// eight lanes, so that it vectorizes.
+#[inline(always)]
+fn snap(win: &[[f32; 4]; 3]) -> Option<([i64; 3], [i64; 3])> {
+    let v = [
+        win[0][0], win[0][1], win[1][0], win[1][1], win[2][0], win[2][1], 0.0, 0.0,
+    ];
+    // `abs() < INFINITY` is false for NaN too.
+    if !v.iter().all(|c| c.abs() < f32::INFINITY) {
         return None;
     }
-    Some(round_half_away(
-        v.clamp(-COORD_LIMIT, COORD_LIMIT) * ONE as f32,
-    ))
+    let mut r = [0i32; 8];
+    for (r, &c) in r.iter_mut().zip(&v) {
+        // Within +-2^28 after the clamp, so i32 holds it.
+        *r = round_half_away(c.clamp(-COORD_LIMIT, COORD_LIMIT) * ONE as f32);
+    }
+    let r = |i: usize| r[i] as i64;
+    Some(([r(0), r(2), r(4)], [r(1), r(3), r(5)]))
 }
 
-/// `x.round() as i64` for finite |x| <= 2^28 without the library call: x minus its
+/// `x.round() as i32` for finite |x| <= 2^28 without the library call: x minus its
 /// truncation is exact (both are within a factor of two, or x is already an integer).
 #[inline(always)]
-fn round_half_away(x: f32) -> i64 {
-    let t = x as i64;
+fn round_half_away(x: f32) -> i32 {
+    let t = simd::f32_to_i32(x);
     let f = x - t as f32;
-    t + (f >= 0.5) as i64 - (f <= -0.5) as i64
+    t + (f >= 0.5) as i32 - (f <= -0.5) as i32
 }
 
 /// Builds planes through three values at the (float) vertex positions.
@@ -241,16 +265,27 @@ struct PlaneBuilder {
 }
 
 impl PlaneBuilder {
-    #[inline]
+    #[inline(always)]
     fn plane(&self, v: [f64; 3]) -> Plane {
-        let (d1, d2) = (v[1] - v[0], v[2] - v[0]);
-        let dx = (d1 * self.e2y - d2 * self.e1y) * self.inv_area;
-        let dy = (d2 * self.e1x - d1 * self.e2x) * self.inv_area;
-        Plane {
-            c: v[0] - dx * self.x0 - dy * self.y0,
-            dx,
-            dy,
+        self.planes([[v[0]], [v[1]], [v[2]]])[0]
+    }
+
+    /// N planes side by side: `v[k][i]` is plane i's value at vertex k (lane-wise, so that
+    /// they vectorize; each lane gives what `plane` gives).
+    #[inline(always)]
+    fn planes<const N: usize>(&self, v: [[f64; N]; 3]) -> [Plane; N] {
+        let mut out = [Plane::default(); N];
+        for (i, o) in out.iter_mut().enumerate() {
+            let (d1, d2) = (v[1][i] - v[0][i], v[2][i] - v[0][i]);
+            let dx = (d1 * self.e2y - d2 * self.e1y) * self.inv_area;
+            let dy = (d2 * self.e1x - d1 * self.e2x) * self.inv_area;
+            *o = Plane {
+                c: v[0][i] - dx * self.x0 - dy * self.y0,
+                dx,
+                dy,
+            };
         }
+        out
     }
 }
 
@@ -350,16 +385,15 @@ pub fn setup(
 /// costs a copy); false, with `out` left in an unspecified state, when it covers no pixel
 /// (zero area, non-finite, or outside the write rectangle). `out.extra`'s allocation is
 /// reused.
+/// `#[inline(always)]`: compiled into each SIMD level's chunk setup (`scene`), where the
+/// lane-wise plane builders vectorize; every level gives the same bits (no contraction into
+/// FMA, the same operations in the same order).
 #[allow(clippy::needless_range_loop)] // channels index several arrays alike
+#[inline(always)]
 pub fn setup_into(ss: &SetupState, input: SetupInput, out: &mut TriSetup) -> bool {
-    let mut x = [0i64; 3];
-    let mut y = [0i64; 3];
-    for i in 0..3 {
-        match (snap(input.win[i][0]), snap(input.win[i][1])) {
-            (Some(sx), Some(sy)) => (x[i], y[i]) = (sx, sy),
-            _ => return false,
-        }
-    }
+    let Some((mut x, mut y)) = snap(input.win) else {
+        return false;
+    };
     let area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
     if area == 0 {
         return false;
@@ -458,13 +492,20 @@ pub fn setup_into(ss: &SetupState, input: SetupInput, out: &mut TriSetup) -> boo
     out.color = [Plane::default(); 4];
     out.fixed = [FixedPlane::default(); 4];
     if out.flat.is_none() {
-        for c in 0..4 {
-            let pl = plane([col[0][c], col[1][c], col[2][c]]);
-            if perspective {
-                out.color[c] = pl;
-            } else {
-                out.fixed[c] = FixedPlane::color(&pl, bbox[0], bbox[1]);
-            }
+        let ch = |k: usize| {
+            let (c, w) = (col[k], wq[k]);
+            [
+                c[0] as f64 * w,
+                c[1] as f64 * w,
+                c[2] as f64 * w,
+                c[3] as f64 * w,
+            ]
+        };
+        let pl = pb.planes([ch(0), ch(1), ch(2)]);
+        if perspective {
+            out.color = pl;
+        } else {
+            out.fixed = FixedPlane::colors(pl, bbox[0], bbox[1]);
         }
     }
     out.w = perspective.then(|| pb.plane(ws));
