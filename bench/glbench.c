@@ -17,6 +17,9 @@
  *   lit_drawelements  the same sphere with glDrawElements from vertex and normal arrays
  *   lit_dlist      the same glNormal3fv + glVertex3fv calls compiled into a display list
  *                  once, called each frame
+ *   textured       3 overlapping grids of 16x16 quads covering the window in perspective (a
+ *                  tilted plane), 256x256 RGB texture, GL_LINEAR, GL_MODULATE with smooth
+ *                  colours, GL_REPEAT, depth test (512x512), glTexCoord2f + glVertex3f
  * Build: cc -O2 glbench.c -lOSMesa -lGL; run on softgl with LD_LIBRARY_PATH=<softgl>/build/lib.
  */
 #include <GL/osmesa.h>
@@ -201,6 +204,68 @@ static void frame_lit_dlist(void) {
     glCallList(lit_list);
 }
 
+/* textured: a 256x256 RGB checkerboard with gradients, bound with LINEAR filters. */
+static void textured_setup(void) {
+    GLubyte *t = alloc(256 * 256 * 3);
+    for (int y = 0; y < 256; y++)
+        for (int x = 0; x < 256; x++) {
+            GLubyte *p = t + 3 * (y * 256 + x);
+            int on = ((x >> 5) ^ (y >> 5)) & 1;
+            p[0] = (GLubyte)(on ? 255 : x);
+            p[1] = (GLubyte)(on ? y : 64);
+            p[2] = (GLubyte)(on ? 128 : 255 - x);
+        }
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 256, 256, 0, GL_RGB, GL_UNSIGNED_BYTE, t);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    free(t);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1, 1, -1, 1, 1, 10);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    prims = 3 * 16 * 16;
+}
+
+static void frame_textured(void) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    static const float depth[3] = {2.5f, 1.6f, 3.5f}; /* middle, front, back */
+    for (int l = 0; l < 3; l++) {
+        glLoadIdentity();
+        glTranslatef(0.1f * l, 0, -depth[l]);
+        glRotatef(-35.0f + 10.0f * l, 1, 0, 0);
+        float ext = depth[l] * 1.6f;
+        glBegin(GL_QUADS);
+        for (int j = 0; j < 16; j++)
+            for (int i = 0; i < 16; i++) {
+                float x0 = -ext + 2 * ext * i / 16, x1 = -ext + 2 * ext * (i + 1) / 16;
+                float y0 = -ext + 2 * ext * j / 16, y1 = -ext + 2 * ext * (j + 1) / 16;
+                float s0 = 4.0f * i / 16, s1 = 4.0f * (i + 1) / 16;
+                float t0 = 4.0f * j / 16, t1 = 4.0f * (j + 1) / 16;
+                glColor3f(1.0f, 0.5f + 0.5f * i / 16, 0.5f + 0.5f * j / 16);
+                glTexCoord2f(s0, t0);
+                glVertex3f(x0, y0, 0);
+                glColor3f(0.6f + 0.4f * l / 2, 1.0f, 0.8f);
+                glTexCoord2f(s1, t0);
+                glVertex3f(x1, y0, 0);
+                glColor3f(1.0f, 1.0f, 1.0f);
+                glTexCoord2f(s1, t1);
+                glVertex3f(x1, y1, 0);
+                glColor3f(0.7f, 0.8f + 0.2f * j / 16, 1.0f);
+                glTexCoord2f(s0, t1);
+                glVertex3f(x0, y1, 0);
+            }
+        glEnd();
+    }
+}
+
 static void ortho(void) {
     glViewport(0, 0, W, H);
     glMatrixMode(GL_PROJECTION);
@@ -299,6 +364,9 @@ int main(int argc, char **argv) {
         frame = frame_lit_drawelements;
     } else if (!strcmp(name, "lit_dlist")) {
         frame = frame_lit_dlist;
+    } else if (!strcmp(name, "textured")) {
+        depth = 1;
+        frame = frame_textured;
     } else {
         fprintf(stderr, "glbench: unknown workload %s\n", name);
         return 2;
@@ -319,6 +387,8 @@ int main(int argc, char **argv) {
     }
     if (frame == frame_drawarrays || frame == frame_drawelements || frame == frame_tri10)
         arrays_on();
+    if (frame == frame_textured)
+        textured_setup();
     if (lit) {
         lit_setup();
         if (frame == frame_lit_drawelements) {

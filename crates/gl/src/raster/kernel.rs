@@ -77,16 +77,24 @@ fn depth_mask<const DF: u32>(z: u32, d: u32) -> u32 {
 /// (D_OFF: no test), depth writes and the depth buffer's largest value.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct FastKey {
-    buf: usize,
-    df: u32,
-    dw: bool,
-    zmax: u32,
+    pub(super) buf: usize,
+    pub(super) df: u32,
+    pub(super) dw: bool,
+    pub(super) zmax: u32,
 }
 
 /// The fast kernels' key for this state, None when it needs the generic path.
 pub fn fast_key(st: &RenderState, t: &Tile) -> Option<FastKey> {
-    let simple = st.texture.is_none()
-        && !st.color_sum
+    if st.texture.is_some() {
+        return None;
+    }
+    key_any_texture(st, t)
+}
+
+/// The key for this state's buffers and depth test when everything but texturing allows a
+/// fast kernel (the textured kernel, `kernel_tex`, checks the texturing).
+pub(super) fn key_any_texture(st: &RenderState, t: &Tile) -> Option<FastKey> {
+    let simple = !st.color_sum
         && st.fog.is_none()
         && st.alpha_test.is_none()
         && (st.stencil.is_none() || st.stencil_bits == 0)

@@ -22,6 +22,11 @@ pub trait TextureStage: Send + Sync {
         ddx: &[[f32; 4]; super::MAX_TEXTURE_UNITS],
         ddy: &[[f32; 4]; super::MAX_TEXTURE_UNITS],
     ) -> [f32; 4];
+
+    /// The stage as the textured fast kernel (`kernel_tex`) draws it, when it can.
+    fn fast(&self) -> Option<&crate::texture::fast::FastTex> {
+        None
+    }
 }
 
 /// Stencil test and operations (spec 4.1.5).

@@ -37,10 +37,10 @@ pub fn apply(
 
 /// Whether `base` has colour (L, I, RGB) and alpha (A, I, RGBA) components that the
 /// classic functions take from the texture.
-fn has_color(base: BaseFormat) -> bool {
+pub(super) fn has_color(base: BaseFormat) -> bool {
     base != BaseFormat::Alpha
 }
-fn has_alpha(base: BaseFormat) -> bool {
+pub(super) fn has_alpha(base: BaseFormat) -> bool {
     !matches!(base, BaseFormat::Luminance | BaseFormat::Rgb)
 }
 

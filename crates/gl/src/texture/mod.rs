@@ -13,6 +13,7 @@ mod cmds;
 pub mod complete;
 pub mod depth_stencil;
 pub mod env;
+pub mod fast;
 pub mod format;
 pub mod image;
 mod mipmap;

@@ -21,13 +21,13 @@ use std::sync::Arc;
 /// One mipmap level as the sampler reads it.
 #[derive(Clone, Debug)]
 pub struct Level {
-    img: Arc<TexImage>,
+    pub(super) img: Arc<TexImage>,
     /// Size without borders of each dimension (1 for dimensions the texture does not have);
     /// not necessarily a power of two (`repeat`).
-    size: [i32; 3],
-    sizef: [f32; 3],
+    pub(super) size: [i32; 3],
+    pub(super) sizef: [f32; 3],
     /// Border width of each dimension (0 for absent dimensions).
-    border: [i32; 3],
+    pub(super) border: [i32; 3],
     /// Size with borders.
     full: [i32; 3],
     /// Texel strides along y and z.
@@ -59,14 +59,14 @@ impl Level {
 
 /// Which filter a level is read with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Filter {
+pub(super) enum Filter {
     Nearest,
     Linear,
 }
 
 /// How the minification filter uses the mipmap (spec 3.8.8).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Mip {
+pub(super) enum Mip {
     /// NEAREST or LINEAR: the base level only.
     None,
     /// *_MIPMAP_NEAREST: the nearest level (eq. 3.23).
@@ -79,28 +79,28 @@ enum Mip {
 #[derive(Clone, Debug)]
 pub struct Sampler {
     /// 1, 2 or 3 (cube maps: 2, on the face `faces` selects).
-    dims: usize,
-    cube: bool,
+    pub(super) dims: usize,
+    pub(super) cube: bool,
     /// `levels[face][l]` is level base + l.
-    levels: Vec<Vec<Level>>,
-    wrap: [u32; 3],
-    mag: Filter,
-    min: Filter,
-    mip: Mip,
+    pub(super) levels: Vec<Vec<Level>>,
+    pub(super) wrap: [u32; 3],
+    pub(super) mag: Filter,
+    pub(super) min: Filter,
+    pub(super) mip: Mip,
     /// Minification / magnification switch-over point c (spec 3.8.9).
-    c: f32,
-    lod_min: f32,
-    lod_max: f32,
+    pub(super) c: f32,
+    pub(super) lod_min: f32,
+    pub(super) lod_max: f32,
     /// Object plus unit bias, clamped to [-MAX_TEXTURE_LOD_BIAS, MAX_TEXTURE_LOD_BIAS].
-    bias: f32,
+    pub(super) bias: f32,
     /// False when the same filter applies at every level of detail: λ is then not needed.
-    needs_lod: bool,
+    pub(super) needs_lod: bool,
     /// The base format the filtered slots are read as (a depth texture's
     /// DEPTH_TEXTURE_MODE).
     pub base: BaseFormat,
     /// The border colour in texel slots (depth textures: the depth in slot 0).
     border: [f32; 4],
-    depth: bool,
+    pub(super) depth: bool,
     /// TEXTURE_COMPARE_FUNC when TEXTURE_COMPARE_MODE is COMPARE_R_TO_TEXTURE.
     compare: Option<u32>,
 }
@@ -154,14 +154,14 @@ pub fn is_mipmap_filter(f: u32) -> bool {
 /// floor(x) as an integer, saturating (NaN: 0), without a library call (x86-64's baseline
 /// has no rounding instruction).
 #[inline(always)]
-fn ifloor(x: f32) -> i32 {
+pub(super) fn ifloor(x: f32) -> i32 {
     let t = x as i32;
     t.saturating_sub((x < t as f32) as i32)
 }
 
 /// x - floor(x) and floor(x), for the linear weights.
 #[inline(always)]
-fn split(u: f32) -> (i32, f32) {
+pub(super) fn split(u: f32) -> (i32, f32) {
     let i = ifloor(u);
     (i, u - i as f32)
 }
@@ -169,7 +169,7 @@ fn split(u: f32) -> (i32, f32) {
 /// The texel index of coordinate `s` along a dimension of `n` texels for NEAREST (eq.
 /// 3.19-3.21 after the wrap mode, spec 3.8.7). May be -1 or n (border) for CLAMP_TO_BORDER.
 #[inline]
-fn nearest_index(s: f32, n: i32, nf: f32, wrap: u32) -> i32 {
+pub(super) fn nearest_index(s: f32, n: i32, nf: f32, wrap: u32) -> i32 {
     match wrap {
         GL_REPEAT => repeat(ifloor(s * nf), n),
         GL_CLAMP_TO_BORDER => {
@@ -207,7 +207,7 @@ fn mirror(s: f32) -> f32 {
 /// The two texel indices and the weight of the second for LINEAR along a dimension of `n`
 /// texels (spec 3.8.8, i0, i1, α). Indices outside [0, n) address the border.
 #[inline]
-fn linear_indices(s: f32, n: i32, nf: f32, wrap: u32) -> (i32, i32, f32) {
+pub(super) fn linear_indices(s: f32, n: i32, nf: f32, wrap: u32) -> (i32, i32, f32) {
     match wrap {
         GL_REPEAT => {
             let (i0, a) = split(s * nf - 0.5);
@@ -237,7 +237,7 @@ fn linear_indices(s: f32, n: i32, nf: f32, wrap: u32) -> (i32, i32, f32) {
 }
 
 #[inline(always)]
-fn lerp4(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
+pub(super) fn lerp4(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
     [
         a[0] + (b[0] - a[0]) * t,
         a[1] + (b[1] - a[1]) * t,
@@ -248,7 +248,7 @@ fn lerp4(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
 
 /// An RGBA8 texel as floats in [0, 1].
 #[inline(always)]
-fn unorm4(t: [u8; 4]) -> [f32; 4] {
+pub(super) fn unorm4(t: [u8; 4]) -> [f32; 4] {
     const K: f32 = 1.0 / 255.0;
     [
         t[0] as f32 * K,

@@ -10,6 +10,7 @@
 
 use super::complete;
 use super::env;
+use super::fast::FastTex;
 use super::format::Kind;
 use super::sample::Sampler;
 use crate::raster::{TextureStage, MAX_TEXTURE_UNITS};
@@ -29,6 +30,8 @@ struct Unit {
 #[derive(Clone, Debug)]
 pub struct TexStage {
     units: Vec<Unit>,
+    /// The textured fast kernel's view of a single unit (`fast`).
+    fast: Option<FastTex>,
 }
 
 impl TextureStage for TexStage {
@@ -48,6 +51,10 @@ impl TextureStage for TexStage {
             c = env::apply(&u.env, u.sampler.base, u.index, color, c, &cs);
         }
         c
+    }
+
+    fn fast(&self) -> Option<&FastTex> {
+        self.fast.as_ref()
     }
 }
 
@@ -88,6 +95,10 @@ impl crate::context::Context {
         if units.is_empty() {
             return (None, 0);
         }
-        (Some(Arc::new(TexStage { units })), mask)
+        let fast = match units.as_slice() {
+            [u] => FastTex::new(u.index, &u.sampler, &u.env),
+            _ => None,
+        };
+        (Some(Arc::new(TexStage { units, fast })), mask)
     }
 }

@@ -1,0 +1,294 @@
+//! The fast kernel for textured triangles: the states `kernel` draws (no fog, colour sum,
+//! alpha/stencil test, blending, logic op or stipple; all channels into one buffer; any
+//! depth test) plus one texture unit that `texture::fast::FastTex` describes (a 2D RGBA8
+//! texture, REPEAT or CLAMP_TO_EDGE, any filter with or without mipmaps, REPLACE, MODULATE
+//! or DECAL; spec 3.8.7-3.8.9, 3.8.13). Everything else stays on the generic path.
+//!
+//! Why: the generic path shades a fragment at a time (~430 instructions per textured
+//! fragment), branching on every texture mode per fragment. This kernel draws each tile's
+//! run of triangles with one state by exact row spans (`TileTri::span`) in blocks of LANES
+//! pixels of a row, depth-tests a block before texturing it (a block hidden by the depth
+//! test samples nothing), and samples on lane arrays compiled per SIMD level.
+//!
+//! The pixels are the generic path's, at every SIMD level: each lane evaluates the same
+//! f32 expressions in the same order as `tile_tri::generic` (depth through
+//! `tile_tri::depth_value`, s, t, q and colour through 1/w, the finite differences one
+//! pixel right and up for λ, the division by q of `Sampler::sample`), and `FastTex` samples
+//! and applies the texture function by the generic sampler's own formulas.
+
+#![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
+
+use super::kernel::{self, FastKey, LANES};
+use super::setup::{FixedPlane, TriSetup};
+use super::tile_tri::{self, TilePlane, TileTri};
+use super::{BinEntry, RenderState};
+use crate::fragment::to_u8;
+use crate::framebuffer::{Tile, TILE_SIZE};
+use crate::texture::fast::{FastTex, Lanes4};
+
+/// The key of the textured kernel for this state, None when it needs another path.
+pub fn tex_key(st: &RenderState, t: &Tile) -> Option<FastKey> {
+    let fast = st.texture.as_ref()?.fast()?;
+    if st.tex_units != 1 << fast.unit {
+        return None;
+    }
+    kernel::key_any_texture(st, t)
+}
+
+/// Draws the triangles of `items` (bin entries of `tris`, binned with the state `key` was
+/// made for by `tex_key`) into `t`; returns the fragments that passed the depth test.
+pub fn draw_run(
+    st: &RenderState,
+    key: FastKey,
+    tris: &[Option<TriSetup>],
+    items: &[BinEntry],
+    t: &mut Tile,
+) -> u64 {
+    let Some(fast) = st.texture.as_ref().and_then(|s| s.fast()) else {
+        return 0;
+    };
+    st.level.dispatch(Run {
+        st,
+        fast,
+        key,
+        tris,
+        items,
+        tile: t,
+    })
+}
+
+struct Run<'a> {
+    st: &'a RenderState,
+    fast: &'a FastTex,
+    key: FastKey,
+    tris: &'a [Option<TriSetup>],
+    items: &'a [BinEntry],
+    tile: &'a mut Tile,
+}
+
+/// How a triangle's primary colour is interpolated (as `tile_tri::generic` reads it).
+#[derive(Clone, Copy)]
+enum Shade {
+    Flat([f32; 4]),
+    /// Affine: fixed point, unorm8 / 255.
+    Fixed([FixedPlane; 4]),
+    /// Perspective-correct: the planes of colour / w.
+    Persp([TilePlane; 4]),
+}
+
+/// One triangle's planes relative to the tile's first pixel.
+struct Planes {
+    z: TilePlane,
+    /// 1/w when perspective-correct.
+    w: Option<TilePlane>,
+    shade: Shade,
+    /// s, t and q of the texture unit (times 1/w when perspective-correct).
+    tex: [TilePlane; 3],
+}
+
+/// What the blocks of a run share: the buffers taken out of the tile and the state.
+struct Ctx<'a> {
+    fast: &'a FastTex,
+    color: Vec<u32>,
+    depth: Vec<u32>,
+    x0: i32,
+    y0: i32,
+    /// Depth test bits: 1 passes incoming < stored, 2 equal, 4 greater (GL_NEVER + bits
+    /// is the function); None: no depth test.
+    depth_bits: Option<u32>,
+    dw: bool,
+    zmax: u32,
+    passed: u64,
+}
+
+impl simd::Kernel for Run<'_> {
+    type Output = u64;
+
+    #[inline(always)]
+    fn run(self) -> u64 {
+        let buf = self.key.buf;
+        let mut c = Ctx {
+            fast: self.fast,
+            color: std::mem::take(&mut self.tile.color[buf]),
+            depth: std::mem::take(&mut self.tile.depth),
+            x0: self.tile.x0,
+            y0: self.tile.y0,
+            depth_bits: (self.key.df != 0)
+                .then(|| self.key.df.wrapping_sub(crate::enums::GL_NEVER)),
+            dw: self.key.dw,
+            zmax: self.key.zmax,
+            passed: 0,
+        };
+        let unit = self.fast.unit;
+        for e in self.items {
+            let Some(tri) = &self.tris[e.item as usize] else {
+                continue;
+            };
+            let Some(tt) = TileTri::new(tri, self.tile) else {
+                continue;
+            };
+            let Some(extra) = tri.extra.as_deref() else {
+                // Setup interpolates texture coordinates for every textured state; should a
+                // triangle lack them, the generic path draws it.
+                self.tile.color[buf] = std::mem::take(&mut c.color);
+                self.tile.depth = std::mem::take(&mut c.depth);
+                c.passed += tile_tri::draw(self.st, tri, self.tile);
+                c.color = std::mem::take(&mut self.tile.color[buf]);
+                c.depth = std::mem::take(&mut self.tile.depth);
+                continue;
+            };
+            let tp = |p| TilePlane::new(p, c.x0, c.y0);
+            let w = tri.w.as_ref().map(tp);
+            let p = Planes {
+                z: tp(&tri.z),
+                w,
+                shade: match (tri.flat, &w) {
+                    (Some(f), _) => Shade::Flat(f),
+                    (None, None) => Shade::Fixed(tri.fixed),
+                    (None, Some(_)) => Shade::Persp(tri.color.each_ref().map(tp)),
+                },
+                tex: [0, 1, 3].map(|i| tp(&extra.tex[unit][i])),
+            };
+            let xmax = c.x0 + (TILE_SIZE - LANES) as i32;
+            for py in tt.y0..tt.y1 {
+                let (s0, s1) = tt.span(py);
+                let mut px = s0;
+                while px < s1 {
+                    let n = (s1 - px).min(LANES as i32);
+                    // The block starts at px unless that would run past the tile's row;
+                    // lanes outside [lo, hi) are masked off.
+                    let start = px.min(xmax);
+                    block(&mut c, &p, start, py, px - start, px - start + n);
+                    px += n;
+                }
+            }
+        }
+        self.tile.color[buf] = c.color;
+        self.tile.depth = c.depth;
+        c.passed
+    }
+}
+
+/// The value of plane `p` at tile column `rx` of the row whose `row` value is given, as
+/// `tile_tri::generic` evaluates it: (base + dy * ry) + dx * rx.
+#[inline(always)]
+fn lanes(p: &TilePlane, ry: f32, rx: &[f32; LANES]) -> [f32; LANES] {
+    let r = p.row(ry);
+    let mut o = [0f32; LANES];
+    for j in 0..LANES {
+        o[j] = r + p.dx * rx[j];
+    }
+    o
+}
+
+/// Elementwise a * b.
+#[inline(always)]
+fn mul(a: &[f32; LANES], b: &[f32; LANES]) -> [f32; LANES] {
+    std::array::from_fn(|j| a[j] * b[j])
+}
+
+/// 1 / plane w at (rx, ry), or ones without perspective division.
+#[inline(always)]
+fn inv_w(w: &Option<TilePlane>, ry: f32, rx: &[f32; LANES]) -> [f32; LANES] {
+    match w {
+        Some(w) => lanes(w, ry, rx).map(|v| 1.0 / v),
+        None => [1.0; LANES],
+    }
+}
+
+/// Draws the pixels [lo, hi) of the block of LANES pixels of row `py` starting at window
+/// column `start`.
+#[inline(always)]
+fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
+    let ry = (py - c.y0) as f32;
+    let cx = start - c.x0;
+    let rx: [f32; LANES] = std::array::from_fn(|j| (cx + j as i32) as f32);
+    let i0 = (py - c.y0) as usize * TILE_SIZE + cx as usize;
+    let mut m: [bool; LANES] = std::array::from_fn(|j| (lo..hi).contains(&(j as i32)));
+    let mut zs = [0u32; LANES];
+    if let Some(bits) = c.depth_bits {
+        let zf = lanes(&p.z, ry, &rx);
+        let dep = &c.depth[i0..i0 + LANES];
+        for j in 0..LANES {
+            zs[j] = tile_tri::depth_value(zf[j], c.zmax);
+            let (z, d) = (zs[j], dep[j]);
+            let pass =
+                (bits & 1 != 0 && z < d) || (bits & 2 != 0 && z == d) || (bits & 4 != 0 && z > d);
+            m[j] &= pass;
+        }
+    }
+    if !m.iter().any(|&v| v) {
+        return;
+    }
+    let fast = c.fast;
+    let inv = inv_w(&p.w, ry, &rx);
+    let [sp, tp, qp] = &p.tex;
+    let s = mul(&lanes(sp, ry, &rx), &inv);
+    let t = mul(&lanes(tp, ry, &rx), &inv);
+    let q = mul(&lanes(qp, ry, &rx), &inv);
+    let ss: [f32; LANES] = std::array::from_fn(|j| s[j] / q[j]);
+    let ts: [f32; LANES] = std::array::from_fn(|j| t[j] / q[j]);
+    let mut lod = [0f32; LANES];
+    if fast.needs_lod {
+        // The coordinates one pixel right and one up (`tile_tri::generic`'s finite
+        // differences), then `Sampler::sample`'s derivatives of s/q and t/q.
+        let rx1 = rx.map(|v| v + 1.0);
+        let ry1 = ry + 1.0;
+        let ix = inv_w(&p.w, ry, &rx1);
+        let iy = inv_w(&p.w, ry1, &rx);
+        let at =
+            |pl: &TilePlane, r: f32, x: &[f32; LANES], iw: &[f32; LANES]| mul(&lanes(pl, r, x), iw);
+        let (sx, tx, qx) = (
+            at(sp, ry, &rx1, &ix),
+            at(tp, ry, &rx1, &ix),
+            at(qp, ry, &rx1, &ix),
+        );
+        let (sy, ty, qy) = (
+            at(sp, ry1, &rx, &iy),
+            at(tp, ry1, &rx, &iy),
+            at(qp, ry1, &rx, &iy),
+        );
+        for j in 0..LANES {
+            let d = |cs: f32, ct: f32, cq: f32| {
+                let (ds, dt, dq) = (cs - s[j], ct - t[j], cq - q[j]);
+                let q1 = q[j] + dq;
+                [(s[j] + ds) / q1 - ss[j], (t[j] + dt) / q1 - ts[j]]
+            };
+            lod[j] = fast.lambda(d(sx[j], tx[j], qx[j]), d(sy[j], ty[j], qy[j]));
+        }
+    }
+    let cs = fast.sample(&ss, &ts, &lod);
+    let cf: Lanes4<LANES> = match &p.shade {
+        Shade::Flat(f) => f.map(|v| [v; LANES]),
+        Shade::Fixed(fx) => {
+            let px0 = start;
+            fx.map(|f| {
+                std::array::from_fn(|j| FixedPlane::unorm8(f.at(px0 + j as i32, py)) as f32 / 255.0)
+            })
+        }
+        Shade::Persp(pl) => pl.each_ref().map(|pl| mul(&lanes(pl, ry, &rx), &inv)),
+    };
+    let out = fast.apply(&cf, &cs);
+    let dst = &mut c.color[i0..i0 + LANES];
+    for j in 0..LANES {
+        if m[j] {
+            dst[j] = to_u8(out[0][j])
+                | to_u8(out[1][j]) << 8
+                | to_u8(out[2][j]) << 16
+                | to_u8(out[3][j]) << 24;
+        }
+    }
+    if c.depth_bits.is_some() && c.dw {
+        let dep = &mut c.depth[i0..i0 + LANES];
+        for j in 0..LANES {
+            if m[j] {
+                dep[j] = zs[j];
+            }
+        }
+    }
+    c.passed += m.iter().filter(|&&v| v).count() as u64;
+}
+
+#[cfg(test)]
+#[path = "kernel_tex_tests.rs"]
+mod tests;

@@ -1,0 +1,390 @@
+//! The textured fast kernel's view of a texturing stage (`raster::kernel_tex`): one unit with
+//! a complete 2D texture of RGBA8 texels without borders, wrap modes REPEAT or CLAMP_TO_EDGE
+//! (spec 3.8.7), any minification / magnification filter with or without mipmaps (3.8.8,
+//! 3.8.9) and the texture function REPLACE, MODULATE or DECAL (3.8.13, tables 3.22, 3.23).
+//!
+//! Why a separate view: the generic path samples one fragment at a time through
+//! `Sampler::sample` and `env::apply`, branching on every mode per fragment. Here the same
+//! arithmetic runs on lane arrays with the modes decided once per block, so the compiler
+//! vectorizes it at the kernel's SIMD level. Every value is computed by the generic path's
+//! own helpers (`sample::nearest_index`, `linear_indices`, `split`, `lerp4`'s formula,
+//! `source_color`'s slots, `env`'s formulas) in the same order, so the pixels are the same:
+//! per-lane selects pick between results, they never change one. λ is computed per pixel,
+//! as the generic path does, with the same `log2`.
+
+#![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
+
+use super::format::BaseFormat;
+use super::image::Texels;
+use super::sample::{self, Filter, Level, Mip, Sampler};
+use crate::enums::*;
+use crate::state::texture_unit::TexEnv;
+
+/// A texturing stage of one unit the textured kernel draws (see the module docs).
+#[derive(Clone, Debug)]
+pub struct FastTex {
+    /// The texture unit whose coordinates are sampled.
+    pub unit: usize,
+    /// GL_REPLACE, GL_MODULATE or GL_DECAL.
+    mode: u32,
+    base: BaseFormat,
+    /// Wrap modes of s and t: GL_REPEAT or GL_CLAMP_TO_EDGE.
+    wrap: [u32; 2],
+    mag: Filter,
+    min: Filter,
+    mip: Mip,
+    c: f32,
+    bias: f32,
+    lod_min: f32,
+    lod_max: f32,
+    /// Whether λ (and so the derivatives of s and t) is needed.
+    pub needs_lod: bool,
+    /// Levels base..=q, each with RGBA8 texels holding at least its width x height texels.
+    levels: Vec<Level>,
+}
+
+/// One channel per array, one lane per element.
+pub type Lanes4<const N: usize> = [[f32; N]; 4];
+
+/// 1/255, as `sample::unorm4` scales texels.
+const K: f32 = 1.0 / 255.0;
+
+impl FastTex {
+    /// The view of unit `unit` sampled by `s` with environment `env`, None when the kernel
+    /// does not draw it.
+    pub(super) fn new(unit: usize, s: &Sampler, env: &TexEnv) -> Option<FastTex> {
+        let plain_wrap = |w: u32| w == GL_REPEAT || w == GL_CLAMP_TO_EDGE;
+        let levels = match s.levels.as_slice() {
+            [face] if !face.is_empty() => face.clone(),
+            _ => return None,
+        };
+        let texels_ok = |l: &Level| {
+            let n = l.size[0] as usize * l.size[1] as usize;
+            l.border == [0; 3]
+                && l.img.width == l.size[0] as usize
+                && matches!(&l.img.texels, Texels::Rgba8(v) if v.len() >= 4 * n.max(1))
+        };
+        let ok = s.dims == 2
+            && !s.cube
+            && !s.depth
+            && s.base != BaseFormat::Depth
+            && plain_wrap(s.wrap[0])
+            && plain_wrap(s.wrap[1])
+            && matches!(env.mode, GL_REPLACE | GL_MODULATE | GL_DECAL)
+            && levels.iter().all(texels_ok);
+        ok.then(|| FastTex {
+            unit,
+            mode: env.mode,
+            base: s.base,
+            wrap: [s.wrap[0], s.wrap[1]],
+            mag: s.mag,
+            min: s.min,
+            mip: s.mip,
+            c: s.c,
+            bias: s.bias,
+            lod_min: s.lod_min,
+            lod_max: s.lod_max,
+            needs_lod: s.needs_lod,
+            levels,
+        })
+    }
+
+    /// λ of spec 3.8.8 for derivatives (ds/dx, dt/dx) and (ds/dy, dt/dy): `Sampler::lambda`
+    /// for two dimensions.
+    #[inline(always)]
+    pub fn lambda(&self, dx: [f32; 2], dy: [f32; 2]) -> f32 {
+        let sz = self.levels[0].sizef;
+        let len2 = |v: [f32; 2]| {
+            let mut s = 0.0;
+            for (c, n) in v.iter().zip(sz) {
+                let u = c * n;
+                s += u * u;
+            }
+            s
+        };
+        let rho2 = len2(dx).max(len2(dy));
+        let l = 0.5 * rho2.log2() + self.bias;
+        if l.is_nan() {
+            return self.lod_min.max(0.0).min(self.lod_max);
+        }
+        l.max(self.lod_min).min(self.lod_max)
+    }
+
+    /// The source colours (Cs, As of table 3.21) of N lanes at (s, t) with λ `lod` (read
+    /// only when `needs_lod`): `Sampler::sample`'s choice of filters and levels per lane.
+    #[inline(always)]
+    pub fn sample<const N: usize>(&self, s: &[f32; N], t: &[f32; N], lod: &[f32; N]) -> Lanes4<N> {
+        let l0 = &self.levels[0];
+        if !self.needs_lod {
+            // λ = 0 <= c: the magnification filter at the base level.
+            return self.source(self.filter(l0, self.mag, s, t));
+        }
+        let mut mag = [false; N];
+        for j in 0..N {
+            mag[j] = lod[j] <= self.c;
+        }
+        let mut out = [[0f32; N]; 4];
+        if mag.iter().any(|&m| m) {
+            let r = self.filter(l0, self.mag, s, t);
+            select(&mut out, &r, &mag);
+        }
+        let minify = mag.map(|m| !m);
+        if !minify.iter().any(|&m| m) {
+            return self.source(out);
+        }
+        let q = self.levels.len() - 1;
+        match self.mip {
+            Mip::None => {
+                let r = self.filter(l0, self.min, s, t);
+                select(&mut out, &r, &minify);
+            }
+            Mip::Nearest => {
+                // The level of eq. 3.23 per lane, as `Sampler::sample` picks it.
+                let mut d = [0usize; N];
+                for j in 0..N {
+                    let l = lod[j];
+                    d[j] = if l <= 0.5 {
+                        0
+                    } else {
+                        ((0i32.saturating_sub(sample::ifloor(-l - 0.5)) - 1).max(0) as usize).min(q)
+                    };
+                }
+                let (lo, hi) = lane_range(&d, &minify);
+                for level in lo..=hi {
+                    let r = self.filter(&self.levels[level], self.min, s, t);
+                    let on: [bool; N] = std::array::from_fn(|j| minify[j] && d[j] == level);
+                    select(&mut out, &r, &on);
+                }
+            }
+            Mip::Linear => {
+                // Lanes at or past the last level read it alone; the others blend levels d1
+                // and d1 + 1 by the fraction of λ (eq. 3.24, 3.25).
+                let mut last = [false; N];
+                let mut d1 = [0usize; N];
+                let mut f = [0f32; N];
+                let mut need = [0usize; N];
+                for j in 0..N {
+                    last[j] = lod[j] >= q as f32;
+                    let (i, fr) = sample::split(lod[j]);
+                    d1[j] = if last[j] { q } else { i.max(0) as usize };
+                    f[j] = fr;
+                    need[j] = if last[j] { q } else { d1[j] + 1 };
+                }
+                let (lo, _) = lane_range(&d1, &minify);
+                let (_, hi) = lane_range(&need, &minify);
+                let mut t1 = [[0f32; N]; 4];
+                let mut t2 = [[0f32; N]; 4];
+                for level in lo..=hi.min(q) {
+                    let r = self.filter(&self.levels[level], self.min, s, t);
+                    let first: [bool; N] = std::array::from_fn(|j| d1[j] == level);
+                    let second: [bool; N] = std::array::from_fn(|j| !last[j] && need[j] == level);
+                    select(&mut t1, &r, &first);
+                    select(&mut t2, &r, &second);
+                }
+                for ch in 0..4 {
+                    for j in 0..N {
+                        let (a, b) = (t1[ch][j], t2[ch][j]);
+                        let v = if last[j] { a } else { a + (b - a) * f[j] };
+                        if minify[j] {
+                            out[ch][j] = v;
+                        }
+                    }
+                }
+            }
+        }
+        self.source(out)
+    }
+
+    /// Level `l` read at (s, t) with filter `f` per lane (`Sampler::filter` for two
+    /// dimensions without borders), in texel slots.
+    #[inline(always)]
+    fn filter<const N: usize>(
+        &self,
+        l: &Level,
+        f: Filter,
+        s: &[f32; N],
+        t: &[f32; N],
+    ) -> Lanes4<N> {
+        let Texels::Rgba8(v) = &l.img.texels else {
+            return [[0.0; N]; 4];
+        };
+        let (w, h) = (l.size[0], l.size[1]);
+        match f {
+            Filter::Nearest => {
+                let i = nearest_axis(s, w, l.sizef[0], self.wrap[0]);
+                let j = nearest_axis(t, h, l.sizef[1], self.wrap[1]);
+                unorm(&fetch(v, w, &i, &j))
+            }
+            Filter::Linear => {
+                let (i0, i1, a) = linear_axis(s, w, l.sizef[0], self.wrap[0]);
+                let (j0, j1, b) = linear_axis(t, h, l.sizef[1], self.wrap[1]);
+                let t00 = unorm(&fetch(v, w, &i0, &j0));
+                let t10 = unorm(&fetch(v, w, &i1, &j0));
+                let t01 = unorm(&fetch(v, w, &i0, &j1));
+                let t11 = unorm(&fetch(v, w, &i1, &j1));
+                let mut out = [[0f32; N]; 4];
+                for ch in 0..4 {
+                    for k in 0..N {
+                        // lerp4(lerp4(t00, t10, a), lerp4(t01, t11, a), b).
+                        let lo = t00[ch][k] + (t10[ch][k] - t00[ch][k]) * a[k];
+                        let hi = t01[ch][k] + (t11[ch][k] - t01[ch][k]) * a[k];
+                        out[ch][k] = lo + (hi - lo) * b[k];
+                    }
+                }
+                out
+            }
+        }
+    }
+
+    /// Filtered slots to the source colour (`sample::source_color`).
+    #[inline(always)]
+    fn source<const N: usize>(&self, s: Lanes4<N>) -> Lanes4<N> {
+        let [r, g, b, a] = s;
+        match self.base {
+            BaseFormat::Alpha => [[0.0; N], [0.0; N], [0.0; N], a],
+            BaseFormat::Luminance => [r, r, r, [1.0; N]],
+            BaseFormat::LuminanceAlpha => [r, r, r, a],
+            BaseFormat::Intensity => [r; 4],
+            BaseFormat::Rgb => [r, g, b, [1.0; N]],
+            BaseFormat::Rgba | BaseFormat::Depth => s,
+        }
+    }
+
+    /// The texture function on fragment colours `cf` with source colours `cs`, clamped to
+    /// [0, 1] (`env::apply` for REPLACE, MODULATE and DECAL on the first unit).
+    #[inline(always)]
+    pub fn apply<const N: usize>(&self, cf: &Lanes4<N>, cs: &Lanes4<N>) -> Lanes4<N> {
+        let (tc, ta) = (
+            super::env::has_color(self.base),
+            super::env::has_alpha(self.base),
+        );
+        let mut out = *cf;
+        match self.mode {
+            GL_REPLACE => {
+                for ch in 0..4 {
+                    if (ch < 3 && tc) || (ch == 3 && ta) {
+                        out[ch] = cs[ch];
+                    }
+                }
+            }
+            GL_MODULATE => {
+                for ch in 0..4 {
+                    if (ch < 3 && tc) || (ch == 3 && ta) {
+                        for j in 0..N {
+                            out[ch][j] = cf[ch][j] * cs[ch][j];
+                        }
+                    }
+                }
+            }
+            _ => match self.base {
+                // DECAL (undefined for the other formats: the fragment passes unchanged).
+                BaseFormat::Rgb => out[..3].copy_from_slice(&cs[..3]),
+                BaseFormat::Rgba => {
+                    for ch in 0..3 {
+                        for j in 0..N {
+                            let sa = cs[3][j];
+                            out[ch][j] = cf[ch][j] * (1.0 - sa) + cs[ch][j] * sa;
+                        }
+                    }
+                }
+                _ => {}
+            },
+        }
+        for ch in out.iter_mut() {
+            for v in ch.iter_mut() {
+                *v = v.clamp(0.0, 1.0);
+            }
+        }
+        out
+    }
+}
+
+/// Copies the lanes of `r` set in `on` into `out`.
+#[inline(always)]
+fn select<const N: usize>(out: &mut Lanes4<N>, r: &Lanes4<N>, on: &[bool; N]) {
+    for ch in 0..4 {
+        for j in 0..N {
+            if on[j] {
+                out[ch][j] = r[ch][j];
+            }
+        }
+    }
+}
+
+/// The smallest and largest value of `d` over the lanes set in `on` (some lane is set).
+#[inline(always)]
+fn lane_range<const N: usize>(d: &[usize; N], on: &[bool; N]) -> (usize, usize) {
+    let (mut lo, mut hi) = (usize::MAX, 0);
+    for j in 0..N {
+        if on[j] {
+            lo = lo.min(d[j]);
+            hi = hi.max(d[j]);
+        }
+    }
+    (lo.min(hi), hi)
+}
+
+/// NEAREST texel indices along one axis (`sample::nearest_index` with the wrap mode fixed
+/// per loop, so the loop vectorizes).
+#[inline(always)]
+fn nearest_axis<const N: usize>(c: &[f32; N], n: i32, nf: f32, wrap: u32) -> [i32; N] {
+    let mut o = [0i32; N];
+    if wrap == GL_REPEAT {
+        for j in 0..N {
+            o[j] = sample::nearest_index(c[j], n, nf, GL_REPEAT);
+        }
+    } else {
+        for j in 0..N {
+            o[j] = sample::nearest_index(c[j], n, nf, GL_CLAMP_TO_EDGE);
+        }
+    }
+    o
+}
+
+/// LINEAR texel indices and weights along one axis (`sample::linear_indices`).
+#[inline(always)]
+fn linear_axis<const N: usize>(
+    c: &[f32; N],
+    n: i32,
+    nf: f32,
+    wrap: u32,
+) -> ([i32; N], [i32; N], [f32; N]) {
+    let (mut i0, mut i1, mut a) = ([0i32; N], [0i32; N], [0f32; N]);
+    if wrap == GL_REPEAT {
+        for j in 0..N {
+            (i0[j], i1[j], a[j]) = sample::linear_indices(c[j], n, nf, GL_REPEAT);
+        }
+    } else {
+        for j in 0..N {
+            (i0[j], i1[j], a[j]) = sample::linear_indices(c[j], n, nf, GL_CLAMP_TO_EDGE);
+        }
+    }
+    (i0, i1, a)
+}
+
+/// The RGBA8 texels at (i, j) of a level `w` texels wide (indices are inside the level; the
+/// clamp to the array only keeps the loads checked without a branch).
+#[inline(always)]
+fn fetch<const N: usize>(v: &[u8], w: i32, i: &[i32; N], j: &[i32; N]) -> [u32; N] {
+    let last = v.len().saturating_sub(4);
+    let mut out = [0u32; N];
+    for k in 0..N {
+        let o = ((i[k] + j[k] * w) as usize * 4).min(last);
+        if let Some(b) = v.get(o..o + 4) {
+            out[k] = u32::from_le_bytes([b[0], b[1], b[2], b[3]]);
+        }
+    }
+    out
+}
+
+/// Texels as floats in [0, 1] per channel (`sample::unorm4`).
+#[inline(always)]
+fn unorm<const N: usize>(t: &[u32; N]) -> Lanes4<N> {
+    let mut out = [[0f32; N]; 4];
+    for ch in 0..4 {
+        for k in 0..N {
+            out[ch][k] = ((t[k] >> (8 * ch)) & 0xff) as f32 * K;
+        }
+    }
+    out
+}
