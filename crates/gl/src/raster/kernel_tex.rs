@@ -184,14 +184,28 @@ fn lanes(p: &TilePlane, ry: f32, rx: &[f32; LANES]) -> [f32; LANES] {
 /// Elementwise a * b.
 #[inline(always)]
 fn mul(a: &[f32; LANES], b: &[f32; LANES]) -> [f32; LANES] {
-    std::array::from_fn(|j| a[j] * b[j])
+    let mut o = [0f32; LANES];
+    for j in 0..LANES {
+        o[j] = a[j] * b[j];
+    }
+    o
+}
+
+/// Elementwise a / b.
+#[inline(always)]
+fn div(a: &[f32; LANES], b: &[f32; LANES]) -> [f32; LANES] {
+    let mut o = [0f32; LANES];
+    for j in 0..LANES {
+        o[j] = a[j] / b[j];
+    }
+    o
 }
 
 /// 1 / plane w at (rx, ry), or ones without perspective division.
 #[inline(always)]
 fn inv_w(w: &Option<TilePlane>, ry: f32, rx: &[f32; LANES]) -> [f32; LANES] {
     match w {
-        Some(w) => lanes(w, ry, rx).map(|v| 1.0 / v),
+        Some(w) => div(&[1.0; LANES], &lanes(w, ry, rx)),
         None => [1.0; LANES],
     }
 }
@@ -202,22 +216,25 @@ fn inv_w(w: &Option<TilePlane>, ry: f32, rx: &[f32; LANES]) -> [f32; LANES] {
 fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
     let ry = (py - c.y0) as f32;
     let cx = start - c.x0;
-    let rx: [f32; LANES] = std::array::from_fn(|j| (cx + j as i32) as f32);
+    let mut rx = [0f32; LANES];
+    let mut m = [false; LANES];
+    for j in 0..LANES {
+        rx[j] = (cx + j as i32) as f32;
+        m[j] = lo <= j as i32 && (j as i32) < hi;
+    }
     let i0 = (py - c.y0) as usize * TILE_SIZE + cx as usize;
-    let mut m: [bool; LANES] = std::array::from_fn(|j| (lo..hi).contains(&(j as i32)));
     let mut zs = [0u32; LANES];
     if let Some(bits) = c.depth_bits {
         let zf = lanes(&p.z, ry, &rx);
         let dep = &c.depth[i0..i0 + LANES];
+        let (lt, eq, gt) = (bits & 1 != 0, bits & 2 != 0, bits & 4 != 0);
         for j in 0..LANES {
             zs[j] = tile_tri::depth_value(zf[j], c.zmax);
             let (z, d) = (zs[j], dep[j]);
-            let pass =
-                (bits & 1 != 0 && z < d) || (bits & 2 != 0 && z == d) || (bits & 4 != 0 && z > d);
-            m[j] &= pass;
+            m[j] &= (lt & (z < d)) | (eq & (z == d)) | (gt & (z > d));
         }
     }
-    if !m.iter().any(|&v| v) {
+    if !m.iter().fold(false, |a, &v| a | v) {
         return;
     }
     let fast = c.fast;
@@ -226,13 +243,16 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
     let s = mul(&lanes(sp, ry, &rx), &inv);
     let t = mul(&lanes(tp, ry, &rx), &inv);
     let q = mul(&lanes(qp, ry, &rx), &inv);
-    let ss: [f32; LANES] = std::array::from_fn(|j| s[j] / q[j]);
-    let ts: [f32; LANES] = std::array::from_fn(|j| t[j] / q[j]);
+    let ss = div(&s, &q);
+    let ts = div(&t, &q);
     let mut lod = [0f32; LANES];
     if fast.needs_lod {
         // The coordinates one pixel right and one up (`tile_tri::generic`'s finite
         // differences), then `Sampler::sample`'s derivatives of s/q and t/q.
-        let rx1 = rx.map(|v| v + 1.0);
+        let mut rx1 = rx;
+        for v in rx1.iter_mut() {
+            *v += 1.0;
+        }
         let ry1 = ry + 1.0;
         let ix = inv_w(&p.w, ry, &rx1);
         let iy = inv_w(&p.w, ry1, &rx);
@@ -258,35 +278,45 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
         }
     }
     let cs = fast.sample(&ss, &ts, &lod);
-    let cf: Lanes4<LANES> = match &p.shade {
-        Shade::Flat(f) => f.map(|v| [v; LANES]),
-        Shade::Fixed(fx) => {
-            let px0 = start;
-            fx.map(|f| {
-                std::array::from_fn(|j| FixedPlane::unorm8(f.at(px0 + j as i32, py)) as f32 / 255.0)
-            })
+    let mut cf: Lanes4<LANES> = [[0.0; LANES]; 4];
+    match &p.shade {
+        Shade::Flat(f) => {
+            for ch in 0..4 {
+                cf[ch] = [f[ch]; LANES];
+            }
         }
-        Shade::Persp(pl) => pl.each_ref().map(|pl| mul(&lanes(pl, ry, &rx), &inv)),
-    };
+        Shade::Fixed(fx) => {
+            for ch in 0..4 {
+                for j in 0..LANES {
+                    let v = FixedPlane::unorm8(fx[ch].at(start + j as i32, py));
+                    cf[ch][j] = v as f32 / 255.0;
+                }
+            }
+        }
+        Shade::Persp(pl) => {
+            for ch in 0..4 {
+                cf[ch] = mul(&lanes(&pl[ch], ry, &rx), &inv);
+            }
+        }
+    }
     let out = fast.apply(&cf, &cs);
     let dst = &mut c.color[i0..i0 + LANES];
+    let mut n = 0;
     for j in 0..LANES {
-        if m[j] {
-            dst[j] = to_u8(out[0][j])
-                | to_u8(out[1][j]) << 8
-                | to_u8(out[2][j]) << 16
-                | to_u8(out[3][j]) << 24;
-        }
+        let v = to_u8(out[0][j])
+            | to_u8(out[1][j]) << 8
+            | to_u8(out[2][j]) << 16
+            | to_u8(out[3][j]) << 24;
+        dst[j] = if m[j] { v } else { dst[j] };
+        n += m[j] as u64;
     }
     if c.depth_bits.is_some() && c.dw {
         let dep = &mut c.depth[i0..i0 + LANES];
         for j in 0..LANES {
-            if m[j] {
-                dep[j] = zs[j];
-            }
+            dep[j] = if m[j] { zs[j] } else { dep[j] };
         }
     }
-    c.passed += m.iter().filter(|&&v| v).count() as u64;
+    c.passed += n;
 }
 
 #[cfg(test)]

@@ -128,7 +128,10 @@ impl FastTex {
             let r = self.filter(l0, self.mag, s, t);
             select(&mut out, &r, &mag);
         }
-        let minify = mag.map(|m| !m);
+        let mut minify = [false; N];
+        for j in 0..N {
+            minify[j] = !mag[j];
+        }
         if !minify.iter().any(|&m| m) {
             return self.source(out);
         }
@@ -152,7 +155,10 @@ impl FastTex {
                 let (lo, hi) = lane_range(&d, &minify);
                 for level in lo..=hi {
                     let r = self.filter(&self.levels[level], self.min, s, t);
-                    let on: [bool; N] = std::array::from_fn(|j| minify[j] && d[j] == level);
+                    let mut on = [false; N];
+                    for j in 0..N {
+                        on[j] = minify[j] && d[j] == level;
+                    }
                     select(&mut out, &r, &on);
                 }
             }
@@ -176,8 +182,11 @@ impl FastTex {
                 let mut t2 = [[0f32; N]; 4];
                 for level in lo..=hi.min(q) {
                     let r = self.filter(&self.levels[level], self.min, s, t);
-                    let first: [bool; N] = std::array::from_fn(|j| d1[j] == level);
-                    let second: [bool; N] = std::array::from_fn(|j| !last[j] && need[j] == level);
+                    let (mut first, mut second) = ([false; N], [false; N]);
+                    for j in 0..N {
+                        first[j] = d1[j] == level;
+                        second[j] = !last[j] && need[j] == level;
+                    }
                     select(&mut t1, &r, &first);
                     select(&mut t2, &r, &second);
                 }
@@ -208,6 +217,7 @@ impl FastTex {
         let Texels::Rgba8(v) = &l.img.texels else {
             return [[0.0; N]; 4];
         };
+        let v = v.as_chunks::<4>().0;
         let (w, h) = (l.size[0], l.size[1]);
         match f {
             Filter::Nearest => {
@@ -363,16 +373,16 @@ fn linear_axis<const N: usize>(
 }
 
 /// The RGBA8 texels at (i, j) of a level `w` texels wide (indices are inside the level; the
-/// clamp to the array only keeps the loads checked without a branch).
+/// clamp to the array only keeps the loads checked without a branch, so they become gathers).
 #[inline(always)]
-fn fetch<const N: usize>(v: &[u8], w: i32, i: &[i32; N], j: &[i32; N]) -> [u32; N] {
-    let last = v.len().saturating_sub(4);
+fn fetch<const N: usize>(v: &[[u8; 4]], w: i32, i: &[i32; N], j: &[i32; N]) -> [u32; N] {
     let mut out = [0u32; N];
+    let Some(last) = v.len().checked_sub(1) else {
+        return out;
+    };
     for k in 0..N {
-        let o = ((i[k] + j[k] * w) as usize * 4).min(last);
-        if let Some(b) = v.get(o..o + 4) {
-            out[k] = u32::from_le_bytes([b[0], b[1], b[2], b[3]]);
-        }
+        let o = ((i[k] + j[k] * w) as u32 as usize).min(last);
+        out[k] = u32::from_le_bytes(v[o]);
     }
     out
 }
