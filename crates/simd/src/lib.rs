@@ -11,6 +11,9 @@
 //! kernels do the same lane-wise operations in the same order at every width, so every level
 //! produces bit-identical pixels (the renderer's tests check this).
 
+mod gather;
+
+pub use gather::gather;
 use std::sync::OnceLock;
 
 /// The instruction-set level kernels are compiled for.

@@ -228,16 +228,20 @@ impl FastTex {
             Filter::Linear => {
                 let (i0, i1, a) = linear_axis(s, w, l.sizef[0], self.wrap[0]);
                 let (j0, j1, b) = linear_axis(t, h, l.sizef[1], self.wrap[1]);
-                let t00 = unorm(&fetch(v, w, &i0, &j0));
-                let t10 = unorm(&fetch(v, w, &i1, &j0));
-                let t01 = unorm(&fetch(v, w, &i0, &j1));
-                let t11 = unorm(&fetch(v, w, &i1, &j1));
+                let t00 = fetch(v, w, &i0, &j0);
+                let t10 = fetch(v, w, &i1, &j0);
+                let t01 = fetch(v, w, &i0, &j1);
+                let t11 = fetch(v, w, &i1, &j1);
                 let mut out = [[0f32; N]; 4];
                 for ch in 0..4 {
+                    let sh = 8 * ch as u32;
+                    let u = |t: u32| ((t >> sh) & 0xff) as f32 * K;
                     for k in 0..N {
-                        // lerp4(lerp4(t00, t10, a), lerp4(t01, t11, a), b).
-                        let lo = t00[ch][k] + (t10[ch][k] - t00[ch][k]) * a[k];
-                        let hi = t01[ch][k] + (t11[ch][k] - t01[ch][k]) * a[k];
+                        // lerp4(lerp4(t00, t10, a), lerp4(t01, t11, a), b) of unorm4 texels.
+                        let (a00, a10) = (u(t00[k]), u(t10[k]));
+                        let (a01, a11) = (u(t01[k]), u(t11[k]));
+                        let lo = a00 + (a10 - a00) * a[k];
+                        let hi = a01 + (a11 - a01) * a[k];
                         out[ch][k] = lo + (hi - lo) * b[k];
                     }
                 }
@@ -372,17 +376,17 @@ fn linear_axis<const N: usize>(
     (i0, i1, a)
 }
 
-/// The RGBA8 texels at (i, j) of a level `w` texels wide (indices are inside the level; the
-/// clamp to the array only keeps the loads checked without a branch, so they become gathers).
+/// The RGBA8 texels at (i, j) of a level `w` texels wide (indices are inside the level).
 #[inline(always)]
 fn fetch<const N: usize>(v: &[[u8; 4]], w: i32, i: &[i32; N], j: &[i32; N]) -> [u32; N] {
-    let mut out = [0u32; N];
-    let Some(last) = v.len().checked_sub(1) else {
-        return out;
-    };
+    let mut idx = [0u32; N];
     for k in 0..N {
-        let o = ((i[k] + j[k] * w) as u32 as usize).min(last);
-        out[k] = u32::from_le_bytes(v[o]);
+        idx[k] = (i[k] + j[k] * w) as u32;
+    }
+    let t = simd::gather(v, &idx);
+    let mut out = [0u32; N];
+    for k in 0..N {
+        out[k] = u32::from_le_bytes(t[k]);
     }
     out
 }
@@ -397,4 +401,49 @@ fn unorm<const N: usize>(t: &[u32; N]) -> Lanes4<N> {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sample::ifloor;
+
+    /// The saturating `as` floor `ifloor` must equal, for every input.
+    fn reference(x: f32) -> i32 {
+        let t = x as i32;
+        t.saturating_sub((x < t as f32) as i32)
+    }
+
+    #[test]
+    fn ifloor_is_the_saturating_floor() {
+        let special = [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            -1.0,
+            1e-40,
+            -1e-40,
+            2_147_483_520.0,
+            2_147_483_648.0,
+            -2_147_483_520.0,
+            -2_147_483_648.0,
+            -2_147_483_904.0,
+            1e20,
+            -1e20,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            -f32::NAN,
+            f32::MAX,
+            f32::MIN,
+        ];
+        for x in special {
+            assert_eq!(ifloor(x), reference(x), "{x}");
+        }
+        // Every 4099th bit pattern: all exponents, signs and NaN payloads.
+        for bits in (0..=u32::MAX).step_by(4099) {
+            let x = f32::from_bits(bits);
+            assert_eq!(ifloor(x), reference(x), "{bits:#x}");
+        }
+    }
 }

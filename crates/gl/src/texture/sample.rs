@@ -152,10 +152,21 @@ pub fn is_mipmap_filter(f: u32) -> bool {
 }
 
 /// floor(x) as an integer, saturating (NaN: 0), without a library call (x86-64's baseline
-/// has no rounding instruction).
+/// has no rounding instruction). The truncation is `x as i32` written as the clamped
+/// conversion plus selects for NaN and the ends (the same value for every x), which
+/// vectorizes to a few instructions where `as` does not.
 #[inline(always)]
 pub(super) fn ifloor(x: f32) -> i32 {
-    let t = x as i32;
+    let c = simd::f32_to_i32(x);
+    let t = if x.is_nan() {
+        0
+    } else if x >= 2_147_483_648.0 {
+        i32::MAX
+    } else if x <= -2_147_483_648.0 {
+        i32::MIN
+    } else {
+        c
+    };
     t.saturating_sub((x < t as f32) as i32)
 }
 
