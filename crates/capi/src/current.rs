@@ -280,18 +280,29 @@ pub fn share_group(id: usize) -> Option<gl::ShareGroup> {
     registry().get(&id).map(|c| c.share.clone())
 }
 
-/// What this thread has current, and a busy flag that keeps GL calls from nesting (which
-/// would alias the `&mut CapiContext`).
-struct Current {
+/// What this thread has current, for the hot path of every GL call: the context pointer and
+/// a busy flag that keeps GL calls from nesting (which would alias the `&mut CapiContext`).
+///
+/// Why a separate thread-local: it has a constant initializer and no destructor, so reading
+/// it is one TLS address computation with no lazy-registration check (about a dozen
+/// instructions less per call than `CURRENT`, which needs a destructor). It never
+/// outlives the context it points to: `set_current` and `Current`'s destructor (the thread
+/// ending) clear it before they release the context.
+struct Hot {
     ctx: Cell<*mut CapiContext>,
     busy: Cell<bool>,
+}
+
+/// This thread's current context (the handle and the reference that keeps it alive).
+struct Current {
     cell: RefCell<Option<(usize, ContextRef)>>,
 }
 
 /// A thread that ends with a context current releases it, so other threads can use it.
 impl Drop for Current {
     fn drop(&mut self) {
-        self.ctx.set(std::ptr::null_mut());
+        // `HOT` has no destructor, so it is still there while other destructors run.
+        let _ = HOT.try_with(|h| h.ctx.set(std::ptr::null_mut()));
         if let Some((_, cell)) = self.cell.get_mut().take() {
             cell.release();
         }
@@ -299,10 +310,14 @@ impl Drop for Current {
 }
 
 thread_local! {
-    static CURRENT: Current = const {
-        Current {
+    static HOT: Hot = const {
+        Hot {
             ctx: Cell::new(std::ptr::null_mut()),
             busy: Cell::new(false),
+        }
+    };
+    static CURRENT: Current = const {
+        Current {
             cell: RefCell::new(None),
         }
     };
@@ -343,7 +358,7 @@ pub fn set_current(id: Option<usize>) -> bool {
             let Ok(mut slot) = c.cell.try_borrow_mut() else {
                 return false;
             };
-            if c.busy.get() {
+            if HOT.try_with(|h| h.busy.get()).unwrap_or(true) {
                 return false;
             }
             let same = matches!((&*slot, &new), (Some((a, _)), Some((b, _))) if a == b);
@@ -352,15 +367,16 @@ pub fn set_current(id: Option<usize>) -> bool {
                     return false;
                 }
             }
+            // The hot pointer changes before the old context is released.
+            let ptr = new
+                .as_ref()
+                .map_or(std::ptr::null_mut(), |(_, cell)| cell.ctx.get());
+            let _ = HOT.try_with(|h| h.ctx.set(ptr));
             if let Some((_, old)) = slot.take() {
                 if !same {
                     old.release();
                 }
             }
-            c.ctx.set(
-                new.as_ref()
-                    .map_or(std::ptr::null_mut(), |(_, cell)| cell.ctx.get()),
-            );
             *slot = new;
             true
         })
@@ -368,38 +384,42 @@ pub fn set_current(id: Option<usize>) -> bool {
 }
 
 /// Runs `f` on `ctx` with panics contained (see the module docs).
+#[inline(always)]
 pub fn guarded<R>(ctx: &mut CapiContext, default: R, f: impl FnOnce(&mut CapiContext) -> R) -> R {
     match catch_unwind(AssertUnwindSafe(|| f(ctx))) {
         Ok(r) => r,
         Err(_) => {
-            ctx.error(GlError::OutOfMemory);
-            ctx.gl.discard_partial_primitive();
+            contained(ctx);
             default
         }
     }
 }
 
+/// After a contained panic: GL_OUT_OF_MEMORY, and the half-built primitive is dropped.
+#[cold]
+#[inline(never)]
+fn contained(ctx: &mut CapiContext) {
+    ctx.error(GlError::OutOfMemory);
+    ctx.gl.discard_partial_primitive();
+}
+
 /// Runs `f` on the current context; `default` when there is none or `f` panicked.
+#[inline(always)]
 pub fn with_current<R>(default: R, f: impl FnOnce(&mut CapiContext) -> R) -> R {
-    let mut default = Some(default);
-    let mut f = Some(f);
-    let r = CURRENT.try_with(|c| {
-        let p = c.ctx.get();
-        if p.is_null() || c.busy.get() {
-            return None;
+    HOT.with(|h| {
+        let p = h.ctx.get();
+        if p.is_null() || h.busy.get() {
+            return default;
         }
-        c.busy.set(true);
-        // SAFETY: `p` points into the ContextCell that `c.cell` keeps alive; this thread owns it
-        // (claimed in set_current), and `busy` ensures this is the only reference.
+        h.busy.set(true);
+        // SAFETY: `p` points into the ContextCell that `CURRENT` keeps alive (it is cleared
+        // before that reference is dropped); this thread owns the context (claimed in
+        // set_current), and `busy` ensures this is the only reference.
         let ctx = unsafe { &mut *p };
-        let r = guarded(ctx, default.take()?, f.take()?);
-        c.busy.set(false);
-        Some(r)
-    });
-    match r {
-        Ok(Some(r)) => r,
-        _ => default.take().expect("default unused"),
-    }
+        let r = guarded(ctx, default, f);
+        h.busy.set(false);
+        r
+    })
 }
 
 /// Runs `f` on context `id`: the current one, or one current on no thread (claimed for the

@@ -10,6 +10,7 @@
 //! 2.4): it is locked only to look a list up, insert or remove one, never while a list runs.
 
 mod cmds;
+mod dedup;
 mod prebatch;
 #[cfg(test)]
 mod tests;

@@ -4,6 +4,7 @@
 //! per call. Values a run uses before setting them come from the current state at replay
 //! time; the values it sets become current afterwards, exactly as the commands would do.
 
+use super::dedup::{share, Shared};
 use super::Item;
 use crate::command::Command;
 use crate::context::Context;
@@ -37,6 +38,9 @@ pub(crate) struct PrimRun {
     /// The original commands, replayed instead when the run is called inside Begin/End
     /// (where its Begin is an error).
     cmds: Vec<Command>,
+    /// The run's distinct vertices and indices, when it is a mesh that names its vertices
+    /// several times (`lists::dedup`).
+    shared: Option<Shared>,
 }
 
 /// Converts the Begin/End runs of `items` into `Item::Prim`.
@@ -70,6 +74,7 @@ fn build_run(items: &[Item]) -> Option<(PrimRun, usize)> {
         last: VertexAttribs::default(),
         index: None,
         cmds: vec![Command::Begin { mode: *mode }],
+        shared: None,
     };
     for (k, item) in items.iter().enumerate().skip(1) {
         let Item::Cmd(cmd) = item else {
@@ -79,7 +84,12 @@ fn build_run(items: &[Item]) -> Option<(PrimRun, usize)> {
         let n = run.batch.len();
         let a = &mut run.last;
         let slot = match *cmd {
-            Command::End => return Some((run, k + 1)),
+            Command::End => {
+                let set_first = run.first_set.map(|f| f == 0);
+                let never = run.first_set.map(|f| f == usize::MAX);
+                run.shared = share(run.mode, &run.batch, &set_first, &never);
+                return Some((run, k + 1));
+            }
             Command::Vertex { v } => {
                 if !run.batch.push(v, a) {
                     return None;
@@ -142,49 +152,32 @@ impl Context {
         self.refresh_setup();
         self.begin_primitive(run.mode);
         let cur = self.current_attribs();
-        let src = &run.batch;
-        let n = src.len();
         let f = &run.first_set;
-        // Batch-sized chunks, flushed like immediate mode's vertices (strips carry their last
-        // vertices over): a whole mesh in one batch would not fit in the caches.
-        let mut lo = 0;
-        while lo < n {
-            let b = &mut self.vertex.batch;
-            let have = b.len();
-            let room = if run.mode == GL_POLYGON {
-                n
-            } else {
-                BATCH_CAP.saturating_sub(have).max(1)
-            };
-            let hi = n.min(lo + room);
-            let r = (lo, hi);
-            let mut ok = b.obj.try_reserve(hi - lo).is_ok();
-            if ok {
-                b.obj.extend_from_slice(&src.obj[lo..hi]);
-                ok &= b
-                    .color
-                    .replay_range(&src.color, r, have, f[COLOR], cur.color);
-                ok &=
-                    b.secondary
-                        .replay_range(&src.secondary, r, have, f[SECONDARY], cur.secondary);
-                ok &= b
-                    .normal
-                    .replay_range(&src.normal, r, have, f[NORMAL], cur.normal);
-                ok &= b.fog.replay_range(&src.fog, r, have, f[FOG], cur.fog);
-                ok &= b.edge.replay_range(&src.edge, r, have, f[EDGE], cur.edge);
-                for u in 0..MAX_TEXTURE_UNITS {
-                    ok &= b.tex[u].replay_range(&src.tex[u], r, have, f[TEX0 + u], cur.tex[u]);
+        if let Some(sh) = &run.shared {
+            // All distinct vertices in one batch, drawn through the indices.
+            if self.append_run(&sh.batch, (0, sh.batch.len()), f, &cur) {
+                self.draw_indexed(&sh.idx);
+            }
+        } else {
+            let n = run.batch.len();
+            // Batch-sized chunks, flushed like immediate mode's vertices (strips carry their
+            // last vertices over): a whole mesh in one batch would not fit in the caches.
+            let mut lo = 0;
+            while lo < n {
+                let have = self.vertex.batch.len();
+                let room = if run.mode == GL_POLYGON {
+                    n
+                } else {
+                    BATCH_CAP.saturating_sub(have).max(1)
+                };
+                let hi = n.min(lo + room);
+                if !self.append_run(&run.batch, (lo, hi), f, &cur) {
+                    break;
                 }
-            }
-            b.columns_replaced();
-            if !ok {
-                b.reset();
-                self.set_error(GlError::OutOfMemory);
-                break;
-            }
-            lo = hi;
-            if lo < n && self.vertex.batch.len() >= BATCH_CAP {
-                self.flush_partial();
+                lo = hi;
+                if lo < n && self.vertex.batch.len() >= BATCH_CAP {
+                    self.flush_partial();
+                }
             }
         }
         self.end_primitive();
@@ -216,5 +209,52 @@ impl Context {
         if let Some(i) = run.index {
             self.state.current.index = i;
         }
+    }
+
+    /// Appends vertices `lo..hi` of a run's columns `src` to the batch (values of slots not
+    /// yet set by the run at a vertex come from `cur`). False, with GL_OUT_OF_MEMORY
+    /// recorded and the batch emptied, when memory is exhausted.
+    fn append_run(
+        &mut self,
+        src: &Batch,
+        r: (usize, usize),
+        f: &[usize; SLOTS],
+        cur: &VertexAttribs,
+    ) -> bool {
+        let b = &mut self.vertex.batch;
+        let have = b.len();
+        let (lo, hi) = r;
+        let mut ok = b.obj.try_reserve(hi - lo).is_ok();
+        if ok {
+            b.obj.extend_from_slice(&src.obj[lo..hi]);
+            ok &= b
+                .color
+                .replay_range(&src.color, r, have, f[COLOR], cur.color);
+            ok &= b
+                .secondary
+                .replay_range(&src.secondary, r, have, f[SECONDARY], cur.secondary);
+            ok &= b
+                .normal
+                .replay_range(&src.normal, r, have, f[NORMAL], cur.normal);
+            ok &= b.fog.replay_range(&src.fog, r, have, f[FOG], cur.fog);
+            ok &= b.edge.replay_range(&src.edge, r, have, f[EDGE], cur.edge);
+            for u in 0..MAX_TEXTURE_UNITS {
+                ok &= b.tex[u].replay_range(&src.tex[u], r, have, f[TEX0 + u], cur.tex[u]);
+            }
+        }
+        b.columns_replaced();
+        if !ok {
+            b.reset();
+            self.set_error(GlError::OutOfMemory);
+        }
+        ok
+    }
+}
+
+#[cfg(test)]
+impl PrimRun {
+    /// Whether the run is replayed through its distinct vertices.
+    pub(crate) fn is_shared(&self) -> bool {
+        self.shared.is_some()
     }
 }

@@ -333,3 +333,106 @@ fn long_prebatched_runs_equal_direct_execution() {
         assert_eq!(direct.state.current.color, listed.state.current.color);
     }
 }
+
+/// A mesh compiled as points, lines or triangles that names each vertex several times is
+/// replayed through its distinct vertices (`lists::dedup`), and gives the same primitives as
+/// the commands executed directly: lit and unlit, with per-vertex colours, normals and edge
+/// flags, a texture coordinate the run never sets (current at replay), in GL_FILL and
+/// GL_LINE polygon mode, and in feedback mode. Runs that set a value after their first
+/// vertex, and GL_QUADS, keep the plain replay.
+#[test]
+fn meshes_replay_through_their_distinct_vertices() {
+    let grid = |i: u32| {
+        let (x, y) = ((i % 9) as f32, (i / 9) as f32);
+        [x * 0.2 - 0.8, y * 0.2 - 0.8, 0.1 * (x - y), 1.0]
+    };
+    let mut idx = Vec::new();
+    for y in 0..8 {
+        for x in 0..8 {
+            let a = y * 9 + x;
+            idx.extend([a, a + 1, a + 10, a, a + 10, a + 9]);
+        }
+    }
+    let mesh = |mode: u32, late: bool| {
+        let mut cmds = vec![C::Begin { mode }];
+        for (k, &i) in idx.iter().enumerate() {
+            if !late || k > 0 {
+                cmds.push(C::Color {
+                    c: [(i % 5) as f32 / 4.0, (i % 3) as f32 / 2.0, 0.5, 1.0],
+                });
+            }
+            cmds.push(C::Normal {
+                n: [(i % 4) as f32 * 0.3, 0.6, 0.7],
+            });
+            cmds.push(C::EdgeFlag { flag: i % 7 != 0 });
+            cmds.push(C::Vertex { v: grid(i) });
+        }
+        cmds.push(C::End);
+        cmds
+    };
+    let states: [&[C]; 4] = [
+        &[],
+        &[C::Enable { cap: GL_LIGHTING }, C::Enable { cap: GL_LIGHT0 }],
+        &[C::PolygonMode {
+            face: GL_FRONT_AND_BACK,
+            mode: GL_LINE,
+        }],
+        &[
+            C::FeedbackBuffer {
+                size: 1 << 16,
+                kind: GL_3D_COLOR,
+            },
+            C::RenderMode { mode: GL_FEEDBACK },
+        ],
+    ];
+    for mode in [GL_POINTS, GL_LINES, GL_TRIANGLES, GL_QUADS] {
+        for late in [false, true] {
+            for state in states {
+                let setup = |c: &mut crate::Context| {
+                    for cmd in state {
+                        c.execute(cmd.clone());
+                    }
+                    c.execute(C::TexCoord {
+                        unit: 0,
+                        t: [0.25, 0.5, 0.0, 1.0],
+                    });
+                };
+                let mut direct = ctx();
+                setup(&mut direct);
+                for cmd in mesh(mode, late) {
+                    direct.execute(cmd);
+                }
+                let mut listed = ctx();
+                define(&mut listed, 1, GL_COMPILE, mesh(mode, late));
+                let items = listed.lists.get(1).unwrap();
+                let super::Item::Prim(run) = &items[0] else {
+                    panic!("not pre-batched");
+                };
+                let shared = run.is_shared();
+                assert_eq!(
+                    shared,
+                    mode != GL_QUADS && !late,
+                    "mode {mode:#x} late {late}"
+                );
+                setup(&mut listed);
+                listed.execute(C::CallList { list: 1 });
+                let (d, l) = (probe(&direct), probe(&listed));
+                let what = format!("mode {mode:#x} late {late} state {state:?}");
+                assert_eq!(d.points, l.points, "{what}");
+                assert_eq!(d.lines, l.lines, "{what}");
+                assert_eq!(d.triangles, l.triangles, "{what}");
+                let count = d.points.len() + d.lines.len() + d.triangles.len();
+                if direct.vertex.render_mode == GL_FEEDBACK {
+                    let end = |c: &mut crate::Context| c.execute(C::RenderMode { mode: GL_RENDER });
+                    let (fd, fl) = (end(&mut direct), end(&mut listed));
+                    assert_eq!(fd, fl, "{what}");
+                    assert!(!matches!(fd, Reply::Feedback { count: 0, .. }), "{what}");
+                } else {
+                    assert!(count > 0, "{what}");
+                }
+                assert_eq!(direct.state.current.color, listed.state.current.color);
+                assert_eq!(direct.state.current.normal, listed.state.current.normal);
+            }
+        }
+    }
+}
