@@ -403,23 +403,30 @@ fn contained(ctx: &mut CapiContext) {
     ctx.gl.discard_partial_primitive();
 }
 
+/// This thread's `HOT` (a trivial `with`, so it is inlined down to the TLS address).
+#[inline(always)]
+fn hot() -> *const Hot {
+    HOT.with(|h| h as *const Hot)
+}
+
 /// Runs `f` on the current context; `default` when there is none or `f` panicked.
 #[inline(always)]
 pub fn with_current<R>(default: R, f: impl FnOnce(&mut CapiContext) -> R) -> R {
-    HOT.with(|h| {
-        let p = h.ctx.get();
-        if p.is_null() || h.busy.get() {
-            return default;
-        }
-        h.busy.set(true);
-        // SAFETY: `p` points into the ContextCell that `CURRENT` keeps alive (it is cleared
-        // before that reference is dropped); this thread owns the context (claimed in
-        // set_current), and `busy` ensures this is the only reference.
-        let ctx = unsafe { &mut *p };
-        let r = guarded(ctx, default, f);
-        h.busy.set(false);
-        r
-    })
+    // SAFETY: `HOT` has no destructor, so this thread's instance stays valid for the whole
+    // life of the thread, which is running this call; only this thread accesses it.
+    let h = unsafe { &*hot() };
+    let p = h.ctx.get();
+    if p.is_null() || h.busy.get() {
+        return default;
+    }
+    h.busy.set(true);
+    // SAFETY: `p` points into the ContextCell that `CURRENT` keeps alive (it is cleared
+    // before that reference is dropped); this thread owns the context (claimed in
+    // set_current), and `busy` ensures this is the only reference.
+    let ctx = unsafe { &mut *p };
+    let r = guarded(ctx, default, f);
+    h.busy.set(false);
+    r
 }
 
 /// Runs `f` on context `id`: the current one, or one current on no thread (claimed for the

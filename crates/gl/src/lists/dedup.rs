@@ -39,7 +39,9 @@ pub(crate) fn share(
     never: &[bool],
 ) -> Option<Shared> {
     let n = batch.len();
-    if !matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES) || n < MIN_VERTICES || n > 1 << 24 {
+    if !matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES)
+        || !(MIN_VERTICES..=1 << 24).contains(&n)
+    {
         return None;
     }
     if set_first.iter().zip(never).any(|(&s, &nv)| !s && !nv) {
@@ -96,7 +98,7 @@ fn key(obj: [f32; 4], a: &VertexAttribs) -> Key {
         .chain(&a.secondary)
         .chain(&a.normal)
         .chain(a.tex.iter().flatten())
-        .chain([a.fog].iter());
+        .chain(std::iter::once(&a.fog));
     for (w, x) in k.iter_mut().zip(words) {
         *w = x.to_bits();
     }
@@ -105,7 +107,7 @@ fn key(obj: [f32; 4], a: &VertexAttribs) -> Key {
 }
 
 /// A fast hash for the keys (which the program chose, but only it pays for collisions):
-/// 64-bit words folded by multiply and rotate, as rustc's FxHasher does.
+/// 64-bit words folded by multiply and rotate, as rustc's FxHasher does, then mixed.
 #[derive(Default)]
 struct WordHasher(u64);
 
@@ -122,7 +124,13 @@ impl Hasher for WordHasher {
         }
     }
     fn finish(&self) -> u64 {
-        self.0
+        // MurmurHash3's finalizer: the table uses the low bits, which the folding leaves weak.
+        let mut h = self.0;
+        h ^= h >> 33;
+        h = h.wrapping_mul(0xff51_afd7_ed55_8ccd);
+        h ^= h >> 33;
+        h = h.wrapping_mul(0xc4ce_b9fe_1a85_ec53);
+        h ^ (h >> 33)
     }
 }
 

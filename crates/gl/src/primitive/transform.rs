@@ -111,13 +111,11 @@ impl Pipe {
                     .map(|(c, e)| clip_code(s, c, e)),
             );
         }
-        let plain = s.lighting.is_none()
-            && s.texgen.is_empty()
+        let simple = s.texgen.is_empty()
             && s.tex_matrix.iter().all(Option::is_none)
-            && s.point.atten.is_none()
-            && (s.fog_coord_source || self.eye.is_empty());
-        if plain {
-            self.attributes_plain(s, b);
+            && s.point.atten.is_none();
+        if simple {
+            self.attributes_simple(s, b);
         } else {
             self.attributes(s, b);
         }
@@ -133,33 +131,61 @@ impl Pipe {
         }
     }
 
-    /// The raster vertices when attributes pass through unchanged (no lighting, texgen,
-    /// texture matrices, eye-distance fog or point attenuation).
-    fn attributes_plain(&mut self, s: &Setup, b: &Batch) {
+    /// The raster vertices when texture coordinates and point sizes pass through unchanged
+    /// (no texgen, texture matrices or point attenuation): colours as specified or lit, the
+    /// fog coordinate or eye distance (as `attributes`). One straight loop per case.
+    fn attributes_simple(&mut self, s: &Setup, b: &Batch) {
         let n = b.obj.len();
-        let shared_tex = b
+        if let Some(l) = s.lighting.as_deref() {
+            l.light_batch(
+                b,
+                &self.eye,
+                &mut self.light_scratch,
+                &mut self.lit,
+                &mut self.back,
+            );
+        }
+        let shared_tex: Option<[[f32; 4]; MAX_TEXTURE_UNITS]> = b
             .tex
             .iter()
             .all(|t| !t.varying)
             .then(|| std::array::from_fn(|u| b.tex[u].value));
-        let secondary = clamp01(b.secondary.value);
-        let mut rv = std::mem::take(&mut self.rv);
-        rv.extend((0..n).map(|i| RasterVertex {
-            win: self.win(s, i),
-            color: clamp01(b.color.get(i)),
-            secondary: if b.secondary.varying {
-                clamp01(b.secondary.per_vertex[i])
-            } else {
-                secondary
-            },
-            tex: shared_tex.unwrap_or_else(|| std::array::from_fn(|u| b.tex[u].get(i))),
-            fog: if s.fog_coord_source {
+        let tex = |i: usize| shared_tex.unwrap_or_else(|| std::array::from_fn(|u| b.tex[u].get(i)));
+        // |c| per vertex, interpolated: see `fragment::fog` (as Mesa does).
+        let fog = |i: usize| {
+            if s.fog_coord_source {
                 b.fog.get(i).abs()
             } else {
-                0.0
-            },
-            point_size: s.point.size,
-        }));
+                self.eye.get(i).map_or(0.0, |e| e[2].abs())
+            }
+        };
+        let point_size = s.point.size;
+        let mut rv = std::mem::take(&mut self.rv);
+        rv.reserve(n);
+        if s.lighting.is_some() {
+            rv.extend(self.lit[..n].iter().enumerate().map(|(i, c)| RasterVertex {
+                win: self.win(s, i),
+                color: c[0],
+                secondary: c[1],
+                tex: tex(i),
+                fog: fog(i),
+                point_size,
+            }));
+        } else {
+            let secondary = clamp01(b.secondary.value);
+            rv.extend((0..n).map(|i| RasterVertex {
+                win: self.win(s, i),
+                color: clamp01(b.color.get(i)),
+                secondary: if b.secondary.varying {
+                    clamp01(b.secondary.per_vertex[i])
+                } else {
+                    secondary
+                },
+                tex: tex(i),
+                fog: fog(i),
+                point_size,
+            }));
+        }
         self.rv = rv;
     }
 

@@ -12,11 +12,19 @@ use crate::command::Command;
 use crate::context::Context;
 
 impl Context {
+    /// A per-vertex command while a list is compiled: through `execute`, out of line so
+    /// that the direct paths stay small.
+    #[cold]
+    #[inline(never)]
+    fn compile_attrib(&mut self, cmd: Command) {
+        self.execute(cmd);
+    }
+
     /// glVertex: as `execute(Command::Vertex { v })`.
     #[inline]
     pub fn vertex(&mut self, v: [f32; 4]) {
         if self.lists.is_compiling() {
-            self.execute(Command::Vertex { v });
+            self.compile_attrib(Command::Vertex { v });
         } else {
             self.cmd_vertex(v);
         }
@@ -26,7 +34,7 @@ impl Context {
     #[inline]
     pub fn color(&mut self, c: [f32; 4]) {
         if self.lists.is_compiling() {
-            self.execute(Command::Color { c });
+            self.compile_attrib(Command::Color { c });
         } else {
             self.cmd_color(c);
         }
@@ -36,7 +44,7 @@ impl Context {
     #[inline]
     pub fn normal(&mut self, n: [f32; 3]) {
         if self.lists.is_compiling() {
-            self.execute(Command::Normal { n });
+            self.compile_attrib(Command::Normal { n });
         } else {
             self.cmd_normal(n);
         }
@@ -46,7 +54,7 @@ impl Context {
     #[inline]
     pub fn tex_coord(&mut self, unit: u32, t: [f32; 4]) {
         if self.lists.is_compiling() {
-            self.execute(Command::TexCoord { unit, t });
+            self.compile_attrib(Command::TexCoord { unit, t });
         } else {
             self.cmd_tex_coord(unit, t);
         }
@@ -56,7 +64,7 @@ impl Context {
     #[inline]
     pub fn multi_tex_coord(&mut self, target: u32, t: [f32; 4]) {
         if self.lists.is_compiling() {
-            self.execute(Command::MultiTexCoord { target, t });
+            self.compile_attrib(Command::MultiTexCoord { target, t });
         } else {
             self.cmd_multi_tex_coord(target, t);
         }
