@@ -92,16 +92,19 @@ type Key = [u32; KEY];
 /// The bits that make two vertices the same vertex.
 fn key(obj: [f32; 4], a: &VertexAttribs) -> Key {
     let mut k = [0; KEY];
-    let words = obj
-        .iter()
-        .chain(&a.color)
-        .chain(&a.secondary)
-        .chain(&a.normal)
-        .chain(a.tex.iter().flatten())
-        .chain(std::iter::once(&a.fog));
-    for (w, x) in k.iter_mut().zip(words) {
-        *w = x.to_bits();
+    let put = |k: &mut [u32], v: &[f32]| {
+        for (w, x) in k.iter_mut().zip(v) {
+            *w = x.to_bits();
+        }
+    };
+    put(&mut k[0..4], &obj);
+    put(&mut k[4..8], &a.color);
+    put(&mut k[8..12], &a.secondary);
+    put(&mut k[12..15], &a.normal);
+    for (u, t) in a.tex.iter().enumerate() {
+        put(&mut k[15 + 4 * u..19 + 4 * u], t);
     }
+    k[KEY - 2] = a.fog.to_bits();
     k[KEY - 1] = a.edge as u32;
     k
 }

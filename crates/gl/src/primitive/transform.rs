@@ -151,12 +151,16 @@ impl Pipe {
             .all(|t| !t.varying)
             .then(|| std::array::from_fn(|u| b.tex[u].value));
         let tex = |i: usize| shared_tex.unwrap_or_else(|| std::array::from_fn(|u| b.tex[u].get(i)));
-        // |c| per vertex, interpolated: see `fragment::fog` (as Mesa does).
+        // |c| per vertex, interpolated: see `fragment::fog` (as Mesa does); 0 when there are
+        // no eye coordinates (fog is then off).
+        let eye_fog = !s.fog_coord_source && !self.eye.is_empty();
         let fog = |i: usize| {
             if s.fog_coord_source {
                 b.fog.get(i).abs()
+            } else if eye_fog {
+                self.eye[i][2].abs()
             } else {
-                self.eye.get(i).map_or(0.0, |e| e[2].abs())
+                0.0
             }
         };
         let point_size = s.point.size;
