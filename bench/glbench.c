@@ -20,6 +20,10 @@
  *   textured       3 overlapping grids of 16x16 quads covering the window in perspective (a
  *                  tilted plane), 256x256 RGB texture, GL_LINEAR, GL_MODULATE with smooth
  *                  colours, GL_REPEAT, depth test (512x512), glTexCoord2f + glVertex3f
+ *   gears          the picture glxgears draws (three lit gears from display lists, flat
+ *                  shaded faces and teeth, smooth inner cylinders, back faces culled, depth
+ *                  test, perspective) at 1024x768 and a fixed gear angle, without X
+ * With GLBENCH_OUT=FILE the last frame's RGBA pixels are written to FILE (raw, W x H x 4).
  * Build: cc -O2 glbench.c -lOSMesa -lGL; run on softgl with LD_LIBRARY_PATH=<softgl>/build/lib.
  */
 #include <GL/osmesa.h>
@@ -266,6 +270,148 @@ static void frame_textured(void) {
     }
 }
 
+/* glxgears' gears (as tests/x11/gears.c): a gear of `teeth` teeth between radii r0 (hole) and
+ * outer +- depth/2, `width` thick, centred on z = 0. */
+static void gv(double r, double a, double z) {
+    glVertex3f((float)(r * cos(a)), (float)(r * sin(a)), (float)z);
+}
+
+static void gear(double r0, double outer, double width, int teeth, double depth) {
+    const double pi = 3.14159265358979;
+    double r1 = outer - depth / 2, r2 = outer + depth / 2, da = 2 * pi / teeth / 4;
+    double z = width * 0.5;
+    glShadeModel(GL_FLAT);
+    glNormal3f(0, 0, 1);
+    glBegin(GL_QUAD_STRIP); /* front face */
+    for (int i = 0; i <= teeth; i++) {
+        double a = i * 2 * pi / teeth;
+        gv(r0, a, z);
+        gv(r1, a, z);
+        if (i < teeth) {
+            gv(r0, a, z);
+            gv(r1, a + 3 * da, z);
+        }
+    }
+    glEnd();
+    glBegin(GL_QUADS); /* front sides of the teeth */
+    for (int i = 0; i < teeth; i++) {
+        double a = i * 2 * pi / teeth;
+        gv(r1, a, z);
+        gv(r2, a + da, z);
+        gv(r2, a + 2 * da, z);
+        gv(r1, a + 3 * da, z);
+    }
+    glEnd();
+    glNormal3f(0, 0, -1);
+    glBegin(GL_QUAD_STRIP); /* back face */
+    for (int i = 0; i <= teeth; i++) {
+        double a = i * 2 * pi / teeth;
+        gv(r1, a, -z);
+        gv(r0, a, -z);
+        if (i < teeth) {
+            gv(r1, a + 3 * da, -z);
+            gv(r0, a, -z);
+        }
+    }
+    glEnd();
+    glBegin(GL_QUADS); /* back sides of the teeth */
+    for (int i = 0; i < teeth; i++) {
+        double a = i * 2 * pi / teeth;
+        gv(r1, a + 3 * da, -z);
+        gv(r2, a + 2 * da, -z);
+        gv(r2, a + da, -z);
+        gv(r1, a, -z);
+    }
+    glEnd();
+    glBegin(GL_QUAD_STRIP); /* outward faces of the teeth */
+    for (int i = 0; i < teeth; i++) {
+        double a = i * 2 * pi / teeth;
+        gv(r1, a, z);
+        gv(r1, a, -z);
+        double u = r2 * cos(a + da) - r1 * cos(a), v = r2 * sin(a + da) - r1 * sin(a);
+        double len = sqrt(u * u + v * v);
+        glNormal3f((float)(v / len), (float)(-u / len), 0);
+        gv(r2, a + da, z);
+        gv(r2, a + da, -z);
+        glNormal3f((float)cos(a), (float)sin(a), 0);
+        gv(r2, a + 2 * da, z);
+        gv(r2, a + 2 * da, -z);
+        u = r1 * cos(a + 3 * da) - r2 * cos(a + 2 * da);
+        v = r1 * sin(a + 3 * da) - r2 * sin(a + 2 * da);
+        glNormal3f((float)v, (float)-u, 0);
+        gv(r1, a + 3 * da, z);
+        gv(r1, a + 3 * da, -z);
+        glNormal3f((float)cos(a), (float)sin(a), 0);
+    }
+    gv(r1, 0, z);
+    gv(r1, 0, -z);
+    glEnd();
+    glShadeModel(GL_SMOOTH);
+    glBegin(GL_QUAD_STRIP); /* the hole's cylinder */
+    for (int i = 0; i <= teeth; i++) {
+        double a = i * 2 * pi / teeth;
+        glNormal3f((float)-cos(a), (float)-sin(a), 0);
+        gv(r0, a, -z);
+        gv(r0, a, z);
+    }
+    glEnd();
+}
+
+static GLuint gear_lists[3];
+
+static GLuint gear_list(const GLfloat *color, double r0, double outer, double width, int teeth) {
+    GLuint l = glGenLists(1);
+    glNewList(l, GL_COMPILE);
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, color);
+    gear(r0, outer, width, teeth, 0.7);
+    glEndList();
+    return l;
+}
+
+/* glxgears' state: one infinite light, culling, normalize, its frustum for the window. */
+static void gears_setup(void) {
+    static const GLfloat pos[4] = {5, 5, 10, 0};
+    static const GLfloat red[4] = {0.8f, 0.1f, 0, 1}, green[4] = {0, 0.8f, 0.2f, 1};
+    static const GLfloat blue[4] = {0.2f, 0.2f, 1, 1};
+    double h = (double)H / W;
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glEnable(GL_CULL_FACE);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    gear_lists[0] = gear_list(red, 1.0, 4.0, 1.0, 20);
+    gear_lists[1] = gear_list(green, 0.5, 2.0, 2.0, 10);
+    gear_lists[2] = gear_list(blue, 1.3, 2.0, 0.5, 10);
+    glEnable(GL_NORMALIZE);
+    glViewport(0, 0, W, H);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1, 1, -h, h, 5, 60);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(0, 0, -40);
+    prims = 0; /* not counted: quads and strips */
+}
+
+static void place_gear(GLuint list, float x, float y, float angle) {
+    glPushMatrix();
+    glTranslatef(x, y, 0);
+    glRotatef(angle, 0, 0, 1);
+    glCallList(list);
+    glPopMatrix();
+}
+
+static void frame_gears(void) {
+    const float angle = 37;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glPushMatrix();
+    glRotatef(20, 1, 0, 0);
+    glRotatef(30, 0, 1, 0);
+    place_gear(gear_lists[0], -3, -2, angle);
+    place_gear(gear_lists[1], 3.1f, -2, -2 * angle - 9);
+    place_gear(gear_lists[2], -3.1f, 4.2f, -2 * angle - 25);
+    glPopMatrix();
+}
+
 static void ortho(void) {
     glViewport(0, 0, W, H);
     glMatrixMode(GL_PROJECTION);
@@ -334,7 +480,8 @@ int main(int argc, char **argv) {
     void (*frame)(void) = NULL;
     int depth = 0;
     int lit = !strncmp(name, "lit_", 4);
-    if (!strcmp(name, "fill_flat_z") || !strcmp(name, "fill_smooth_z") || !strcmp(name, "tri10")) {
+    if (!strcmp(name, "fill_flat_z") || !strcmp(name, "fill_smooth_z") || !strcmp(name, "tri10") ||
+        !strcmp(name, "gears")) {
         W = 1024;
         H = 768;
         depth = 1;
@@ -367,6 +514,8 @@ int main(int argc, char **argv) {
     } else if (!strcmp(name, "textured")) {
         depth = 1;
         frame = frame_textured;
+    } else if (!strcmp(name, "gears")) {
+        frame = frame_gears;
     } else {
         fprintf(stderr, "glbench: unknown workload %s\n", name);
         return 2;
@@ -403,6 +552,8 @@ int main(int argc, char **argv) {
             glEndList();
         }
     }
+    if (frame == frame_gears)
+        gears_setup();
 
     for (int i = 0; i < 2; i++)
         frame();
@@ -424,6 +575,16 @@ int main(int argc, char **argv) {
     long covered = 0;
     for (long i = 0; i < (long)W * H; i++)
         covered += (buf[4 * i] | buf[4 * i + 1] | buf[4 * i + 2]) != 0;
+    /* GLBENCH_OUT=file: the last frame's RGBA pixels, raw, to compare implementations or
+     * builds bit for bit. */
+    const char *dump = getenv("GLBENCH_OUT");
+    if (dump) {
+        FILE *f = fopen(dump, "wb");
+        if (!f || fwrite(buf, 4, (size_t)W * H, f) != (size_t)W * H || fclose(f)) {
+            fprintf(stderr, "glbench: cannot write %s\n", dump);
+            return 1;
+        }
+    }
     const char *renderer = (const char *)glGetString(GL_RENDERER);
     printf("%s fps=%.2f prims=%d size=%dx%d covered=%ld renderer=%s\n", name, frames / t, prims,
            W, H, covered, renderer ? renderer : "?");

@@ -115,6 +115,10 @@ pub(super) fn key_any_texture(st: &RenderState, t: &Tile) -> Option<FastKey> {
         Some(f) if st.depth_bits > 0 => f,
         _ => D_OFF,
     };
+    let whole = |v: &Vec<u32>| v.len() == TILE_SIZE * TILE_SIZE;
+    if !whole(&t.color[buf]) || (df != D_OFF && !whole(&t.depth)) {
+        return None;
+    }
     Some(FastKey {
         buf,
         df,
@@ -176,6 +180,11 @@ struct Run<'a, const DF: u32, const DW: bool> {
     tile: &'a mut Tile,
 }
 
+/// A tile buffer as a `TileBuf`, None when it is not a whole tile.
+fn as_buf(v: &mut [u32]) -> Option<&mut TileBuf> {
+    v.try_into().ok()
+}
+
 /// One triangle's planes relative to the tile's first pixel, and the constants of a kernel.
 #[derive(Clone, Copy)]
 struct Planes {
@@ -189,10 +198,15 @@ struct Planes {
     zmax: u32,
 }
 
-/// The buffers a kernel writes, taken out of the tile while it runs.
-struct Bufs {
-    color: Vec<u32>,
-    depth: Vec<u32>,
+/// A tile's buffer of one kind, as a fixed-size array so that row accesses inside it need
+/// no bounds checks (`row_index`).
+type TileBuf = [u32; TILE_SIZE * TILE_SIZE];
+
+/// The buffers a kernel writes, borrowed from the tile while it runs.
+struct Bufs<'a> {
+    color: &'a mut TileBuf,
+    /// Present when the kernel tests depth (`fast_key` checked its size).
+    depth: Option<&'a mut TileBuf>,
     /// The tile's lower-left pixel.
     x0: i32,
     y0: i32,
@@ -207,16 +221,29 @@ impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
 
     #[inline(always)]
     fn run(self) -> u64 {
-        let buf = self.key.buf;
+        let t = self.tile;
+        let (tx1, ty1) = (t.x0 + t.w as i32, t.y0 + t.h as i32);
+        let (x0, y0, w, h) = (t.x0, t.y0, t.w, t.h);
+        let Tile { color, depth, .. } = t;
+        let Some(color) = as_buf(&mut color[self.key.buf]) else {
+            unreachable!("fast_key checks the colour buffer's size");
+        };
+        let depth = if DF != D_OFF {
+            let Some(d) = as_buf(depth) else {
+                unreachable!("fast_key checks the depth buffer's size");
+            };
+            Some(d)
+        } else {
+            None
+        };
         let mut b = Bufs {
-            color: std::mem::take(&mut self.tile.color[buf]),
-            depth: std::mem::take(&mut self.tile.depth),
-            x0: self.tile.x0,
-            y0: self.tile.y0,
+            color,
+            depth,
+            x0,
+            y0,
             passed: [0; LANES],
         };
-        let t = &*self.tile;
-        let (tx1, ty1) = (t.x0 + t.w as i32, t.y0 + t.h as i32);
+        let tile_rect = (x0, y0, w, h);
         for e in self.items {
             let Some(tri) = &self.tris[e.item as usize] else {
                 continue;
@@ -234,7 +261,7 @@ impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
                 }
                 (r, None)
             } else {
-                let Some(tt) = TileTri::new(tri, t) else {
+                let Some(tt) = TileTri::new_in(tri, tile_rect) else {
                     continue;
                 };
                 ([tt.x0, tt.y0, tt.x1, tt.y1], (!tt.narrow).then_some(tt))
@@ -264,8 +291,6 @@ impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
                 (false, true) => triangle::<DF, DW, 2>(&p, tri, rect, tt, &mut b),
             };
         }
-        self.tile.color[buf] = b.color;
-        self.tile.depth = b.depth;
         b.passed.iter().map(|&n| n as u64).sum()
     }
 }
@@ -291,8 +316,9 @@ fn color_offsets<const BW: usize>(f: &[FixedPlane; 4]) -> [[i32; LANES]; 4] {
 }
 
 /// Draws one triangle's part in the tile: the rectangle `rect` (x0, y0, x1, y1 exclusive)
-/// by per-lane edge tests when `spans` is None (narrow parts), else row spans. SHADE: 0 flat,
-/// 1 smooth, 2 smooth with perspective division.
+/// by per-lane edge tests when `spans` is None (narrow parts: in blocks of 4x4 pixels when
+/// the rectangle is at most 4 wide, else 8x2), else by row spans. SHADE: 0 flat, 1 smooth,
+/// 2 smooth with perspective division.
 #[inline(always)]
 fn triangle<const DF: u32, const DW: bool, const SHADE: u8>(
     p: &Planes,
@@ -301,72 +327,90 @@ fn triangle<const DF: u32, const DW: bool, const SHADE: u8>(
     spans: Option<&TileTri>,
     b: &mut Bufs,
 ) {
-    const BW: usize = NARROW_W;
-    const ROWS: i32 = (LANES / NARROW_W) as i32;
-    let Some(tt) = spans else {
-        let [x0, y0, x1, y1] = rect;
-        let co = if SHADE == 1 {
-            color_offsets::<BW>(&p.fixed)
-        } else {
-            [[0; LANES]; 4]
-        };
-        // Per-lane offsets of each edge's value from the block's first pixel.
-        let offs = tri.edges.map(|e| {
-            let mut o = [0i32; LANES];
-            for j in 0..LANES {
-                let (lx, ly) = lane_xy::<BW>(j);
-                o[j] = e.a as i32 * lx + e.b as i32 * ly;
-            }
-            o
-        });
-        // Blocks start at the box's corner, moved back inside the tile where they would
-        // cross its right or top side (lanes outside the box are masked off).
-        let (xmax, ymax) = (
-            b.x0 + (TILE_SIZE - BW) as i32,
-            b.y0 + TILE_SIZE as i32 - ROWS,
-        );
-        let mut by = y0;
-        while by < y1 {
-            let sy = by.min(ymax);
-            let (ylo, yhi) = (by - sy, y1 - sy);
-            let mut bx = x0;
-            while bx < x1 {
-                let sx = bx.min(xmax);
-                let (xlo, xhi) = (bx - sx, x1 - sx);
-                let mut m = [!0u32; LANES];
-                // Lanes outside the box need masking only where the write rectangle cut
-                // it (`TriSetup::clipped`) or the block was moved back over pixels drawn
-                // by its neighbour; elsewhere the edge tests reject them.
-                if tri.clipped || xlo > 0 || ylo > 0 {
-                    for j in 0..LANES {
-                        let (lx, ly) = lane_xy::<BW>(j);
-                        m[j] = in_mask(lx, xlo, xhi) & in_mask(ly, ylo, yhi);
-                    }
-                }
-                for (e, o) in tri.edges.iter().zip(&offs) {
-                    // Fits i32: `TileTri::narrow`.
-                    let e0 = e.at(sx as i64, sy as i64) as i32;
-                    for j in 0..LANES {
-                        m[j] &= !(e0.wrapping_add(o[j]) >> 31) as u32;
-                    }
-                }
-                if m.iter().fold(0, |a, &v| a | v) != 0 {
-                    block::<BW, DF, DW, SHADE>(p, &co, sx, sy, &m, b);
-                }
-                bx += BW as i32;
-            }
-            by += ROWS;
-        }
-        return;
+    match spans {
+        None if rect[2] - rect[0] <= 4 => narrow::<4, 4, DF, DW, SHADE>(p, tri, rect, b),
+        None => narrow::<NARROW_W, { LANES / NARROW_W }, DF, DW, SHADE>(p, tri, rect, b),
+        Some(tt) => wide::<DF, DW, SHADE>(p, tt, b),
+    }
+}
+
+/// A narrow part in blocks of BW x R pixels placed at the rectangle's corner, with per-lane
+/// integer edge tests.
+#[inline(always)]
+fn narrow<const BW: usize, const R: usize, const DF: u32, const DW: bool, const SHADE: u8>(
+    p: &Planes,
+    tri: &TriSetup,
+    rect: [i32; 4],
+    b: &mut Bufs,
+) {
+    const { assert!(BW * R == LANES) };
+    let [x0, y0, x1, y1] = rect;
+    let co = if SHADE == 1 {
+        color_offsets::<BW>(&p.fixed)
+    } else {
+        [[0; LANES]; 4]
     };
+    // Per-lane offsets of each edge's value from the block's first pixel.
+    let offs = tri.edges.map(|e| {
+        let mut o = [0i32; LANES];
+        for j in 0..LANES {
+            let (lx, ly) = lane_xy::<BW>(j);
+            o[j] = e.a as i32 * lx + e.b as i32 * ly;
+        }
+        o
+    });
+    // Blocks start at the box's corner, moved back inside the tile where they would
+    // cross its right or top side (lanes outside the box are masked off).
+    let (xmax, ymax) = (
+        b.x0 + (TILE_SIZE - BW) as i32,
+        b.y0 + (TILE_SIZE - R) as i32,
+    );
+    let mut by = y0;
+    while by < y1 {
+        let sy = by.min(ymax);
+        let (ylo, yhi) = (by - sy, y1 - sy);
+        let mut bx = x0;
+        while bx < x1 {
+            let sx = bx.min(xmax);
+            let (xlo, xhi) = (bx - sx, x1 - sx);
+            let mut m = [!0u32; LANES];
+            // Lanes outside the box need masking only where the write rectangle cut
+            // it (`TriSetup::clipped`) or the block was moved back over pixels drawn
+            // by its neighbour; elsewhere the edge tests reject them.
+            if tri.clipped || xlo > 0 || ylo > 0 {
+                for j in 0..LANES {
+                    let (lx, ly) = lane_xy::<BW>(j);
+                    m[j] = in_mask(lx, xlo, xhi) & in_mask(ly, ylo, yhi);
+                }
+            }
+            for (e, o) in tri.edges.iter().zip(&offs) {
+                // Fits i32: `TileTri::narrow`.
+                let e0 = e.at(sx as i64, sy as i64) as i32;
+                for j in 0..LANES {
+                    m[j] &= !(e0.wrapping_add(o[j]) >> 31) as u32;
+                }
+            }
+            if m.iter().fold(0, |a, &v| a | v) != 0 {
+                block::<BW, R, DF, DW, SHADE>(p, &co, sx, sy, &m, b);
+            }
+            bx += BW as i32;
+        }
+        by += R as i32;
+    }
+}
+
+/// A wide part by exact row spans (stepped from row to row), in blocks of LANES x 1.
+#[inline(always)]
+fn wide<const DF: u32, const DW: bool, const SHADE: u8>(p: &Planes, tt: &TileTri, b: &mut Bufs) {
     let xmax = b.x0 + (TILE_SIZE - LANES) as i32;
     let co = if SHADE == 1 {
         color_offsets::<LANES>(&p.fixed)
     } else {
         [[0; LANES]; 4]
     };
+    let mut spans = tt.spans();
     for py in tt.y0..tt.y1 {
-        let (s0, s1) = tt.span(py);
+        let (s0, s1) = spans.next_row();
         let mut px = s0;
         while px < s1 {
             let n = (s1 - px).min(LANES as i32);
@@ -378,20 +422,72 @@ fn triangle<const DF: u32, const DW: bool, const SHADE: u8>(
             for j in 0..LANES {
                 m[j] = in_mask(j as i32, lo, hi);
             }
-            block::<LANES, DF, DW, SHADE>(p, &co, start, py, &m, b);
+            block::<LANES, 1, DF, DW, SHADE>(p, &co, start, py, &m, b);
             px += n;
         }
     }
 }
 
-/// Shades, depth-tests and writes the block of BW x (LANES / BW) pixels whose first pixel
-/// is window (sx, sy), for the lanes set in `m` (all-ones words, so selects are bit
-/// operations), counting the lanes that pass in `b.passed`. Values are the generic path's: depth and
+/// Index in a `TileBuf` of the first of BW pixels in row `row` from column `col` of the
+/// tile; for a block of R rows at most TILE_SIZE - R and columns at most TILE_SIZE - BW (the
+/// clamps change no valid position, and let the compiler see that every access of the
+/// block is inside the buffer).
+#[inline(always)]
+fn row_index<const BW: usize, const R: usize>(row: usize, r: usize, col: usize) -> usize {
+    (row.min(TILE_SIZE - R) + r) * TILE_SIZE + col.min(TILE_SIZE - BW)
+}
+
+/// The block's BW x R pixels of `buf` whose first pixel is at tile row `row`, column `col`.
+#[inline(always)]
+fn load<const BW: usize, const R: usize>(buf: &TileBuf, row: usize, col: usize) -> [u32; LANES] {
+    let mut out = [0u32; LANES];
+    for r in 0..R {
+        let i = row_index::<BW, R>(row, r, col);
+        out[r * BW..(r + 1) * BW].copy_from_slice(&buf[i..i + BW]);
+    }
+    out
+}
+
+/// Writes the block's pixels back (see `load`).
+#[inline(always)]
+fn store<const BW: usize, const R: usize>(
+    buf: &mut TileBuf,
+    row: usize,
+    col: usize,
+    v: &[u32; LANES],
+) {
+    for r in 0..R {
+        let i = row_index::<BW, R>(row, r, col);
+        buf[i..i + BW].copy_from_slice(&v[r * BW..(r + 1) * BW]);
+    }
+}
+
+/// A plane's value in every lane of a block: (base + dy * row) + dx * column, relative to
+/// the tile; the row part is computed once per row of the block.
+#[inline(always)]
+fn eval<const BW: usize, const R: usize>(
+    t: &TilePlane,
+    rx: &[f32; BW],
+    ry: &[f32; R],
+) -> [f32; LANES] {
+    let mut out = [0f32; LANES];
+    for r in 0..R {
+        let row = t.base + t.dy * ry[r];
+        for c in 0..BW {
+            out[r * BW + c] = row + t.dx * rx[c];
+        }
+    }
+    out
+}
+
+/// Shades, depth-tests and writes the block of BW x R pixels whose first pixel is window
+/// (sx, sy), for the lanes set in `m` (all-ones words, so selects are bit operations),
+/// counting the lanes that pass in `b.passed`. Values are the generic path's: depth and
 /// perspective-correct colour (base + dy * row) + dx * column relative to the tile (for depth
 /// buffers of at most 24 bits), affine colour the fixed-point plane at the block's first pixel
 /// plus the lane's offset `co`.
 #[inline(always)]
-fn block<const BW: usize, const DF: u32, const DW: bool, const SHADE: u8>(
+fn block<const BW: usize, const R: usize, const DF: u32, const DW: bool, const SHADE: u8>(
     p: &Planes,
     co: &[[i32; LANES]; 4],
     sx: i32,
@@ -400,24 +496,19 @@ fn block<const BW: usize, const DF: u32, const DW: bool, const SHADE: u8>(
     b: &mut Bufs,
 ) {
     let (cx, cy) = (sx - b.x0, sy - b.y0);
-    let mut rx = [0f32; LANES];
-    let mut ry = [0f32; LANES];
-    for j in 0..LANES {
-        let (lx, ly) = lane_xy::<BW>(j);
-        rx[j] = (cx + lx) as f32;
-        ry[j] = (cy + ly) as f32;
-    }
-    let val = |t: &TilePlane, j: usize| (t.base + t.dy * ry[j]) + t.dx * rx[j];
+    let rx: [f32; BW] = std::array::from_fn(|c| (cx + c as i32) as f32);
+    let ry: [f32; R] = std::array::from_fn(|r| (cy + r as i32) as f32);
+    let (row, col) = (cy as usize, cx as usize);
     let mut zs = [0u32; LANES];
     let zmax = p.zmax as f32;
     if DF != D_OFF {
+        let v = eval(&p.z, &rx, &ry);
         for j in 0..LANES {
             // = depth_value: rounded to nearest as `depth_to_fixed` does (glClear, pixel
             // paths); from 2^23 up every f32 is a whole number already and adding 0.5 would
             // round again. Truncating min(v, zmax) equals min(trunc(v), zmax) for integer zmax.
-            let v = val(&p.z, j);
-            let half = if v < 8_388_608.0 { 0.5 } else { 0.0 };
-            zs[j] = simd::f32_to_u32_clamped(v + half, zmax);
+            let half = if v[j] < 8_388_608.0 { 0.5 } else { 0.0 };
+            zs[j] = simd::f32_to_u32_clamped(v[j] + half, zmax);
         }
     }
     let mut cs = [p.flat; LANES];
@@ -429,14 +520,16 @@ fn block<const BW: usize, const DF: u32, const DW: bool, const SHADE: u8>(
         }
     }
     if SHADE == 2 {
+        let wv = eval(&p.w, &rx, &ry);
         let mut inv = [1f32; LANES];
         for j in 0..LANES {
-            inv[j] = 1.0 / val(&p.w, j);
+            inv[j] = 1.0 / wv[j];
         }
         let chan = |ch: usize| {
+            let v = eval(&p.color[ch], &rx, &ry);
             let mut out = [0u32; LANES];
             for j in 0..LANES {
-                out[j] = to_u8(val(&p.color[ch], j) * inv[j]);
+                out[j] = to_u8(v[j] * inv[j]);
             }
             out
         };
@@ -445,41 +538,29 @@ fn block<const BW: usize, const DF: u32, const DW: bool, const SHADE: u8>(
             cs[j] = r[j] | g[j] << 8 | bl[j] << 16 | a[j] << 24;
         }
     }
-    let i0 = tile_index_at(b, sx, sy);
-    let rows = LANES / BW;
     let mut m = *m;
     if DF != D_OFF {
-        let mut dep = [0u32; LANES];
-        for r in 0..rows {
-            dep[r * BW..(r + 1) * BW].copy_from_slice(&b.depth[i0 + r * TILE_SIZE..][..BW]);
-        }
-        for j in 0..LANES {
-            m[j] &= depth_mask::<DF>(zs[j], dep[j]);
-        }
-        if DW {
+        if let Some(depth) = b.depth.as_deref_mut() {
+            let mut dep = load::<BW, R>(depth, row, col);
             for j in 0..LANES {
-                dep[j] = (zs[j] & m[j]) | (dep[j] & !m[j]);
+                m[j] &= depth_mask::<DF>(zs[j], dep[j]);
             }
-            for r in 0..rows {
-                b.depth[i0 + r * TILE_SIZE..][..BW].copy_from_slice(&dep[r * BW..(r + 1) * BW]);
+            if DW {
+                for j in 0..LANES {
+                    dep[j] = (zs[j] & m[j]) | (dep[j] & !m[j]);
+                }
+                store::<BW, R>(depth, row, col, &dep);
             }
         }
     }
-    let mut col = [0u32; LANES];
-    for r in 0..rows {
-        col[r * BW..(r + 1) * BW].copy_from_slice(&b.color[i0 + r * TILE_SIZE..][..BW]);
-    }
+    let mut col_v = load::<BW, R>(b.color, row, col);
     for j in 0..LANES {
-        col[j] = (cs[j] & m[j]) | (col[j] & !m[j]);
+        col_v[j] = (cs[j] & m[j]) | (col_v[j] & !m[j]);
         b.passed[j] = b.passed[j].wrapping_sub(m[j]);
     }
-    for r in 0..rows {
-        b.color[i0 + r * TILE_SIZE..][..BW].copy_from_slice(&col[r * BW..(r + 1) * BW]);
-    }
+    store::<BW, R>(b.color, row, col, &col_v);
 }
 
-/// Index of window pixel (px, py) in the taken buffers.
-#[inline(always)]
-fn tile_index_at(b: &Bufs, px: i32, py: i32) -> usize {
-    (py - b.y0) as usize * TILE_SIZE + (px - b.x0) as usize
-}
+#[cfg(test)]
+#[path = "kernel_tests.rs"]
+mod tests;

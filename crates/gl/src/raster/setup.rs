@@ -34,8 +34,9 @@ impl Edge {
         self.a * px + self.b * py + self.c
     }
 
-    /// The pixels of row `py` inside the edge, as a half-open range clipped to [x0, x1).
-    #[inline(always)]
+    /// The pixels of row `py` inside the edge, as a half-open range clipped to [x0, x1)
+    /// (the reference for `tile_tri::Spans`, which steps them from row to row).
+    #[cfg(test)]
     pub fn span(&self, py: i64, x0: i64, x1: i64) -> (i64, i64) {
         let r = self.b * py + self.c;
         if self.a > 0 {
@@ -52,6 +53,7 @@ impl Edge {
     }
 }
 
+#[cfg(test)]
 impl Edge {
     /// For a > 0: the smallest px in [x0, x1] with a*px + r >= 0 (x1 if none). The
     /// quotient comes from an f64 division (much faster than i64's) and is made exact by

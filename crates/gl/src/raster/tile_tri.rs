@@ -1,7 +1,10 @@
 //! Rasterizing one set-up triangle inside one tile (spec 3.5.1): the edges that cross the
 //! tile give each row's span of covered pixels exactly (integer arithmetic, no per-pixel edge
 //! tests); edges that contain the whole tile are skipped (whole-tile trivial accept), and a
-//! tile outside any edge is rejected at once. This module's `draw` is the generic path
+//! tile outside any edge is rejected at once. Spans are stepped from row to row (`Spans`: each
+//! edge's boundary column as an exact quotient and remainder, advanced by the edge's per-row
+//! step, like Bresenham's algorithm), so a row costs a few integer additions per edge instead
+//! of a division. This module's `draw` is the generic path
 //! (every attribute per fragment, then `fragment`), used when the state allows no fast kernel
 //! (`kernel`, which uses `TileTri` too).
 //!
@@ -54,10 +57,16 @@ pub struct TileTri {
 impl TileTri {
     /// None when the triangle covers nothing in the tile.
     pub fn new(tri: &TriSetup, t: &Tile) -> Option<TileTri> {
-        let x0 = tri.bbox[0].max(t.x0);
-        let y0 = tri.bbox[1].max(t.y0);
-        let x1 = tri.bbox[2].min(t.x0 + t.w as i32);
-        let y1 = tri.bbox[3].min(t.y0 + t.h as i32);
+        TileTri::new_in(tri, (t.x0, t.y0, t.w, t.h))
+    }
+
+    /// `new` for the tile whose lower-left pixel, width and height are `tile`.
+    pub fn new_in(tri: &TriSetup, tile: (i32, i32, u32, u32)) -> Option<TileTri> {
+        let (tx, ty, tw, th) = tile;
+        let x0 = tri.bbox[0].max(tx);
+        let y0 = tri.bbox[1].max(ty);
+        let x1 = tri.bbox[2].min(tx + tw as i32);
+        let y1 = tri.bbox[3].min(ty + th as i32);
         if x0 >= x1 || y0 >= y1 {
             return None;
         }
@@ -93,8 +102,9 @@ impl TileTri {
         })
     }
 
-    /// The covered pixels of row `py` as [s0, s1).
-    #[inline(always)]
+    /// The covered pixels of row `py` as [s0, s1), computed directly (the reference
+    /// `spans` is tested against).
+    #[cfg(test)]
     pub fn span(&self, py: i32) -> (i32, i32) {
         let (mut s0, mut s1) = (self.x0 as i64, self.x1 as i64);
         for e in &self.edges[..self.n_edges] {
@@ -103,6 +113,146 @@ impl TileTri {
             s1 = b;
         }
         (s0 as i32, s1.max(s0) as i32)
+    }
+
+    /// The spans of rows y0, y0 + 1, .. (the same values as `span`, stepped).
+    #[inline(always)]
+    pub fn spans(&self) -> Spans {
+        let mut steps = [EdgeStep::default(); 3];
+        for (st, e) in steps.iter_mut().zip(&self.edges[..self.n_edges]) {
+            *st = EdgeStep::new(e, self.y0 as i64);
+        }
+        Spans {
+            steps,
+            n: self.n_edges,
+            x0: self.x0 as i64,
+            x1: self.x1 as i64,
+        }
+    }
+}
+
+/// floor(n / d) and the remainder in [0, d), for d > 0 (|n| < 2^62): an f64 quotient made
+/// exact by the integer test around it (i64 division is several times slower).
+#[inline(always)]
+fn div_floor(n: i64, d: i64) -> (i64, i64) {
+    let mut q = (n as f64 / d as f64).floor() as i64;
+    let mut r = n.wrapping_sub(q.wrapping_mul(d));
+    while r < 0 {
+        q -= 1;
+        r += d;
+    }
+    while r >= d {
+        q += 1;
+        r -= d;
+    }
+    (q, r)
+}
+
+/// One edge's boundary in the current row, stepped from row to row. For a > 0 the row's
+/// first inside column is q = ceil(-r / a) with v = a * q + r in [0, a); for a < 0 the last
+/// inside column is q = floor(r / -a) with v = r - (-a) * q in [0, -a); r = b * py + c. A row
+/// step adds b = da * qb + rb (rb in [0, da), da = |a|) to r, which moves q by qb plus a carry.
+#[derive(Clone, Copy, Debug, Default)]
+struct EdgeStep {
+    /// 1: a > 0 (left boundary), -1: a < 0 (right boundary), 0: horizontal edge (then `v`
+    /// is the row's edge value r and `rb` is b).
+    kind: i8,
+    q: i64,
+    v: i64,
+    da: i64,
+    qb: i64,
+    rb: i64,
+}
+
+impl EdgeStep {
+    #[inline(always)]
+    fn new(e: &Edge, py: i64) -> EdgeStep {
+        let r = e.b * py + e.c;
+        if e.a > 0 {
+            // ceil(-r / a) = -floor(r / a), and then v = a * q + r is the remainder.
+            let (fq, v) = div_floor(r, e.a);
+            let q = -fq;
+            // r grows by b per row: q = ceil(-r / a) moves by -floor(b / a) - carry.
+            let (qb, rb) = div_floor(e.b, e.a);
+            EdgeStep {
+                kind: 1,
+                q,
+                v,
+                da: e.a,
+                qb,
+                rb,
+            }
+        } else if e.a < 0 {
+            let da = -e.a;
+            let (q, v) = div_floor(r, da);
+            let (qb, rb) = div_floor(e.b, da);
+            EdgeStep {
+                kind: -1,
+                q,
+                v,
+                da,
+                qb,
+                rb,
+            }
+        } else {
+            EdgeStep {
+                kind: 0,
+                v: r,
+                rb: e.b,
+                ..Default::default()
+            }
+        }
+    }
+
+    /// Advances to the next row.
+    #[inline(always)]
+    fn step(&mut self) {
+        match self.kind {
+            1 => {
+                // v + b = a * (qb + carry) + (v + rb - carry * a), v + rb in [0, 2a).
+                let t = self.v + self.rb;
+                let carry = (t >= self.da) as i64;
+                self.v = t - carry * self.da;
+                self.q -= self.qb + carry;
+            }
+            -1 => {
+                let t = self.v + self.rb;
+                let carry = (t >= self.da) as i64;
+                self.v = t - carry * self.da;
+                self.q += self.qb + carry;
+            }
+            _ => self.v += self.rb,
+        }
+    }
+}
+
+/// Row spans of a `TileTri`, from its first row up (see `TileTri::spans`).
+pub struct Spans {
+    steps: [EdgeStep; 3],
+    n: usize,
+    x0: i64,
+    x1: i64,
+}
+
+impl Spans {
+    /// The current row's covered pixels as [s0, s1), then moves to the next row.
+    #[inline(always)]
+    pub fn next_row(&mut self) -> (i32, i32) {
+        let (mut s0, mut s1) = (self.x0, self.x1);
+        for st in &mut self.steps[..self.n] {
+            // The same chain of clamps as `Edge::span` (s0 <= s1 throughout).
+            match st.kind {
+                1 => s0 = st.q.max(s0).min(s1),
+                -1 => s1 = (st.q + 1).max(s0).min(s1),
+                _ => {
+                    if st.v < 0 {
+                        s1 = s0;
+                    }
+                }
+            }
+            st.step();
+        }
+        (s0 as i32, s1 as i32)
     }
 }
 
@@ -136,13 +286,14 @@ fn generic(st: &RenderState, tri: &TriSetup, tt: &TileTri, t: &mut Tile) -> u64 
     }
     .depth_max();
     let mut passed = 0;
+    let mut spans = tt.spans();
     for py in tt.y0..tt.y1 {
+        let (s0, s1) = spans.next_row();
         if let Some(rows) = &st.polygon_stipple {
             if rows[(py & 31) as usize] == 0 {
                 continue;
             }
         }
-        let (s0, s1) = tt.span(py);
         let ry = (py - ty0) as f32;
         for px in s0..s1 {
             if let Some(rows) = &st.polygon_stipple {
@@ -209,5 +360,58 @@ pub fn depth_value(z: f32, zmax: u32) -> u32 {
         (simd::f32_to_i32(z + half) as u32).min(zmax)
     } else {
         (z as f64).clamp(0.0, zmax as f64).round() as u32
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn stepped_spans_equal_per_row_spans_and_pixel_tests(
+            n in 1usize..=3,
+            a in proptest::collection::vec(prop_oneof![-(1i64 << 36)..(1i64 << 36), -3000i64..3000, Just(0i64)], 3),
+            b in proptest::collection::vec(prop_oneof![-(1i64 << 36)..(1i64 << 36), -3000i64..3000, Just(0i64)], 3),
+            c in proptest::collection::vec(-(1i64 << 50)..(1i64 << 50), 3),
+            x0 in -100i32..100,
+            y0 in -100i32..100,
+            w in 1i32..64,
+            h in 1i32..64,
+        ) {
+            let mut edges = [Edge { a: 0, b: 0, c: 0 }; 3];
+            for i in 0..n {
+                // Constants near the rectangle so that boundaries cross it.
+                let cc = c[i] % (a[i].abs() * 80 + b[i].abs() * 80 + 5000) - a[i] * x0 as i64 - b[i] * y0 as i64;
+                edges[i] = Edge { a: a[i], b: b[i], c: cc };
+            }
+            let tt = TileTri { x0, y0, x1: x0 + w, y1: y0 + h, edges, n_edges: n, narrow: false };
+            let mut spans = tt.spans();
+            for py in y0..y0 + h {
+                let got = spans.next_row();
+                prop_assert_eq!(got, tt.span(py), "row {}", py);
+                for px in x0..x0 + w {
+                    let inside = edges[..n].iter().all(|e| e.at(px as i64, py as i64) >= 0);
+                    prop_assert_eq!(inside, px >= got.0 && px < got.1, "{} {}", px, py);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn floor_division_is_exact() {
+        for (n, d) in [
+            (7, 2),
+            (-7, 2),
+            (-6, 2),
+            (0, 5),
+            (1 << 60, 3),
+            (-(1 << 60) - 1, 7),
+            (5, 1 << 40),
+        ] {
+            let (q, r) = div_floor(n, d);
+            assert_eq!((q, r), (n.div_euclid(d), n.rem_euclid(d)), "{n} / {d}");
+        }
     }
 }
