@@ -249,10 +249,7 @@ impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
                 continue;
             };
             // Small triangles need no per-tile edge classification: their box in the tile.
-            // (The TileTri of a larger one stays in place: moving it into an Option costs a
-            // copy that the next loads stall on.)
-            let part: TileTri;
-            let (rect, spans) = if tri.small {
+            let (rect, tt) = if tri.small {
                 let r = [
                     tri.bbox[0].max(b.x0),
                     tri.bbox[1].max(b.y0),
@@ -267,11 +264,7 @@ impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
                 let Some(tt) = TileTri::new_in(tri, tile_rect) else {
                     continue;
                 };
-                part = tt;
-                (
-                    [part.x0, part.y0, part.x1, part.y1],
-                    (!part.narrow).then_some(&part),
-                )
+                ([tt.x0, tt.y0, tt.x1, tt.y1], (!tt.narrow).then_some(tt))
             };
             let tp = |p| TilePlane::new(p, b.x0, b.y0);
             let persp = tri.w.is_some() && tri.flat.is_none();
@@ -291,10 +284,11 @@ impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
                 flat: tri.flat.map(crate::fragment::pack).unwrap_or(0),
                 zmax: self.key.zmax,
             };
+            let tt = tt.as_ref();
             match (tri.flat.is_some(), tri.w.is_some()) {
-                (true, _) => triangle::<DF, DW, 0>(&p, tri, rect, spans, &mut b),
-                (false, false) => triangle::<DF, DW, 1>(&p, tri, rect, spans, &mut b),
-                (false, true) => triangle::<DF, DW, 2>(&p, tri, rect, spans, &mut b),
+                (true, _) => triangle::<DF, DW, 0>(&p, tri, rect, tt, &mut b),
+                (false, false) => triangle::<DF, DW, 1>(&p, tri, rect, tt, &mut b),
+                (false, true) => triangle::<DF, DW, 2>(&p, tri, rect, tt, &mut b),
             };
         }
         b.passed.iter().map(|&n| n as u64).sum()
@@ -469,14 +463,19 @@ fn store<const BW: usize, const R: usize>(
 }
 
 /// A plane's value in every lane of a block: (base + dy * row) + dx * column, relative to
-/// the tile. Lane by lane: for blocks of one row the compiler computes the row part once per
-/// row (it is the same in every lane); for blocks of several rows, which are mostly one per
-/// row of a small triangle, computing it per block row would only add broadcasts and spills.
+/// the tile; the row part is computed once per row of the block.
 #[inline(always)]
-fn eval(t: &TilePlane, rx: &[f32; LANES], ry: &[f32; LANES]) -> [f32; LANES] {
+fn eval<const BW: usize, const R: usize>(
+    t: &TilePlane,
+    rx: &[f32; BW],
+    ry: &[f32; R],
+) -> [f32; LANES] {
     let mut out = [0f32; LANES];
-    for j in 0..LANES {
-        out[j] = (t.base + t.dy * ry[j]) + t.dx * rx[j];
+    for r in 0..R {
+        let row = t.base + t.dy * ry[r];
+        for c in 0..BW {
+            out[r * BW + c] = row + t.dx * rx[c];
+        }
     }
     out
 }
@@ -497,13 +496,8 @@ fn block<const BW: usize, const R: usize, const DF: u32, const DW: bool, const S
     b: &mut Bufs,
 ) {
     let (cx, cy) = (sx - b.x0, sy - b.y0);
-    let mut rx = [0f32; LANES];
-    let mut ry = [0f32; LANES];
-    for j in 0..LANES {
-        let (lx, ly) = lane_xy::<BW>(j);
-        rx[j] = (cx + lx) as f32;
-        ry[j] = (cy + ly) as f32;
-    }
+    let rx: [f32; BW] = std::array::from_fn(|c| (cx + c as i32) as f32);
+    let ry: [f32; R] = std::array::from_fn(|r| (cy + r as i32) as f32);
     let (row, col) = (cy as usize, cx as usize);
     let mut zs = [0u32; LANES];
     let zmax = p.zmax as f32;
