@@ -150,8 +150,9 @@ impl simd::Kernel for Run<'_> {
                 tex: [0, 1, 3].map(|i| tp(&extra.tex[unit][i])),
             };
             let xmax = c.x0 + (TILE_SIZE - LANES) as i32;
+            let mut spans = tt.spans();
             for py in tt.y0..tt.y1 {
-                let (s0, s1) = tt.span(py);
+                let (s0, s1) = spans.next_row();
                 let mut px = s0;
                 while px < s1 {
                     let n = (s1 - px).min(LANES as i32);
