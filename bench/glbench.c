@@ -23,6 +23,19 @@
  *   gears          the picture glxgears draws (three lit gears from display lists, flat
  *                  shaded faces and teeth, smooth inner cylinders, back faces culled, depth
  *                  test, perspective) at 1024x768 and a fixed gear angle, without X
+ *   blend          8 full-screen smooth quads with alpha 0.25-1, depth test, blending
+ *                  GL_SRC_ALPHA / GL_ONE_MINUS_SRC_ALPHA (1024x768)
+ *   fog            the same quads opaque, in perspective depth, GL_LINEAR fog
+ *   alphatest      the same quads with alpha test GL_GREATER 0.5
+ *   stencil        the same quads with stencil test GL_EQUAL 0 and GL_INCR on depth pass
+ *   lines          20000 smooth 1-pixel lines of 50-700 pixels, no depth test (1024x768)
+ *   points         50000 smooth 3-pixel points (1024x768)
+ *   drawpixels     4 glDrawPixels of a 512x512 GL_RGBA/GL_UNSIGNED_BYTE image (1024x768)
+ *   readpixels     a full-screen quad, then glReadPixels of the whole window as
+ *                  GL_RGBA/GL_UNSIGNED_BYTE (1024x768)
+ *   texmip         a textured ground plane to the horizon, 256x256 RGBA with all mipmaps,
+ *                  GL_LINEAR_MIPMAP_LINEAR, GL_MODULATE, depth test (1024x768)
+ *   texnearest     the same plane with GL_NEAREST and GL_REPLACE
  * With GLBENCH_OUT=FILE the last frame's RGBA pixels are written to FILE (raw, W x H x 4).
  * Build: cc -O2 glbench.c -lOSMesa -lGL; run on softgl with LD_LIBRARY_PATH=<softgl>/build/lib.
  */
@@ -41,6 +54,7 @@ static GLuint *idx;
 static GLfloat *xyz, *nrm; /* lit workloads: 3 floats per vertex each */
 static int nverts, nidx, prims;
 static GLuint lit_list;
+static GLubyte *image; /* drawpixels: 512x512 RGBA; readpixels: the window */
 
 static double now(void) {
     struct timespec ts;
@@ -412,6 +426,125 @@ static void frame_gears(void) {
     glPopMatrix();
 }
 
+/* blend, fog, alphatest, stencil: frame_fill's quads with alpha from 0.25 to 1. */
+static void frame_fill_alpha(void) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    for (int q = 0; q < 8; q++) {
+        float z = 0.9f - q * 0.2f; /* back to front: every fragment passes the depth test */
+        glColor4f(1, q / 8.0f, 0, 0.25f);
+        glVertex3f(0, 0, -z);
+        glColor4f(0, 1, q / 8.0f, 0.5f);
+        glVertex3f(W, 0, -z);
+        glColor4f(q / 8.0f, 0, 1, 1.0f);
+        glVertex3f(W, H, -z);
+        glColor4f(1, 1, 1, 0.75f);
+        glVertex3f(0, H, -z);
+    }
+    glEnd();
+}
+
+static void frame_lines(void) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_LINES);
+    for (int i = 0; i < 20000; i++) {
+        float a = i * 0.001f;
+        glColor3f(1, a - (int)a, 0.5f);
+        glVertex2f(512 + 400 * cosf(a), 384 + 300 * sinf(a));
+        glColor3f(0.2f, 0.4f, a - (int)a);
+        glVertex2f(512 + 100 * cosf(a * 3), 384 + 100 * sinf(a * 7));
+    }
+    glEnd();
+}
+
+static void frame_points(void) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_POINTS);
+    for (int i = 0; i < 50000; i++) {
+        glColor3f(1, (i % 97) / 97.0f, 0.5f);
+        glVertex2f((i * 37) % W + 0.5f, (i * 91) % H + 0.5f);
+    }
+    glEnd();
+}
+
+static void frame_drawpixels(void) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (int i = 0; i < 4; i++) {
+        glRasterPos2i(i * 160, i * 80);
+        glDrawPixels(512, 512, GL_RGBA, GL_UNSIGNED_BYTE, image);
+    }
+}
+
+static void frame_readpixels(void) {
+    frame_fill_alpha();
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, image);
+}
+
+/* texmip, texnearest: a 200 x 200 ground plane seen from just above it, texture repeated 32
+ * times across it. */
+static void frame_ground(void) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    glColor3f(1, 0.8f, 0.6f);
+    glTexCoord2f(0, 0);
+    glVertex3f(-100, -1, -0.5f);
+    glColor3f(0.6f, 1, 0.8f);
+    glTexCoord2f(32, 0);
+    glVertex3f(100, -1, -0.5f);
+    glColor3f(0.8f, 0.6f, 1);
+    glTexCoord2f(32, 32);
+    glVertex3f(100, -1, -200);
+    glColor3f(1, 1, 1);
+    glTexCoord2f(0, 32);
+    glVertex3f(-100, -1, -200);
+    glEnd();
+}
+
+/* A 256x256 RGBA texture with every mipmap level (2x2 box filter), for the ground plane. */
+static void ground_setup(int mip) {
+    int n = 256;
+    GLubyte *t = alloc(n * n * 4), *u = alloc(n * n * 4);
+    for (int y = 0; y < n; y++)
+        for (int x = 0; x < n; x++) {
+            GLubyte *p = t + 4 * (y * n + x);
+            int on = ((x >> 4) ^ (y >> 4)) & 1;
+            p[0] = (GLubyte)(on ? 240 : x);
+            p[1] = (GLubyte)(on ? y : 40);
+            p[2] = (GLubyte)(on ? 60 : 255 - y);
+            p[3] = 255;
+        }
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    for (int level = 0; n >= 1; level++, n /= 2) {
+        glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, n, n, 0, GL_RGBA, GL_UNSIGNED_BYTE, t);
+        if (n == 1)
+            break;
+        int m = n / 2;
+        for (int y = 0; y < m; y++)
+            for (int x = 0; x < m; x++)
+                for (int c = 0; c < 4; c++) {
+                    const GLubyte *s = t + 4 * (2 * y * n + 2 * x) + c;
+                    u[4 * (y * m + x) + c] = (GLubyte)((s[0] + s[4] + s[4 * n] + s[4 * n + 4] + 2) / 4);
+                }
+        GLubyte *sw = t;
+        t = u;
+        u = sw;
+    }
+    free(t);
+    free(u);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mip ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mip ? GL_LINEAR : GL_NEAREST);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, mip ? GL_MODULATE : GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-0.5, 0.5, -0.375, 0.375, 0.5, 250);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    prims = 2;
+}
+
 static void ortho(void) {
     glViewport(0, 0, W, H);
     glMatrixMode(GL_PROJECTION);
@@ -480,8 +613,16 @@ int main(int argc, char **argv) {
     void (*frame)(void) = NULL;
     int depth = 0;
     int lit = !strncmp(name, "lit_", 4);
+    static const char *big[] = {"fill_flat_z", "fill_smooth_z", "tri10", "gears", "blend", "fog",
+                                "alphatest", "stencil", "lines", "points", "drawpixels",
+                                "readpixels", "texmip", "texnearest"};
+    for (size_t i = 0; i < sizeof big / sizeof *big; i++)
+        if (!strcmp(name, big[i]))
+            W = 1024, H = 768;
+    int fills = !strcmp(name, "blend") || !strcmp(name, "fog") || !strcmp(name, "alphatest") ||
+                !strcmp(name, "stencil");
     if (!strcmp(name, "fill_flat_z") || !strcmp(name, "fill_smooth_z") || !strcmp(name, "tri10") ||
-        !strcmp(name, "gears")) {
+        !strcmp(name, "gears") || fills) {
         W = 1024;
         H = 768;
         depth = 1;
@@ -516,12 +657,30 @@ int main(int argc, char **argv) {
         frame = frame_textured;
     } else if (!strcmp(name, "gears")) {
         frame = frame_gears;
+    } else if (fills) {
+        prims = 16;
+        frame = frame_fill_alpha;
+    } else if (!strcmp(name, "lines")) {
+        prims = 20000;
+        frame = frame_lines;
+    } else if (!strcmp(name, "points")) {
+        prims = 50000;
+        frame = frame_points;
+    } else if (!strcmp(name, "drawpixels")) {
+        prims = 4;
+        frame = frame_drawpixels;
+    } else if (!strcmp(name, "readpixels")) {
+        prims = 16;
+        frame = frame_readpixels;
+    } else if (!strcmp(name, "texmip") || !strcmp(name, "texnearest")) {
+        depth = 1;
+        frame = frame_ground;
     } else {
         fprintf(stderr, "glbench: unknown workload %s\n", name);
         return 2;
     }
 
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, fills ? 8 : 0, 0, NULL);
     GLubyte *buf = alloc((size_t)W * H * 4);
     if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) {
         fprintf(stderr, "glbench: OSMesa setup failed\n");
@@ -554,6 +713,38 @@ int main(int argc, char **argv) {
     }
     if (frame == frame_gears)
         gears_setup();
+    if (frame == frame_ground)
+        ground_setup(!strcmp(name, "texmip"));
+    if (frame == frame_drawpixels || frame == frame_readpixels) {
+        image = alloc((size_t)W * H * 4);
+        for (long i = 0; i < (long)W * H * 4; i++)
+            image[i] = (GLubyte)((i * 7) ^ (i >> 11));
+    }
+    if (!strcmp(name, "blend")) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    } else if (!strcmp(name, "fog")) {
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glOrtho(0, W, 0, H, 0.05, 2); /* the quads at eye distance 0.1 to 1.7 */
+        glMatrixMode(GL_MODELVIEW);
+        glTranslatef(0, 0, -1.0f);
+        glEnable(GL_FOG);
+        glFogi(GL_FOG_MODE, GL_LINEAR);
+        glFogf(GL_FOG_START, 0.0f);
+        glFogf(GL_FOG_END, 2.0f);
+        static const GLfloat fog_color[4] = {0.5f, 0.5f, 0.6f, 1};
+        glFogfv(GL_FOG_COLOR, fog_color);
+    } else if (!strcmp(name, "alphatest")) {
+        glEnable(GL_ALPHA_TEST);
+        glAlphaFunc(GL_GREATER, 0.5f);
+    } else if (!strcmp(name, "stencil")) {
+        glEnable(GL_STENCIL_TEST);
+        glStencilFunc(GL_EQUAL, 0, 0xff);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    } else if (!strcmp(name, "points")) {
+        glPointSize(3);
+    }
 
     for (int i = 0; i < 2; i++)
         frame();
