@@ -3,8 +3,13 @@
 //! equations FUNC_ADD, FUNC_SUBTRACT, FUNC_REVERSE_SUBTRACT, MIN, MAX (MIN and MAX ignore
 //! the factors). Colours are in [0,1]; the result is clamped to [0,1].
 
+use super::{pack, unpack};
 use crate::enums::*;
 use crate::raster::BlendState;
+
+#[cfg(test)]
+#[path = "lanes_tests.rs"]
+mod lanes_tests;
 
 /// One blend factor for channel `ch` (0..3) given source `s`, destination `d` and constant `c`.
 #[inline]
@@ -60,6 +65,20 @@ pub fn blend(b: &BlendState, s: [f32; 4], d: [f32; 4]) -> [f32; 4] {
         out[ch] = v.clamp(0.0, 1.0);
     }
     out
+}
+
+/// Blends `N` consecutive fragments: per lane the same bits as
+/// `pack(blend(b, clamp01(src), unpack(dst)))`. `src` is channel-major (R, G, B, A lanes).
+#[inline(always)]
+pub fn blend_lanes<const N: usize>(
+    b: &BlendState,
+    src: &[[f32; N]; 4],
+    dst: &[u32; N],
+) -> [u32; N] {
+    std::array::from_fn(|l| {
+        let s = [0, 1, 2, 3].map(|ch| src[ch][l].clamp(0.0, 1.0));
+        pack(blend(b, s, unpack(dst[l])))
+    })
 }
 
 #[cfg(test)]

@@ -26,6 +26,12 @@ pub fn logic_op(op: u32, s: u32, d: u32) -> u32 {
     }
 }
 
+/// `logic_op(op, src, dst)` for `N` lanes.
+#[inline(always)]
+pub fn logic_lanes<const N: usize>(op: u32, src: &[u32; N], dst: &[u32; N]) -> [u32; N] {
+    std::array::from_fn(|l| logic_op(op, src[l], dst[l]))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

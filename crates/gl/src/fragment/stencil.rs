@@ -2,7 +2,9 @@
 //! (saturating), INVERT, INCR_WRAP and DECR_WRAP (GL 1.4), written under the stencil
 //! writemask. Values are `bits` wide (8 here).
 
+use super::compare::compare;
 use crate::enums::*;
+use crate::raster::StencilState;
 
 /// The new stencil value after `op` on `old`, with the writemask applied.
 #[inline]
@@ -19,6 +21,44 @@ pub fn apply(op: u32, old: u8, reference: i32, write_mask: u32) -> u8 {
     };
     let m = write_mask as u8;
     (old & !m) | (new & m)
+}
+
+/// The stencil test, depth test and their updates (spec 4.1.5-4.1.6) for `N` consecutive
+/// pixels of a tile row, in `fragment::process`'s order: a stencil failure applies `fail`, a
+/// depth failure `zfail`, passing both `zpass` and writes the depth when the depth write mask
+/// is on. `live` is all ones for lanes holding a fragment (the others are left untouched);
+/// `depth` is the depth function and write mask when the depth test is on (None: it passes);
+/// `z` and `depth_buf` are in depth-buffer units. Returns all ones for the lanes passing both.
+#[inline(always)]
+pub fn stencil_depth_lanes<const N: usize>(
+    s: &StencilState,
+    depth: Option<(u32, bool)>,
+    live: &[u32; N],
+    z: &[u32; N],
+    stencil: &mut [u8; N],
+    depth_buf: &mut [u32; N],
+) -> [u32; N] {
+    let m = s.value_mask & 0xff;
+    let r = s.reference.clamp(0, 255) as u32 & m;
+    let mut pass = [0; N];
+    for l in 0..N {
+        if live[l] == 0 {
+            continue;
+        }
+        let op = if !compare(s.func, r, stencil[l] as u32 & m) {
+            s.fail
+        } else if matches!(depth, Some((f, _)) if !compare(f, z[l], depth_buf[l])) {
+            s.zfail
+        } else {
+            if let Some((_, true)) = depth {
+                depth_buf[l] = z[l];
+            }
+            pass[l] = !0;
+            s.zpass
+        };
+        stencil[l] = apply(op, stencil[l], s.reference, s.write_mask);
+    }
+    pass
 }
 
 #[cfg(test)]
