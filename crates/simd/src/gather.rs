@@ -1,7 +1,11 @@
 //! Lane-wise loads at computed indices (texture fetches) without a bounds-check branch per
 //! lane: each index is clamped to the slice first, so the loads are always in bounds and the
 //! loop is branch-free, which lets the compiler vectorize it (gather instructions where the
-//! level has them) and the lane arithmetic around it.
+//! level has them) and the lane arithmetic around it. `gather_words` uses the AVX2 and
+//! AVX-512 gather instructions explicitly (compilers often load lane by lane at AVX2); every
+//! level loads the same elements, so results never depend on the level.
+
+use crate::Level;
 
 /// `v[idx[k]]` for every lane k, with indices past the end reading the last element (an
 /// empty slice gives zeros). Callers pass indices inside the slice; the clamp only makes
@@ -20,9 +24,95 @@ pub fn gather<T: Copy + Default, const N: usize>(v: &[T], idx: &[u32; N]) -> [T;
     out
 }
 
+/// `gather` of 4-byte elements (RGBA8 texels) read as little-endian words, with the gather
+/// instructions of `level` where this CPU has them (N a multiple of 8 for AVX2, of 16 for
+/// AVX-512; other N and lower levels load lane by lane).
+#[inline(always)]
+pub fn gather_words<const N: usize>(level: Level, v: &[[u8; 4]], idx: &[u32; N]) -> [u32; N] {
+    #[cfg(target_arch = "x86_64")]
+    if !v.is_empty() && v.len() <= i32::MAX as usize {
+        if level >= Level::Avx512
+            && N.is_multiple_of(16)
+            && std::arch::is_x86_feature_detected!("avx512f")
+        {
+            // SAFETY: avx512f was detected on this CPU; v is non-empty and its last index fits i32.
+            return unsafe { gather_words_avx512(v, idx) };
+        }
+        if level >= Level::Avx2
+            && N.is_multiple_of(8)
+            && std::arch::is_x86_feature_detected!("avx2")
+        {
+            // SAFETY: avx2 was detected on this CPU; v is non-empty and its last index fits i32.
+            return unsafe { gather_words_avx2(v, idx) };
+        }
+    }
+    gather(v, idx).map(u32::from_le_bytes)
+}
+
+/// `gather_words` by 8-lane AVX2 gathers. Callers ensure avx2 is present, `v` is non-empty
+/// and `v.len() - 1` fits an i32; N is a multiple of 8.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn gather_words_avx2<const N: usize>(v: &[[u8; 4]], idx: &[u32; N]) -> [u32; N] {
+    use std::arch::x86_64::*;
+    let mut out = [0u32; N];
+    let last = _mm256_set1_epi32((v.len() - 1) as i32);
+    let base = v.as_ptr() as *const i32;
+    for c in 0..N / 8 {
+        // SAFETY: lanes 8c..8c + 8 lie inside idx and out (8c + 8 <= N). Each index is
+        // clamped (unsigned) to v.len() - 1 <= i32::MAX, so it is a non-negative i32 and the
+        // gather reads the 4 bytes of element i of v: in bounds. Reads need no alignment.
+        unsafe {
+            let i = _mm256_loadu_si256(idx.as_ptr().add(8 * c) as *const __m256i);
+            let i = _mm256_min_epu32(i, last);
+            let w = _mm256_i32gather_epi32::<4>(base, i);
+            _mm256_storeu_si256(out.as_mut_ptr().add(8 * c) as *mut __m256i, w);
+        }
+    }
+    out
+}
+
+/// `gather_words` by 16-lane AVX-512 gathers. Callers ensure avx512f is present, `v` is
+/// non-empty and `v.len() - 1` fits an i32; N is a multiple of 16.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn gather_words_avx512<const N: usize>(v: &[[u8; 4]], idx: &[u32; N]) -> [u32; N] {
+    use std::arch::x86_64::*;
+    let mut out = [0u32; N];
+    let last = _mm512_set1_epi32((v.len() - 1) as i32);
+    let base = v.as_ptr() as *const i32;
+    for c in 0..N / 16 {
+        // SAFETY: as in gather_words_avx2, for lanes 16c..16c + 16 (16c + 16 <= N).
+        unsafe {
+            let i = _mm512_loadu_si512(idx.as_ptr().add(16 * c) as *const _);
+            let i = _mm512_min_epu32(i, last);
+            let w = _mm512_i32gather_epi32::<4>(i, base);
+            _mm512_storeu_si512(out.as_mut_ptr().add(16 * c) as *mut _, w);
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn word_gathers_agree_at_every_level() {
+        let v: Vec<[u8; 4]> = (0..100u32)
+            .map(|i| (i * 0x0101_0107).to_le_bytes())
+            .collect();
+        let idx: [u32; 16] =
+            std::array::from_fn(|k| (k as u32 * 13) % 130 + (k == 3) as u32 * u32::MAX / 2);
+        let want: [u32; 16] =
+            std::array::from_fn(|k| u32::from_le_bytes(v[(idx[k] as usize).min(99)]));
+        for level in Level::ALL {
+            assert_eq!(gather_words(level, &v, &idx), want, "{level:?}");
+            let eight: [u32; 8] = std::array::from_fn(|k| idx[k]);
+            assert_eq!(gather_words(level, &v, &eight)[..], want[..8], "{level:?}");
+            assert_eq!(gather_words::<16>(level, &[], &idx), [0; 16], "{level:?}");
+        }
+    }
 
     #[test]
     fn gathers_and_clamps() {

@@ -13,7 +13,7 @@
 
 mod gather;
 
-pub use gather::gather;
+pub use gather::{gather, gather_words};
 use std::sync::OnceLock;
 
 /// The instruction-set level kernels are compiled for.

@@ -11,8 +11,8 @@
 //! test samples nothing), and samples on lane arrays compiled per SIMD level.
 //!
 //! The pixels are the generic path's, at every SIMD level: each lane evaluates the same
-//! f32 expressions in the same order as `tile_tri::generic` (depth through
-//! `tile_tri::depth_value`, s, t, q and colour through 1/w, the finite differences one
+//! f32 expressions in the same order as `tile_tri::generic` (depth as
+//! `tile_tri::depth_value` converts it, s, t, q and colour through 1/w, the finite differences one
 //! pixel right and up for λ, the division by q of `Sampler::sample`), and `FastTex` samples
 //! and applies the texture function by the generic sampler's own formulas.
 
@@ -89,6 +89,8 @@ struct Planes {
 /// What the blocks of a run share: the buffers taken out of the tile and the state.
 struct Ctx<'a> {
     fast: &'a FastTex,
+    /// The SIMD level the run is compiled for (its texel gathers).
+    level: simd::Level,
     color: Vec<u32>,
     depth: Vec<u32>,
     x0: i32,
@@ -109,6 +111,7 @@ impl simd::Kernel for Run<'_> {
         let buf = self.key.buf;
         let mut c = Ctx {
             fast: self.fast,
+            level: self.st.level,
             color: std::mem::take(&mut self.tile.color[buf]),
             depth: std::mem::take(&mut self.tile.depth),
             x0: self.tile.x0,
@@ -217,25 +220,40 @@ fn inv_w(w: &Option<TilePlane>, ry: f32, rx: &[f32; LANES]) -> [f32; LANES] {
 fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
     let ry = (py - c.y0) as f32;
     let cx = start - c.x0;
+    // Lane masks are u32 (all ones: drawn), not bools, which compilers pack into mask
+    // registers and unpack through memory around every use.
     let mut rx = [0f32; LANES];
-    let mut m = [false; LANES];
+    let mut m = [0u32; LANES];
     for j in 0..LANES {
         rx[j] = (cx + j as i32) as f32;
-        m[j] = lo <= j as i32 && (j as i32) < hi;
+        let k = j as i32;
+        m[j] = !(((k - lo) | (hi - 1 - k)) >> 31) as u32;
     }
     let i0 = (py - c.y0) as usize * TILE_SIZE + cx as usize;
     let mut zs = [0u32; LANES];
     if let Some(bits) = c.depth_bits {
         let zf = lanes(&p.z, ry, &rx);
         let dep = &c.depth[i0..i0 + LANES];
-        let (lt, eq, gt) = (bits & 1 != 0, bits & 2 != 0, bits & 4 != 0);
+        // All ones for the orderings the function passes.
+        let want = |b: u32| (bits & b != 0) as u32 * !0;
+        let (lt, eq, gt) = (want(1), want(2), want(4));
+        let zmax = c.zmax as f32;
         for j in 0..LANES {
-            zs[j] = tile_tri::depth_value(zf[j], c.zmax);
-            let (z, d) = (zs[j], dep[j]);
-            m[j] &= (lt & (z < d)) | (eq & (z == d)) | (gt & (z > d));
+            // = tile_tri::depth_value for depth buffers of at most 24 bits (the key's
+            // condition): from 2^23 up every f32 is whole and adding 0.5 would round twice;
+            // truncating min(v, zmax) equals min(trunc(v), zmax) for an integer zmax.
+            let half = if zf[j] < 8_388_608.0 { 0.5 } else { 0.0 };
+            zs[j] = simd::f32_to_u32_clamped(zf[j] + half, zmax);
+            let (z, d) = (zs[j] as i32, dep[j] as i32);
+            // Both below 2^24: the sign of the difference orders them.
+            let (l, g) = (
+                (z.wrapping_sub(d) >> 31) as u32,
+                (d.wrapping_sub(z) >> 31) as u32,
+            );
+            m[j] &= (lt & l) | (eq & !(l | g)) | (gt & g);
         }
     }
-    if !m.iter().fold(false, |a, &v| a | v) {
+    if m.iter().fold(0, |a, &v| a | v) == 0 {
         return;
     }
     let fast = c.fast;
@@ -278,46 +296,54 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
             lod[j] = fast.lambda(d(sx[j], tx[j], qx[j]), d(sy[j], ty[j], qy[j]));
         }
     }
-    let cs = fast.sample(&ss, &ts, &lod);
-    let mut cf: Lanes4<LANES> = [[0.0; LANES]; 4];
-    match &p.shade {
-        Shade::Flat(f) => {
-            for ch in 0..4 {
-                cf[ch] = [f[ch]; LANES];
-            }
-        }
-        Shade::Fixed(fx) => {
-            for ch in 0..4 {
+    // The fragment colour of channel ch.
+    let shade = |ch: usize| -> [f32; LANES] {
+        match &p.shade {
+            Shade::Flat(f) => [f[ch]; LANES],
+            Shade::Fixed(fx) => {
+                let mut o = [0f32; LANES];
                 for j in 0..LANES {
                     let v = FixedPlane::unorm8(fx[ch].at(start + j as i32, py));
-                    cf[ch][j] = v as f32 / 255.0;
+                    o[j] = v as f32 / 255.0;
                 }
+                o
             }
+            Shade::Persp(pl) => mul(&lanes(&pl[ch], ry, &rx), &inv),
         }
-        Shade::Persp(pl) => {
-            for ch in 0..4 {
-                cf[ch] = mul(&lanes(&pl[ch], ry, &rx), &inv);
-            }
+    };
+    let mut words = [0u32; LANES];
+    if let Some(keep) = fast.copied_bits() {
+        // The texels themselves (REPLACE of NEAREST texels): no conversion to floats and
+        // back; an RGB texture keeps the fragment's alpha.
+        let t = fast.nearest_words(c.level, &ss, &ts);
+        let a = if keep == !0 { [0f32; LANES] } else { shade(3) };
+        for j in 0..LANES {
+            words[j] = (t[j] & keep) | (to_u8(a[j]) << 24 & !keep);
+        }
+    } else {
+        let cs = fast.sample_at(c.level, &ss, &ts, &lod);
+        let cf: Lanes4<LANES> = [shade(0), shade(1), shade(2), shade(3)];
+        let out = fast.apply_unclamped(&cf, &cs);
+        for j in 0..LANES {
+            words[j] = to_u8(out[0][j])
+                | to_u8(out[1][j]) << 8
+                | to_u8(out[2][j]) << 16
+                | to_u8(out[3][j]) << 24;
         }
     }
-    let out = fast.apply(&cf, &cs);
     let dst = &mut c.color[i0..i0 + LANES];
-    let mut n = 0;
+    let mut n = 0u32;
     for j in 0..LANES {
-        let v = to_u8(out[0][j])
-            | to_u8(out[1][j]) << 8
-            | to_u8(out[2][j]) << 16
-            | to_u8(out[3][j]) << 24;
-        dst[j] = if m[j] { v } else { dst[j] };
-        n += m[j] as u64;
+        dst[j] = (words[j] & m[j]) | (dst[j] & !m[j]);
+        n += m[j] & 1;
     }
     if c.depth_bits.is_some() && c.dw {
         let dep = &mut c.depth[i0..i0 + LANES];
         for j in 0..LANES {
-            dep[j] = if m[j] { zs[j] } else { dep[j] };
+            dep[j] = (zs[j] & m[j]) | (dep[j] & !m[j]);
         }
     }
-    c.passed += n;
+    c.passed += n as u64;
 }
 
 #[cfg(test)]

@@ -29,15 +29,18 @@ struct Config {
     env: u32,
     depth: Option<u32>,
     depth_mask: bool,
+    /// Width and height of the base level (powers of two or not: REPEAT wraps by a mask or
+    /// by the remainder).
+    size: [i32; 2],
 }
 
-/// The texturing stage of `cfg` with a 16x8 texture of random texels (with every mipmap
+/// The texturing stage of `cfg` with a texture of `cfg.size` random texels (with every mipmap
 /// level when the minification filter needs them), built through the context.
 fn stage(cfg: &Config, seed: u32) -> (Arc<dyn TextureStage>, u32) {
     let mut ctx = Context::new();
     let mut rnd = lcg(seed);
     let mipmap = crate::texture::sample::is_mipmap_filter(cfg.min);
-    let (mut w, mut h, mut level) = (16, 8, 0);
+    let ([mut w, mut h], mut level) = (cfg.size, 0);
     loop {
         let data: Vec<u8> = (0..w * h * 4).map(|_| (rnd() * 256.0) as u8).collect();
         ctx.execute(C::TexImage {
@@ -198,6 +201,7 @@ fn textured_kernel_matches_generic_path_without_mipmaps() {
                     env,
                     depth: DEPTH[k % DEPTH.len()],
                     depth_mask: k % 4 != 1,
+                    size: [16, 8],
                 };
                 check(cfg, 100 + k as u32);
                 k += 1;
@@ -227,8 +231,57 @@ fn textured_kernel_matches_generic_path_with_lod() {
                 env: [GL_MODULATE, GL_REPLACE, GL_DECAL][k % 3],
                 depth: DEPTH[k % DEPTH.len()],
                 depth_mask: true,
+                size: [16, 8],
             };
             check(cfg, 300 + k as u32);
+            k += 1;
+        }
+    }
+}
+
+#[test]
+fn textured_kernel_copies_replaced_nearest_texels_like_the_generic_path() {
+    // FastTex::copied_bits: REPLACE of NEAREST RGBA / RGB texels skips the float conversion.
+    let mut k = 0;
+    for ifmt in [GL_RGBA, GL_RGB] {
+        for wrap in [[GL_REPEAT, GL_REPEAT], [GL_CLAMP_TO_EDGE, GL_REPEAT]] {
+            let cfg = Config {
+                ifmt,
+                min: GL_NEAREST,
+                mag: GL_NEAREST,
+                wrap,
+                env: GL_REPLACE,
+                depth: DEPTH[k % DEPTH.len()],
+                depth_mask: k % 2 == 0,
+                size: [16, 8],
+            };
+            check(cfg, 500 + k as u32);
+            k += 1;
+        }
+    }
+}
+
+#[test]
+fn textured_kernel_matches_generic_path_on_sizes_other_than_powers_of_two() {
+    let mut k = 0;
+    for (min, mag) in [
+        (GL_NEAREST, GL_NEAREST),
+        (GL_LINEAR, GL_LINEAR),
+        (GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR),
+        (GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST),
+    ] {
+        for env in [GL_REPLACE, GL_MODULATE] {
+            let cfg = Config {
+                ifmt: [GL_RGBA, GL_RGB, GL_LUMINANCE][k % 3],
+                min,
+                mag,
+                wrap: [GL_REPEAT, [GL_REPEAT, GL_CLAMP_TO_EDGE][k % 2]],
+                env,
+                depth: DEPTH[k % DEPTH.len()],
+                depth_mask: true,
+                size: [12, 6],
+            };
+            check(cfg, 700 + k as u32);
             k += 1;
         }
     }

@@ -10,7 +10,7 @@
 //! own helpers (`sample::nearest_index`, `linear_indices`, `split`, `lerp4`'s formula,
 //! `source_color`'s slots, `env`'s formulas) in the same order, so the pixels are the same:
 //! per-lane selects pick between results, they never change one. λ is computed per pixel,
-//! as the generic path does, with the same `log2`.
+//! as the generic path does, with the same `sample::log2`.
 
 #![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
 
@@ -41,6 +41,9 @@ pub struct FastTex {
     pub needs_lod: bool,
     /// Levels base..=q, each with RGBA8 texels holding at least its width x height texels.
     levels: Vec<Level>,
+    /// The texel slots the base format's source colour reads (table 3.21): the others are
+    /// neither converted nor filtered.
+    slots: [bool; 4],
 }
 
 /// One channel per array, one lane per element.
@@ -86,6 +89,13 @@ impl FastTex {
             lod_max: s.lod_max,
             needs_lod: s.needs_lod,
             levels,
+            slots: match s.base {
+                BaseFormat::Alpha => [false, false, false, true],
+                BaseFormat::Luminance | BaseFormat::Intensity => [true, false, false, false],
+                BaseFormat::LuminanceAlpha => [true, false, false, true],
+                BaseFormat::Rgb => [true, true, true, false],
+                BaseFormat::Rgba | BaseFormat::Depth => [true; 4],
+            },
         })
     }
 
@@ -103,7 +113,7 @@ impl FastTex {
             s
         };
         let rho2 = len2(dx).max(len2(dy));
-        let l = 0.5 * rho2.log2() + self.bias;
+        let l = 0.5 * sample::log2(rho2) + self.bias;
         if l.is_nan() {
             return self.lod_min.max(0.0).min(self.lod_max);
         }
@@ -114,31 +124,45 @@ impl FastTex {
     /// only when `needs_lod`): `Sampler::sample`'s choice of filters and levels per lane.
     #[inline(always)]
     pub fn sample<const N: usize>(&self, s: &[f32; N], t: &[f32; N], lod: &[f32; N]) -> Lanes4<N> {
+        self.sample_at(simd::Level::current(), s, t, lod)
+    }
+
+    /// `sample` with the texel gathers of SIMD level `lv` (the same texels at every
+    /// level: the level only picks the instructions).
+    #[inline(always)]
+    pub fn sample_at<const N: usize>(
+        &self,
+        lv: simd::Level,
+        s: &[f32; N],
+        t: &[f32; N],
+        lod: &[f32; N],
+    ) -> Lanes4<N> {
         let l0 = &self.levels[0];
         if !self.needs_lod {
             // λ = 0 <= c: the magnification filter at the base level.
-            return self.source(self.filter(l0, self.mag, s, t));
+            return self.source(self.filter(lv, l0, self.mag, s, t));
         }
-        let mut mag = [false; N];
+        // Lane masks are u32 (all ones: on), which vectorize as plain bit operations.
+        let mut mag = [0u32; N];
         for j in 0..N {
-            mag[j] = lod[j] <= self.c;
+            mag[j] = mask(lod[j] <= self.c);
         }
         let mut out = [[0f32; N]; 4];
-        if mag.iter().any(|&m| m) {
-            let r = self.filter(l0, self.mag, s, t);
+        if any(&mag) {
+            let r = self.filter(lv, l0, self.mag, s, t);
             select(&mut out, &r, &mag);
         }
-        let mut minify = [false; N];
+        let mut minify = [0u32; N];
         for j in 0..N {
             minify[j] = !mag[j];
         }
-        if !minify.iter().any(|&m| m) {
+        if !any(&minify) {
             return self.source(out);
         }
         let q = self.levels.len() - 1;
         match self.mip {
             Mip::None => {
-                let r = self.filter(l0, self.min, s, t);
+                let r = self.filter(lv, l0, self.min, s, t);
                 select(&mut out, &r, &minify);
             }
             Mip::Nearest => {
@@ -154,10 +178,10 @@ impl FastTex {
                 }
                 let (lo, hi) = lane_range(&d, &minify);
                 for level in lo..=hi {
-                    let r = self.filter(&self.levels[level], self.min, s, t);
-                    let mut on = [false; N];
+                    let r = self.filter(lv, &self.levels[level], self.min, s, t);
+                    let mut on = [0u32; N];
                     for j in 0..N {
-                        on[j] = minify[j] && d[j] == level;
+                        on[j] = minify[j] & mask(d[j] == level);
                     }
                     select(&mut out, &r, &on);
                 }
@@ -165,50 +189,84 @@ impl FastTex {
             Mip::Linear => {
                 // Lanes at or past the last level read it alone; the others blend levels d1
                 // and d1 + 1 by the fraction of λ (eq. 3.24, 3.25).
-                let mut last = [false; N];
+                let mut last = [0u32; N];
                 let mut d1 = [0usize; N];
                 let mut f = [0f32; N];
                 let mut need = [0usize; N];
                 for j in 0..N {
-                    last[j] = lod[j] >= q as f32;
+                    let is_last = lod[j] >= q as f32;
+                    last[j] = mask(is_last);
                     let (i, fr) = sample::split(lod[j]);
-                    d1[j] = if last[j] { q } else { i.max(0) as usize };
+                    d1[j] = if is_last { q } else { i.max(0) as usize };
                     f[j] = fr;
-                    need[j] = if last[j] { q } else { d1[j] + 1 };
+                    need[j] = if is_last { q } else { d1[j] + 1 };
                 }
                 let (lo, _) = lane_range(&d1, &minify);
                 let (_, hi) = lane_range(&need, &minify);
                 let mut t1 = [[0f32; N]; 4];
                 let mut t2 = [[0f32; N]; 4];
                 for level in lo..=hi.min(q) {
-                    let r = self.filter(&self.levels[level], self.min, s, t);
-                    let (mut first, mut second) = ([false; N], [false; N]);
+                    let r = self.filter(lv, &self.levels[level], self.min, s, t);
+                    let (mut first, mut second) = ([0u32; N], [0u32; N]);
                     for j in 0..N {
-                        first[j] = d1[j] == level;
-                        second[j] = !last[j] && need[j] == level;
+                        first[j] = mask(d1[j] == level);
+                        second[j] = !last[j] & mask(need[j] == level);
                     }
                     select(&mut t1, &r, &first);
                     select(&mut t2, &r, &second);
                 }
+                let mut v = [[0f32; N]; 4];
                 for ch in 0..4 {
                     for j in 0..N {
                         let (a, b) = (t1[ch][j], t2[ch][j]);
-                        let v = if last[j] { a } else { a + (b - a) * f[j] };
-                        if minify[j] {
-                            out[ch][j] = v;
-                        }
+                        v[ch][j] = if last[j] != 0 { a } else { a + (b - a) * f[j] };
                     }
                 }
+                select(&mut out, &v, &minify);
             }
         }
         self.source(out)
     }
 
+    /// The bits of a texel word that the texture function passes to the fragment unchanged,
+    /// None unless it does: REPLACE of NEAREST texels without λ takes the whole word of an
+    /// RGBA texel and the colour bytes of an RGB one (the fragment keeps its alpha), since
+    /// `fragment::to_u8(u as f32 / 255)` is u again for every byte u (tested).
+    pub fn copied_bits(&self) -> Option<u32> {
+        if self.needs_lod || self.mag != Filter::Nearest || self.mode != GL_REPLACE {
+            return None;
+        }
+        match self.base {
+            BaseFormat::Rgba => Some(!0),
+            BaseFormat::Rgb => Some(0x00ff_ffff),
+            _ => None,
+        }
+    }
+
+    /// The texel words NEAREST reads at (s, t) on the base level, for `copied_bits`.
+    #[inline(always)]
+    pub fn nearest_words<const N: usize>(
+        &self,
+        lv: simd::Level,
+        s: &[f32; N],
+        t: &[f32; N],
+    ) -> [u32; N] {
+        let l = &self.levels[0];
+        let Texels::Rgba8(v) = &l.img.texels else {
+            return [0; N];
+        };
+        let (w, h) = (l.size[0], l.size[1]);
+        let i = nearest_axis(s, w, l.sizef[0], self.wrap[0]);
+        let j = nearest_axis(t, h, l.sizef[1], self.wrap[1]);
+        fetch(lv, v.as_chunks::<4>().0, w, &i, &j)
+    }
+
     /// Level `l` read at (s, t) with filter `f` per lane (`Sampler::filter` for two
-    /// dimensions without borders), in texel slots.
+    /// dimensions without borders), in texel slots (those `source` does not read: 0).
     #[inline(always)]
     fn filter<const N: usize>(
         &self,
+        lv: simd::Level,
         l: &Level,
         f: Filter,
         s: &[f32; N],
@@ -223,17 +281,20 @@ impl FastTex {
             Filter::Nearest => {
                 let i = nearest_axis(s, w, l.sizef[0], self.wrap[0]);
                 let j = nearest_axis(t, h, l.sizef[1], self.wrap[1]);
-                unorm(&fetch(v, w, &i, &j))
+                unorm(&fetch(lv, v, w, &i, &j), &self.slots)
             }
             Filter::Linear => {
                 let (i0, i1, a) = linear_axis(s, w, l.sizef[0], self.wrap[0]);
                 let (j0, j1, b) = linear_axis(t, h, l.sizef[1], self.wrap[1]);
-                let t00 = fetch(v, w, &i0, &j0);
-                let t10 = fetch(v, w, &i1, &j0);
-                let t01 = fetch(v, w, &i0, &j1);
-                let t11 = fetch(v, w, &i1, &j1);
+                let t00 = fetch(lv, v, w, &i0, &j0);
+                let t10 = fetch(lv, v, w, &i1, &j0);
+                let t01 = fetch(lv, v, w, &i0, &j1);
+                let t11 = fetch(lv, v, w, &i1, &j1);
                 let mut out = [[0f32; N]; 4];
                 for ch in 0..4 {
+                    if !self.slots[ch] {
+                        continue;
+                    }
                     let sh = 8 * ch as u32;
                     let u = |t: u32| ((t >> sh) & 0xff) as f32 * K;
                     for k in 0..N {
@@ -268,6 +329,19 @@ impl FastTex {
     /// [0, 1] (`env::apply` for REPLACE, MODULATE and DECAL on the first unit).
     #[inline(always)]
     pub fn apply<const N: usize>(&self, cf: &Lanes4<N>, cs: &Lanes4<N>) -> Lanes4<N> {
+        let mut out = self.apply_unclamped(cf, cs);
+        for ch in 0..4 {
+            for j in 0..N {
+                out[ch][j] = out[ch][j].clamp(0.0, 1.0);
+            }
+        }
+        out
+    }
+
+    /// `apply` without the final clamp, for callers that convert straight to unorm8 with
+    /// `fragment::to_u8` (which clamps, NaN to 0, as `apply`'s clamp then `to_u8` does).
+    #[inline(always)]
+    pub fn apply_unclamped<const N: usize>(&self, cf: &Lanes4<N>, cs: &Lanes4<N>) -> Lanes4<N> {
         let (tc, ta) = (
             super::env::has_color(self.base),
             super::env::has_alpha(self.base),
@@ -304,46 +378,62 @@ impl FastTex {
                 _ => {}
             },
         }
-        for ch in out.iter_mut() {
-            for v in ch.iter_mut() {
-                *v = v.clamp(0.0, 1.0);
-            }
-        }
         out
     }
 }
 
-/// Copies the lanes of `r` set in `on` into `out`.
+/// All ones when `b`, else zero: a lane mask.
 #[inline(always)]
-fn select<const N: usize>(out: &mut Lanes4<N>, r: &Lanes4<N>, on: &[bool; N]) {
+fn mask(b: bool) -> u32 {
+    (b as u32).wrapping_neg()
+}
+
+/// Whether some lane of `m` is on.
+#[inline(always)]
+fn any<const N: usize>(m: &[u32; N]) -> bool {
+    m.iter().fold(0, |a, &v| a | v) != 0
+}
+
+/// Copies the lanes of `r` on in `on` into `out` (by bits: a blend, so the loop vectorizes).
+#[inline(always)]
+fn select<const N: usize>(out: &mut Lanes4<N>, r: &Lanes4<N>, on: &[u32; N]) {
     for ch in 0..4 {
         for j in 0..N {
-            if on[j] {
-                out[ch][j] = r[ch][j];
-            }
+            let (a, b) = (out[ch][j].to_bits(), r[ch][j].to_bits());
+            out[ch][j] = f32::from_bits((b & on[j]) | (a & !on[j]));
         }
     }
 }
 
-/// The smallest and largest value of `d` over the lanes set in `on` (some lane is set).
+/// The smallest and largest value of `d` over the lanes on in `on` (some lane is on).
 #[inline(always)]
-fn lane_range<const N: usize>(d: &[usize; N], on: &[bool; N]) -> (usize, usize) {
+fn lane_range<const N: usize>(d: &[usize; N], on: &[u32; N]) -> (usize, usize) {
     let (mut lo, mut hi) = (usize::MAX, 0);
     for j in 0..N {
-        if on[j] {
-            lo = lo.min(d[j]);
-            hi = hi.max(d[j]);
-        }
+        let (l, h) = if on[j] != 0 {
+            (d[j], d[j])
+        } else {
+            (usize::MAX, 0)
+        };
+        lo = lo.min(l);
+        hi = hi.max(h);
     }
     (lo.min(hi), hi)
 }
 
-/// NEAREST texel indices along one axis (`sample::nearest_index` with the wrap mode fixed
-/// per loop, so the loop vectorizes).
+/// NEAREST texel indices along one axis (`sample::nearest_index`), with the wrap mode and,
+/// for REPEAT, whether the size is a power of two decided once per call: the power-of-two
+/// loop is `ifloor` and a mask, which vectorizes (a per-lane branch to `rem_euclid` would
+/// keep the whole loop scalar).
 #[inline(always)]
 fn nearest_axis<const N: usize>(c: &[f32; N], n: i32, nf: f32, wrap: u32) -> [i32; N] {
     let mut o = [0i32; N];
-    if wrap == GL_REPEAT {
+    if wrap == GL_REPEAT && sample::is_pow2(n) {
+        let m = n - 1;
+        for j in 0..N {
+            o[j] = sample::ifloor(c[j] * nf) & m;
+        }
+    } else if wrap == GL_REPEAT {
         for j in 0..N {
             o[j] = sample::nearest_index(c[j], n, nf, GL_REPEAT);
         }
@@ -355,7 +445,8 @@ fn nearest_axis<const N: usize>(c: &[f32; N], n: i32, nf: f32, wrap: u32) -> [i3
     o
 }
 
-/// LINEAR texel indices and weights along one axis (`sample::linear_indices`).
+/// LINEAR texel indices and weights along one axis (`sample::linear_indices`), decided per
+/// call like `nearest_axis`.
 #[inline(always)]
 fn linear_axis<const N: usize>(
     c: &[f32; N],
@@ -364,7 +455,13 @@ fn linear_axis<const N: usize>(
     wrap: u32,
 ) -> ([i32; N], [i32; N], [f32; N]) {
     let (mut i0, mut i1, mut a) = ([0i32; N], [0i32; N], [0f32; N]);
-    if wrap == GL_REPEAT {
+    if wrap == GL_REPEAT && sample::is_pow2(n) {
+        let m = n - 1;
+        for j in 0..N {
+            let (i, f) = sample::split(c[j] * nf - 0.5);
+            (i0[j], i1[j], a[j]) = (i & m, i.wrapping_add(1) & m, f);
+        }
+    } else if wrap == GL_REPEAT {
         for j in 0..N {
             (i0[j], i1[j], a[j]) = sample::linear_indices(c[j], n, nf, GL_REPEAT);
         }
@@ -378,24 +475,29 @@ fn linear_axis<const N: usize>(
 
 /// The RGBA8 texels at (i, j) of a level `w` texels wide (indices are inside the level).
 #[inline(always)]
-fn fetch<const N: usize>(v: &[[u8; 4]], w: i32, i: &[i32; N], j: &[i32; N]) -> [u32; N] {
+fn fetch<const N: usize>(
+    level: simd::Level,
+    v: &[[u8; 4]],
+    w: i32,
+    i: &[i32; N],
+    j: &[i32; N],
+) -> [u32; N] {
     let mut idx = [0u32; N];
     for k in 0..N {
         idx[k] = (i[k] + j[k] * w) as u32;
     }
-    let t = simd::gather(v, &idx);
-    let mut out = [0u32; N];
-    for k in 0..N {
-        out[k] = u32::from_le_bytes(t[k]);
-    }
-    out
+    simd::gather_words(level, v, &idx)
 }
 
-/// Texels as floats in [0, 1] per channel (`sample::unorm4`).
+/// Texels as floats in [0, 1] per channel (`sample::unorm4`), of the slots `slots` reads
+/// (the others 0).
 #[inline(always)]
-fn unorm<const N: usize>(t: &[u32; N]) -> Lanes4<N> {
+fn unorm<const N: usize>(t: &[u32; N], slots: &[bool; 4]) -> Lanes4<N> {
     let mut out = [[0f32; N]; 4];
     for ch in 0..4 {
+        if !slots[ch] {
+            continue;
+        }
         for k in 0..N {
             out[ch][k] = ((t[k] >> (8 * ch)) & 0xff) as f32 * K;
         }
@@ -405,16 +507,56 @@ fn unorm<const N: usize>(t: &[u32; N]) -> Lanes4<N> {
 
 #[cfg(test)]
 mod tests {
-    use super::sample::ifloor;
+    use super::sample::{ifloor, log2};
 
-    /// The saturating `as` floor `ifloor` must equal, for every input.
-    fn reference(x: f32) -> i32 {
-        let t = x as i32;
-        t.saturating_sub((x < t as f32) as i32)
+    #[test]
+    fn unorm8_texels_convert_back_to_themselves() {
+        // What `FastTex::copied_bits` relies on.
+        for u in 0..=255u32 {
+            assert_eq!(crate::fragment::to_u8(u as f32 * super::K), u);
+        }
     }
 
     #[test]
-    fn ifloor_is_the_saturating_floor() {
+    fn log2_is_close_to_the_exact_value() {
+        assert_eq!(log2(0.0), f32::NEG_INFINITY);
+        assert_eq!(log2(-0.0), f32::NEG_INFINITY);
+        assert_eq!(log2(f32::INFINITY), f32::INFINITY);
+        assert!(log2(f32::NAN).is_nan() && log2(-1.0).is_nan());
+        for e in -149i32..128 {
+            let bits = if e < -126 {
+                1 << (e + 149)
+            } else {
+                ((e + 127) as u32) << 23
+            };
+            let x = f32::from_bits(bits);
+            assert_eq!(log2(x), e as f32, "2^{e}");
+        }
+        // Every 257th bit pattern of the positive finite numbers.
+        for bits in (1..0x7f80_0000u32).step_by(257) {
+            let x = f32::from_bits(bits);
+            let want = (x as f64).log2();
+            let err = (log2(x) as f64 - want).abs() / want.abs().max(1.0);
+            assert!(
+                err < 2e-7,
+                "log2({x:e}) = {} (want {want}, error {err:e})",
+                log2(x)
+            );
+        }
+    }
+
+    /// What `ifloor` must equal, for every input: the floor of x clamped to
+    /// [-(2^31 - 128), 2^31 - 128], minus one below that range; NaN: the lower end.
+    fn reference(x: f32) -> i32 {
+        const END: f32 = 2_147_483_520.0;
+        if x.is_nan() {
+            return -(END as i32);
+        }
+        (x.clamp(-END, END) as f64).floor() as i32 - (x < -END) as i32
+    }
+
+    #[test]
+    fn ifloor_is_the_clamped_floor() {
         let special = [
             0.0,
             -0.0,

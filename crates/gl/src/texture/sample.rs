@@ -151,23 +151,49 @@ pub fn is_mipmap_filter(f: u32) -> bool {
     !matches!(f, GL_NEAREST | GL_LINEAR)
 }
 
-/// floor(x) as an integer, saturating (NaN: 0), without a library call (x86-64's baseline
-/// has no rounding instruction). The truncation is `x as i32` written as the clamped
-/// conversion plus selects for NaN and the ends (the same value for every x), which
-/// vectorizes to a few instructions where `as` does not.
+/// floor(x) as an integer without a library call (x86-64's baseline has no rounding
+/// instruction): exact for |x| <= 2^31 - 128; beyond, x is first clamped to that range (and
+/// the result is one less below it), NaN gives -(2^31 - 128). The clamped truncation and one
+/// compare vectorize to a few instructions per vector, where `as` and saturating arithmetic
+/// do not. Coordinates that large address no particular texel anyway; every path uses this.
 #[inline(always)]
 pub(super) fn ifloor(x: f32) -> i32 {
     let c = simd::f32_to_i32(x);
-    let t = if x.is_nan() {
-        0
-    } else if x >= 2_147_483_648.0 {
-        i32::MAX
-    } else if x <= -2_147_483_648.0 {
-        i32::MIN
+    // c is at most 2^31 - 128 in magnitude, so subtracting one cannot overflow.
+    c - (x < c as f32) as i32
+}
+
+/// log2(x) for λ (spec 3.8.8 allows approximating ρ; this is within 2e-7 of the exact value
+/// relative to max(1, |log2 x|), and exact at powers of two), written as bit operations and
+/// one rational series so that lane loops of it vectorize (libm's `log2f` is a call per
+/// lane). Both samplers use it, so every path computes the same λ. 0 gives -inf, +inf gives
+/// +inf, NaN and negative numbers give NaN.
+#[inline(always)]
+pub(super) fn log2(x: f32) -> f32 {
+    // Subnormals: scaled by 2^23 into the normal range first.
+    let tiny = x < f32::MIN_POSITIVE;
+    let y = if tiny { x * 8_388_608.0 } else { x };
+    let bits = y.to_bits();
+    let mut e = ((bits >> 23) & 0xff) as i32 - 127 - if tiny { 23 } else { 0 };
+    // The mantissa m in [1, 2), then in [sqrt(1/2), sqrt(2)) so that |z| <= 0.172.
+    let mut m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
+    let big = m > std::f32::consts::SQRT_2;
+    m = if big { m * 0.5 } else { m };
+    e += big as i32;
+    // ln m = 2 atanh z = 2 (z + z^3/3 + z^5/5 + ...), z = (m - 1) / (m + 1).
+    let z = (m - 1.0) / (m + 1.0);
+    let z2 = z * z;
+    let p = z * (2.0 + z2 * (2.0 / 3.0 + z2 * (0.4 + z2 * (2.0 / 7.0 + z2 * (2.0 / 9.0)))));
+    let r = e as f32 + p * std::f32::consts::LOG2_E;
+    if x == 0.0 {
+        f32::NEG_INFINITY
+    } else if x == f32::INFINITY {
+        f32::INFINITY
+    } else if x.is_nan() || x < 0.0 {
+        f32::NAN
     } else {
-        c
-    };
-    t.saturating_sub((x < t as f32) as i32)
+        r
+    }
 }
 
 /// x - floor(x) and floor(x), for the linear weights.
@@ -197,11 +223,17 @@ pub(super) fn nearest_index(s: f32, n: i32, nf: f32, wrap: u32) -> i32 {
 /// usual power-of-two sizes (sizes need not be powers of two, `cmds::check_size`).
 #[inline(always)]
 fn repeat(i: i32, n: i32) -> i32 {
-    if n & (n - 1) == 0 {
+    if is_pow2(n) {
         i & (n - 1)
     } else {
         i.rem_euclid(n)
     }
+}
+
+/// Whether a level size (>= 1) is a power of two, so REPEAT wraps by the mask n - 1.
+#[inline(always)]
+pub(super) fn is_pow2(n: i32) -> bool {
+    n & (n - 1) == 0
 }
 
 /// mirror(f) of MIRRORED_REPEAT (spec 3.8.7).
@@ -471,7 +503,7 @@ impl Sampler {
         };
         let rho2 = len2(d[0]).max(len2(d[1]));
         // log2(sqrt(x)) = log2(x) / 2; ρ = 0 gives -inf: magnification.
-        let l = 0.5 * rho2.log2() + self.bias;
+        let l = 0.5 * log2(rho2) + self.bias;
         if l.is_nan() {
             return self.lod_min.max(0.0).min(self.lod_max);
         }
