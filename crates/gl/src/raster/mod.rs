@@ -33,6 +33,8 @@ mod context_tests;
 #[cfg(test)]
 mod pipeline_tests;
 #[cfg(test)]
+mod line_point_tests;
+#[cfg(test)]
 mod tests;
 
 pub use state::{BlendState, FogState, RenderState, StencilState, TextureStage};
