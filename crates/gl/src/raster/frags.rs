@@ -1,9 +1,15 @@
-//! Fragments produced on the calling thread (points, lines, pixel rectangles) and binned per
-//! tile: each tile receives only its own fragments, in order, and runs them through the
-//! generic fragment path.
+//! Fragments: those of pixel rectangles and bitmaps, produced on the calling thread and
+//! binned per tile (each tile receives only its own fragments, in order, and runs them
+//! through the generic fragment path), and where the tiles put the fragments of lines and
+//! points (`Out`): straight into the tile's colour and depth buffers (`Direct`) for the
+//! states the fast kernels handle (`kernel::fast_key`: no texturing, colour sum, fog, alpha or
+//! stencil test, blending, logic op or colour mask), else through `fragment::process`
+//! (`Generic`). Both give the same pixels: for those states `process` does the depth test and
+//! writes the packed colour, which is what `Direct` does.
 
+use super::kernel::FastKey;
 use super::RenderState;
-use crate::fragment::{self, Attrs};
+use crate::fragment::{self, compare::compare, Attrs};
 use crate::framebuffer::{Tile, TILE_SIZE};
 
 /// One fragment with its depth-buffer value.
@@ -105,4 +111,108 @@ pub fn draw(st: &RenderState, b: &FragBatch, t: &mut Tile) -> u64 {
         }
     }
     passed
+}
+
+/// Where a tile's line and point fragments go.
+pub(super) trait Out {
+    /// Whether the state reads the fragments' whole attributes (texturing, colour sum or fog,
+    /// `needs_attrs`): the rasterizer then shades them (`fragment::shade`) before `put`.
+    fn full(&self) -> bool;
+    /// Whether `put` reads the depth value.
+    fn needs_z(&self) -> bool;
+    /// A fragment at window (x, y) inside the tile with depth-buffer value `z` and colour
+    /// `c` (after shading and coverage), `packed` being `fragment::pack(c)`.
+    fn put(&mut self, x: i32, y: i32, z: u32, c: [f32; 4], packed: u32);
+}
+
+/// Direct writes for the states `kernel::fast_key` allows: the depth test and the packed
+/// colour into the one colour buffer drawn.
+pub(super) struct Direct<'a> {
+    color: &'a mut [u32],
+    depth: &'a mut [u32],
+    /// The depth function (None: no test) and whether depth is written.
+    depth_func: Option<u32>,
+    depth_write: bool,
+    x0: i32,
+    y0: i32,
+    /// Fragments that passed the depth test.
+    pub(super) passed: u64,
+}
+
+impl<'a> Direct<'a> {
+    pub(super) fn new(key: FastKey, t: &'a mut Tile) -> Direct<'a> {
+        let (x0, y0) = (t.x0, t.y0);
+        let Tile { color, depth, .. } = t;
+        Direct {
+            color: &mut color[key.buf],
+            depth,
+            // `fast_key`'s depth function 0: no test.
+            depth_func: (key.df != 0).then_some(key.df),
+            depth_write: key.dw,
+            x0,
+            y0,
+            passed: 0,
+        }
+    }
+}
+
+impl Out for Direct<'_> {
+    fn full(&self) -> bool {
+        false
+    }
+
+    fn needs_z(&self) -> bool {
+        self.depth_func.is_some()
+    }
+
+    #[inline]
+    fn put(&mut self, x: i32, y: i32, z: u32, _c: [f32; 4], packed: u32) {
+        let i = (y - self.y0) as usize * TILE_SIZE + (x - self.x0) as usize;
+        if let Some(f) = self.depth_func {
+            if !compare(f, z, self.depth[i]) {
+                return;
+            }
+            if self.depth_write {
+                self.depth[i] = z;
+            }
+        }
+        self.color[i] = packed;
+        self.passed += 1;
+    }
+}
+
+/// The generic fragment path (`fragment::process`), for every state.
+pub(super) struct Generic<'a> {
+    st: &'a RenderState,
+    t: &'a mut Tile,
+    full: bool,
+    /// Fragments that passed the depth test.
+    pub(super) passed: u64,
+}
+
+impl<'a> Generic<'a> {
+    pub(super) fn new(st: &'a RenderState, t: &'a mut Tile) -> Generic<'a> {
+        Generic {
+            st,
+            t,
+            full: needs_attrs(st),
+            passed: 0,
+        }
+    }
+}
+
+impl Out for Generic<'_> {
+    fn full(&self) -> bool {
+        self.full
+    }
+
+    fn needs_z(&self) -> bool {
+        true
+    }
+
+    fn put(&mut self, x: i32, y: i32, z: u32, c: [f32; 4], _packed: u32) {
+        if fragment::process(self.st, self.t, x, y, z, c) {
+            self.passed += 1;
+        }
+    }
 }

@@ -95,7 +95,7 @@ fn states(f: &SharedFramebuffer, case: usize, level: simd::Level) -> Vec<Arc<Ren
         // Line and point modes, in turn.
         st.line_width = [1.0, 2.5, 1.0, 4.0][k];
         st.line_stipple = [None, None, Some((1, 0x5555)), Some((3, 0xf0f3))][k];
-        st.line_smooth = k == 1 || (k == 3 && case % 2 == 0);
+        st.line_smooth = k == 1 || (k == 3 && case.is_multiple_of(2));
         st.point_smooth = k % 2 == 1;
         out.push(Arc::new(st));
     }
@@ -236,5 +236,20 @@ fn frames_match_the_fragment_list_implementation() {
     }
     for (case, s, h) in got {
         assert_eq!(h, WANT[case][s], "case {case} seed {s}");
+    }
+}
+
+#[test]
+fn frames_are_the_same_at_every_level_thread_count_and_scene_size() {
+    for case in [0, 2, 3, 5, 7] {
+        let want = frame(case, 3, simd::Level::Scalar, 1, None);
+        for level in simd::Level::available() {
+            for (threads, scene) in [(1, None), (3, None), (2, Some(1))] {
+                assert!(
+                    frame(case, 3, level, threads, scene) == want,
+                    "case {case}: {level:?} x{threads}, scenes of {scene:?}"
+                );
+            }
+        }
     }
 }

@@ -23,6 +23,7 @@ mod kernel_tex;
 mod line;
 mod pipeline;
 mod point;
+mod prims;
 mod scene;
 pub mod setup;
 mod state;
@@ -31,9 +32,9 @@ mod tile_tri;
 #[cfg(test)]
 mod context_tests;
 #[cfg(test)]
-mod pipeline_tests;
-#[cfg(test)]
 mod line_point_tests;
+#[cfg(test)]
+mod pipeline_tests;
 #[cfg(test)]
 mod tests;
 
@@ -41,10 +42,10 @@ pub use state::{BlendState, FogState, RenderState, StencilState, TextureStage};
 
 use crate::fragment::Attrs;
 use crate::framebuffer::{FramebufferConfig, SharedFramebuffer, TILE_SIZE};
-use frags::{FragBatch, FragRec, FragSink};
+use frags::{FragRec, FragSink};
 use pipeline::Pipeline;
 pub(crate) use scene::BinEntry;
-use scene::{Scene, StateInfo, FRAGS};
+use scene::{Scene, StateInfo};
 use std::sync::{Arc, TryLockError};
 
 /// Worker threads the renderer draws tiles with (rayon's pool: all cores by default,
@@ -241,26 +242,6 @@ impl Renderer {
         }
     }
 
-    /// Bins the fragments a sink collected.
-    fn bin_frags(&mut self, st: &Arc<RenderState>, per_tile: Vec<(u32, FragBatch)>) {
-        if per_tile.is_empty() {
-            return;
-        }
-        let Some(state) = self.bind_state(st) else {
-            return;
-        };
-        for (tile, batch) in per_tile {
-            if let Some(bin) = self.scene.bins.get_mut(tile as usize) {
-                self.scene.entries += 1 + batch.recs.len() / 64;
-                bin.push(BinEntry {
-                    state,
-                    item: FRAGS | self.scene.frags.len() as u32,
-                });
-                self.scene.frags.push(batch);
-            }
-        }
-    }
-
     /// Bins a line segment; `stipple_counter` is the line-stipple counter s at its first fragment
     /// (spec 3.4.2). Returns the counter after its last fragment.
     pub fn line(
@@ -270,19 +251,18 @@ impl Renderer {
         v1: &RasterVertex,
         stipple_counter: u32,
     ) -> u32 {
-        let mut sink = FragSink::new(st);
-        let s = line::line(st, v0, v1, stipple_counter, &mut sink);
-        let per_tile = sink.per_tile;
-        self.bin_frags(st, per_tile);
+        let (rec, s) = line::record(st, v0, v1, stipple_counter);
+        if let Some(rec) = rec {
+            self.bin_line(st, rec, [v0, v1]);
+        }
         s
     }
 
     /// Bins a point of size `v.point_size`.
     pub fn point(&mut self, st: &Arc<RenderState>, v: &RasterVertex) {
-        let mut sink = FragSink::new(st);
-        point::point(st, v, &mut sink);
-        let per_tile = sink.per_tile;
-        self.bin_frags(st, per_tile);
+        if let Some(rec) = point::record(st, v) {
+            self.bin_point(st, rec, v);
+        }
     }
 
     /// Bins fragments of a pixel rectangle or bitmap (their `tex` is texture unit 0's).

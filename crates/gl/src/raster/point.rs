@@ -5,19 +5,24 @@
 //! inside the circle: 1 inside, 0 outside, and for the squares the circle crosses the
 //! fraction of an 8x8 grid of sample points inside it. Every fragment takes the vertex's
 //! attributes.
+//!
+//! Why records drawn by the tiles: the calling thread records a point (`PointRec`: position,
+//! fixed-point depth, size, colour) and bins it into the tiles of its pixel square (`bounds`);
+//! each tile draws the pixels inside it (`draw`), shading the point once (all its fragments
+//! have the same attributes) and handing the fragments to the tile's `frags::Out`.
 
-use super::frags::FragSink;
+use super::frags::Out;
 use super::{RasterVertex, RenderState};
-use crate::fragment::Attrs;
+use crate::fragment::{self, pack, Attrs};
 use crate::framebuffer::access::depth_to_fixed;
 use crate::state::raster::POINT_SIZE_RANGE;
 
-/// The first pixel and side of the square for a point at `c` with side `w`.
-fn extent(c: f32, w: i32) -> i32 {
+/// The first pixel of the square for a point at `c` with side `w`.
+fn extent(c: f32, w: i32) -> i64 {
     if w % 2 == 1 {
-        c.floor() as i32 - (w - 1) / 2
+        c.floor() as i32 as i64 - ((w - 1) / 2) as i64
     } else {
-        (c + 0.5).floor() as i32 - w / 2
+        (c + 0.5).floor() as i32 as i64 - (w / 2) as i64
     }
 }
 
@@ -30,50 +35,109 @@ fn clamped_size(size: f32) -> f32 {
     size.clamp(POINT_SIZE_RANGE[0], POINT_SIZE_RANGE[1])
 }
 
-pub fn point(st: &RenderState, v: &RasterVertex, sink: &mut FragSink) {
+/// A point as binned.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct PointRec {
+    x: f32,
+    y: f32,
+    /// Depth-buffer value.
+    z: u32,
+    /// Size within the range.
+    size: f32,
+    color: [f32; 4],
+    /// Index of the whole vertex in the scene's vertex store (`prims::Prims`), or
+    /// `prims::NONE`.
+    pub(super) full: u32,
+}
+
+/// Records a point (None when its position is not finite).
+pub(super) fn record(st: &RenderState, v: &RasterVertex) -> Option<PointRec> {
     let [x, y, z, _] = v.win;
     if !(x.is_finite() && y.is_finite() && z.is_finite()) {
-        return;
+        return None;
     }
-    let size = clamped_size(v.point_size);
     let zmax = crate::framebuffer::FramebufferConfig {
         depth_bits: st.depth_bits,
         ..Default::default()
     }
     .depth_max();
-    let zi = depth_to_fixed(z, zmax);
-    let a = Attrs {
+    Some(PointRec {
+        x,
+        y,
+        z: depth_to_fixed(z, zmax),
+        size: clamped_size(v.point_size),
         color: v.color,
-        secondary: v.secondary,
-        fog: v.fog,
-        tex: v.tex,
-        ..Default::default()
-    };
-    if st.point_smooth {
-        return smooth(x, y, size, zi, &a, sink);
-    }
-    let w = size.round() as i32;
-    let (x0, y0) = (extent(x, w), extent(y, w));
-    for py in y0..y0 + w {
-        for px in x0..x0 + w {
-            sink.push(px, py, zi, &a);
-        }
-    }
+        full: super::prims::NONE,
+    })
 }
 
-/// The fragments of an antialiased point of diameter `size` centred at (x, y).
-fn smooth(x: f32, y: f32, size: f32, z: u32, a: &Attrs, sink: &mut FragSink) {
-    let r = size * 0.5;
-    let reach = r + 0.5;
-    let (x0, x1) = ((x - reach).floor() as i32, (x + reach).ceil() as i32);
-    let (y0, y1) = ((y - reach).floor() as i32, (y + reach).ceil() as i32);
+/// The pixels x0, y0, x1, y1 (exclusive) the point can produce fragments in, within `clip`
+/// (empty: x0 >= x1 or y0 >= y1).
+pub(super) fn bounds(st: &RenderState, p: &PointRec, clip: [i32; 4]) -> [i32; 4] {
+    let (x0, y0, x1, y1) = if st.point_smooth {
+        let reach = p.size * 0.5 + 0.5;
+        let (x0, x1) = ((p.x - reach).floor() as i32, (p.x + reach).ceil() as i32);
+        let (y0, y1) = ((p.y - reach).floor() as i32, (p.y + reach).ceil() as i32);
+        (x0 as i64, y0 as i64, x1 as i64, y1 as i64)
+    } else {
+        let w = p.size.round() as i32;
+        let (x0, y0) = (extent(p.x, w), extent(p.y, w));
+        (x0, y0, x0 + w as i64, y0 + w as i64)
+    };
+    let c = |v: i64, lo: i32, hi: i32| v.clamp(lo as i64, hi as i64) as i32;
+    [
+        c(x0, clip[0], clip[2]),
+        c(y0, clip[1], clip[3]),
+        c(x1, clip[0], clip[2]),
+        c(y1, clip[1], clip[3]),
+    ]
+}
+
+/// Draws the point's fragments inside `clip` (part of one tile and of the state's write
+/// rectangle) into `out`; `full` is its whole vertex when the output reads it.
+pub(super) fn draw<O: Out>(
+    st: &RenderState,
+    p: &PointRec,
+    full: Option<&RasterVertex>,
+    clip: [i32; 4],
+    out: &mut O,
+) {
+    let [x0, y0, x1, y1] = bounds(st, p, clip);
+    if x0 >= x1 || y0 >= y1 {
+        return;
+    }
+    let color = match full {
+        Some(v) if out.full() => fragment::shade(
+            st,
+            &Attrs {
+                color: v.color,
+                secondary: v.secondary,
+                fog: v.fog,
+                tex: v.tex,
+                ..Default::default()
+            },
+        ),
+        _ => p.color,
+    };
+    if !st.point_smooth {
+        let packed = pack(color);
+        for py in y0..y1 {
+            for px in x0..x1 {
+                out.put(px, py, p.z, color, packed);
+            }
+        }
+        return;
+    }
+    let r = p.size * 0.5;
     for py in y0..y1 {
-        let dy = py as f32 + 0.5 - y;
+        let dy = py as f32 + 0.5 - p.y;
         for px in x0..x1 {
-            let dx = px as f32 + 0.5 - x;
+            let dx = px as f32 + 0.5 - p.x;
             let cov = coverage(r, dx, dy);
             if cov > 0.0 {
-                sink.push_covered(px, py, z, a, cov);
+                let mut c = color;
+                c[3] *= cov;
+                out.put(px, py, p.z, c, pack(c));
             }
         }
     }

@@ -17,7 +17,7 @@
 //! function of the record and the state, compiled per SIMD level with the same bits at
 //! every level, so which thread does it never changes a pixel.
 
-use super::frags::{self, FragBatch};
+use super::prims::Prims;
 use super::setup::{self, SetupInput, SetupState, TriSetup};
 use super::{kernel, kernel_tex, tile_tri, RasterVertex, RenderState};
 use crate::framebuffer::{SharedFramebuffer, Tile};
@@ -26,7 +26,8 @@ use std::cell::RefCell;
 use std::sync::{Arc, OnceLock};
 
 /// One primitive in a tile's bin: the index of its state in `Scene::states`, and of its
-/// triangle in `Scene::tris` or (with `FRAGS` set) of its fragments in `Scene::frags`. Plain
+/// triangle in `Scene::tris` or (with `FRAGS` set) of its line, point or fragments in
+/// `Scene::prims`. Plain
 /// words, so bins are cheap to fill and to clear.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct BinEntry {
@@ -34,7 +35,7 @@ pub(crate) struct BinEntry {
     pub(crate) item: u32,
 }
 
-/// `BinEntry::item`'s flag for fragment batches.
+/// `BinEntry::item`'s flag for lines, points and fragment batches (`prims`).
 pub(super) const FRAGS: u32 = 1 << 31;
 
 /// `TriRecord::full` when the record's positions and colours are all the triangle needs, and
@@ -101,7 +102,7 @@ pub(super) struct Scene {
     /// draws one (None: it covers no pixel); `shared_len` of them are in use.
     shared: Vec<OnceLock<Option<TriSetup>>>,
     shared_len: usize,
-    pub(super) frags: Vec<FragBatch>,
+    pub(super) prims: Prims,
     pub(super) bins: Vec<Vec<BinEntry>>,
     /// Bin entries recorded (the scene is handed off past `SCENE_LIMIT`).
     pub(super) entries: usize,
@@ -160,7 +161,7 @@ impl Scene {
             .iter_mut()
             .for_each(|s| drop(s.take()));
         self.shared_len = 0;
-        self.frags.clear();
+        self.prims.clear();
         self.states.clear();
         self.info.clear();
         self.entries = 0;
@@ -246,8 +247,9 @@ impl Scene {
             let e = bin[i];
             let st = &self.states[e.state as usize];
             if e.item & FRAGS != 0 {
-                passed += frags::draw(st, &self.frags[(e.item & !FRAGS) as usize], t);
-                i += 1;
+                let (n, p) = self.prims.draw_run(st, &bin[i..], t);
+                passed += p;
+                i += n;
                 continue;
             }
             let run = bin[i..]
