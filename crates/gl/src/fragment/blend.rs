@@ -2,8 +2,15 @@
 //! (GL 1.4 BlendFuncSeparate, all factors incl. CONSTANT_* and SRC_ALPHA_SATURATE) and the
 //! equations FUNC_ADD, FUNC_SUBTRACT, FUNC_REVERSE_SUBTRACT, MIN, MAX (MIN and MAX ignore
 //! the factors). Colours are in [0,1]; the result is clamped to [0,1].
+//!
+//! `blend` is the definition, one fragment at a time. `blend_lanes` is the same arithmetic
+//! on `N` fragments at once for the block kernels (and, with N = 1, for the per-fragment path
+//! through `blend_packed`): the factor and equation `match`es are taken once per call (and the
+//! common FUNC_ADD factor pairs are compiled on their own), then every lane runs the same
+//! operations in the same order as `blend`, in loops without calls or branches per lane, so
+//! they vectorize at every SIMD level and give the same bits (checked by `lanes_tests`).
 
-use super::{pack, unpack};
+use super::to_u8;
 use crate::enums::*;
 use crate::raster::BlendState;
 
@@ -68,17 +75,184 @@ pub fn blend(b: &BlendState, s: [f32; 4], d: [f32; 4]) -> [f32; 4] {
 }
 
 /// Blends `N` consecutive fragments: per lane the same bits as
-/// `pack(blend(b, clamp01(src), unpack(dst)))`. `src` is channel-major (R, G, B, A lanes).
+/// `pack(blend(b, clamp01(src), unpack(dst)))`. `src` is channel-major (R, G, B, A lanes),
+/// `dst` the RGBA8 words of the colour buffer.
 #[inline(always)]
 pub fn blend_lanes<const N: usize>(
     b: &BlendState,
     src: &[[f32; N]; 4],
     dst: &[u32; N],
 ) -> [u32; N] {
-    std::array::from_fn(|l| {
-        let s = [0, 1, 2, 3].map(|ch| src[ch][l].clamp(0.0, 1.0));
-        pack(blend(b, s, unpack(dst[l])))
-    })
+    let s = [
+        clamp01(&src[0]),
+        clamp01(&src[1]),
+        clamp01(&src[2]),
+        clamp01(&src[3]),
+    ];
+    let d = [
+        unpack_lanes(dst, 0),
+        unpack_lanes(dst, 8),
+        unpack_lanes(dst, 16),
+        unpack_lanes(dst, 24),
+    ];
+    let uniform = b.src_alpha == b.src_rgb && b.dst_alpha == b.dst_rgb;
+    let v = match (uniform && b.equation == GL_FUNC_ADD, b.src_rgb, b.dst_rgb) {
+        (true, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) => {
+            add_lanes::<N, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA>(&s, &d)
+        }
+        (true, GL_ONE, GL_ONE) => add_lanes::<N, GL_ONE, GL_ONE>(&s, &d),
+        (true, GL_ONE, GL_ONE_MINUS_SRC_ALPHA) => {
+            add_lanes::<N, GL_ONE, GL_ONE_MINUS_SRC_ALPHA>(&s, &d)
+        }
+        (true, GL_DST_COLOR, GL_ZERO) => add_lanes::<N, GL_DST_COLOR, GL_ZERO>(&s, &d),
+        (true, GL_ZERO, GL_SRC_COLOR) => add_lanes::<N, GL_ZERO, GL_SRC_COLOR>(&s, &d),
+        _ => [
+            channel_lanes(b, 0, &s, &d),
+            channel_lanes(b, 1, &s, &d),
+            channel_lanes(b, 2, &s, &d),
+            channel_lanes(b, 3, &s, &d),
+        ],
+    };
+    // `to_u8` clamps to [0,1] as `blend` does before `pack` (for NaN too: both give 0).
+    let mut out = [0; N];
+    for l in 0..N {
+        out[l] = to_u8(v[0][l]) | to_u8(v[1][l]) << 8 | to_u8(v[2][l]) << 16 | to_u8(v[3][l]) << 24;
+    }
+    out
+}
+
+/// One fragment: `pack(blend(b, clamp01(src), unpack(dst)))`, through `blend_lanes`'s
+/// cheaper form.
+#[inline]
+pub fn blend_packed(b: &BlendState, src: [f32; 4], dst: u32) -> u32 {
+    blend_lanes(b, &[[src[0]], [src[1]], [src[2]], [src[3]]], &[dst])[0]
+}
+
+/// `f` applied lane by lane. (Named functions and closures called once: a closure called
+/// several times may stay out of line and lose the caller's SIMD level.)
+#[inline(always)]
+fn map<const N: usize>(a: &[f32; N], f: impl Fn(f32) -> f32) -> [f32; N] {
+    let mut out = [0.0; N];
+    for l in 0..N {
+        out[l] = f(a[l]);
+    }
+    out
+}
+
+/// `f` applied lane by lane to two arrays.
+#[inline(always)]
+fn zip<const N: usize>(a: &[f32; N], b: &[f32; N], f: impl Fn(f32, f32) -> f32) -> [f32; N] {
+    let mut out = [0.0; N];
+    for l in 0..N {
+        out[l] = f(a[l], b[l]);
+    }
+    out
+}
+
+#[inline(always)]
+fn clamp01<const N: usize>(c: &[f32; N]) -> [f32; N] {
+    map(c, |v| v.clamp(0.0, 1.0))
+}
+
+#[inline(always)]
+fn one_minus<const N: usize>(x: &[f32; N]) -> [f32; N] {
+    map(x, |v| 1.0 - v)
+}
+
+/// The channel at bit `shift` of RGBA8 words as `unpack` gives it: the byte converted
+/// exactly (through i32, which vectorizes everywhere), divided by 255.
+#[inline(always)]
+fn unpack_lanes<const N: usize>(p: &[u32; N], shift: u32) -> [f32; N] {
+    let mut out = [0.0; N];
+    for l in 0..N {
+        out[l] = ((p[l] >> shift) & 0xff) as i32 as f32 / 255.0;
+    }
+    out
+}
+
+/// `factor` for channel `ch` of every lane, with the `match` taken once.
+#[inline(always)]
+fn factor_lanes<const N: usize>(
+    f: u32,
+    ch: usize,
+    s: &[[f32; N]; 4],
+    d: &[[f32; N]; 4],
+    c: &[f32; 4],
+) -> [f32; N] {
+    match f {
+        GL_ZERO => [0.0; N],
+        GL_ONE => [1.0; N],
+        GL_SRC_COLOR => s[ch],
+        GL_ONE_MINUS_SRC_COLOR => one_minus(&s[ch]),
+        GL_DST_COLOR => d[ch],
+        GL_ONE_MINUS_DST_COLOR => one_minus(&d[ch]),
+        GL_SRC_ALPHA => s[3],
+        GL_ONE_MINUS_SRC_ALPHA => one_minus(&s[3]),
+        GL_DST_ALPHA => d[3],
+        GL_ONE_MINUS_DST_ALPHA => one_minus(&d[3]),
+        GL_CONSTANT_COLOR => [c[ch]; N],
+        GL_ONE_MINUS_CONSTANT_COLOR => [1.0 - c[ch]; N],
+        GL_CONSTANT_ALPHA => [c[3]; N],
+        GL_ONE_MINUS_CONSTANT_ALPHA => [1.0 - c[3]; N],
+        GL_SRC_ALPHA_SATURATE if ch == 3 => [1.0; N],
+        GL_SRC_ALPHA_SATURATE => zip(&s[3], &d[3], |a, b| a.min(1.0 - b)),
+        _ => [0.0; N],
+    }
+}
+
+/// Channel `ch` of every lane blended as `blend` does it, before the final clamp.
+#[inline(always)]
+fn channel_lanes<const N: usize>(
+    b: &BlendState,
+    ch: usize,
+    s: &[[f32; N]; 4],
+    d: &[[f32; N]; 4],
+) -> [f32; N] {
+    let (sf, df) = if ch < 3 {
+        (b.src_rgb, b.dst_rgb)
+    } else {
+        (b.src_alpha, b.dst_alpha)
+    };
+    match b.equation {
+        GL_MIN => zip(&s[ch], &d[ch], f32::min),
+        GL_MAX => zip(&s[ch], &d[ch], f32::max),
+        eq => {
+            let a = zip(&s[ch], &factor_lanes(sf, ch, s, d, &b.color), |v, f| v * f);
+            let z = zip(&d[ch], &factor_lanes(df, ch, s, d, &b.color), |v, f| v * f);
+            match eq {
+                GL_FUNC_SUBTRACT => zip(&a, &z, |a, z| a - z),
+                GL_FUNC_REVERSE_SUBTRACT => zip(&a, &z, |a, z| z - a),
+                _ => zip(&a, &z, |a, z| a + z),
+            }
+        }
+    }
+}
+
+/// FUNC_ADD with the factors `SF` and `DF` (neither a constant) for RGB and alpha: the
+/// common cases, compiled with the factors known.
+#[inline(always)]
+fn add_lanes<const N: usize, const SF: u32, const DF: u32>(
+    s: &[[f32; N]; 4],
+    d: &[[f32; N]; 4],
+) -> [[f32; N]; 4] {
+    [
+        add_channel::<N, SF, DF>(0, s, d),
+        add_channel::<N, SF, DF>(1, s, d),
+        add_channel::<N, SF, DF>(2, s, d),
+        add_channel::<N, SF, DF>(3, s, d),
+    ]
+}
+
+#[inline(always)]
+fn add_channel<const N: usize, const SF: u32, const DF: u32>(
+    ch: usize,
+    s: &[[f32; N]; 4],
+    d: &[[f32; N]; 4],
+) -> [f32; N] {
+    let c = &[0.0; 4];
+    let a = zip(&s[ch], &factor_lanes(SF, ch, s, d, c), |v, f| v * f);
+    let z = zip(&d[ch], &factor_lanes(DF, ch, s, d, c), |v, f| v * f);
+    zip(&a, &z, |a, z| a + z)
 }
 
 #[cfg(test)]

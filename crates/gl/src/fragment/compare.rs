@@ -1,6 +1,8 @@
 //! The comparison functions shared by the alpha, stencil and depth tests (spec 4.1.4-4.1.6):
 //! GL_NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS. An unknown value never
-//! reaches here (the state setters reject it); it behaves as GL_ALWAYS.
+//! reaches here (the state setters reject it); it behaves as GL_ALWAYS. `compare` decides one
+//! comparison; `CompareMask` is the same function taken apart once, so that lane loops test
+//! without branching.
 
 use crate::enums::*;
 
@@ -16,6 +18,39 @@ pub fn compare<T: PartialOrd>(func: u32, incoming: T, stored: T) -> bool {
         GL_NOTEQUAL => incoming != stored,
         GL_GEQUAL => incoming >= stored,
         _ => true,
+    }
+}
+
+/// A comparison function as its results for incoming less than, equal to and greater than
+/// stored, each all ones or zero.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CompareMask {
+    lt: u32,
+    eq: u32,
+    gt: u32,
+}
+
+impl CompareMask {
+    #[inline(always)]
+    pub fn new(func: u32) -> Self {
+        // GL_NEVER..GL_ALWAYS are 0x200 | less | equal << 1 | greater << 2.
+        let k = func.wrapping_sub(GL_NEVER);
+        let k = if k < 8 { k } else { GL_ALWAYS - GL_NEVER };
+        let bit = |i: u32| 0u32.wrapping_sub((k >> i) & 1);
+        CompareMask {
+            lt: bit(0),
+            eq: bit(1),
+            gt: bit(2),
+        }
+    }
+
+    /// All ones when `compare(func, incoming, stored)` holds, else zero.
+    #[inline(always)]
+    pub fn test<T: PartialOrd>(self, incoming: T, stored: T) -> u32 {
+        let m = |c: bool| 0u32.wrapping_sub(c as u32);
+        (m(incoming < stored) & self.lt)
+            | (m(incoming == stored) & self.eq)
+            | (m(incoming > stored) & self.gt)
     }
 }
 
@@ -44,6 +79,17 @@ mod tests {
                 want,
                 "{f:#x}"
             );
+        }
+    }
+
+    #[test]
+    fn masks_are_compare() {
+        for f in (GL_NEVER..=GL_ALWAYS).chain([0, 0x1234, !0]) {
+            let m = CompareMask::new(f);
+            for (a, b) in [(1u32, 2u32), (2, 2), (3, 2), (0, !0), (!0, 0)] {
+                let want = if compare(f, a, b) { !0 } else { 0 };
+                assert_eq!(m.test(a, b), want, "{f:#x} {a} {b}");
+            }
         }
     }
 }

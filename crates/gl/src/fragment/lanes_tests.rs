@@ -1,7 +1,8 @@
-//! The lane-wise forms used by the block kernels (`blend_lanes`, `logic_lanes`,
-//! `stencil_depth_lanes`) give, bit for bit, what the scalar per-fragment path gives, for
-//! random states and inputs: every factor, equation, constant colour, logic op, comparison
-//! function, stencil op, mask and reference.
+//! The lane-wise forms used by the block kernels (`blend_lanes`, `blend_packed`,
+//! `logic_lanes`, `stencil_depth_lanes`) give, bit for bit, what the scalar definitions and
+//! the per-fragment path give, for random states and inputs: every factor, equation, constant
+//! colour, logic op, comparison function, stencil op, mask and reference, colours outside
+//! [0,1] and NaN.
 
 use super::super::{blend::*, logic::*, pack, process, stencil::*, unpack};
 use crate::framebuffer::{Framebuffer, FramebufferConfig};
@@ -48,19 +49,6 @@ const FUNCS: [u32; 9] = [
     GL_GEQUAL,
     GL_ALWAYS,
     // Never set by the state setters; the scalar path treats it as GL_ALWAYS.
-    0x1234,
-];
-
-const STENCIL_OPS: [u32; 9] = [
-    GL_KEEP,
-    GL_ZERO,
-    GL_REPLACE,
-    GL_INCR,
-    GL_DECR,
-    GL_INVERT,
-    GL_INCR_WRAP,
-    GL_DECR_WRAP,
-    // Never set by glStencilOp; the scalar path treats it as GL_KEEP.
     0x1234,
 ];
 
@@ -112,16 +100,17 @@ fn blend_state() -> impl Strategy<Value = BlendState> {
         )
 }
 
+fn keep_or_any() -> impl Strategy<Value = u32> {
+    prop_oneof![Just(GL_KEEP), one_of(&EVERY_OP)]
+}
+
 fn stencil_state() -> impl Strategy<Value = StencilState> {
     (
         one_of(&FUNCS),
         prop_oneof![-3i32..260, Just(i32::MIN), Just(i32::MAX)],
         prop_oneof![Just(!0u32), any::<u32>(), 0u32..4],
-        [
-            one_of(&STENCIL_OPS),
-            one_of(&STENCIL_OPS),
-            one_of(&STENCIL_OPS),
-        ],
+        // Often KEEP for the failures: stencil_depth_lanes has a path for (KEEP, KEEP, op).
+        [keep_or_any(), keep_or_any(), one_of(&EVERY_OP)],
         prop_oneof![Just(!0u32), any::<u32>(), Just(0)],
     )
         .prop_map(
@@ -164,6 +153,8 @@ proptest! {
             let s = [0, 1, 2, 3].map(|ch| src[ch][l].clamp(0.0, 1.0));
             let want = pack(blend(&b, s, unpack(dst[l])));
             prop_assert_eq!(got[l], want, "lane {} src {:?} dst {:#x}", l, s, dst[l]);
+            let one = blend_packed(&b, [0, 1, 2, 3].map(|ch| src[ch][l]), dst[l]);
+            prop_assert_eq!(one, want, "blend_packed, lane {}", l);
         }
         // Another lane count gives the same lanes.
         let four: [[f32; 4]; 4] = src.map(|c| [c[0], c[1], c[2], c[3]]);

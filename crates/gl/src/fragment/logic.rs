@@ -1,5 +1,7 @@
 //! Logical operations on colour (spec 4.1.10, table 4.2), applied to whole packed RGBA8
-//! words: the 16 functions of source s and destination d.
+//! words: the 16 functions of source s and destination d. `logic_op` is the table;
+//! `logic_lanes` computes the same function for `N` words at once from the op's truth table,
+//! without a branch, so the block kernels' loops vectorize.
 
 use crate::enums::*;
 
@@ -29,7 +31,19 @@ pub fn logic_op(op: u32, s: u32, d: u32) -> u32 {
 /// `logic_op(op, src, dst)` for `N` lanes.
 #[inline(always)]
 pub fn logic_lanes<const N: usize>(op: u32, src: &[u32; N], dst: &[u32; N]) -> [u32; N] {
-    std::array::from_fn(|l| logic_op(op, src[l], dst[l]))
+    // GL_CLEAR..GL_SET are numbered by their truth table: bit 0 of `op - GL_CLEAR` is the
+    // result for s = 1, d = 1; bit 1 for s = 1, d = 0; bit 2 for 0, 1; bit 3 for 0, 0. Any
+    // other value is GL_COPY, as in `logic_op`.
+    let k = op.wrapping_sub(GL_CLEAR);
+    let k = if k < 16 { k } else { GL_COPY - GL_CLEAR };
+    let bit = |i: u32| 0u32.wrapping_sub((k >> i) & 1);
+    let (m11, m10, m01, m00) = (bit(0), bit(1), bit(2), bit(3));
+    let mut out = [0; N];
+    for l in 0..N {
+        let (s, d) = (src[l], dst[l]);
+        out[l] = (s & d & m11) | (s & !d & m10) | (!s & d & m01) | (!s & !d & m00);
+    }
+    out
 }
 
 #[cfg(test)]

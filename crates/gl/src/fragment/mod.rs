@@ -142,7 +142,7 @@ fn write_color(st: &RenderState, t: &mut Tile, i: usize, color: [f32; 4]) {
         let new = if let Some(op) = st.logic_op {
             logic::logic_op(op, pack(src), dst)
         } else if let Some(bl) = &st.blend {
-            pack(blend::blend(bl, src, unpack(dst)))
+            blend::blend_packed(bl, src, dst)
         } else {
             pack(src)
         };
