@@ -110,11 +110,11 @@ fn stencil_state() -> impl Strategy<Value = StencilState> {
         prop_oneof![-3i32..260, Just(i32::MIN), Just(i32::MAX)],
         prop_oneof![Just(!0u32), any::<u32>(), 0u32..4],
         // Often KEEP for the failures: stencil_depth_lanes has a path for (KEEP, KEEP, op).
-        [keep_or_any(), keep_or_any(), one_of(&EVERY_OP)],
+        (keep_or_any(), keep_or_any(), one_of(&EVERY_OP)),
         prop_oneof![Just(!0u32), any::<u32>(), Just(0)],
     )
         .prop_map(
-            |(func, reference, value_mask, [fail, zfail, zpass], write_mask)| StencilState {
+            |(func, reference, value_mask, (fail, zfail, zpass), write_mask)| StencilState {
                 func,
                 reference,
                 value_mask,
