@@ -36,6 +36,9 @@
  *   texmip         a textured ground plane to the horizon, 256x256 RGBA with all mipmaps,
  *                  GL_LINEAR_MIPMAP_LINEAR, GL_MODULATE, depth test (1024x768)
  *   texnearest     the same plane with GL_NEAREST and GL_REPLACE
+ *   texupload      a video player's frame: glTexSubImage2D of a whole 512x512 GL_RGBA /
+ *                  GL_UNSIGNED_BYTE texture (two images, alternating) and one textured quad
+ *                  covering the window, GL_LINEAR, GL_REPLACE (1024x768)
  * With GLBENCH_OUT=FILE the last frame's RGBA pixels are written to FILE (raw, W x H x 4).
  * Build: cc -O2 glbench.c -lOSMesa -lGL; run on softgl with LD_LIBRARY_PATH=<softgl>/build/lib.
  */
@@ -55,6 +58,7 @@ static GLfloat *xyz, *nrm; /* lit workloads: 3 floats per vertex each */
 static int nverts, nidx, prims;
 static GLuint lit_list;
 static GLubyte *image; /* drawpixels: 512x512 RGBA; readpixels: the window */
+static GLubyte *frames2[2]; /* texupload: two 512x512 RGBA images */
 
 static double now(void) {
     struct timespec ts;
@@ -475,6 +479,38 @@ static void frame_drawpixels(void) {
     }
 }
 
+static void texupload_setup(void) {
+    for (int f = 0; f < 2; f++) {
+        frames2[f] = alloc(512 * 512 * 4);
+        for (long i = 0; i < 512L * 512 * 4; i++)
+            frames2[f][i] = (GLubyte)((i * (7 + 4 * f)) ^ (i >> 11));
+    }
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 512, 512, 0, GL_RGBA, GL_UNSIGNED_BYTE, frames2[0]);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+}
+
+static void frame_texupload(void) {
+    static int n;
+    glClear(GL_COLOR_BUFFER_BIT);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 512, 512, GL_RGBA, GL_UNSIGNED_BYTE, frames2[n++ & 1]);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0);
+    glVertex2f(0, 0);
+    glTexCoord2f(1, 0);
+    glVertex2f(W, 0);
+    glTexCoord2f(1, 1);
+    glVertex2f(W, H);
+    glTexCoord2f(0, 1);
+    glVertex2f(0, H);
+    glEnd();
+}
+
 static void frame_readpixels(void) {
     frame_fill_alpha();
     glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, image);
@@ -615,7 +651,7 @@ int main(int argc, char **argv) {
     int lit = !strncmp(name, "lit_", 4);
     static const char *big[] = {"fill_flat_z", "fill_smooth_z", "tri10", "gears", "blend", "fog",
                                 "alphatest", "stencil", "lines", "points", "drawpixels",
-                                "readpixels", "texmip", "texnearest"};
+                                "readpixels", "texmip", "texnearest", "texupload"};
     for (size_t i = 0; i < sizeof big / sizeof *big; i++)
         if (!strcmp(name, big[i]))
             W = 1024, H = 768;
@@ -672,6 +708,9 @@ int main(int argc, char **argv) {
     } else if (!strcmp(name, "readpixels")) {
         prims = 16;
         frame = frame_readpixels;
+    } else if (!strcmp(name, "texupload")) {
+        prims = 1;
+        frame = frame_texupload;
     } else if (!strcmp(name, "texmip") || !strcmp(name, "texnearest")) {
         depth = 1;
         frame = frame_ground;
@@ -713,6 +752,8 @@ int main(int argc, char **argv) {
     }
     if (frame == frame_gears)
         gears_setup();
+    if (frame == frame_texupload)
+        texupload_setup();
     if (frame == frame_ground)
         ground_setup(!strcmp(name, "texmip"));
     if (frame == frame_drawpixels || frame == frame_readpixels) {

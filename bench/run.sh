@@ -22,7 +22,7 @@ cd "$root"
 reps=${REPS:-5}
 secs=${SECONDS_PER_RUN:-1}
 workloads=("$@")
-[ ${#workloads[@]} -gt 0 ] || workloads=(immediate drawarrays drawelements fill_flat_z fill_smooth_z tri10 lit_immediate lit_drawelements lit_dlist textured gears glxgears blend fog alphatest stencil lines points drawpixels readpixels texmip texnearest)
+[ ${#workloads[@]} -gt 0 ] || workloads=(immediate drawarrays drawelements fill_flat_z fill_smooth_z tri10 lit_immediate lit_drawelements lit_dlist textured gears glxgears blend fog alphatest stencil lines points drawpixels readpixels texmip texnearest texupload)
 gears_secs=${GEARS_SECONDS:-6}
 
 lib=$root/build/lib

@@ -90,6 +90,62 @@ impl Framebuffer {
         }
     }
 
+    /// Runs `f(tile, [x0, y0, x1, y1])` for every tile meeting `rect` (window x0, y0, x1, y1,
+    /// exclusive), with the part inside the tile in tile coordinates, after writing the
+    /// tile's deferred clears; the tiles in parallel when `parallel`. Returns the sum of what
+    /// `f` returned (glDrawPixels and glBitmap: the fragments that passed).
+    pub fn tiles_in(
+        &mut self,
+        rect: [i32; 4],
+        parallel: bool,
+        f: impl Fn(&mut Tile, [usize; 4]) -> u64 + Sync + Send,
+    ) -> u64 {
+        use rayon::prelude::*;
+        let (x0, y0, x1, y1) = self.clip_rect(
+            rect[0],
+            rect[1],
+            (rect[2] as i64 - rect[0] as i64).max(0) as u32,
+            (rect[3] as i64 - rect[1] as i64).max(0) as u32,
+        );
+        if x0 >= x1 || y0 >= y1 {
+            return 0;
+        }
+        let ts = TILE_SIZE as i32;
+        let (tx0, tx1) = ((x0 / ts) as u32, ((x1 - 1) / ts) as u32);
+        let (ty0, ty1) = ((y0 / ts) as u32, ((y1 - 1) / ts) as u32);
+        let tiles_x = self.tiles_x;
+        let run = |(i, t): (usize, &mut Tile)| {
+            let (tx, ty) = (i as u32 % tiles_x, i as u32 / tiles_x);
+            if tx < tx0 || tx > tx1 || ty < ty0 || ty > ty1 {
+                return 0;
+            }
+            t.materialize();
+            let part = [
+                (x0.max(t.x0) - t.x0) as usize,
+                (y0.max(t.y0) - t.y0) as usize,
+                (x1.min(t.x0 + t.w as i32) - t.x0) as usize,
+                (y1.min(t.y0 + t.h as i32) - t.y0) as usize,
+            ];
+            f(t, part)
+        };
+        let first = (ty0 * tiles_x) as usize;
+        let end = ((ty1 + 1) * tiles_x) as usize;
+        let tiles = &mut self.tiles[first..end];
+        if parallel {
+            tiles
+                .par_iter_mut()
+                .enumerate()
+                .map(|(i, t)| run((first + i, t)))
+                .sum()
+        } else {
+            tiles
+                .iter_mut()
+                .enumerate()
+                .map(|(i, t)| run((first + i, t)))
+                .sum()
+        }
+    }
+
     /// The part of a rectangle inside the framebuffer as x0, y0, x1, y1 (exclusive).
     pub fn clip_rect(&self, x: i32, y: i32, w: u32, h: u32) -> (i32, i32, i32, i32) {
         let x1 = (x as i64 + w as i64).clamp(0, self.width() as i64) as i32;

@@ -1,16 +1,16 @@
 //! The `pixel` commands: Bitmap (spec 3.7), DrawPixels (3.6.4, 4.3.1), CopyPixels (4.3.3)
 //! and ReadPixels (4.3.2), with the errors of their man pages.
 
+use super::draw::{Coverage, Source, SourceData};
 use super::format::{GroupKind, PixelDesc, PixelFormat, PixelType};
 use super::pack::pack;
 use super::pipeline::transfer;
-use super::rect::raster_fragment;
 use super::store::Layout;
 use super::unpack::Groups;
+use super::words::WordLayout;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
-use crate::raster::Fragment;
 use crate::types::*;
 
 /// INVALID_OPERATION when `fb` lacks the buffer of `kind` groups (no framebuffer: no error).
@@ -50,37 +50,64 @@ impl Context {
         if !self.state.current.raster_valid || self.fb.is_none() {
             return;
         }
-        let base = raster_fragment(self);
-        let mut frags = Vec::new();
-        match &groups {
-            Groups::Color(colors) => self.for_each_zoomed(w, h, |x, y, g| {
-                let c = colors[g].map(|v| v.clamp(0.0, 1.0));
-                frags.push(Fragment {
-                    x,
-                    y,
-                    color: c,
-                    ..base
-                });
-            }),
-            Groups::Depth(depths) => self.for_each_zoomed(w, h, |x, y, g| {
-                frags.push(Fragment {
-                    x,
-                    y,
-                    z: depths[g].clamp(0.0, 1.0),
-                    ..base
-                });
-            }),
+        let data = match groups {
+            Groups::Color(colors) => SourceData::Colors(colors),
+            Groups::Depth(depths) => SourceData::Depths(depths),
             Groups::Index(stencil) => {
                 let mut writes = Vec::new();
                 self.for_each_zoomed(w, h, |x, y, g| writes.push((x, y, stencil[g] as i64)));
                 self.write_stencil_pixels(&writes);
                 return;
             }
+        };
+        let cov = self.zoomed_coverage(w, h);
+        let src = Source {
+            data,
+            gx0: 0,
+            gy0: 0,
+            stride: w,
+        };
+        self.draw_rect(&cov, &src);
+    }
+
+    /// The window pixels a w*h rectangle of groups covers at the current raster position
+    /// under PixelZoom, within the write rectangle.
+    fn zoomed_coverage(&mut self, w: usize, h: usize) -> Coverage {
+        let pos = self.state.current.raster_pos;
+        let zoom = [self.state.pixel_mode.zoom_x, self.state.pixel_mode.zoom_y];
+        let clip = self.render_state().write_rect();
+        Coverage::zoomed([pos[0], pos[1]], zoom, w, h, clip)
+    }
+
+    /// DrawPixels of 8-bit colour data without pixel transfer: the covered groups are
+    /// unpacked straight to RGBA8 words (`words`), the same values the general path makes.
+    /// False, having done nothing, when the path does not apply.
+    fn draw_words(&mut self, lay: &Layout, data: Option<&[u8]>) -> bool {
+        let Some(data) = data else { return false };
+        let Some(wl) = WordLayout::new(lay, &self.state.pixel_transfer, data.len()) else {
+            return false;
+        };
+        if !self.state.current.raster_valid || self.fb.is_none() {
+            return true;
         }
-        if !frags.is_empty() {
-            let st = self.render_state();
-            self.renderer.fragments(&st, frags);
+        let cov = self.zoomed_coverage(lay.w, lay.h);
+        if cov.is_empty() {
+            return true;
         }
+        let [gx0, gy0, gx1, gy1] = cov.groups();
+        let stride = gx1 - gx0;
+        let mut words = vec![0u32; stride * (gy1 - gy0)];
+        for (j, row) in words.chunks_exact_mut(stride.max(1)).enumerate() {
+            wl.row(data, gx0, gy0 + j, row);
+        }
+        let src = Source {
+            data: SourceData::Words(words),
+            gx0,
+            gy0,
+            stride,
+        };
+        self.draw_rect(&cov, &src);
+        true
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -102,11 +129,7 @@ impl Context {
         }
         if self.vertex.render_mode() != GL_RENDER {
             self.raster_feedback(GL_BITMAP_TOKEN);
-        } else if let (Some(bits), Some(fb)) = (data.as_deref(), self.fb.as_ref()) {
-            let (ww, wh) = {
-                let g = fb.lock().unwrap_or_else(|e| e.into_inner());
-                (g.width() as i32, g.height() as i32)
-            };
+        } else if let (Some(bits), true) = (data.as_deref(), self.fb.is_some()) {
             let desc = PixelDesc::new(GL_COLOR_INDEX, GL_BITMAP).expect("valid pair");
             if let Some(lay) = Layout::new(&self.state.unpack, desc, w, h, 1, false) {
                 let pos = self.state.current.raster_pos;
@@ -119,34 +142,24 @@ impl Context {
                 const EPSILON: f32 = 1e-4;
                 let x0 = (pos[0] - xorig + EPSILON).floor().clamp(-FAR, FAR) as i64;
                 let y0 = (pos[1] - yorig + EPSILON).floor().clamp(-FAR, FAR) as i64;
-                let base = raster_fragment(self);
-                let mut frags = Vec::new();
-                // Only the part of the bitmap inside the window makes fragments.
-                let span = |o: i64, n: usize, lim: i32| {
-                    (
-                        (-o).clamp(0, n as i64) as usize,
-                        (lim as i64 - o).clamp(0, n as i64) as usize,
-                    )
-                };
-                let (i0, i1) = span(x0, lay.w, ww);
-                let (j0, j1) = span(y0, lay.h, wh);
-                for j in j0..j1 {
-                    let y = y0 + j as i64;
-                    for i in i0..i1 {
-                        let x = x0 + i as i64;
-                        let (byte, mask) = lay.bit(i, j, 0);
-                        if bits.get(byte).is_some_and(|b| b & mask != 0) {
-                            frags.push(Fragment {
-                                x: x as i32,
-                                y: y as i32,
-                                ..base
-                            });
+                let clip = self.render_state().write_rect();
+                let cov = Coverage::unzoomed(x0, y0, lay.w, lay.h, clip);
+                if !cov.is_empty() {
+                    let [gx0, gy0, gx1, gy1] = cov.groups();
+                    let mut set = Vec::with_capacity((gx1 - gx0) * (gy1 - gy0));
+                    for j in gy0..gy1 {
+                        for i in gx0..gx1 {
+                            let (byte, mask) = lay.bit(i, j, 0);
+                            set.push(bits.get(byte).is_some_and(|b| b & mask != 0));
                         }
                     }
-                }
-                if !frags.is_empty() {
-                    let st = self.render_state();
-                    self.renderer.fragments(&st, frags);
+                    let src = Source {
+                        data: SourceData::Bits(set),
+                        gx0,
+                        gy0,
+                        stride: gx1 - gx0,
+                    };
+                    self.draw_rect(&cov, &src);
                 }
             }
         }
@@ -175,6 +188,11 @@ impl Context {
                 return Ok(());
             }
             if !self.state.current.raster_valid {
+                return Ok(());
+            }
+            let lay = Layout::new(&self.state.unpack, desc, w, h, 1, false)
+                .ok_or(GlError::OutOfMemory)?;
+            if self.draw_words(&lay, data.as_deref()) {
                 return Ok(());
             }
             let groups = self

@@ -10,6 +10,9 @@ mod cmd_tests;
 mod cmds;
 #[cfg(test)]
 mod codec_tests;
+mod draw;
+#[cfg(test)]
+mod draw_tests;
 #[cfg(test)]
 mod fb_tests;
 #[cfg(test)]
@@ -21,6 +24,7 @@ pub mod rect;
 pub mod store;
 pub mod transfer;
 pub mod unpack;
+pub mod words;
 
 pub use format::{PixelDesc, PixelFormat, PixelType};
 pub use store::{Layout, PixelStoreModes};
