@@ -19,6 +19,7 @@
 mod cmds;
 mod frags;
 mod kernel;
+mod kernel_ops;
 mod kernel_tex;
 mod line;
 mod pipeline;

@@ -19,7 +19,7 @@
 
 use super::frags::{self, FragBatch};
 use super::setup::{self, SetupInput, SetupState, TriSetup};
-use super::{kernel, kernel_tex, tile_tri, RasterVertex, RenderState};
+use super::{kernel, kernel_ops, kernel_tex, tile_tri, RasterVertex, RenderState};
 use crate::framebuffer::{SharedFramebuffer, Tile};
 use rayon::prelude::*;
 use std::cell::RefCell;
@@ -257,6 +257,9 @@ impl Scene {
             let ss = &self.info[e.state as usize].setup;
             let key = kernel::fast_key(st, t);
             let tkey = key.is_none().then(|| kernel_tex::tex_key(st, t)).flatten();
+            let okey = (key.is_none() && tkey.is_none())
+                .then(|| kernel_ops::ops_key(st, t))
+                .flatten();
             for chunk in bin[i..i + run].chunks(CHUNK) {
                 st.level.dispatch(SetupChunk {
                     scene: self,
@@ -264,10 +267,15 @@ impl Scene {
                     chunk,
                     s,
                 });
-                match (key, tkey) {
-                    (Some(key), _) => passed += kernel::draw_run(st, key, &s.tris, &s.items, t),
-                    (None, Some(k)) => passed += kernel_tex::draw_run(st, k, &s.tris, &s.items, t),
-                    (None, None) => {
+                match (key, tkey, okey) {
+                    (Some(key), _, _) => passed += kernel::draw_run(st, key, &s.tris, &s.items, t),
+                    (None, Some(k), _) => {
+                        passed += kernel_tex::draw_run(st, k, &s.tris, &s.items, t)
+                    }
+                    (None, None, Some(k)) => {
+                        passed += kernel_ops::draw_run(st, k, &s.tris, &s.items, t)
+                    }
+                    (None, None, None) => {
                         for n in &s.items {
                             if let Some(tri) = &s.tris[n.item as usize] {
                                 passed += tile_tri::draw(st, tri, t);

@@ -142,6 +142,10 @@ pub struct RenderState {
     pub texture: Option<Arc<dyn TextureStage>>,
     /// The SIMD level kernels run at.
     pub level: simd::Level,
+    /// Tests only: no block kernel draws triangles of this state, the generic per-fragment
+    /// path does (the reference the kernels are compared with).
+    #[cfg(test)]
+    pub generic_only: bool,
 }
 
 impl fmt::Debug for RenderState {
@@ -186,6 +190,8 @@ impl Default for RenderState {
             tex_units: 0,
             texture: None,
             level: simd::Level::current(),
+            #[cfg(test)]
+            generic_only: false,
         }
     }
 }

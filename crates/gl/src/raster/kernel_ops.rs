@@ -1,0 +1,710 @@
+//! The block kernel for every triangle state the other fast kernels (`kernel`, `kernel_tex`)
+//! leave out: fog (spec 3.10), colour sum (3.9), polygon stipple (3.5.5), the alpha, stencil
+//! and depth tests (4.1.4-4.1.6), blending (4.1.7), logic op (4.1.10), partial colour masks,
+//! front and back buffers together (4.2.1-4.2.2), depth buffers of any size, and any texturing:
+//! one unit `texture::fast::FastTex` describes is sampled lane-wise, any other stage (several
+//! units, cube maps, 1D/3D, other texture functions) through `TextureStage::apply` per lane.
+//!
+//! Why: the generic path (`tile_tri::generic` + `fragment::shade` + `fragment::process`)
+//! costs ~150-430 instructions per fragment, with Option checks and mode matches per
+//! fragment; states real programs use all the time (blending, fog, alpha test, stencil)
+//! ran 5 to 15 times slower than llvmpipe through it. This kernel draws each tile's run of
+//! triangles with one state by exact row spans (`tile_tri::Spans`) in blocks of LANES pixels
+//! of a row, with every mode chosen once per block and lane loops compiled per SIMD level
+//! (`simd::Level::dispatch`).
+//!
+//! The pixels are the generic path's, at every SIMD level: each lane evaluates the same f32
+//! expressions in the same order as `tile_tri::generic` (depth through
+//! `tile_tri::depth_value`, attributes through 1/w, texture derivatives by the same finite
+//! differences), then `fragment::shade`'s texturing, colour sum and fog (`fog::apply_lanes`,
+//! bit-identical to `fog::apply`), then `fragment::process`'s operations in its order:
+//! alpha test, stencil test, depth test, stencil and depth updates
+//! (`stencil::stencil_depth_lanes`), blending or logic op (`blend::blend_lanes`,
+//! `logic::logic_lanes`) and the colour mask into each buffer drawn. The only reordering is
+//! invisible: without an alpha test the stencil and depth tests (which do not read the
+//! colour) run before shading, so blocks that fail them are never shaded.
+
+#![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
+
+use super::kernel::LANES;
+use super::setup::{FixedPlane, TriSetup};
+use super::tile_tri::{self, TilePlane, TileTri};
+use super::{BinEntry, RenderState, StencilState, MAX_TEXTURE_UNITS};
+use crate::enums::*;
+use crate::fragment::{self, blend, fog, logic, stencil, to_u8};
+use crate::framebuffer::{Tile, TILE_SIZE};
+use crate::texture::fast::{FastTex, Lanes4};
+
+/// What the kernel needs to know of a state and a tile's buffers, made once per run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OpsKey {
+    /// The depth buffer's largest value.
+    zmax: u32,
+    /// The depth function and whether depth is written, when the depth test is on.
+    depth: Option<(u32, bool)>,
+    /// The stencil test, when on (and the framebuffer has stencil bits).
+    stencil: Option<StencilState>,
+    /// The colour mask as bits of the RGBA8 word.
+    wmask: u32,
+    /// Alpha forced to one in the destination when the framebuffer has no alpha bits.
+    fill: u32,
+    /// The front and back colour buffers written.
+    bufs: [bool; 2],
+}
+
+/// The kernel's key for this state in tile `t`, None when a buffer the state reads or
+/// writes is not a whole tile (the generic path draws it then).
+pub fn ops_key(st: &RenderState, t: &Tile) -> Option<OpsKey> {
+    #[cfg(test)]
+    if st.generic_only {
+        return None;
+    }
+    let whole = |n: usize| n == TILE_SIZE * TILE_SIZE;
+    let depth = st
+        .depth_func
+        .filter(|_| st.depth_bits > 0)
+        .map(|f| (f, st.depth_mask));
+    let stencil = st.stencil.filter(|_| st.stencil_bits > 0);
+    if (depth.is_some() && !whole(t.depth.len())) || (stencil.is_some() && !whole(t.stencil.len()))
+    {
+        return None;
+    }
+    let bufs = [
+        st.draw_front && !t.color[0].is_empty(),
+        st.draw_back && !t.color[1].is_empty(),
+    ];
+    if (0..2).any(|b| bufs[b] && !whole(t.color[b].len())) {
+        return None;
+    }
+    let wmask = fragment::color_write_mask(st);
+    Some(OpsKey {
+        zmax: crate::framebuffer::FramebufferConfig {
+            depth_bits: st.depth_bits,
+            ..Default::default()
+        }
+        .depth_max(),
+        depth,
+        stencil,
+        wmask,
+        fill: if st.alpha_bits == 0 { 0xff00_0000 } else { 0 },
+        bufs: if wmask == 0 { [false; 2] } else { bufs },
+    })
+}
+
+/// Draws the triangles of `items` (bin entries of `tris`, binned with the state `key` was
+/// made for by `ops_key`) into `t`; returns the fragments that passed every test (what
+/// occlusion queries count).
+pub fn draw_run(
+    st: &RenderState,
+    key: OpsKey,
+    tris: &[Option<TriSetup>],
+    items: &[BinEntry],
+    t: &mut Tile,
+) -> u64 {
+    let tex = match &st.texture {
+        None => Tex::None,
+        Some(stage) => match stage.fast() {
+            Some(f) if st.tex_units == 1 << f.unit => Tex::Fast(f),
+            _ => Tex::Generic,
+        },
+    };
+    st.level.dispatch(Run {
+        st,
+        tex,
+        key,
+        tris,
+        items,
+        tile: t,
+    })
+}
+
+/// How fragments are textured.
+#[derive(Clone, Copy)]
+enum Tex<'a> {
+    None,
+    /// Lane-wise by `FastTex` (one unit).
+    Fast(&'a FastTex),
+    /// Per lane by the stage itself (`fragment::shade`'s call).
+    Generic,
+}
+
+struct Run<'a> {
+    st: &'a RenderState,
+    tex: Tex<'a>,
+    key: OpsKey,
+    tris: &'a [Option<TriSetup>],
+    items: &'a [BinEntry],
+    tile: &'a mut Tile,
+}
+
+/// How a triangle's primary colour is interpolated (as `tile_tri::generic` reads it).
+#[derive(Clone, Copy)]
+enum Shade {
+    Flat([f32; 4]),
+    /// Affine: fixed point, unorm8 / 255.
+    Fixed([FixedPlane; 4]),
+    /// Perspective-correct: the planes of colour / w.
+    Persp([TilePlane; 4]),
+}
+
+/// One triangle's planes relative to the tile's first pixel.
+struct Planes {
+    z: TilePlane,
+    /// 1/w when perspective-correct.
+    w: Option<TilePlane>,
+    shade: Shade,
+    /// Secondary colour, fog coordinate and texture coordinates (times 1/w), made only for
+    /// what the state uses; None when the triangle has no extra planes (they read as 0).
+    extra: Option<Extra>,
+}
+
+#[derive(Default)]
+struct Extra {
+    secondary: [TilePlane; 4],
+    fog: TilePlane,
+    tex: [[TilePlane; 4]; MAX_TEXTURE_UNITS],
+}
+
+/// What the blocks of a run share: the buffers taken out of the tile and the state.
+struct Ctx<'a> {
+    st: &'a RenderState,
+    tex: Tex<'a>,
+    key: OpsKey,
+    color: [Vec<u32>; 2],
+    depth: Vec<u32>,
+    stencil: Vec<u8>,
+    x0: i32,
+    y0: i32,
+    passed: u64,
+}
+
+impl simd::Kernel for Run<'_> {
+    type Output = u64;
+
+    #[inline(always)]
+    fn run(self) -> u64 {
+        let st = self.st;
+        let t = self.tile;
+        let mut c = Ctx {
+            st,
+            tex: self.tex,
+            key: self.key,
+            color: [
+                std::mem::take(&mut t.color[0]),
+                std::mem::take(&mut t.color[1]),
+            ],
+            depth: std::mem::take(&mut t.depth),
+            stencil: std::mem::take(&mut t.stencil),
+            x0: t.x0,
+            y0: t.y0,
+            passed: 0,
+        };
+        let tile_rect = (t.x0, t.y0, t.w, t.h);
+        let xmax = c.x0 + (TILE_SIZE - LANES) as i32;
+        for e in self.items {
+            let Some(tri) = &self.tris[e.item as usize] else {
+                continue;
+            };
+            let Some(tt) = TileTri::new_in(tri, tile_rect) else {
+                continue;
+            };
+            let p = planes(st, tri, c.x0, c.y0);
+            let mut spans = tt.spans();
+            for py in tt.y0..tt.y1 {
+                let (s0, s1) = spans.next_row();
+                let mut px = s0;
+                while px < s1 {
+                    let n = (s1 - px).min(LANES as i32);
+                    // The block starts at px unless that would run past the tile's row;
+                    // lanes outside [lo, hi) are masked off.
+                    let start = px.min(xmax);
+                    block(&mut c, &p, start, py, px - start, px - start + n);
+                    px += n;
+                }
+            }
+        }
+        t.color = c.color;
+        t.depth = c.depth;
+        t.stencil = c.stencil;
+        c.passed
+    }
+}
+
+/// The planes of `tri` the state reads, relative to the tile whose first pixel is (x0, y0).
+fn planes(st: &RenderState, tri: &TriSetup, x0: i32, y0: i32) -> Planes {
+    let tp = |p| TilePlane::new(p, x0, y0);
+    let w = tri.w.as_ref().map(tp);
+    let extra = tri.extra.as_deref().map(|e| {
+        let mut x = Extra::default();
+        if st.color_sum {
+            x.secondary = e.secondary.each_ref().map(tp);
+        }
+        if st.fog.is_some() {
+            x.fog = tp(&e.fog);
+        }
+        if st.texture.is_some() {
+            for u in 0..MAX_TEXTURE_UNITS {
+                if st.tex_units & (1 << u) != 0 {
+                    x.tex[u] = e.tex[u].each_ref().map(tp);
+                }
+            }
+        }
+        x
+    });
+    Planes {
+        z: tp(&tri.z),
+        w,
+        shade: match (tri.flat, &w) {
+            (Some(f), _) => Shade::Flat(f),
+            (None, None) => Shade::Fixed(tri.fixed),
+            (None, Some(_)) => Shade::Persp(tri.color.each_ref().map(tp)),
+        },
+        extra,
+    }
+}
+
+type Mask = [u32; LANES];
+type Lanes = [f32; LANES];
+
+/// The value of plane `p` at tile columns `rx` of tile row `ry`, as `tile_tri::generic`
+/// evaluates it: (base + dy * ry) + dx * rx.
+#[inline(always)]
+fn lanes(p: &TilePlane, ry: f32, rx: &Lanes) -> Lanes {
+    let r = p.row(ry);
+    let mut o = [0f32; LANES];
+    for j in 0..LANES {
+        o[j] = r + p.dx * rx[j];
+    }
+    o
+}
+
+/// Elementwise a * b.
+#[inline(always)]
+fn mul(a: &Lanes, b: &Lanes) -> Lanes {
+    let mut o = [0f32; LANES];
+    for j in 0..LANES {
+        o[j] = a[j] * b[j];
+    }
+    o
+}
+
+/// Elementwise a / b.
+#[inline(always)]
+fn div(a: &Lanes, b: &Lanes) -> Lanes {
+    let mut o = [0f32; LANES];
+    for j in 0..LANES {
+        o[j] = a[j] / b[j];
+    }
+    o
+}
+
+/// 1 / plane w at (rx, ry), or ones without perspective division.
+#[inline(always)]
+fn inv_w(w: &Option<TilePlane>, ry: f32, rx: &Lanes) -> Lanes {
+    match w {
+        Some(w) => div(&[1.0; LANES], &lanes(w, ry, rx)),
+        None => [1.0; LANES],
+    }
+}
+
+/// Whether any lane is set.
+#[inline(always)]
+fn any(m: &Mask) -> bool {
+    m.iter().fold(0, |a, &v| a | v) != 0
+}
+
+/// `incoming func stored` per lane as all-ones words (`compare::compare`, with the function
+/// chosen once).
+#[inline(always)]
+fn cmp_lanes<T: PartialOrd + Copy, const N: usize>(func: u32, a: &[T; N], b: &[T; N]) -> [u32; N] {
+    macro_rules! by {
+        ($op:tt) => {{
+            let mut o = [0u32; N];
+            for j in 0..N {
+                o[j] = ((a[j] $op b[j]) as u32).wrapping_neg();
+            }
+            o
+        }};
+    }
+    match func {
+        GL_NEVER => [0; N],
+        GL_LESS => by!(<),
+        GL_EQUAL => by!(==),
+        GL_LEQUAL => by!(<=),
+        GL_GREATER => by!(>),
+        GL_NOTEQUAL => by!(!=),
+        GL_GEQUAL => by!(>=),
+        _ => [!0; N],
+    }
+}
+
+/// Draws the pixels [lo, hi) of the block of LANES pixels of row `py` starting at window
+/// column `start`.
+#[inline(always)]
+fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
+    let ry = (py - c.y0) as f32;
+    let cx = start - c.x0;
+    let mut rx = [0f32; LANES];
+    let mut m = [0u32; LANES];
+    for j in 0..LANES {
+        rx[j] = (cx + j as i32) as f32;
+        m[j] = (((lo <= j as i32) & ((j as i32) < hi)) as u32).wrapping_neg();
+    }
+    if let Some(rows) = &c.st.polygon_stipple {
+        let bits = rows[(py & 31) as usize];
+        for j in 0..LANES {
+            let px = start + j as i32;
+            m[j] &= ((bits >> (31 - (px & 31))) & 1).wrapping_neg();
+        }
+        if !any(&m) {
+            return;
+        }
+    }
+    let i0 = (py - c.y0) as usize * TILE_SIZE + cx as usize;
+    let mut zs = [0u32; LANES];
+    if c.key.depth.is_some() {
+        let zf = lanes(&p.z, ry, &rx);
+        for j in 0..LANES {
+            zs[j] = tile_tri::depth_value(zf[j], c.key.zmax);
+        }
+    }
+    let writes = c.key.bufs[0] | c.key.bufs[1];
+    let col = match c.st.alpha_test {
+        None => {
+            // The tests do not read the colour: run them first and shade what passes.
+            m = stencil_depth(c, &m, &zs, i0);
+            if !any(&m) {
+                return;
+            }
+            if !writes {
+                c.passed += count(&m);
+                return;
+            }
+            shade(c, p, start, py, ry, &rx, &m)
+        }
+        Some((func, r)) => {
+            let col = shade(c, p, start, py, ry, &rx, &m);
+            let mut a = [0f32; LANES];
+            for j in 0..LANES {
+                a[j] = col[3][j].clamp(0.0, 1.0);
+            }
+            let pass = cmp_lanes(func, &a, &[r; LANES]);
+            for j in 0..LANES {
+                m[j] &= pass[j];
+            }
+            if !any(&m) {
+                return;
+            }
+            m = stencil_depth(c, &m, &zs, i0);
+            if !any(&m) {
+                return;
+            }
+            col
+        }
+    };
+    if writes {
+        write_color(c, &col, &m, i0);
+    }
+    c.passed += count(&m);
+}
+
+/// The lanes set in `m`.
+#[inline(always)]
+fn count(m: &Mask) -> u64 {
+    m.iter().map(|&v| (v & 1) as u64).sum()
+}
+
+/// The stencil and depth tests and updates of the lanes `m` at tile index `i0`; returns the
+/// lanes that pass both.
+#[inline(always)]
+fn stencil_depth(c: &mut Ctx, m: &Mask, zs: &[u32; LANES], i0: usize) -> Mask {
+    match (&c.key.stencil, c.key.depth) {
+        (None, None) => *m,
+        (None, Some((func, write))) => {
+            let Some(d) = c.depth[i0..].first_chunk_mut::<LANES>() else {
+                unreachable!("ops_key checks the depth buffer's size");
+            };
+            let pass = cmp_lanes(func, zs, d);
+            let mut out = *m;
+            for j in 0..LANES {
+                out[j] &= pass[j];
+            }
+            if write {
+                for j in 0..LANES {
+                    d[j] = (zs[j] & out[j]) | (d[j] & !out[j]);
+                }
+            }
+            out
+        }
+        (Some(s), depth) => {
+            let Some(sb) = c.stencil[i0..].first_chunk_mut::<LANES>() else {
+                unreachable!("ops_key checks the stencil buffer's size");
+            };
+            let mut none = [0u32; LANES];
+            let d = match depth {
+                Some(_) => match c.depth[i0..].first_chunk_mut::<LANES>() {
+                    Some(d) => d,
+                    None => unreachable!("ops_key checks the depth buffer's size"),
+                },
+                None => &mut none,
+            };
+            stencil_depth_lanes(s, depth, m, zs, sb, d)
+        }
+    }
+}
+
+/// Stencil test, depth test and the stencil and depth updates of N consecutive pixels
+/// (`fragment::process`'s order and semantics) for the lanes set in `live`; returns the
+/// lanes that pass both.
+#[inline(always)]
+fn stencil_depth_lanes<const N: usize>(
+    s: &StencilState,
+    depth: Option<(u32, bool)>,
+    live: &[u32; N],
+    z: &[u32; N],
+    sten: &mut [u8; N],
+    depth_buf: &mut [u32; N],
+) -> [u32; N] {
+    let mut out = [0u32; N];
+    let m = s.value_mask & 0xff;
+    let r = s.reference.clamp(0, 255) as u32;
+    for j in 0..N {
+        if live[j] == 0 {
+            continue;
+        }
+        let old = sten[j];
+        if !fragment::compare::compare(s.func, r & m, old as u32 & m) {
+            sten[j] = stencil::apply(s.fail, old, s.reference, s.write_mask);
+            continue;
+        }
+        if let Some((f, write)) = depth {
+            if !fragment::compare::compare(f, z[j], depth_buf[j]) {
+                sten[j] = stencil::apply(s.zfail, old, s.reference, s.write_mask);
+                continue;
+            }
+            if write {
+                depth_buf[j] = z[j];
+            }
+        }
+        sten[j] = stencil::apply(s.zpass, old, s.reference, s.write_mask);
+        out[j] = !0;
+    }
+    out
+}
+
+/// The fragments' colours after texturing, colour sum and fog (`fragment::shade`); lanes
+/// outside `m` may hold anything.
+#[inline(always)]
+fn shade(c: &Ctx, p: &Planes, start: i32, py: i32, ry: f32, rx: &Lanes, m: &Mask) -> Lanes4<LANES> {
+    let inv = inv_w(&p.w, ry, rx);
+    let mut cf: Lanes4<LANES> = [[0.0; LANES]; 4];
+    match &p.shade {
+        Shade::Flat(f) => {
+            for ch in 0..4 {
+                cf[ch] = [f[ch]; LANES];
+            }
+        }
+        Shade::Fixed(fx) => {
+            for ch in 0..4 {
+                for j in 0..LANES {
+                    let v = FixedPlane::unorm8(fx[ch].at(start + j as i32, py));
+                    cf[ch][j] = v as f32 / 255.0;
+                }
+            }
+        }
+        Shade::Persp(pl) => {
+            for ch in 0..4 {
+                cf[ch] = mul(&lanes(&pl[ch], ry, rx), &inv);
+            }
+        }
+    }
+    // An attribute of the extra planes times 1/w, 0 without them.
+    let attr = |pl: &dyn Fn(&Extra) -> &TilePlane| match &p.extra {
+        Some(x) => mul(&lanes(pl(x), ry, rx), &inv),
+        None => [0.0; LANES],
+    };
+    match c.tex {
+        Tex::None => {}
+        Tex::Fast(fast) => match &p.extra {
+            Some(x) => {
+                let cs = fast_sample(fast, &x.tex[fast.unit], &p.w, ry, rx, &inv);
+                cf = fast.apply(&cf, &cs);
+            }
+            None => generic_tex(c, p, ry, rx, m, &mut cf),
+        },
+        Tex::Generic => generic_tex(c, p, ry, rx, m, &mut cf),
+    }
+    if c.st.color_sum {
+        for ch in 0..3 {
+            let s = attr(&|x| &x.secondary[ch]);
+            for j in 0..LANES {
+                cf[ch][j] = (cf[ch][j] + s[j]).clamp(0.0, 1.0);
+            }
+        }
+    }
+    if let Some(f) = &c.st.fog {
+        let coord = attr(&|x| &x.fog);
+        if let Some(rgb) = cf.first_chunk_mut::<3>() {
+            fog::apply_lanes(f, rgb, &coord);
+        }
+    }
+    cf
+}
+
+/// Texture unit `tex`'s source colours by `FastTex` (s, t and q times 1/w, s/q and t/q, and
+/// λ from the coordinates one pixel right and one up: `tile_tri::generic`'s finite
+/// differences and `Sampler::sample`'s derivatives).
+#[inline(always)]
+fn fast_sample(
+    fast: &FastTex,
+    tex: &[TilePlane; 4],
+    w: &Option<TilePlane>,
+    ry: f32,
+    rx: &Lanes,
+    inv: &Lanes,
+) -> Lanes4<LANES> {
+    let (sp, tp, qp) = (&tex[0], &tex[1], &tex[3]);
+    let s = mul(&lanes(sp, ry, rx), inv);
+    let t = mul(&lanes(tp, ry, rx), inv);
+    let q = mul(&lanes(qp, ry, rx), inv);
+    let ss = div(&s, &q);
+    let ts = div(&t, &q);
+    let mut lod = [0f32; LANES];
+    if fast.needs_lod {
+        let mut rx1 = *rx;
+        for v in rx1.iter_mut() {
+            *v += 1.0;
+        }
+        let ry1 = ry + 1.0;
+        let ix = inv_w(w, ry, &rx1);
+        let iy = inv_w(w, ry1, rx);
+        let at = |pl: &TilePlane, r: f32, x: &Lanes, iw: &Lanes| mul(&lanes(pl, r, x), iw);
+        let (sx, tx, qx) = (
+            at(sp, ry, &rx1, &ix),
+            at(tp, ry, &rx1, &ix),
+            at(qp, ry, &rx1, &ix),
+        );
+        let (sy, ty, qy) = (
+            at(sp, ry1, rx, &iy),
+            at(tp, ry1, rx, &iy),
+            at(qp, ry1, rx, &iy),
+        );
+        for j in 0..LANES {
+            let d = |cs: f32, ct: f32, cq: f32| {
+                let (ds, dt, dq) = (cs - s[j], ct - t[j], cq - q[j]);
+                let q1 = q[j] + dq;
+                [(s[j] + ds) / q1 - ss[j], (t[j] + dt) / q1 - ts[j]]
+            };
+            lod[j] = fast.lambda(d(sx[j], tx[j], qx[j]), d(sy[j], ty[j], qy[j]));
+        }
+    }
+    fast.sample(&ss, &ts, &lod)
+}
+
+/// Textures the lanes `m` of `cf` one at a time through the stage (`fragment::shade`'s
+/// call), with `tile_tri::generic`'s coordinates and finite differences for every unit on.
+fn generic_tex(c: &Ctx, p: &Planes, ry: f32, rx: &Lanes, m: &Mask, cf: &mut Lanes4<LANES>) {
+    let Some(stage) = &c.st.texture else {
+        return;
+    };
+    let mut tex = [[0f32; 4]; MAX_TEXTURE_UNITS];
+    let mut ddx = tex;
+    let mut ddy = tex;
+    for j in 0..LANES {
+        if m[j] == 0 {
+            continue;
+        }
+        if let Some(x) = &p.extra {
+            let rx = rx[j];
+            for (u, tu) in x.tex.iter().enumerate() {
+                if c.st.tex_units & (1 << u) == 0 {
+                    continue;
+                }
+                let at = |dxp: f32, dyp: f32| {
+                    let iw =
+                        p.w.as_ref()
+                            .map(|w| 1.0 / (w.row(ry + dyp) + w.dx * (rx + dxp)))
+                            .unwrap_or(1.0);
+                    tu.each_ref()
+                        .map(|p| (p.row(ry + dyp) + p.dx * (rx + dxp)) * iw)
+                };
+                let c0 = at(0.0, 0.0);
+                let c1 = at(1.0, 0.0);
+                let c2 = at(0.0, 1.0);
+                tex[u] = c0;
+                ddx[u] = [0, 1, 2, 3].map(|i| c1[i] - c0[i]);
+                ddy[u] = [0, 1, 2, 3].map(|i| c2[i] - c0[i]);
+            }
+        }
+        let v = stage.apply([cf[0][j], cf[1][j], cf[2][j], cf[3][j]], &tex, &ddx, &ddy);
+        for ch in 0..4 {
+            cf[ch][j] = v[ch];
+        }
+    }
+}
+
+/// Blending or logic op, then the colour mask, into every colour buffer drawn, for the
+/// lanes `m` (`fragment::process`'s colour writes).
+#[inline(always)]
+fn write_color(c: &mut Ctx, col: &Lanes4<LANES>, m: &Mask, i0: usize) {
+    let (wmask, fill) = (c.key.wmask, c.key.fill);
+    let mut src = [0u32; LANES];
+    for j in 0..LANES {
+        src[j] = to_u8(col[0][j])
+            | to_u8(col[1][j]) << 8
+            | to_u8(col[2][j]) << 16
+            | to_u8(col[3][j]) << 24;
+    }
+    for b in 0..2 {
+        if !c.key.bufs[b] {
+            continue;
+        }
+        let Some(buf) = c.color[b][i0..].first_chunk_mut::<LANES>() else {
+            unreachable!("ops_key checks the colour buffer's size");
+        };
+        let mut dst = [0u32; LANES];
+        for j in 0..LANES {
+            dst[j] = buf[j] | fill;
+        }
+        let new = if let Some(op) = c.st.logic_op {
+            logic_lanes(op, &src, &dst)
+        } else if let Some(bl) = &c.st.blend {
+            blend_lanes(bl, col, &dst)
+        } else {
+            src
+        };
+        for j in 0..LANES {
+            let v = (dst[j] & !wmask) | (new[j] & wmask);
+            buf[j] = (v & m[j]) | (buf[j] & !m[j]);
+        }
+    }
+}
+
+/// Per lane, pack(blend(b, clamp01(src), unpack(dst))).
+#[inline(always)]
+fn blend_lanes<const N: usize>(
+    b: &crate::raster::BlendState,
+    src: &[[f32; N]; 4],
+    dst: &[u32; N],
+) -> [u32; N] {
+    let mut o = [0u32; N];
+    for j in 0..N {
+        let s = [src[0][j], src[1][j], src[2][j], src[3][j]].map(|v| v.clamp(0.0, 1.0));
+        o[j] = fragment::pack(blend::blend(b, s, fragment::unpack(dst[j])));
+    }
+    o
+}
+
+/// Per lane, logic_op(op, src, dst).
+#[inline(always)]
+fn logic_lanes<const N: usize>(op: u32, src: &[u32; N], dst: &[u32; N]) -> [u32; N] {
+    let mut o = [0u32; N];
+    for j in 0..N {
+        o[j] = logic::logic_op(op, src[j], dst[j]);
+    }
+    o
+}
+
+#[cfg(test)]
+#[path = "kernel_ops_tests.rs"]
+mod tests;
