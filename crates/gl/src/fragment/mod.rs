@@ -4,8 +4,10 @@
 //! stencil test, depth test, blending, dithering (a no-op at 8 bits per channel, spec 4.1.9,
 //! like Mesa), logic op and the colour/depth/stencil masks. Owner: raster.
 //!
-//! This is the generic path, correct for every state; the rasterizer's fast kernels
-//! (`raster::kernel`) handle the common states and must give the same pixels.
+//! This is the generic path, correct for every state (lines, points and pixel operations use
+//! it; triangles only in tiles whose buffers are not whole); the rasterizer's block kernels
+//! (`raster::kernel`, `kernel_tex`, and `kernel_ops` for every fragment-operation state)
+//! run the same operations lane-wise and must give the same pixels.
 
 pub mod blend;
 pub mod compare;

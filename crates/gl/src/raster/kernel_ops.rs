@@ -448,48 +448,9 @@ fn stencil_depth(c: &mut Ctx, m: &Mask, zs: &[u32; LANES], i0: usize) -> Mask {
                 },
                 None => &mut none,
             };
-            stencil_depth_lanes(s, depth, m, zs, sb, d)
+            stencil::stencil_depth_lanes(s, depth, m, zs, sb, d)
         }
     }
-}
-
-/// Stencil test, depth test and the stencil and depth updates of N consecutive pixels
-/// (`fragment::process`'s order and semantics) for the lanes set in `live`; returns the
-/// lanes that pass both.
-#[inline(always)]
-fn stencil_depth_lanes<const N: usize>(
-    s: &StencilState,
-    depth: Option<(u32, bool)>,
-    live: &[u32; N],
-    z: &[u32; N],
-    sten: &mut [u8; N],
-    depth_buf: &mut [u32; N],
-) -> [u32; N] {
-    let mut out = [0u32; N];
-    let m = s.value_mask & 0xff;
-    let r = s.reference.clamp(0, 255) as u32;
-    for j in 0..N {
-        if live[j] == 0 {
-            continue;
-        }
-        let old = sten[j];
-        if !fragment::compare::compare(s.func, r & m, old as u32 & m) {
-            sten[j] = stencil::apply(s.fail, old, s.reference, s.write_mask);
-            continue;
-        }
-        if let Some((f, write)) = depth {
-            if !fragment::compare::compare(f, z[j], depth_buf[j]) {
-                sten[j] = stencil::apply(s.zfail, old, s.reference, s.write_mask);
-                continue;
-            }
-            if write {
-                depth_buf[j] = z[j];
-            }
-        }
-        sten[j] = stencil::apply(s.zpass, old, s.reference, s.write_mask);
-        out[j] = !0;
-    }
-    out
 }
 
 /// The fragments' colours after texturing, colour sum and fog (`fragment::shade`); lanes
@@ -508,7 +469,8 @@ fn shade(c: &Ctx, p: &Planes, start: i32, py: i32, ry: f32, rx: &Lanes, m: &Mask
             for ch in 0..4 {
                 for j in 0..LANES {
                     let v = FixedPlane::unorm8(fx[ch].at(start + j as i32, py));
-                    cf[ch][j] = v as f32 / 255.0;
+                    // Below 256: the signed conversion is exact (and vectorizes without AVX-512).
+                    cf[ch][j] = v as i32 as f32 / 255.0;
                 }
             }
         }
@@ -518,11 +480,6 @@ fn shade(c: &Ctx, p: &Planes, start: i32, py: i32, ry: f32, rx: &Lanes, m: &Mask
             }
         }
     }
-    // An attribute of the extra planes times 1/w, 0 without them.
-    let attr = |pl: &dyn Fn(&Extra) -> &TilePlane| match &p.extra {
-        Some(x) => mul(&lanes(pl(x), ry, rx), &inv),
-        None => [0.0; LANES],
-    };
     match c.tex {
         Tex::None => {}
         Tex::Fast(fast) => match &p.extra {
@@ -536,19 +493,28 @@ fn shade(c: &Ctx, p: &Planes, start: i32, py: i32, ry: f32, rx: &Lanes, m: &Mask
     }
     if c.st.color_sum {
         for ch in 0..3 {
-            let s = attr(&|x| &x.secondary[ch]);
+            let s = attr(p, |x| &x.secondary[ch], ry, rx, &inv);
             for j in 0..LANES {
                 cf[ch][j] = (cf[ch][j] + s[j]).clamp(0.0, 1.0);
             }
         }
     }
     if let Some(f) = &c.st.fog {
-        let coord = attr(&|x| &x.fog);
+        let coord = attr(p, |x| &x.fog, ry, rx, &inv);
         if let Some(rgb) = cf.first_chunk_mut::<3>() {
             fog::apply_lanes(f, rgb, &coord);
         }
     }
     cf
+}
+
+/// The attribute `pl` of the extra planes times 1/w, 0 without them.
+#[inline(always)]
+fn attr(p: &Planes, pl: impl Fn(&Extra) -> &TilePlane, ry: f32, rx: &Lanes, inv: &Lanes) -> Lanes {
+    match &p.extra {
+        Some(x) => mul(&lanes(pl(x), ry, rx), inv),
+        None => [0.0; LANES],
+    }
 }
 
 /// Texture unit `tex`'s source colours by `FastTex` (s, t and q times 1/w, s/q and t/q, and
@@ -667,9 +633,9 @@ fn write_color(c: &mut Ctx, col: &Lanes4<LANES>, m: &Mask, i0: usize) {
             dst[j] = buf[j] | fill;
         }
         let new = if let Some(op) = c.st.logic_op {
-            logic_lanes(op, &src, &dst)
+            logic::logic_lanes(op, &src, &dst)
         } else if let Some(bl) = &c.st.blend {
-            blend_lanes(bl, col, &dst)
+            blend::blend_lanes(bl, col, &dst)
         } else {
             src
         };
@@ -678,31 +644,6 @@ fn write_color(c: &mut Ctx, col: &Lanes4<LANES>, m: &Mask, i0: usize) {
             buf[j] = (v & m[j]) | (buf[j] & !m[j]);
         }
     }
-}
-
-/// Per lane, pack(blend(b, clamp01(src), unpack(dst))).
-#[inline(always)]
-fn blend_lanes<const N: usize>(
-    b: &crate::raster::BlendState,
-    src: &[[f32; N]; 4],
-    dst: &[u32; N],
-) -> [u32; N] {
-    let mut o = [0u32; N];
-    for j in 0..N {
-        let s = [src[0][j], src[1][j], src[2][j], src[3][j]].map(|v| v.clamp(0.0, 1.0));
-        o[j] = fragment::pack(blend::blend(b, s, fragment::unpack(dst[j])));
-    }
-    o
-}
-
-/// Per lane, logic_op(op, src, dst).
-#[inline(always)]
-fn logic_lanes<const N: usize>(op: u32, src: &[u32; N], dst: &[u32; N]) -> [u32; N] {
-    let mut o = [0u32; N];
-    for j in 0..N {
-        o[j] = logic::logic_op(op, src[j], dst[j]);
-    }
-    o
 }
 
 #[cfg(test)]
