@@ -153,6 +153,19 @@ impl Framebuffer {
         &mut self.tiles
     }
 
+    /// Takes the tiles out, leaving none, for the renderer's pipeline: it draws them on its
+    /// threads while one of them holds this framebuffer's lock, then gives them back with
+    /// `return_tiles` before unlocking, so nobody else ever sees the framebuffer without them.
+    pub fn lend_tiles(&mut self) -> Vec<Tile> {
+        std::mem::take(&mut self.tiles)
+    }
+
+    /// Puts back the tiles `lend_tiles` took (all of them, in their order).
+    pub fn return_tiles(&mut self, tiles: Vec<Tile>) {
+        debug_assert_eq!(tiles.len(), (self.tiles_x * self.tiles_y) as usize);
+        self.tiles = tiles;
+    }
+
     /// Writes every deferred clear (in parallel).
     pub fn materialize(&mut self) {
         use rayon::prelude::*;

@@ -11,7 +11,8 @@
 //! box (`scene`), so the calling thread does little per triangle. A scene is drawn by drawing
 //! all tiles in parallel (rayon), each tile setting up and running its bin in submission
 //! order, so the image is the same for any number of threads. A scene
-//! that grows past `SCENE_TRIS` triangles is handed to a render thread (`pipeline`) and binning
+//! that grows past `SCENE_TRIS` triangles is queued for the render threads (`pipeline`), which
+//! draw queued scenes tile by tile (the calling thread too, when it would wait), and binning
 //! continues into the next scene while it is drawn. Readers of the framebuffer
 //! (glReadPixels, glCopyPixels, occlusion query results, swaps) must call
 //! `Context::flush_rendering` first, which waits for every scene.
@@ -90,7 +91,7 @@ pub struct Fragment {
 /// Bin entries after which the scene is handed off whatever its triangle count.
 const SCENE_LIMIT: usize = 1 << 20;
 
-/// Triangles after which a scene is handed to the render thread (`pipeline`): large enough
+/// Triangles after which a scene is handed to the render threads (`pipeline`): large enough
 /// that a hand-off costs little next to drawing the scene, small enough that rendering starts
 /// early in a frame and the last scene, drawn while the calling thread waits, is short.
 const SCENE_TRIS: usize = 2048;
@@ -105,8 +106,11 @@ pub struct Renderer {
     scene: Scene,
     /// Emptied scenes for reuse (their allocations are kept).
     spare: Vec<Scene>,
-    /// The render thread, once a scene was handed off.
+    /// The render threads, once a scene was handed off.
     pipeline: Option<Pipeline>,
+    /// Render threads to start (None: the cores but one, `pipeline`); 0 draws every scene
+    /// on the calling thread.
+    workers: Option<usize>,
     /// Triangles after which the scene is handed off (`SCENE_TRIS`; tests use others).
     scene_tris: usize,
     /// Samples (fragments) that passed the depth test since the renderer was created
@@ -126,6 +130,7 @@ impl Default for Renderer {
             scene: Scene::default(),
             spare: Vec::new(),
             pipeline: None,
+            workers: None,
             scene_tris: SCENE_TRIS,
             samples_passed: 0,
             snapshot: None,
@@ -144,6 +149,16 @@ impl Renderer {
         }
     }
 
+    /// A renderer that hands scenes off after `n` triangles to `workers` render threads
+    /// (0: draws them on the calling thread), for tests.
+    #[cfg(test)]
+    pub(crate) fn with_pipeline(n: usize, workers: usize) -> Self {
+        Renderer {
+            workers: Some(workers),
+            ..Self::with_scene_size(n)
+        }
+    }
+
     /// Samples passed so far (see `samples_passed`); call `Context::flush_rendering` first.
     pub fn samples_passed(&self) -> u64 {
         self.samples_passed
@@ -158,13 +173,10 @@ impl Renderer {
         let tiles_y = st.fb_height.div_ceil(TILE_SIZE as u32);
         let same_fb = self.scene.fb.as_ref().is_some_and(|f| Arc::ptr_eq(f, fb));
         if !same_fb || self.scene.tiles_x != tiles_x || self.scene.tiles_y != tiles_y {
-            if !same_fb {
-                self.hand_off();
-            } else {
-                // The framebuffer was resized: what was binned for the old size is drawn
-                // before anything for the new one is.
-                self.flush();
-            }
+            // Another framebuffer, or this one resized: what was binned before is drawn
+            // before anything for the new one is (scenes in flight share one framebuffer
+            // and grid; this happens at make-current, which flushes anyway).
+            self.flush();
             self.scene.fb = Some(fb.clone());
             self.scene.tiles_x = tiles_x;
             self.scene.tiles_y = tiles_y;
@@ -291,48 +303,46 @@ impl Renderer {
         self.bin_frags(st, per_tile);
     }
 
-    /// Hands the scene to the render thread (starting it if needed) and continues with an
-    /// empty one for the same framebuffer; waits first while `MAX_IN_FLIGHT` scenes are
-    /// queued. Without a render thread the scene is drawn here.
+    /// Hands the scene to the render threads (starting them if needed) and continues with
+    /// an empty one for the same framebuffer; helps draw first while `MAX_IN_FLIGHT` scenes
+    /// are queued. Without render threads the scene is drawn here.
     fn hand_off(&mut self) {
         if self.scene.entries == 0 {
             self.scene.reset();
             return;
         }
         if self.pipeline.is_none() {
-            self.pipeline = Pipeline::start();
+            let workers = *self
+                .workers
+                .get_or_insert_with(|| threads().saturating_sub(1));
+            if workers > 0 {
+                self.pipeline = Pipeline::start(workers);
+            }
+            if self.pipeline.is_none() {
+                self.workers = Some(0);
+            }
         }
         let Some(p) = self.pipeline.as_mut() else {
             self.samples_passed += pipeline::draw_here(&mut self.scene);
             return;
         };
-        if p.in_flight() >= pipeline::MAX_IN_FLIGHT {
-            if let Some((s, passed)) = p.receive() {
-                self.samples_passed += passed;
-                self.spare.push(s);
-            }
-        }
         let next = self.scene.same_target(self.spare.pop().unwrap_or_default());
         let full = std::mem::replace(&mut self.scene, next);
-        if let Some(mut back) = p.send(full) {
-            self.samples_passed += pipeline::draw_here(&mut back);
-            self.spare.push(back);
-        }
+        self.samples_passed += p.send(full, &mut self.spare);
     }
 
-    /// Draws everything binned so far: waits for the scenes in flight and draws the current
-    /// one (on the calling thread's behalf by rayon's workers when nothing is in flight).
+    /// Draws everything binned so far: with scenes in flight, hands the current one off too
+    /// and helps the render threads until all are drawn; else draws the current one (on the
+    /// calling thread's behalf by rayon's workers).
     pub fn flush(&mut self) {
-        if self.pipeline.as_ref().is_some_and(|p| p.in_flight() > 0) {
-            self.hand_off();
-        } else {
-            self.samples_passed += pipeline::draw_here(&mut self.scene);
-        }
-        if let Some(p) = self.pipeline.as_mut() {
-            while let Some((s, passed)) = p.receive() {
-                self.samples_passed += passed;
-                self.spare.push(s);
+        match self.pipeline.as_mut() {
+            Some(p) if p.in_flight() > 0 => {
+                self.hand_off();
+                if let Some(p) = self.pipeline.as_mut() {
+                    self.samples_passed += p.finish(&mut self.spare);
+                }
             }
+            _ => self.samples_passed += pipeline::draw_here(&mut self.scene),
         }
     }
 }
@@ -360,7 +370,7 @@ impl crate::context::Context {
     }
 
     /// The bound framebuffer's configuration (size, buffer depths). While scenes are in
-    /// flight and the framebuffer is locked (by the render thread drawing one), it is the one
+    /// flight and the framebuffer is locked (by the render threads drawing them), it is the one
     /// the last render-state snapshot read: the snapshots of the scenes in flight were made
     /// with it, and a resize through this context (make-current) first waits for every scene.
     /// So a state change between primitives does not wait for the scene being drawn.

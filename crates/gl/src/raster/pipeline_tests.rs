@@ -1,6 +1,7 @@
-//! Scene pipeline tests: a frame split into many scenes drawn by the render thread gives the
-//! image and occlusion count of one scene drawn at the flush; compact triangle records keep
-//! what the state reads.
+//! Scene pipeline tests: a frame split into many scenes drawn tile by tile by any number of
+//! render threads (and the calling thread) gives the image and occlusion count of one scene
+//! drawn at the flush; a panic while drawing reaches the calling thread and leaves the
+//! renderer and framebuffer usable; compact triangle records keep what the state reads.
 
 use super::tests::{fb, random_tris, read, three_states};
 use super::*;
@@ -9,14 +10,24 @@ use super::*;
 /// scenes handed off every `scene` triangles (None: the default size); returns the image
 /// and the samples passed.
 fn draw(tris: &[[RasterVertex; 3]], scene: Option<usize>) -> (Vec<u32>, u64) {
+    draw_with(tris, scene, None)
+}
+
+/// As `draw`, with `workers` render threads (None: the default).
+fn draw_with(
+    tris: &[[RasterVertex; 3]],
+    scene: Option<usize>,
+    workers: Option<usize>,
+) -> (Vec<u32>, u64) {
     let f = fb(200, 150);
     f.lock()
         .unwrap()
         .write_depth_f32(0, 0, 200, 150, &[1.0; 200 * 150]);
     let states = three_states(RenderState::for_framebuffer(&f));
-    let mut r = match scene {
-        Some(n) => Renderer::with_scene_size(n),
-        None => Renderer::default(),
+    let mut r = match (scene, workers) {
+        (Some(n), Some(w)) => Renderer::with_pipeline(n, w),
+        (Some(n), None) => Renderer::with_scene_size(n),
+        (None, _) => Renderer::default(),
     };
     for (i, t) in tris.iter().enumerate() {
         let st = &states[i % 3];
@@ -40,6 +51,55 @@ fn many_scenes_draw_what_one_scene_draws() {
     assert!(want.1 > 0);
     for n in [1, 7, 64] {
         assert!(draw(&tris, Some(n)) == want, "scenes of {n}");
+    }
+}
+
+/// Tiles are drawn by whichever thread claims them, in any order across tiles: the image and
+/// the count are those of one scene for every number of render threads (0: the calling
+/// thread draws every scene as it is handed off).
+#[test]
+fn every_thread_count_draws_what_one_scene_draws() {
+    let tris = random_tris(23, 600);
+    let want = draw(&tris, None);
+    for workers in [0, 1, 2, 3] {
+        for n in [1, 5, 50] {
+            let got = draw_with(&tris, Some(n), Some(workers));
+            assert!(got == want, "{workers} workers, scenes of {n}");
+        }
+    }
+}
+
+/// A panic while a render thread draws a scene is resumed on the calling thread (at its next
+/// wait: here the flush); the framebuffer gets its tiles back and the renderer draws on.
+#[test]
+fn a_panic_while_drawing_reaches_the_calling_thread() {
+    let f = fb(130, 70);
+    let st = Arc::new(RenderState::for_framebuffer(&f));
+    let v = |x: f32, y: f32, c: [f32; 4]| RasterVertex {
+        win: [x, y, 0.5, 1.0],
+        color: c,
+        ..Default::default()
+    };
+    let green = [0.0, 1.0, 0.0, 1.0];
+    for workers in [0, 1, 2] {
+        let mut r = Renderer::with_pipeline(2, workers);
+        r.triangle(&st, &v(0.0, 0.0, green), &v(8.0, 0.0, green), &v(0.0, 8.0, green));
+        r.scene.poison = true;
+        // Handed off (poisoned) after two triangles; the panic comes out by the flush (or at
+        // once without render threads).
+        let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            r.triangle(&st, &v(0.0, 0.0, green), &v(8.0, 0.0, green), &v(0.0, 8.0, green));
+            r.triangle(&st, &v(0.0, 0.0, green), &v(1.0, 0.0, green), &v(0.0, 1.0, green));
+            r.flush();
+        }));
+        assert!(caught.is_err(), "{workers} workers");
+        let red = [1.0, 0.0, 0.0, 1.0];
+        for _ in 0..5 {
+            r.triangle(&st, &v(0.0, 0.0, red), &v(260.0, 0.0, red), &v(0.0, 140.0, red));
+        }
+        r.flush();
+        assert_eq!(f.lock().unwrap().tiles().len(), 3 * 2);
+        assert!(read(&f).iter().all(|&p| p == 0xff00_00ff), "{workers} workers");
     }
 }
 

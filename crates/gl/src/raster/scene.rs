@@ -23,6 +23,7 @@ use super::{kernel, kernel_tex, tile_tri, RasterVertex, RenderState};
 use crate::framebuffer::{SharedFramebuffer, Tile};
 use rayon::prelude::*;
 use std::cell::RefCell;
+use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::sync::{Arc, OnceLock};
 
 /// One primitive in a tile's bin: the index of its state in `Scene::states`, and of its
@@ -106,6 +107,9 @@ pub(super) struct Scene {
     pub(super) bins: Vec<Vec<BinEntry>>,
     /// Bin entries recorded (the scene is handed off past `SCENE_LIMIT`).
     pub(super) entries: usize,
+    /// Drawing a tile of this scene panics (tests of the pipeline's panic handling).
+    #[cfg(test)]
+    pub(super) poison: bool,
 }
 
 impl Scene {
@@ -165,6 +169,10 @@ impl Scene {
         self.states.clear();
         self.info.clear();
         self.entries = 0;
+        #[cfg(test)]
+        {
+            self.poison = false;
+        }
     }
 
     /// Draws every tile's bin into the scene's framebuffer (in parallel, on rayon's
@@ -180,8 +188,18 @@ impl Scene {
         let mut guard = fb.lock().unwrap_or_else(|e| e.into_inner());
         let (fbx, _) = guard.tile_grid();
         let scene: &Scene = self;
-        guard
-            .tiles_mut_deferred()
+        // A panic is resumed once the lock is released, so that it does not poison it.
+        let drawn = catch_unwind(AssertUnwindSafe(|| {
+            scene.draw_tiles(guard.tiles_mut_deferred(), fbx)
+        }));
+        drop(guard);
+        drawn.unwrap_or_else(|p| resume_unwind(p))
+    }
+
+    /// Draws every tile's bin into `tiles` (a grid `fbx` tiles wide), in parallel.
+    fn draw_tiles(&self, tiles: &mut [Tile], fbx: u32) -> u64 {
+        let scene = self;
+        tiles
             .par_iter_mut()
             .enumerate()
             .map(|(i, t)| {
@@ -189,15 +207,26 @@ impl Scene {
                 if tx >= scene.tiles_x || ty >= scene.tiles_y {
                     return 0;
                 }
-                let bin = &scene.bins[(ty * scene.tiles_x + tx) as usize];
-                if bin.is_empty() {
-                    return 0;
-                }
-                // A deferred glClear of this tile is written now, while the tile is drawn.
-                t.materialize();
-                SCRATCH.with_borrow_mut(|s| scene.draw_bin(bin, t, s))
+                scene.draw_tile((ty * scene.tiles_x + tx) as usize, t)
             })
             .sum()
+    }
+
+    /// Whether bin `b` has anything to draw.
+    pub(super) fn has_work(&self, b: usize) -> bool {
+        self.bins.get(b).is_some_and(|bin| !bin.is_empty())
+    }
+
+    /// Draws bin `b` into its tile `t`; returns the fragments that passed the depth test.
+    pub(super) fn draw_tile(&self, b: usize, t: &mut Tile) -> u64 {
+        let Some(bin) = self.bins.get(b).filter(|bin| !bin.is_empty()) else {
+            return 0;
+        };
+        #[cfg(test)]
+        assert!(!self.poison, "a poisoned scene");
+        // A deferred glClear of this tile is written now, while the tile is drawn.
+        t.materialize();
+        SCRATCH.with_borrow_mut(|s| self.draw_bin(bin, t, s))
     }
 
     /// Sets triangle `item` up into `out`; false when it covers no pixel.
