@@ -358,7 +358,9 @@ impl Shared {
         drop(q);
         // Scenes in flight all bin into one framebuffer (the renderer flushes before it
         // binns for another), so one lock covers the whole session.
-        let mut guard = fb.as_ref().map(|f| f.lock().unwrap_or_else(|e| e.into_inner()));
+        let mut guard = fb
+            .as_ref()
+            .map(|f| f.lock().unwrap_or_else(|e| e.into_inner()));
         let (tiles, grid) = match guard.as_mut() {
             Some(g) => (g.lend_tiles(), g.tile_grid()),
             None => (Vec::new(), (0, 0)),

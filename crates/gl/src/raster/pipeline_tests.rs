@@ -83,23 +83,46 @@ fn a_panic_while_drawing_reaches_the_calling_thread() {
     let green = [0.0, 1.0, 0.0, 1.0];
     for workers in [0, 1, 2] {
         let mut r = Renderer::with_pipeline(2, workers);
-        r.triangle(&st, &v(0.0, 0.0, green), &v(8.0, 0.0, green), &v(0.0, 8.0, green));
+        r.triangle(
+            &st,
+            &v(0.0, 0.0, green),
+            &v(8.0, 0.0, green),
+            &v(0.0, 8.0, green),
+        );
         r.scene.poison = true;
         // Handed off (poisoned) after two triangles; the panic comes out by the flush (or at
         // once without render threads).
         let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            r.triangle(&st, &v(0.0, 0.0, green), &v(8.0, 0.0, green), &v(0.0, 8.0, green));
-            r.triangle(&st, &v(0.0, 0.0, green), &v(1.0, 0.0, green), &v(0.0, 1.0, green));
+            r.triangle(
+                &st,
+                &v(0.0, 0.0, green),
+                &v(8.0, 0.0, green),
+                &v(0.0, 8.0, green),
+            );
+            r.triangle(
+                &st,
+                &v(0.0, 0.0, green),
+                &v(1.0, 0.0, green),
+                &v(0.0, 1.0, green),
+            );
             r.flush();
         }));
         assert!(caught.is_err(), "{workers} workers");
         let red = [1.0, 0.0, 0.0, 1.0];
         for _ in 0..5 {
-            r.triangle(&st, &v(0.0, 0.0, red), &v(260.0, 0.0, red), &v(0.0, 140.0, red));
+            r.triangle(
+                &st,
+                &v(0.0, 0.0, red),
+                &v(260.0, 0.0, red),
+                &v(0.0, 140.0, red),
+            );
         }
         r.flush();
         assert_eq!(f.lock().unwrap().tiles().len(), 3 * 2);
-        assert!(read(&f).iter().all(|&p| p == 0xff00_00ff), "{workers} workers");
+        assert!(
+            read(&f).iter().all(|&p| p == 0xff00_00ff),
+            "{workers} workers"
+        );
     }
 }
 
