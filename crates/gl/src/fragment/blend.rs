@@ -10,7 +10,7 @@
 //! operations in the same order as `blend`, in loops without calls or branches per lane, so
 //! they vectorize at every SIMD level and give the same bits (checked by `lanes_tests`).
 
-use super::to_u8;
+use super::{to_u8, unorm8_f32};
 use crate::enums::*;
 use crate::raster::BlendState;
 
@@ -159,13 +159,13 @@ fn one_minus<const N: usize>(x: &[f32; N]) -> [f32; N] {
     map(x, |v| 1.0 - v)
 }
 
-/// The channel at bit `shift` of RGBA8 words as `unpack` gives it: the byte converted
-/// exactly (through i32, which vectorizes everywhere), divided by 255.
+/// The channel at bit `shift` of RGBA8 words as `unpack` gives it: the byte divided by 255
+/// (`unorm8_f32`'s exact form of the quotient).
 #[inline(always)]
 fn unpack_lanes<const N: usize>(p: &[u32; N], shift: u32) -> [f32; N] {
     let mut out = [0.0; N];
     for l in 0..N {
-        out[l] = ((p[l] >> shift) & 0xff) as i32 as f32 / 255.0;
+        out[l] = unorm8_f32((p[l] >> shift) & 0xff);
     }
     out
 }

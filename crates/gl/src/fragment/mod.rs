@@ -40,6 +40,21 @@ pub fn to_u8(c: f32) -> u32 {
     (v + 8_388_608.0).to_bits() & 0x1ff
 }
 
+/// `v as f32 / 255.0` for v in 0..=255 (a unorm8 value as a colour component), bit for
+/// bit, without the division: kernels convert four channels of every fragment this way, and
+/// a vector division costs ~10 times a multiply. The product by 1/255 is the correctly
+/// rounded quotient, or one ulp above it exactly when v's mantissa is at least 1.5 (its bit
+/// 22 set) and v is not 255 (where both are 1.0); that ulp is taken off (checked for every v
+/// by `unorm8_f32_is_the_quotient`). Integer operations only, so it vectorizes at every SIMD
+/// level. Bits of v above 8 must be clear.
+#[inline(always)]
+pub fn unorm8_f32(v: u32) -> f32 {
+    let x = v as i32 as f32;
+    let p = x * (1.0 / 255.0);
+    let over = (x.to_bits() >> 22) & 1 & (v != 255) as u32;
+    f32::from_bits(p.to_bits() - over)
+}
+
 /// Packs a colour into the framebuffer's RGBA8 word.
 #[inline(always)]
 pub fn pack(c: [f32; 4]) -> u32 {
@@ -149,5 +164,36 @@ fn write_color(st: &RenderState, t: &mut Tile, i: usize, color: [f32; 4]) {
             pack(src)
         };
         t.color[b][i] = (dst & !wmask) | (new & wmask);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn unorm8_f32_is_the_quotient() {
+        for v in 0..=255u32 {
+            let want = v as f32 / 255.0;
+            assert_eq!(super::unorm8_f32(v).to_bits(), want.to_bits(), "{v}");
+        }
+    }
+
+    #[test]
+    fn unorm8_f32_at_every_simd_level() {
+        struct Conv;
+        impl simd::Kernel for Conv {
+            type Output = Vec<u32>;
+            #[inline(always)]
+            fn run(self) -> Vec<u32> {
+                let mut v = [0u32; 256];
+                for (i, x) in v.iter_mut().enumerate() {
+                    *x = super::unorm8_f32(i as u32).to_bits();
+                }
+                v.to_vec()
+            }
+        }
+        let want: Vec<u32> = (0..=255u32).map(|v| (v as f32 / 255.0).to_bits()).collect();
+        for l in simd::Level::available() {
+            assert_eq!(l.dispatch(Conv), want, "{l:?}");
+        }
     }
 }

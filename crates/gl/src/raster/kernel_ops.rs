@@ -27,8 +27,9 @@
 #![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
 
 use super::kernel::LANES;
-use super::setup::{FixedPlane, TriSetup};
-use super::tile_tri::{self, TilePlane, TileTri};
+use super::kernel_tex::lanes::{self, any, inv_w, lanes, mul, Lanes, Mask, Shade};
+use super::setup::TriSetup;
+use super::tile_tri::{TilePlane, TileTri};
 use super::{BinEntry, RenderState, StencilState, MAX_TEXTURE_UNITS};
 use crate::enums::*;
 use crate::fragment::{self, blend, fog, logic, stencil, to_u8};
@@ -135,16 +136,6 @@ struct Run<'a> {
     tris: &'a [Option<TriSetup>],
     items: &'a [BinEntry],
     tile: &'a mut Tile,
-}
-
-/// How a triangle's primary colour is interpolated (as `tile_tri::generic` reads it).
-#[derive(Clone, Copy)]
-enum Shade {
-    Flat([f32; 4]),
-    /// Affine: fixed point, unorm8 / 255.
-    Fixed([FixedPlane; 4]),
-    /// Perspective-correct: the planes of colour / w.
-    Persp([TilePlane; 4]),
 }
 
 /// One triangle's planes relative to the tile's first pixel.
@@ -254,63 +245,9 @@ fn planes(st: &RenderState, tri: &TriSetup, x0: i32, y0: i32) -> Planes {
     Planes {
         z: tp(&tri.z),
         w,
-        shade: match (tri.flat, &w) {
-            (Some(f), _) => Shade::Flat(f),
-            (None, None) => Shade::Fixed(tri.fixed),
-            (None, Some(_)) => Shade::Persp(tri.color.each_ref().map(tp)),
-        },
+        shade: Shade::new(tri, x0, y0),
         extra,
     }
-}
-
-type Mask = [u32; LANES];
-type Lanes = [f32; LANES];
-
-/// The value of plane `p` at tile columns `rx` of tile row `ry`, as `tile_tri::generic`
-/// evaluates it: (base + dy * ry) + dx * rx.
-#[inline(always)]
-fn lanes(p: &TilePlane, ry: f32, rx: &Lanes) -> Lanes {
-    let r = p.row(ry);
-    let mut o = [0f32; LANES];
-    for j in 0..LANES {
-        o[j] = r + p.dx * rx[j];
-    }
-    o
-}
-
-/// Elementwise a * b.
-#[inline(always)]
-fn mul(a: &Lanes, b: &Lanes) -> Lanes {
-    let mut o = [0f32; LANES];
-    for j in 0..LANES {
-        o[j] = a[j] * b[j];
-    }
-    o
-}
-
-/// Elementwise a / b.
-#[inline(always)]
-fn div(a: &Lanes, b: &Lanes) -> Lanes {
-    let mut o = [0f32; LANES];
-    for j in 0..LANES {
-        o[j] = a[j] / b[j];
-    }
-    o
-}
-
-/// 1 / plane w at (rx, ry), or ones without perspective division.
-#[inline(always)]
-fn inv_w(w: &Option<TilePlane>, ry: f32, rx: &Lanes) -> Lanes {
-    match w {
-        Some(w) => div(&[1.0; LANES], &lanes(w, ry, rx)),
-        None => [1.0; LANES],
-    }
-}
-
-/// Whether any lane is set.
-#[inline(always)]
-fn any(m: &Mask) -> bool {
-    m.iter().fold(0, |a, &v| a | v) != 0
 }
 
 /// `incoming func stored` per lane as all-ones words (`compare::compare`, with the function
@@ -363,10 +300,7 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
     let i0 = (py - c.y0) as usize * TILE_SIZE + cx as usize;
     let mut zs = [0u32; LANES];
     if c.key.depth.is_some() {
-        let zf = lanes(&p.z, ry, &rx);
-        for j in 0..LANES {
-            zs[j] = tile_tri::depth_value(zf[j], c.key.zmax);
-        }
+        zs = lanes::depth(&lanes(&p.z, ry, &rx), c.key.zmax);
     }
     let writes = c.key.bufs[0] | c.key.bufs[1];
     let col = match c.st.alpha_test {
@@ -458,33 +392,20 @@ fn stencil_depth(c: &mut Ctx, m: &Mask, zs: &[u32; LANES], i0: usize) -> Mask {
 #[inline(always)]
 fn shade(c: &Ctx, p: &Planes, start: i32, py: i32, ry: f32, rx: &Lanes, m: &Mask) -> Lanes4<LANES> {
     let inv = inv_w(&p.w, ry, rx);
-    let mut cf: Lanes4<LANES> = [[0.0; LANES]; 4];
-    match &p.shade {
-        Shade::Flat(f) => {
-            for ch in 0..4 {
-                cf[ch] = [f[ch]; LANES];
-            }
-        }
-        Shade::Fixed(fx) => {
-            for ch in 0..4 {
-                for j in 0..LANES {
-                    let v = FixedPlane::unorm8(fx[ch].at(start + j as i32, py));
-                    // Below 256: the signed conversion is exact (and vectorizes without AVX-512).
-                    cf[ch][j] = v as i32 as f32 / 255.0;
-                }
-            }
-        }
-        Shade::Persp(pl) => {
-            for ch in 0..4 {
-                cf[ch] = mul(&lanes(&pl[ch], ry, rx), &inv);
-            }
-        }
-    }
+    let sh = &p.shade;
+    let mut cf: Lanes4<LANES> = [
+        sh.channel(0, start, py, ry, rx, &inv),
+        sh.channel(1, start, py, ry, rx, &inv),
+        sh.channel(2, start, py, ry, rx, &inv),
+        sh.channel(3, start, py, ry, rx, &inv),
+    ];
     match c.tex {
         Tex::None => {}
         Tex::Fast(fast) => match &p.extra {
             Some(x) => {
-                let cs = fast_sample(fast, &x.tex[fast.unit], &p.w, ry, rx, &inv);
+                let [sp, tp, _, qp] = &x.tex[fast.unit];
+                let tc = lanes::tex_coords(fast, [sp, tp, qp], &p.w, ry, rx, &inv);
+                let cs = fast.sample_at(c.st.level, &tc.s, &tc.t, &tc.lod);
                 cf = fast.apply(&cf, &cs);
             }
             None => generic_tex(c, p, ry, rx, m, &mut cf),
@@ -515,56 +436,6 @@ fn attr(p: &Planes, pl: impl Fn(&Extra) -> &TilePlane, ry: f32, rx: &Lanes, inv:
         Some(x) => mul(&lanes(pl(x), ry, rx), inv),
         None => [0.0; LANES],
     }
-}
-
-/// Texture unit `tex`'s source colours by `FastTex` (s, t and q times 1/w, s/q and t/q, and
-/// λ from the coordinates one pixel right and one up: `tile_tri::generic`'s finite
-/// differences and `Sampler::sample`'s derivatives).
-#[inline(always)]
-fn fast_sample(
-    fast: &FastTex,
-    tex: &[TilePlane; 4],
-    w: &Option<TilePlane>,
-    ry: f32,
-    rx: &Lanes,
-    inv: &Lanes,
-) -> Lanes4<LANES> {
-    let (sp, tp, qp) = (&tex[0], &tex[1], &tex[3]);
-    let s = mul(&lanes(sp, ry, rx), inv);
-    let t = mul(&lanes(tp, ry, rx), inv);
-    let q = mul(&lanes(qp, ry, rx), inv);
-    let ss = div(&s, &q);
-    let ts = div(&t, &q);
-    let mut lod = [0f32; LANES];
-    if fast.needs_lod {
-        let mut rx1 = *rx;
-        for v in rx1.iter_mut() {
-            *v += 1.0;
-        }
-        let ry1 = ry + 1.0;
-        let ix = inv_w(w, ry, &rx1);
-        let iy = inv_w(w, ry1, rx);
-        let at = |pl: &TilePlane, r: f32, x: &Lanes, iw: &Lanes| mul(&lanes(pl, r, x), iw);
-        let (sx, tx, qx) = (
-            at(sp, ry, &rx1, &ix),
-            at(tp, ry, &rx1, &ix),
-            at(qp, ry, &rx1, &ix),
-        );
-        let (sy, ty, qy) = (
-            at(sp, ry1, rx, &iy),
-            at(tp, ry1, rx, &iy),
-            at(qp, ry1, rx, &iy),
-        );
-        for j in 0..LANES {
-            let d = |cs: f32, ct: f32, cq: f32| {
-                let (ds, dt, dq) = (cs - s[j], ct - t[j], cq - q[j]);
-                let q1 = q[j] + dq;
-                [(s[j] + ds) / q1 - ss[j], (t[j] + dt) / q1 - ts[j]]
-            };
-            lod[j] = fast.lambda(d(sx[j], tx[j], qx[j]), d(sy[j], ty[j], qy[j]));
-        }
-    }
-    fast.sample(&ss, &ts, &lod)
 }
 
 /// Textures the lanes `m` of `cf` one at a time through the stage (`fragment::shade`'s

@@ -19,12 +19,16 @@
 #![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
 
 use super::kernel::{self, FastKey, LANES};
-use super::setup::{FixedPlane, TriSetup};
+use super::setup::TriSetup;
 use super::tile_tri::{self, TilePlane, TileTri};
 use super::{BinEntry, RenderState};
 use crate::fragment::to_u8;
 use crate::framebuffer::{Tile, TILE_SIZE};
 use crate::texture::fast::{FastTex, Lanes4};
+use lanes::{any, inv_w, lanes, Shade};
+
+#[path = "kernel_lanes.rs"]
+pub(super) mod lanes;
 
 /// The key of the textured kernel for this state, None when it needs another path.
 pub fn tex_key(st: &RenderState, t: &Tile) -> Option<FastKey> {
@@ -64,16 +68,6 @@ struct Run<'a> {
     tris: &'a [Option<TriSetup>],
     items: &'a [BinEntry],
     tile: &'a mut Tile,
-}
-
-/// How a triangle's primary colour is interpolated (as `tile_tri::generic` reads it).
-#[derive(Clone, Copy)]
-enum Shade {
-    Flat([f32; 4]),
-    /// Affine: fixed point, unorm8 / 255.
-    Fixed([FixedPlane; 4]),
-    /// Perspective-correct: the planes of colour / w.
-    Persp([TilePlane; 4]),
 }
 
 /// One triangle's planes relative to the tile's first pixel.
@@ -145,11 +139,7 @@ impl simd::Kernel for Run<'_> {
             let p = Planes {
                 z: tp(&tri.z),
                 w,
-                shade: match (tri.flat, &w) {
-                    (Some(f), _) => Shade::Flat(f),
-                    (None, None) => Shade::Fixed(tri.fixed),
-                    (None, Some(_)) => Shade::Persp(tri.color.each_ref().map(tp)),
-                },
+                shade: Shade::new(tri, c.x0, c.y0),
                 tex: [0, 1, 3].map(|i| tp(&extra.tex[unit][i])),
             };
             let xmax = c.x0 + (TILE_SIZE - LANES) as i32;
@@ -173,47 +163,6 @@ impl simd::Kernel for Run<'_> {
     }
 }
 
-/// The value of plane `p` at tile column `rx` of the row whose `row` value is given, as
-/// `tile_tri::generic` evaluates it: (base + dy * ry) + dx * rx.
-#[inline(always)]
-fn lanes(p: &TilePlane, ry: f32, rx: &[f32; LANES]) -> [f32; LANES] {
-    let r = p.row(ry);
-    let mut o = [0f32; LANES];
-    for j in 0..LANES {
-        o[j] = r + p.dx * rx[j];
-    }
-    o
-}
-
-/// Elementwise a * b.
-#[inline(always)]
-fn mul(a: &[f32; LANES], b: &[f32; LANES]) -> [f32; LANES] {
-    let mut o = [0f32; LANES];
-    for j in 0..LANES {
-        o[j] = a[j] * b[j];
-    }
-    o
-}
-
-/// Elementwise a / b.
-#[inline(always)]
-fn div(a: &[f32; LANES], b: &[f32; LANES]) -> [f32; LANES] {
-    let mut o = [0f32; LANES];
-    for j in 0..LANES {
-        o[j] = a[j] / b[j];
-    }
-    o
-}
-
-/// 1 / plane w at (rx, ry), or ones without perspective division.
-#[inline(always)]
-fn inv_w(w: &Option<TilePlane>, ry: f32, rx: &[f32; LANES]) -> [f32; LANES] {
-    match w {
-        Some(w) => div(&[1.0; LANES], &lanes(w, ry, rx)),
-        None => [1.0; LANES],
-    }
-}
-
 /// Draws the pixels [lo, hi) of the block of LANES pixels of row `py` starting at window
 /// column `start`.
 #[inline(always)]
@@ -232,18 +181,13 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
     let i0 = (py - c.y0) as usize * TILE_SIZE + cx as usize;
     let mut zs = [0u32; LANES];
     if let Some(bits) = c.depth_bits {
-        let zf = lanes(&p.z, ry, &rx);
+        // Depth buffers of at most 24 bits (the key's condition).
+        zs = lanes::depth(&lanes(&p.z, ry, &rx), c.zmax);
         let dep = &c.depth[i0..i0 + LANES];
         // All ones for the orderings the function passes.
         let want = |b: u32| (bits & b != 0) as u32 * !0;
         let (lt, eq, gt) = (want(1), want(2), want(4));
-        let zmax = c.zmax as f32;
         for j in 0..LANES {
-            // = tile_tri::depth_value for depth buffers of at most 24 bits (the key's
-            // condition): from 2^23 up every f32 is whole and adding 0.5 would round twice;
-            // truncating min(v, zmax) equals min(trunc(v), zmax) for an integer zmax.
-            let half = if zf[j] < 8_388_608.0 { 0.5 } else { 0.0 };
-            zs[j] = simd::f32_to_u32_clamped(zf[j] + half, zmax);
             let (z, d) = (zs[j] as i32, dep[j] as i32);
             // Both below 2^24: the sign of the difference orders them.
             let (l, g) = (
@@ -253,76 +197,35 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
             m[j] &= (lt & l) | (eq & !(l | g)) | (gt & g);
         }
     }
-    if m.iter().fold(0, |a, &v| a | v) == 0 {
+    if !any(&m) {
         return;
     }
     let fast = c.fast;
     let inv = inv_w(&p.w, ry, &rx);
     let [sp, tp, qp] = &p.tex;
-    let s = mul(&lanes(sp, ry, &rx), &inv);
-    let t = mul(&lanes(tp, ry, &rx), &inv);
-    let q = mul(&lanes(qp, ry, &rx), &inv);
-    let ss = div(&s, &q);
-    let ts = div(&t, &q);
-    let mut lod = [0f32; LANES];
-    if fast.needs_lod {
-        // The coordinates one pixel right and one up (`tile_tri::generic`'s finite
-        // differences), then `Sampler::sample`'s derivatives of s/q and t/q.
-        let mut rx1 = rx;
-        for v in rx1.iter_mut() {
-            *v += 1.0;
-        }
-        let ry1 = ry + 1.0;
-        let ix = inv_w(&p.w, ry, &rx1);
-        let iy = inv_w(&p.w, ry1, &rx);
-        let at =
-            |pl: &TilePlane, r: f32, x: &[f32; LANES], iw: &[f32; LANES]| mul(&lanes(pl, r, x), iw);
-        let (sx, tx, qx) = (
-            at(sp, ry, &rx1, &ix),
-            at(tp, ry, &rx1, &ix),
-            at(qp, ry, &rx1, &ix),
-        );
-        let (sy, ty, qy) = (
-            at(sp, ry1, &rx, &iy),
-            at(tp, ry1, &rx, &iy),
-            at(qp, ry1, &rx, &iy),
-        );
-        for j in 0..LANES {
-            let d = |cs: f32, ct: f32, cq: f32| {
-                let (ds, dt, dq) = (cs - s[j], ct - t[j], cq - q[j]);
-                let q1 = q[j] + dq;
-                [(s[j] + ds) / q1 - ss[j], (t[j] + dt) / q1 - ts[j]]
-            };
-            lod[j] = fast.lambda(d(sx[j], tx[j], qx[j]), d(sy[j], ty[j], qy[j]));
-        }
-    }
-    // The fragment colour of channel ch.
-    let shade = |ch: usize| -> [f32; LANES] {
-        match &p.shade {
-            Shade::Flat(f) => [f[ch]; LANES],
-            Shade::Fixed(fx) => {
-                let mut o = [0f32; LANES];
-                for j in 0..LANES {
-                    let v = FixedPlane::unorm8(fx[ch].at(start + j as i32, py));
-                    o[j] = v as f32 / 255.0;
-                }
-                o
-            }
-            Shade::Persp(pl) => mul(&lanes(&pl[ch], ry, &rx), &inv),
-        }
-    };
+    let tc = lanes::tex_coords(fast, [sp, tp, qp], &p.w, ry, &rx, &inv);
+    let sh = &p.shade;
     let mut words = [0u32; LANES];
     if let Some(keep) = fast.copied_bits() {
         // The texels themselves (REPLACE of NEAREST texels): no conversion to floats and
         // back; an RGB texture keeps the fragment's alpha.
-        let t = fast.nearest_words(c.level, &ss, &ts);
-        let a = if keep == !0 { [0f32; LANES] } else { shade(3) };
+        let t = fast.nearest_words(c.level, &tc.s, &tc.t);
+        let a = if keep == !0 {
+            [0f32; LANES]
+        } else {
+            sh.channel(3, start, py, ry, &rx, &inv)
+        };
         for j in 0..LANES {
             words[j] = (t[j] & keep) | (to_u8(a[j]) << 24 & !keep);
         }
     } else {
-        let cs = fast.sample_at(c.level, &ss, &ts, &lod);
-        let cf: Lanes4<LANES> = [shade(0), shade(1), shade(2), shade(3)];
+        let cs = fast.sample_at(c.level, &tc.s, &tc.t, &tc.lod);
+        let cf: Lanes4<LANES> = [
+            sh.channel(0, start, py, ry, &rx, &inv),
+            sh.channel(1, start, py, ry, &rx, &inv),
+            sh.channel(2, start, py, ry, &rx, &inv),
+            sh.channel(3, start, py, ry, &rx, &inv),
+        ];
         let out = fast.apply_unclamped(&cf, &cs);
         for j in 0..LANES {
             words[j] = to_u8(out[0][j])
