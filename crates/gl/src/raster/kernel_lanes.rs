@@ -22,6 +22,29 @@ pub type Lanes = [f32; LANES];
 /// One lane mask per lane: all ones (on) or zero.
 pub type Mask = [u32; LANES];
 
+/// The tile columns cx, cx + 1, .. of a block as f32 (exact: tile columns are small). Made
+/// as one broadcast and add of a constant: building it lane by lane as `(cx + j) as f32`
+/// compiled to scalar conversions and narrow stores, and the full-width load that follows
+/// stalled on store forwarding (a fifth of the stencil workload's time).
+#[inline(always)]
+pub fn columns(cx: i32) -> Lanes {
+    const IOTA: Lanes = {
+        let mut o = [0f32; LANES];
+        let mut j = 0;
+        while j < LANES {
+            o[j] = j as f32;
+            j += 1;
+        }
+        o
+    };
+    let c = cx as f32;
+    let mut o = [0f32; LANES];
+    for j in 0..LANES {
+        o[j] = c + IOTA[j];
+    }
+    o
+}
+
 /// The value of plane `p` at tile columns `rx` of tile row `ry`, as `tile_tri::generic`
 /// evaluates it: (base + dy * ry) + dx * rx.
 #[inline(always)]

@@ -281,10 +281,9 @@ fn cmp_lanes<T: PartialOrd + Copy, const N: usize>(func: u32, a: &[T; N], b: &[T
 fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
     let ry = (py - c.y0) as f32;
     let cx = start - c.x0;
-    let mut rx = [0f32; LANES];
+    let rx = lanes::columns(cx);
     let mut m = [0u32; LANES];
     for j in 0..LANES {
-        rx[j] = (cx + j as i32) as f32;
         m[j] = (((lo <= j as i32) & ((j as i32) < hi)) as u32).wrapping_neg();
     }
     if let Some(rows) = &c.st.polygon_stipple {

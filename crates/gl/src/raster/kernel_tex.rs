@@ -171,10 +171,9 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
     let cx = start - c.x0;
     // Lane masks are u32 (all ones: drawn), not bools, which compilers pack into mask
     // registers and unpack through memory around every use.
-    let mut rx = [0f32; LANES];
+    let rx = lanes::columns(cx);
     let mut m = [0u32; LANES];
     for j in 0..LANES {
-        rx[j] = (cx + j as i32) as f32;
         let k = j as i32;
         m[j] = !(((k - lo) | (hi - 1 - k)) >> 31) as u32;
     }

@@ -395,8 +395,18 @@ fn any<const N: usize>(m: &[u32; N]) -> bool {
 }
 
 /// Copies the lanes of `r` on in `on` into `out` (by bits: a blend, so the loop vectorizes).
+/// Blocks mostly lie within one level and one filter: when every lane or none is on, the
+/// whole copy (or nothing) is the same result without the per-lane blend.
 #[inline(always)]
 fn select<const N: usize>(out: &mut Lanes4<N>, r: &Lanes4<N>, on: &[u32; N]) {
+    let all = on.iter().fold(!0, |a, &v| a & v);
+    if all != 0 {
+        *out = *r;
+        return;
+    }
+    if !any(on) {
+        return;
+    }
     for ch in 0..4 {
         for j in 0..N {
             let (a, b) = (out[ch][j].to_bits(), r[ch][j].to_bits());
