@@ -97,6 +97,9 @@ impl Context {
             self.set_error(GlError::InvalidOperation);
             return Reply::None;
         }
+        if self.vertex.quads_open && !crate::vertex::keeps_quads_open(&cmd) {
+            self.close_quads();
+        }
         if !cmd.allowed_in_begin_end() && !crate::vertex::keeps_setup(&cmd) {
             // Drawing commands change no state: the snapshots stay valid across them.
             self.render_state_dirty = true;
@@ -182,6 +185,7 @@ impl Context {
     /// stays as the panicking command left it. Added by capi.
     pub fn discard_partial_primitive(&mut self) {
         self.vertex.begin_mode = None;
+        self.vertex.quads_open = false;
         self.vertex.batch = Default::default();
         self.vertex.carry = Default::default();
         self.vertex.setup_dirty = true;

@@ -76,6 +76,7 @@ pub const SCENES: &[SceneSpec] = &[
     // The minimum resolvable depth difference r is implementation-dependent (spec 3.5.5).
     loose("polygon_offset", 2, 2.0, Expect::Pass),
     scene("polygon_stipple", Expect::Pass),
+    scene("quads_split", Expect::Pass),
     scene("read_depth", Expect::Pass),
     scene("rect", Expect::Pass),
     scene("shading_flat_smooth", Expect::Pass),

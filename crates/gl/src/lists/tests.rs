@@ -416,6 +416,9 @@ fn meshes_replay_through_their_distinct_vertices() {
                 );
                 setup(&mut listed);
                 listed.execute(C::CallList { list: 1 });
+                // Open GL_QUADS pairs (vertex::quad_run) are drawn at the next command.
+                direct.execute(C::Flush);
+                listed.execute(C::Flush);
                 let (d, l) = (probe(&direct), probe(&listed));
                 let what = format!("mode {mode:#x} late {late} state {state:?}");
                 assert_eq!(d.points, l.points, "{what}");

@@ -91,10 +91,15 @@ impl Pipe {
                 }
             }
             GL_QUADS => {
+                // Mesa splits every filled quad of a draw along q1 q3 when the draw is
+                // indexed or any of its vertices needs clipping, else along q0 q2 (see
+                // `Pipe::quad`); the split decides the colours inside (spec 2.6.1 leaves it
+                // open), so softgl follows it to give Mesa's images.
+                let split_13 = idx.is_some() || self.codes.iter().take(n).any(|&c| c != 0);
                 for k in 0..n / 4 {
                     let i = 4 * k;
                     let q = [at(i), at(i + 1), at(i + 2), at(i + 3)];
-                    self.quad(s, b, q, idx.is_some(), q[3], t);
+                    self.quad(s, b, q, split_13, q[3], t);
                 }
             }
             GL_QUAD_STRIP => {

@@ -192,23 +192,24 @@ impl Pipe {
         t.triangle(va, vb, vc);
     }
 
-    /// A quadrilateral q0 q1 q2 q3 of GL_QUADS. Filled quads that need clipping, and all
-    /// filled quads of DrawElements (`indexed`), are drawn as the triangles q0 q1 q3 and
-    /// q1 q2 q3, as Mesa does, so colours inside match its images; otherwise it is a polygon
-    /// (a fan from q0).
+    /// A quadrilateral q0 q1 q2 q3 of GL_QUADS. Filled, it is drawn as two triangles, as
+    /// Mesa's llvmpipe draws it: q0 q1 q3 and q1 q2 q3 with `split_13` (Mesa's draw pipeline,
+    /// which every quad of an indexed draw or of a draw with a vertex outside the clip volume
+    /// goes through), else the fan q0 q1 q2 and q0 q2 q3 (its direct path). The two give
+    /// different colours inside a smooth-shaded quad (spec 2.6.1 allows either). Unfilled
+    /// quads are polygons (their outline or vertices).
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn quad(
         &mut self,
         s: &Setup,
         batch: &Batch,
         q: [usize; 4],
-        indexed: bool,
+        split_13: bool,
         prov: usize,
         t: &mut Target,
     ) {
         let use_edges = true;
-        let or = q.iter().fold(0, |o, &i| o | self.codes[i]);
-        if (or != 0 || indexed) && s.poly_mode == [GL_FILL, GL_FILL] {
+        if split_13 && s.poly_mode == [GL_FILL, GL_FILL] {
             self.polygon(s, batch, &[q[0], q[1], q[3]], use_edges, prov, t);
             self.polygon(s, batch, &[q[1], q[2], q[3]], use_edges, prov, t);
         } else {

@@ -31,6 +31,8 @@ pub(crate) fn draw(c: &mut Context, mode: u32, verts: &[[f32; 2]], colors: Optio
         });
     }
     c.execute(C::End);
+    // A GL_QUADS pair stays open until the next command (vertex::quad_run): draw it.
+    c.execute(C::Flush);
 }
 
 fn ring(n: usize) -> Vec<[f32; 2]> {

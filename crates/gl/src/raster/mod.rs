@@ -406,6 +406,7 @@ impl crate::context::Context {
 
     /// Draws everything binned so far into the bound framebuffer.
     pub(crate) fn flush_rendering(&mut self) {
+        self.close_quads();
         self.renderer.flush();
     }
 }

@@ -17,12 +17,18 @@ impl Context {
             self.set_error(GlError::InvalidEnum);
             return;
         }
+        if mode == GL_QUADS && self.reopen_quads() {
+            return;
+        }
         self.refresh_setup();
         self.begin_primitive(mode);
     }
     pub(crate) fn cmd_end(&mut self) {
         if !self.vertex.in_begin_end() {
             self.set_error(GlError::InvalidOperation);
+            return;
+        }
+        if self.keep_quads_open() {
             return;
         }
         self.end_primitive();

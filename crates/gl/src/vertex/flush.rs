@@ -11,6 +11,7 @@ use crate::primitive::{Carry, Target};
 impl Context {
     /// glBegin's work once the mode is known to be valid.
     pub(crate) fn begin_primitive(&mut self, mode: u32) {
+        self.close_quads();
         self.vertex.begin_mode = Some(mode);
         self.vertex.batch.reset();
         self.vertex.carry = Carry {

@@ -8,9 +8,13 @@ mod batch;
 mod cmds;
 mod direct;
 mod flush;
+mod quad_run;
+pub(crate) use quad_run::keeps_quads_open;
 mod rasterpos;
 mod setup_state;
 
+#[cfg(test)]
+mod quad_run_tests;
 #[cfg(test)]
 mod tests;
 
@@ -53,6 +57,9 @@ pub struct VertexStage {
     pub(crate) select: Select,
     /// DrawElements: the indices rebased to the smallest one.
     pub(crate) index_scratch: Vec<u32>,
+    /// A GL_QUADS Begin/End pair ended but not drawn yet, so that the next pair can join it
+    /// (`quad_run`): its vertices are in `batch`.
+    pub(crate) quads_open: bool,
     /// Records what reaches the renderer instead of rendering (unit tests).
     #[cfg(test)]
     pub(crate) probe: Option<crate::primitive::target::Probe>,
@@ -71,6 +78,7 @@ impl Default for VertexStage {
             feedback: Feedback::default(),
             select: Select::default(),
             index_scratch: Vec::new(),
+            quads_open: false,
             #[cfg(test)]
             probe: None,
         }
