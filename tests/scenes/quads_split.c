@@ -2,8 +2,8 @@
  * colours depend on the diagonal a quad is split along (spec 2.6.1 leaves the split to the
  * implementation). Mesa's llvmpipe splits along q0-q2 (the fan q0 q1 q2, q0 q2 q3) in a draw
  * whose vertices all lie inside the clip volume, and along q1-q3 (q0 q1 q3, q1 q2 q3) in an
- * indexed draw or a draw with any vertex outside it, even for that draw's unclipped quads;
- * softgl follows it. Also a quad strip and a polygon crossing the window edge. */
+ * indexed draw, a display list, or a draw with any vertex outside it, even for that draw's
+ * unclipped quads; softgl follows it. Also a quad strip and a polygon crossing the window edge. */
 #include "scene.h"
 
 static const float corner_c[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}};
@@ -54,6 +54,20 @@ static void draw(void) {
     glDrawElements(GL_QUADS, 4, GL_UNSIGNED_INT, idx);
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
+
+    /* Top left, middle: a display list of one quad, all inside (Mesa draws compiled quads
+     * as indexed triangles: split along q1-q3). */
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glBegin(GL_QUADS);
+    for (int k = 0; k < 4; k++) {
+        static const float lx[4] = {-0.48f, -0.08f, -0.1f, -0.45f}, ly[4] = {0.05f, 0.08f, 0.44f, 0.4f};
+        glColor3fv(corner_c[k]);
+        glVertex2f(lx[k], ly[k]);
+    }
+    glEnd();
+    glEndList();
+    glCallList(list);
 
     /* Top right: a quad strip and a polygon, both crossing the top edge. */
     glBegin(GL_QUAD_STRIP);

@@ -151,6 +151,8 @@ impl Context {
         }
         self.refresh_setup();
         self.begin_primitive(run.mode);
+        // Mesa draws a list's quads as indexed triangles (`Pipe::quad`).
+        self.vertex.carry.split_13 = true;
         let cur = self.current_attribs();
         let f = &run.first_set;
         if let Some(sh) = &run.shared {

@@ -17,6 +17,9 @@ pub(crate) struct Carry {
     pub loop_carried: bool,
     /// Line strips/loops: the stipple counter restarts at the next segment (spec 3.4.2).
     pub reset: bool,
+    /// Quads: split along q1-q3 however the draw is clipped (display-list replays: Mesa
+    /// draws compiled quads as indexed triangles; see `Pipe::quad`).
+    pub split_13: bool,
 }
 
 impl Pipe {
@@ -92,10 +95,11 @@ impl Pipe {
             }
             GL_QUADS => {
                 // Mesa splits every filled quad of a draw along q1 q3 when the draw is
-                // indexed or any of its vertices needs clipping, else along q0 q2 (see
-                // `Pipe::quad`); the split decides the colours inside (spec 2.6.1 leaves it
+                // indexed (display lists too) or any of its vertices needs clipping, else
+                // along q0 q2 (see `Pipe::quad`); the split decides the colours inside (spec 2.6.1 leaves it
                 // open), so softgl follows it to give Mesa's images.
-                let split_13 = idx.is_some() || self.codes.iter().take(n).any(|&c| c != 0);
+                let split_13 =
+                    carry.split_13 || idx.is_some() || self.codes.iter().take(n).any(|&c| c != 0);
                 for k in 0..n / 4 {
                     let i = 4 * k;
                     let q = [at(i), at(i + 1), at(i + 2), at(i + 3)];

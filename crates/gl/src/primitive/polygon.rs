@@ -194,8 +194,9 @@ impl Pipe {
 
     /// A quadrilateral q0 q1 q2 q3 of GL_QUADS. Filled, it is drawn as two triangles, as
     /// Mesa's llvmpipe draws it: q0 q1 q3 and q1 q2 q3 with `split_13` (Mesa's draw pipeline,
-    /// which every quad of an indexed draw or of a draw with a vertex outside the clip volume
-    /// goes through), else the fan q0 q1 q2 and q0 q2 q3 (its direct path). The two give
+    /// which every quad of an indexed draw, of a display list, or of a draw with a vertex
+    /// outside the clip volume goes through), else the fan q0 q1 q2 and q0 q2 q3 (its direct
+    /// path). The two give
     /// different colours inside a smooth-shaded quad (spec 2.6.1 allows either). Unfilled
     /// quads are polygons (their outline or vertices).
     #[allow(clippy::too_many_arguments)]

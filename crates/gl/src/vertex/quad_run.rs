@@ -42,7 +42,11 @@ impl Context {
     pub(crate) fn keep_quads_open(&mut self) -> bool {
         let v = &mut self.vertex;
         let n = v.batch.len();
-        if v.begin_mode != Some(GL_QUADS) || v.render_mode != GL_RENDER || n == 0 || n % 4 != 0 {
+        if v.begin_mode != Some(GL_QUADS)
+            || v.render_mode != GL_RENDER
+            || n == 0
+            || !n.is_multiple_of(4)
+        {
             return false;
         }
         v.begin_mode = None;

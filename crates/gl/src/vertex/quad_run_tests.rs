@@ -154,3 +154,20 @@ fn end_without_begin_after_an_open_run_is_still_an_error() {
     assert_eq!(o.error(), GL_INVALID_OPERATION);
     assert!(centre_green(&mut o) < 40, "the quad was drawn once");
 }
+
+#[test]
+fn display_list_quads_split_along_q1_q3() {
+    // Mesa draws compiled quads as indexed triangles, even when all are inside.
+    let mut o = fresh();
+    o.exec(C::NewList {
+        list: 1,
+        mode: GL_COMPILE,
+    });
+    o.begin(GL_QUADS);
+    inside_quad(&mut o);
+    o.end();
+    o.exec(C::EndList);
+    o.exec(C::CallList { list: 1 });
+    assert!(centre_green(&mut o) > 215);
+    assert_eq!(o.error(), GL_NO_ERROR);
+}
