@@ -91,7 +91,9 @@ pub fn shade(st: &RenderState, a: &Attrs) -> [f32; 4] {
 pub fn process(st: &RenderState, t: &mut Tile, x: i32, y: i32, z: u32, color: [f32; 4]) -> bool {
     let i = t.index(x, y);
     if let Some((func, r)) = st.alpha_test {
-        if !compare(func, color[3].clamp(0.0, 1.0), r) {
+        // Spec 4.1.4: the reference and the fragment's alpha are both compared as 8-bit
+        // fixed-point values (as llvmpipe does: a ramp's alpha of 128/255 fails GREATER 0.5).
+        if !compare(func, to_u8(color[3]), to_u8(r)) {
             return false;
         }
     }

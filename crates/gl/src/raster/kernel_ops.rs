@@ -317,11 +317,12 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
         }
         Some((func, r)) => {
             let col = shade(c, p, start, py, ry, &rx, &m);
-            let mut a = [0f32; LANES];
+            // As 8-bit fixed-point values (spec 4.1.4, `fragment::process`).
+            let mut a = [0u32; LANES];
             for j in 0..LANES {
-                a[j] = col[3][j].clamp(0.0, 1.0);
+                a[j] = to_u8(col[3][j]);
             }
-            let pass = cmp_lanes(func, &a, &[r; LANES]);
+            let pass = cmp_lanes(func, &a, &[to_u8(r); LANES]);
             for j in 0..LANES {
                 m[j] &= pass[j];
             }
