@@ -480,9 +480,10 @@ fn eval<const BW: usize, const R: usize>(
     out
 }
 
-/// Shades, depth-tests and writes the block of BW x R pixels whose first pixel is window
+/// Depth-tests, shades and writes the block of BW x R pixels whose first pixel is window
 /// (sx, sy), for the lanes set in `m` (all-ones words, so selects are bit operations),
-/// counting the lanes that pass in `b.passed`. Values are the generic path's: depth and
+/// counting the lanes that pass in `b.passed`; a block no lane of which passes the depth test
+/// is not shaded. Values are the generic path's: depth and
 /// perspective-correct colour (base + dy * row) + dx * column relative to the tile (for depth
 /// buffers of at most 24 bits), affine colour the fixed-point plane at the block's first pixel
 /// plus the lane's offset `co`.
@@ -499,9 +500,13 @@ fn block<const BW: usize, const R: usize, const DF: u32, const DW: bool, const S
     let rx: [f32; BW] = std::array::from_fn(|c| (cx + c as i32) as f32);
     let ry: [f32; R] = std::array::from_fn(|r| (cy + r as i32) as f32);
     let (row, col) = (cy as usize, cx as usize);
+    let mut m = *m;
+    // Depth first: a block whose depth test fails everywhere (the hidden side of a mesh)
+    // needs no colour.
     let mut zs = [0u32; LANES];
-    let zmax = p.zmax as f32;
+    let mut dep = [0u32; LANES];
     if DF != D_OFF {
+        let zmax = p.zmax as f32;
         let v = eval(&p.z, &rx, &ry);
         for j in 0..LANES {
             // = depth_value: rounded to nearest as `depth_to_fixed` does (glClear, pixel
@@ -509,6 +514,15 @@ fn block<const BW: usize, const R: usize, const DF: u32, const DW: bool, const S
             // round again. Truncating min(v, zmax) equals min(trunc(v), zmax) for integer zmax.
             let half = if v[j] < 8_388_608.0 { 0.5 } else { 0.0 };
             zs[j] = simd::f32_to_u32_clamped(v[j] + half, zmax);
+        }
+        if let Some(depth) = b.depth.as_deref() {
+            dep = load::<BW, R>(depth, row, col);
+            for j in 0..LANES {
+                m[j] &= depth_mask::<DF>(zs[j], dep[j]);
+            }
+        }
+        if m.iter().fold(0, |a, &v| a | v) == 0 {
+            return;
         }
     }
     let mut cs = [p.flat; LANES];
@@ -538,19 +552,12 @@ fn block<const BW: usize, const R: usize, const DF: u32, const DW: bool, const S
             cs[j] = r[j] | g[j] << 8 | bl[j] << 16 | a[j] << 24;
         }
     }
-    let mut m = *m;
-    if DF != D_OFF {
+    if DF != D_OFF && DW {
         if let Some(depth) = b.depth.as_deref_mut() {
-            let mut dep = load::<BW, R>(depth, row, col);
             for j in 0..LANES {
-                m[j] &= depth_mask::<DF>(zs[j], dep[j]);
+                dep[j] = (zs[j] & m[j]) | (dep[j] & !m[j]);
             }
-            if DW {
-                for j in 0..LANES {
-                    dep[j] = (zs[j] & m[j]) | (dep[j] & !m[j]);
-                }
-                store::<BW, R>(depth, row, col, &dep);
-            }
+            store::<BW, R>(depth, row, col, &dep);
         }
     }
     let mut col_v = load::<BW, R>(b.color, row, col);

@@ -1,7 +1,7 @@
 //! The fast kernels against the generic path, and across SIMD levels and thread counts, for
 //! every block shape a triangle part can take: 4x4 and 8x2 narrow blocks (small triangles,
 //! narrow parts of larger ones) and stepped row spans in blocks of 16x1, with flat, affine and
-//! perspective-correct colour, clipped by the framebuffer's sides and crossing tile borders.
+//! perspective-correct colour (and colour setup made affine), clipped by the framebuffer's sides and crossing tile borders.
 
 use super::super::tests::{fb, read};
 use super::super::{RasterVertex, RenderState, Renderer};
@@ -38,7 +38,13 @@ fn shapes(seed: u32, n: usize) -> Vec<[RasterVertex; 3]> {
                     cx + rnd() * w,
                     cy + rnd() * h,
                     rnd(),
-                    if k % 2 == 0 { 1.0 } else { 0.3 + rnd() },
+                    // Equal w (affine), varying w (perspective-correct) and nearly equal
+                    // w (made affine by setup when the correction cannot show).
+                    match k % 4 {
+                        0 | 2 => 1.0,
+                        1 => 0.3 + rnd(),
+                        _ => 0.7 + rnd() * 0.0005,
+                    },
                 ],
                 color: if k % 5 == 0 {
                     flat

@@ -3,13 +3,28 @@
 //! sharing an edge cover each pixel on it exactly once (pixels exactly on an edge belong to
 //! the triangle to the edge's right or above it, the rule Mesa applies in window
 //! coordinates), and plane equations for depth (linear in window space) and for the other
-//! attributes (perspective-correct through 1/w unless every vertex has the same w).
+//! attributes (perspective-correct through 1/w, spec 3.5.1 eq. 3.9, unless every vertex has
+//! the same w).
 //!
-//! When every vertex has the same w (all 2D and orthographic drawing) the primary colour is
-//! affine in window space and is interpolated in fixed point (`FixedPlane`): exact integer
-//! arithmetic, so the kernels can add per-lane offsets computed once per triangle and still
-//! give every pixel the same value in any block shape, tile, path or SIMD level. Only the
-//! planes the state needs are built (no depth plane without a depth test).
+//! When the primary colour is affine in window space it is interpolated in fixed point
+//! (`FixedPlane`): exact integer arithmetic, so the kernels can add per-lane offsets computed
+//! once per triangle and still give every pixel the same value in any block shape, tile, path
+//! or SIMD level. That is the case when every vertex has the same w (all 2D and orthographic
+//! drawing), and setup also chooses it when the perspective correction cannot show: with
+//! q_i = 1/w_i and barycentric weights l_i, the perspective-correct value sum(l_i q_i c_i) /
+//! sum(l_i q_i) differs from the affine sum(l_i c_i) by sum((m_i - l_i) (c_i - c')) with
+//! m_i = l_i q_i / sum(l_j q_j), any constant c', and |m_i - l_i| <= l_i (max q / min q - 1),
+//! so by at most (max q / min q - 1) * (max - min of the channel over the vertices) inside the
+//! triangle. When that is at most `AFFINE_TOLERANCE` (1/1024, a quarter of a unorm8 step) for
+//! every channel and the state reads nothing else that needs 1/w (colour sum, fog, texture
+//! coordinates), the triangle gets no 1/w plane and takes the fixed-point colour: the small
+//! triangles of a lit mesh then skip five plane evaluations and a division per pixel, and the
+//! result differs from the perspective-correct one only where that lies within the tolerance
+//! of a rounding boundary (one unorm8 step at most; the test `affine_colour_is_within_the_
+//! tolerance` checks it against the exact value). The choice is made here, once, so every
+//! path (fast kernels, `kernel_ops`, `kernel_tex`, the generic path) agrees. Only the planes
+//! the state needs are kept (no depth plane without a depth test, no 1/w plane for a flat
+//! colour without other attributes).
 
 use super::{RasterVertex, RenderState, MAX_TEXTURE_UNITS};
 
@@ -255,6 +270,35 @@ fn round_half_away(x: f32) -> i32 {
     t + (f >= 0.5) as i32 - (f <= -0.5) as i32
 }
 
+/// How far affine interpolation of the primary colour may be from the perspective-correct
+/// value (in colour units, 1 = full intensity) for setup to choose it (module docs).
+pub const AFFINE_TOLERANCE: f64 = 1.0 / 1024.0;
+
+/// Whether the perspective correction of the colour `col` over a triangle whose vertices
+/// have the positive 1/w values `q` is below `AFFINE_TOLERANCE` at every point inside it
+/// (module docs: the bound is (max q / min q - 1) * (max - min of the channel over the
+/// vertices)). False for non-positive or mixed-sign q and for non-finite colours.
+#[inline(always)]
+fn affine_is_exact(q: [f64; 3], col: [&[f32; 4]; 3]) -> bool {
+    let min = |a: f32, b: f32| if a < b { a } else { b };
+    let max = |a: f32, b: f32| if a > b { a } else { b };
+    let q = [q[0] as f32, q[1] as f32, q[2] as f32];
+    let (qmin, qmax) = (min(min(q[0], q[1]), q[2]), max(max(q[0], q[1]), q[2]));
+    // (qmax / qmin - 1) * range <= tolerance, without the division, lane-wise over the
+    // channels in f32 (whose rounding moves the bound by a relative 2^-21 at most); NaN
+    // compares false.
+    let (dq, limit) = (qmax - qmin, qmin * AFFINE_TOLERANCE as f32);
+    let mut ok = [true; 4];
+    for c in 0..4 {
+        let v = [col[0][c], col[1][c], col[2][c]];
+        let range = max(max(v[0], v[1]), v[2]) - min(min(v[0], v[1]), v[2]);
+        // The plain min and max drop NaN; the sum keeps it (infinities give NaN or
+        // infinity too).
+        ok[c] = (v[0] + v[1] + v[2]).is_finite() & (dq * range <= limit);
+    }
+    (qmin > 0.0) & ok[0] & ok[1] & ok[2] & ok[3]
+}
+
 /// Builds planes through three values at the (float) vertex positions.
 struct PlaneBuilder {
     x0: f64,
@@ -471,6 +515,21 @@ pub fn setup_into(ss: &SetupState, input: SetupInput, out: &mut TriSetup) -> boo
         e2y,
         inv_area: 1.0 / fa,
     };
+    let ws = [win[0][3] as f64, win[1][3] as f64, win[2][3] as f64];
+    let col = [&input.color[o[0]], &input.color[o[1]], &input.color[o[2]]];
+    // Lane-wise (no short-circuit), so that it vectorizes; the same `==` as the arrays'.
+    let mut same = true;
+    for c in 0..4 {
+        same &= (col[0][c] == col[1][c]) & (col[1][c] == col[2][c]);
+    }
+    out.flat = same.then_some(*col[0]);
+    let extra = input.full.filter(|_| ss.extra);
+    // 1/w is needed when it varies, and then only for what reads it: the extra attributes,
+    // or a smooth colour whose perspective correction can show (`affine_is_exact`).
+    let varies = !(ws[0] == ws[1] && ws[1] == ws[2]) && ws.iter().all(|w| w.is_finite());
+    let perspective =
+        varies && (extra.is_some() || (out.flat.is_none() && !affine_is_exact(ws, col)));
+    let wq = if perspective { ws } else { [1.0; 3] };
     out.z = match ss.depth_max {
         Some(depth_max) => {
             let z = |i: usize| win[i][2].clamp(0.0, 1.0) as f64 * depth_max;
@@ -478,19 +537,6 @@ pub fn setup_into(ss: &SetupState, input: SetupInput, out: &mut TriSetup) -> boo
         }
         None => Plane::default(),
     };
-
-    let ws = [win[0][3] as f64, win[1][3] as f64, win[2][3] as f64];
-    let perspective = !(ws[0] == ws[1] && ws[1] == ws[2]) && ws.iter().all(|w| w.is_finite());
-    let wq = if perspective { ws } else { [1.0; 3] };
-    let plane = |v: [f32; 3]| {
-        pb.plane([
-            v[0] as f64 * wq[0],
-            v[1] as f64 * wq[1],
-            v[2] as f64 * wq[2],
-        ])
-    };
-    let col = [&input.color[o[0]], &input.color[o[1]], &input.color[o[2]]];
-    out.flat = (col[0] == col[1] && col[1] == col[2]).then_some(*col[0]);
     out.color = [Plane::default(); 4];
     out.fixed = [FixedPlane::default(); 4];
     if out.flat.is_none() {
@@ -511,7 +557,14 @@ pub fn setup_into(ss: &SetupState, input: SetupInput, out: &mut TriSetup) -> boo
         }
     }
     out.w = perspective.then(|| pb.plane(ws));
-    match input.full.filter(|_| ss.extra) {
+    let plane = |v: [f32; 3]| {
+        pb.plane([
+            v[0] as f64 * wq[0],
+            v[1] as f64 * wq[1],
+            v[2] as f64 * wq[2],
+        ])
+    };
+    match extra {
         Some(full) => {
             let v = [&full[o[0]], &full[o[1]], &full[o[2]]];
             let e = out.extra.get_or_insert_with(Default::default);
@@ -535,6 +588,7 @@ pub fn setup_into(ss: &SetupState, input: SetupInput, out: &mut TriSetup) -> boo
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)] // vertices and channels index several arrays alike
 mod tests {
     use super::*;
     use proptest::prelude::*;
@@ -585,6 +639,107 @@ mod tests {
                 prop_assert!((got - want).abs() <= 1, "{got} {want} at {px},{py}");
             }
         }
+    }
+
+    /// A small triangle at (x, y) with vertex offsets `d`, 1/w values `q` and colours `c`.
+    fn small_tri(
+        x: f32,
+        y: f32,
+        d: [[f32; 2]; 3],
+        q: [f32; 3],
+        c: [[f32; 4]; 3],
+    ) -> [RasterVertex; 3] {
+        [0, 1, 2].map(|i| RasterVertex {
+            win: [x + d[i][0], y + d[i][1], 0.5, q[i]],
+            color: c[i],
+            ..Default::default()
+        })
+    }
+
+    proptest! {
+        #[test]
+        fn affine_colour_is_within_the_tolerance(
+            x in 10f32..100.0,
+            y in 10f32..100.0,
+            d in proptest::collection::vec(0f32..7.0, 6..=6),
+            q0 in 0.05f32..4.0,
+            dq in proptest::collection::vec(0f32..0.004, 3..=3),
+            base in proptest::collection::vec(0f32..1.0, 4..=4),
+            dc in proptest::collection::vec(-0.3f32..0.3, 12..=12),
+        ) {
+            let st = RenderState { fb_width: 200, fb_height: 150, ..Default::default() };
+            let q = [0, 1, 2].map(|i| q0 * (1.0 + dq[i]));
+            let c = [0, 1, 2].map(|i| [0, 1, 2, 3].map(|k| (base[k] + dc[4 * i + k]).clamp(0.0, 1.0)));
+            let v = small_tri(x, y, [[d[0], d[1]], [d[2], d[3]], [d[4], d[5]]], q, c);
+            let Some(t) = setup(&st, &v[0], &v[1], &v[2]) else { return Ok(()) };
+            // Only the triangles setup made affine are compared (the exact test below
+            // checks the choice itself).
+            if t.w.is_some() || t.flat.is_some() {
+                return Ok(());
+            }
+            let p = v.map(|v| [v.win[0] as f64, v.win[1] as f64]);
+            let area = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
+            for py in t.bbox[1]..t.bbox[3] {
+                for px in t.bbox[0]..t.bbox[2] {
+                    if !t.edges.iter().all(|e| e.at(px as i64, py as i64) >= 0) {
+                        continue;
+                    }
+                    let (cx, cy) = (px as f64 + 0.5, py as f64 + 0.5);
+                    let l1 = ((cx - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (cy - p[0][1])) / area;
+                    let l2 = ((p[1][0] - p[0][0]) * (cy - p[0][1]) - (cx - p[0][0]) * (p[1][1] - p[0][1])) / area;
+                    let l = [1.0 - l1 - l2, l1, l2];
+                    let qs: f64 = (0..3).map(|i| l[i] * q[i] as f64).sum();
+                    for k in 0..4 {
+                        let exact = (0..3).map(|i| l[i] * q[i] as f64 * c[i][k] as f64).sum::<f64>() / qs * 255.0;
+                        let f = t.fixed[k].at(px, py);
+                        let fixed = f as f64 / (1 << COLOR_FRAC) as f64 - 0.5;
+                        // The bound, plus the fixed-point planes' rounding (2^-16 per pixel of
+                        // distance from the anchor) and the snapping of the vertices.
+                        let slack = 255.0 * AFFINE_TOLERANCE + 0.02;
+                        prop_assert!((fixed - exact).abs() <= slack, "{fixed} {exact} at {px},{py} ch {k}");
+                        let want = exact.clamp(0.0, 255.0).round() as i64;
+                        let got = FixedPlane::unorm8(f) as i64;
+                        prop_assert!((got - want).abs() <= 1, "{got} {want}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn affine_colour_is_chosen_only_within_the_tolerance() {
+        let mut st = RenderState {
+            fb_width: 200,
+            fb_height: 150,
+            ..Default::default()
+        };
+        let d = [[0.0, 0.0], [6.0, 1.0], [2.0, 5.0]];
+        let c = [
+            [0.2, 0.3, 0.4, 1.0],
+            [0.7, 0.3, 0.4, 1.0],
+            [0.2, 0.5, 0.4, 1.0],
+        ];
+        let flat = [[0.2, 0.3, 0.4, 1.0]; 3];
+        let w = |st: &RenderState, q: [f32; 3], c| {
+            let v = small_tri(20.0, 30.0, d, q, c);
+            setup(st, &v[0], &v[1], &v[2]).unwrap().w.is_some()
+        };
+        // Range 0.5: (1.0005 - 1) * 0.5 is within 1/1024, (1.01 - 1) * 0.5 is not.
+        assert!(!w(&st, [1.0, 1.0005, 1.0], c));
+        assert!(!w(&st, [2.0, 2.0, 2.001], c));
+        assert!(w(&st, [1.0, 1.01, 1.0], c));
+        assert!(w(&st, [1.0, 1.0005, -1.0], c));
+        // A flat colour needs no 1/w, unless another attribute reads it.
+        assert!(!w(&st, [1.0, 1.5, 1.0], flat));
+        st.fog = Some(super::super::FogState {
+            mode: crate::enums::GL_LINEAR,
+            density: 1.0,
+            start: 0.0,
+            end: 1.0,
+            color: [0.0; 4],
+        });
+        assert!(w(&st, [1.0, 1.5, 1.0], flat));
+        assert!(w(&st, [1.0, 1.0005, 1.0], c));
     }
 
     #[test]
