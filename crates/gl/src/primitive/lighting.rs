@@ -92,6 +92,9 @@ pub(crate) struct Lighting {
     /// [`FastLights`], and those constants with the state's materials.
     fast_src: Option<Vec<FastLight>>,
     pub(crate) fast: Option<FastLights>,
+    /// The SIMD level the batch lighting kernel runs at (`simd::Level::current()`; tests
+    /// set others to compare).
+    pub(crate) level: simd::Level,
 }
 
 pub(crate) fn dot3(a: &[f32; 3], b: &[f32; 3]) -> f32 {
@@ -169,6 +172,7 @@ impl Lighting {
             normals,
             fast_src,
             fast: None,
+            level: simd::Level::current(),
         };
         if lit.color_material.is_none() && lit.fast_src.is_some() {
             lit.fast = Some(lit.fast_lights(&[0.0; 4]));

@@ -6,9 +6,11 @@
 //! term except the two dot products constant: the light's unit direction VP and half vector
 //! h, the products a_cm a_cl (folded into one base colour with e_cm + a_cm a_cs), d_cm d_cl
 //! and s_cm s_cl. [`FastLights`] holds those, computed once per state snapshot, and
-//! [`Lighting::light_batch`] evaluates chunks of vertices as structure-of-arrays f32 loops
-//! that LLVM vectorizes, with a polynomial `pow` accurate to about 1e-6 relative (far inside
-//! the 1/255 the lighting proptest asks of every path). Every other state goes through the
+//! [`Lighting::light_batch`] evaluates chunks of 16 vertices as structure-of-arrays f32 loops,
+//! compiled once per SIMD level (`simd::Kernel`, run at `Lighting::level`) so that LLVM
+//! vectorizes them at that level's width, with a branch-free polynomial `pow` accurate to
+//! about 1e-6 relative (far inside the 1/255 the lighting proptest asks of every path). The
+//! same operations run in the same order at every level, so the colours are bit-identical. Every other state goes through the
 //! per-vertex evaluation [`Lighting::shade`]. Vertices that were lit before a glMaterial
 //! inside Begin/End (`Context::cmd_material`) keep the colours they got then.
 
@@ -24,8 +26,9 @@ pub(crate) type FastLight = ([f32; 3], [f32; 3], [f32; 3], [f32; 3]);
 /// A face's material: ambient, diffuse, specular, emission, shininess.
 pub(crate) type FaceMaterial = ([f32; 4], [f32; 4], [f32; 4], [f32; 4], f32);
 
-/// Vertices per structure-of-arrays chunk.
-const CHUNK: usize = 8;
+/// Vertices per structure-of-arrays chunk: 16 f32 lanes are one AVX-512 vector, two AVX2
+/// ones, four SSE2 ones.
+const CHUNK: usize = 16;
 
 /// One face's constants in the fast case.
 #[derive(Clone, Debug, PartialEq)]
@@ -104,8 +107,10 @@ pub(crate) fn powf_fast(x: f32, y: f32) -> f32 {
     let atanh = t * (1.0 + t2 * (1.0 / 3.0 + t2 * (1.0 / 5.0 + t2 * (1.0 / 7.0))));
     let l = e + atanh * (2.0 / std::f32::consts::LN_2);
     // exp2 of z = y l: z = i + f with i an integer and f in [-0.5, 0.5].
-    let z = (y * l).clamp(-125.0, 126.0);
-    let i = (z + if z < 0.0 { -0.5 } else { 0.5 }) as i32;
+    // max/min rather than clamp: a NaN becomes -125 (a result of 0), and the conversion
+    // below needs no NaN or overflow fix-up, so it vectorizes to one instruction.
+    let z = (y * l).max(-125.0).min(126.0);
+    let i = simd::f32_to_i32(z + if z < 0.0 { -0.5 } else { 0.5 });
     let f = (z - i as f32) * std::f32::consts::LN_2;
     let p = 1.0
         + f * (1.0
@@ -119,14 +124,6 @@ pub(crate) fn powf_fast(x: f32, y: f32) -> f32 {
     }
 }
 
-/// Scratch columns for [`Lighting::light_batch`], kept between batches.
-#[derive(Debug, Default)]
-pub(crate) struct LightScratch {
-    nx: Vec<f32>,
-    ny: Vec<f32>,
-    nz: Vec<f32>,
-}
-
 impl Lighting {
     /// Lights every vertex of `b` (eye positions `eye`): appends the front colours to
     /// `front` and, with two-sided lighting, the back colours to `back`.
@@ -134,7 +131,6 @@ impl Lighting {
         &self,
         b: &Batch,
         eye: &[[f32; 4]],
-        scratch: &mut LightScratch,
         front: &mut Vec<LitPair>,
         back: &mut Vec<LitPair>,
     ) {
@@ -164,7 +160,7 @@ impl Lighting {
             _ => None,
         };
         match fast {
-            Some(f) => self.light_fast(f, b, pre, scratch, front, back),
+            Some(f) => self.light_fast(f, b, pre, front, back),
             None => {
                 for (i, e) in eye.iter().enumerate().take(n).skip(pre) {
                     let nrm = self.eye_normal(&b.normal.get(i));
@@ -184,7 +180,6 @@ impl Lighting {
         f: &FastLights,
         b: &Batch,
         from: usize,
-        s: &mut LightScratch,
         front: &mut Vec<LitPair>,
         back: &mut Vec<LitPair>,
     ) {
@@ -202,50 +197,89 @@ impl Lighting {
             }
             return;
         }
-        let count = n - from;
-        for v in [&mut s.nx, &mut s.ny, &mut s.nz] {
-            v.clear();
-            v.resize(count.next_multiple_of(CHUNK), 0.0);
-        }
-        // Eye normals (spec 2.11.3) in straight passes: the matrix, then the scaling.
-        let nm = &self.normals;
+        // The varying normals, lit by the kernel compiled for the SIMD level, into slots
+        // `from..n` (the vertices lit before a material change are already there).
+        let zero = [[0.0f32; 4]; 2];
+        front.resize(n, zero);
+        let back: &mut [LitPair] = if self.two_side {
+            back.resize(n, zero);
+            &mut back[from..]
+        } else {
+            &mut []
+        };
+        self.level.dispatch(LightRun {
+            l: self,
+            f,
+            normals: &b.normal.per_vertex[from..n],
+            front: &mut front[from..],
+            back,
+        });
+    }
+}
+
+/// The fast case's per-level kernel: eye normals (spec 2.11.3) and lit colours of CHUNK
+/// vertices at a time, as structure-of-arrays loops LLVM vectorizes at the level's width.
+/// Every level runs the same f32 operations in the same order, so the colours are the same
+/// bits at every level (tested).
+struct LightRun<'a> {
+    l: &'a Lighting,
+    f: &'a FastLights,
+    /// Object normals of the vertices to light.
+    normals: &'a [[f32; 3]],
+    /// One slot per normal; `back` is empty without two-sided lighting.
+    front: &'a mut [LitPair],
+    back: &'a mut [LitPair],
+}
+
+impl simd::Kernel for LightRun<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run(self) {
+        let LightRun {
+            l,
+            f,
+            normals,
+            front,
+            back,
+        } = self;
+        let nm = &l.normals;
         let m = &nm.matrix;
-        for (k, o) in b.normal.per_vertex[from..n].iter().enumerate() {
-            s.nx[k] = m[0][0] * o[0] + m[0][1] * o[1] + m[0][2] * o[2];
-            s.ny[k] = m[1][0] * o[0] + m[1][1] * o[1] + m[1][2] * o[2];
-            s.nz[k] = m[2][0] * o[0] + m[2][1] * o[1] + m[2][2] * o[2];
-        }
-        if nm.normalize {
-            for k in 0..count {
-                let l = (s.nx[k] * s.nx[k] + s.ny[k] * s.ny[k] + s.nz[k] * s.nz[k]).sqrt();
-                let r = if l > 0.0 { 1.0 / l } else { 1.0 };
-                s.nx[k] *= r;
-                s.ny[k] *= r;
-                s.nz[k] *= r;
-            }
-        } else if nm.rescale != 1.0 {
-            for k in 0..count {
-                s.nx[k] *= nm.rescale;
-                s.ny[k] *= nm.rescale;
-                s.nz[k] *= nm.rescale;
-            }
-        }
-        let faces_lit = if self.two_side { 2 } else { 1 };
+        let (two_side, separate) = (l.two_side, l.separate_specular);
         let mut out = [[[0.0f32; CHUNK]; 6]; 2];
-        for c0 in (0..count).step_by(CHUNK) {
-            let nx: &[f32; CHUNK] = s.nx[c0..c0 + CHUNK].try_into().unwrap_or(&[0.0; CHUNK]);
-            let ny: &[f32; CHUNK] = s.ny[c0..c0 + CHUNK].try_into().unwrap_or(&[0.0; CHUNK]);
-            let nz: &[f32; CHUNK] = s.nz[c0..c0 + CHUNK].try_into().unwrap_or(&[0.0; CHUNK]);
-            for (face, o) in out.iter_mut().enumerate().take(faces_lit) {
-                let sign = if face == 0 { 1.0 } else { -1.0 };
-                chunk(f, &f.faces[face], sign, nx, ny, nz, o);
+        for (c, objs) in normals.chunks(CHUNK).enumerate() {
+            let (mut nx, mut ny, mut nz) = ([0.0f32; CHUNK], [0.0f32; CHUNK], [0.0f32; CHUNK]);
+            for (k, o) in objs.iter().enumerate() {
+                nx[k] = m[0][0] * o[0] + m[0][1] * o[1] + m[0][2] * o[2];
+                ny[k] = m[1][0] * o[0] + m[1][1] * o[1] + m[1][2] * o[2];
+                nz[k] = m[2][0] * o[0] + m[2][1] * o[1] + m[2][2] * o[2];
             }
-            let len = CHUNK.min(count - c0);
-            for j in 0..len {
-                let fr = finish(&f.faces[0], &out[0], j, self.separate_specular);
-                front.push(fr);
-                if self.two_side {
-                    back.push(finish(&f.faces[1], &out[1], j, self.separate_specular));
+            if nm.normalize {
+                for k in 0..CHUNK {
+                    let len = (nx[k] * nx[k] + ny[k] * ny[k] + nz[k] * nz[k]).sqrt();
+                    let r = if len > 0.0 { 1.0 / len } else { 1.0 };
+                    nx[k] *= r;
+                    ny[k] *= r;
+                    nz[k] *= r;
+                }
+            } else if nm.rescale != 1.0 {
+                for k in 0..CHUNK {
+                    nx[k] *= nm.rescale;
+                    ny[k] *= nm.rescale;
+                    nz[k] *= nm.rescale;
+                }
+            }
+            chunk(f, &f.faces[0], 1.0, &nx, &ny, &nz, &mut out[0]);
+            if two_side {
+                chunk(f, &f.faces[1], -1.0, &nx, &ny, &nz, &mut out[1]);
+            }
+            let at = c * CHUNK;
+            for (j, slot) in front[at..at + objs.len()].iter_mut().enumerate() {
+                *slot = finish(&f.faces[0], &out[0], j, separate);
+            }
+            if two_side {
+                for (j, slot) in back[at..at + objs.len()].iter_mut().enumerate() {
+                    *slot = finish(&f.faces[1], &out[1], j, separate);
                 }
             }
         }
@@ -330,6 +364,77 @@ fn one_vertex(f: &FastLights, n: [f32; 3], two_side: bool, separate: bool) -> (L
 #[cfg(test)]
 mod tests {
     use super::powf_fast;
+    use crate::primitive::lighting::{Lighting, NormalXform};
+    use crate::state::LightingState;
+    use crate::vertex::{Batch, VertexAttribs};
+
+    /// The batch kernel gives bit-identical colours at every SIMD level, one- and two-sided,
+    /// with single and separate specular colour, under GL_NORMALIZE, GL_RESCALE_NORMAL or
+    /// neither, for a batch that is not a multiple of the chunk size; and the same as the
+    /// per-vertex path (`Lighting::shade`) to 1e-5 (the polynomial pow).
+    #[test]
+    fn batch_lighting_is_identical_at_every_level() {
+        let mut st = LightingState::default();
+        st.lights[0].enabled = true;
+        st.lights[0].position = [0.5, 0.7, 1.0, 0.0];
+        st.lights[2].enabled = true;
+        st.lights[2].position = [-0.3, 0.2, 0.4, 0.0];
+        st.lights[2].diffuse = [0.2, 0.6, 0.9, 1.0];
+        st.lights[2].specular = [0.5, 0.4, 0.3, 1.0];
+        for m in &mut st.materials {
+            m.specular = [0.9, 0.8, 0.7, 1.0];
+            m.shininess = 27.5;
+        }
+        st.materials[1].diffuse = [0.1, 0.9, 0.3, 0.6];
+        let mut b = Batch::default();
+        for i in 0..53 {
+            let t = i as f32 * 0.37;
+            let a = VertexAttribs {
+                normal: [t.sin(), (t * 1.3).cos(), 0.5 - (i % 5) as f32 * 0.25],
+                ..VertexAttribs::default()
+            };
+            assert!(b.push([0.0, 0.0, 0.0, 1.0], &a));
+        }
+        let matrix = [[0.9, 0.1, -0.2], [0.05, 1.7, 0.3], [0.2, -0.1, 0.6]];
+        for (two_side, separate, normalize, rescale) in [
+            (false, false, true, false),
+            (true, true, false, true),
+            (true, false, false, false),
+        ] {
+            st.two_side = two_side;
+            st.color_control = if separate {
+                crate::enums::GL_SEPARATE_SPECULAR_COLOR
+            } else {
+                crate::enums::GL_SINGLE_COLOR
+            };
+            let mut l = Lighting::new(&st, NormalXform::new(matrix, normalize, rescale));
+            let bits = |v: &Vec<super::LitPair>| -> Vec<u32> {
+                v.iter().flatten().flatten().map(|x| x.to_bits()).collect()
+            };
+            let mut first = None;
+            for level in simd::Level::available() {
+                l.level = level;
+                let (mut front, mut back) = (Vec::new(), Vec::new());
+                l.light_batch(&b, &[], &mut front, &mut back);
+                assert_eq!(front.len(), b.len());
+                assert_eq!(back.len(), if two_side { b.len() } else { 0 });
+                let got = (bits(&front), bits(&back));
+                match &first {
+                    None => {
+                        for (i, c) in front.iter().enumerate() {
+                            let nrm = l.eye_normal(&b.normal.get(i));
+                            let (p, s) = l.shade(&[0.0; 4], &nrm, &[1.0; 4], 0);
+                            for (x, y) in c[0].iter().chain(&c[1]).zip(p.iter().chain(&s)) {
+                                assert!((x - y).abs() < 1e-5, "vertex {i}: {c:?} vs {p:?} {s:?}");
+                            }
+                        }
+                        first = Some(got);
+                    }
+                    Some(want) => assert!(*want == got, "level {level:?}"),
+                }
+            }
+        }
+    }
 
     /// The polynomial pow is within 2e-6 of f64's for x <= 1 (results in [0, 1]) and within
     /// 5e-5 relative above (where lighting clamps the result anyway).

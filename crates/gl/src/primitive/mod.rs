@@ -59,7 +59,6 @@ pub(crate) struct Pipe {
     pub(crate) back: Vec<[[f32; 4]; 2]>,
     /// Front-face lit colours per vertex, with lighting only.
     pub(crate) lit: Vec<[[f32; 4]; 2]>,
-    pub(crate) light_scratch: lighting_batch::LightScratch,
     poly_a: Vec<ClipVertex>,
     poly_b: Vec<ClipVertex>,
     win: Vec<RasterVertex>,

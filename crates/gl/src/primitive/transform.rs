@@ -133,62 +133,68 @@ impl Pipe {
 
     /// The raster vertices when texture coordinates and point sizes pass through unchanged
     /// (no texgen, texture matrices or point attenuation): colours as specified or lit, the
-    /// fog coordinate or eye distance (as `attributes`). One straight loop per case.
+    /// fog coordinate or eye distance (as `attributes`). One straight loop per case: the
+    /// window position and colours first (texture coordinates shared by the batch written
+    /// with them), then, only when they vary or are used, the texture coordinates and the
+    /// fog value in passes of their own, so that no loop tests a loop-invariant case per
+    /// vertex.
     fn attributes_simple(&mut self, s: &Setup, b: &Batch) {
         let n = b.obj.len();
         if let Some(l) = s.lighting.as_deref() {
-            l.light_batch(
-                b,
-                &self.eye,
-                &mut self.light_scratch,
-                &mut self.lit,
-                &mut self.back,
-            );
+            l.light_batch(b, &self.eye, &mut self.lit, &mut self.back);
         }
-        let shared_tex: Option<[[f32; 4]; MAX_TEXTURE_UNITS]> = b
-            .tex
-            .iter()
-            .all(|t| !t.varying)
-            .then(|| std::array::from_fn(|u| b.tex[u].value));
-        let tex = |i: usize| shared_tex.unwrap_or_else(|| std::array::from_fn(|u| b.tex[u].get(i)));
-        // |c| per vertex, interpolated: see `fragment::fog` (as Mesa does); 0 when there are
-        // no eye coordinates (fog is then off).
-        let eye_fog = !s.fog_coord_source && !self.eye.is_empty();
-        let fog = |i: usize| {
-            if s.fog_coord_source {
-                b.fog.get(i).abs()
-            } else if eye_fog {
-                self.eye[i][2].abs()
-            } else {
-                0.0
-            }
-        };
+        let shared_tex = b.tex.iter().all(|t| !t.varying);
+        let tex: [[f32; 4]; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| b.tex[u].value);
         let point_size = s.point.size;
         let mut rv = std::mem::take(&mut self.rv);
         rv.reserve(n);
+        let at = self.clip[..n].iter().zip(&self.codes[..n]);
+        let win = |(c, &code): (&[f32; 4], &u32)| {
+            if code == 0 {
+                to_window(s, c)
+            } else {
+                [0.0; 4]
+            }
+        };
         if s.lighting.is_some() {
-            rv.extend(self.lit[..n].iter().enumerate().map(|(i, c)| RasterVertex {
-                win: self.win(s, i),
+            rv.extend(at.zip(&self.lit[..n]).map(|(w, c)| RasterVertex {
+                win: win(w),
                 color: c[0],
                 secondary: c[1],
-                tex: tex(i),
-                fog: fog(i),
+                tex,
+                fog: 0.0,
                 point_size,
             }));
         } else {
             let secondary = clamp01(b.secondary.value);
-            rv.extend((0..n).map(|i| RasterVertex {
-                win: self.win(s, i),
+            rv.extend(at.enumerate().map(|(i, w)| RasterVertex {
+                win: win(w),
                 color: clamp01(b.color.get(i)),
                 secondary: if b.secondary.varying {
                     clamp01(b.secondary.per_vertex[i])
                 } else {
                     secondary
                 },
-                tex: tex(i),
-                fog: fog(i),
+                tex,
+                fog: 0.0,
                 point_size,
             }));
+        }
+        if !shared_tex {
+            for (i, r) in rv.iter_mut().enumerate() {
+                r.tex = std::array::from_fn(|u| b.tex[u].get(i));
+            }
+        }
+        // |c| per vertex, interpolated: see `fragment::fog` (as Mesa does); 0 when there are
+        // no eye coordinates (fog is then off).
+        if s.fog_coord_source {
+            for (i, r) in rv.iter_mut().enumerate() {
+                r.fog = b.fog.get(i).abs();
+            }
+        } else if !self.eye.is_empty() {
+            for (r, e) in rv.iter_mut().zip(&self.eye) {
+                r.fog = e[2].abs();
+            }
         }
         self.rv = rv;
     }
@@ -199,13 +205,7 @@ impl Pipe {
         let n = b.obj.len();
         let lit = s.lighting.as_deref();
         if let Some(l) = lit {
-            l.light_batch(
-                b,
-                &self.eye,
-                &mut self.light_scratch,
-                &mut self.lit,
-                &mut self.back,
-            );
+            l.light_batch(b, &self.eye, &mut self.lit, &mut self.back);
         }
         self.rv.reserve(n);
         for i in 0..n {

@@ -295,6 +295,8 @@ impl PlaneBuilder {
 /// cover (its setup's `bbox` lies inside), for binning; None when it is empty or a coordinate
 /// is not finite. Snapping moves a vertex by at most 1/512 pixel, so a pixel px whose centre
 /// can be covered has floor(min x) <= px <= floor(max x).
+/// Inlined into `Renderer::triangle`, its only caller on the hot path.
+#[inline]
 pub fn bin_box(rect: [i32; 4], v: [&RasterVertex; 3]) -> Option<[i32; 4]> {
     let (x, y) = (v.map(|v| v.win[0]), v.map(|v| v.win[1]));
     // `abs() < INFINITY` is false for NaN too. The operands are finite from here on, so
@@ -307,12 +309,13 @@ pub fn bin_box(rect: [i32; 4], v: [&RasterVertex; 3]) -> Option<[i32; 4]> {
     }
     let min = |a: f32, b: f32| if a < b { a } else { b };
     let max = |a: f32, b: f32| if a > b { a } else { b };
-    // Clamped into the rectangle first (which is non-negative), truncation is floor.
+    // Clamped into the rectangle first (which is non-negative), truncation is floor, and
+    // the value is in i32's range (no saturation fix-up needed).
     let lo = |c: [f32; 3], r0: i32, r1: i32| {
-        min(max(min(min(c[0], c[1]), c[2]), r0 as f32), r1 as f32) as i32
+        simd::f32_to_i32(min(max(min(min(c[0], c[1]), c[2]), r0 as f32), r1 as f32))
     };
     let hi = |c: [f32; 3], r0: i32, r1: i32| {
-        (min(max(max(max(c[0], c[1]), c[2]), r0 as f32), r1 as f32) as i32 + 1).min(r1)
+        (simd::f32_to_i32(min(max(max(max(c[0], c[1]), c[2]), r0 as f32), r1 as f32)) + 1).min(r1)
     };
     let b = [
         lo(x, rect[0], rect[2]),

@@ -470,17 +470,18 @@ impl Batch {
     #[inline(always)]
     fn push_varying(&mut self, a: &impl AttribSource) {
         let m = self.varying;
+        // The common cases (the colour and/or the normal vary) test two bits.
         if m & COLOR != 0 {
             self.color.push(a.color());
         }
-        if m & !COLOR == 0 {
+        if m & NORMAL != 0 {
+            self.normal.push(a.normal());
+        }
+        if m & !(COLOR | NORMAL) == 0 {
             return;
         }
         if m & SECONDARY != 0 {
             self.secondary.push(a.secondary());
-        }
-        if m & NORMAL != 0 {
-            self.normal.push(a.normal());
         }
         if m & FOG != 0 {
             self.fog.push(a.fog());
