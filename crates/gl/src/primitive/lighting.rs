@@ -180,6 +180,12 @@ impl Lighting {
         lit
     }
 
+    /// Whether a vertex's colour depends on its eye position: with a positional light or a
+    /// local viewer (`shade` reads the position only then).
+    pub(crate) fn needs_eye(&self) -> bool {
+        self.fast_src.is_none()
+    }
+
     /// The fast-case constants with the materials for vertex colour `color` (which only
     /// matters with GL_COLOR_MATERIAL); only when `fast_src` is set.
     pub(crate) fn fast_lights(&self, color: &[f32; 4]) -> FastLights {

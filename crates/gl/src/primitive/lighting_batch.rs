@@ -109,6 +109,7 @@ pub(crate) fn powf_fast(x: f32, y: f32) -> f32 {
     // exp2 of z = y l: z = i + f with i an integer and f in [-0.5, 0.5].
     // max/min rather than clamp: a NaN becomes -125 (a result of 0), and the conversion
     // below needs no NaN or overflow fix-up, so it vectorizes to one instruction.
+    #[allow(clippy::manual_clamp)] // clamp would keep NaN
     let z = (y * l).max(-125.0).min(126.0);
     let i = simd::f32_to_i32(z + if z < 0.0 { -0.5 } else { 0.5 });
     let f = (z - i as f32) * std::f32::consts::LN_2;
@@ -162,7 +163,9 @@ impl Lighting {
         match fast {
             Some(f) => self.light_fast(f, b, pre, front, back),
             None => {
-                for (i, e) in eye.iter().enumerate().take(n).skip(pre) {
+                // Without eye coordinates (`needs_eye` is false) `shade` does not read them.
+                for i in pre..n {
+                    let e = &eye.get(i).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
                     let nrm = self.eye_normal(&b.normal.get(i));
                     let c = b.color.get(i);
                     front.push(pair(self.shade(e, &nrm, &c, 0)));
@@ -197,21 +200,13 @@ impl Lighting {
             }
             return;
         }
-        // The varying normals, lit by the kernel compiled for the SIMD level, into slots
-        // `from..n` (the vertices lit before a material change are already there).
-        let zero = [[0.0f32; 4]; 2];
-        front.resize(n, zero);
-        let back: &mut [LitPair] = if self.two_side {
-            back.resize(n, zero);
-            &mut back[from..]
-        } else {
-            &mut []
-        };
+        // The varying normals, lit by the kernel compiled for the SIMD level, appended after
+        // the vertices lit before a material change.
         self.level.dispatch(LightRun {
             l: self,
             f,
             normals: &b.normal.per_vertex[from..n],
-            front: &mut front[from..],
+            front,
             back,
         });
     }
@@ -226,9 +221,9 @@ struct LightRun<'a> {
     f: &'a FastLights,
     /// Object normals of the vertices to light.
     normals: &'a [[f32; 3]],
-    /// One slot per normal; `back` is empty without two-sided lighting.
-    front: &'a mut [LitPair],
-    back: &'a mut [LitPair],
+    /// Where their colours are appended; `back` only with two-sided lighting.
+    front: &'a mut Vec<LitPair>,
+    back: &'a mut Vec<LitPair>,
 }
 
 impl simd::Kernel for LightRun<'_> {
@@ -246,8 +241,8 @@ impl simd::Kernel for LightRun<'_> {
         let nm = &l.normals;
         let m = &nm.matrix;
         let (two_side, separate) = (l.two_side, l.separate_specular);
-        let mut out = [[[0.0f32; CHUNK]; 6]; 2];
-        for (c, objs) in normals.chunks(CHUNK).enumerate() {
+        let mut out = [[0.0f32; CHUNK]; 6];
+        for objs in normals.chunks(CHUNK) {
             let (mut nx, mut ny, mut nz) = ([0.0f32; CHUNK], [0.0f32; CHUNK], [0.0f32; CHUNK]);
             for (k, o) in objs.iter().enumerate() {
                 nx[k] = m[0][0] * o[0] + m[0][1] * o[1] + m[0][2] * o[2];
@@ -269,21 +264,60 @@ impl simd::Kernel for LightRun<'_> {
                     nz[k] *= nm.rescale;
                 }
             }
-            chunk(f, &f.faces[0], 1.0, &nx, &ny, &nz, &mut out[0]);
+            chunk(f, &f.faces[0], 1.0, &nx, &ny, &nz, &mut out);
+            finish_chunk(&f.faces[0], &out, separate, objs.len(), front);
             if two_side {
-                chunk(f, &f.faces[1], -1.0, &nx, &ny, &nz, &mut out[1]);
-            }
-            let at = c * CHUNK;
-            for (j, slot) in front[at..at + objs.len()].iter_mut().enumerate() {
-                *slot = finish(&f.faces[0], &out[0], j, separate);
-            }
-            if two_side {
-                for (j, slot) in back[at..at + objs.len()].iter_mut().enumerate() {
-                    *slot = finish(&f.faces[1], &out[1], j, separate);
-                }
+                chunk(f, &f.faces[1], -1.0, &nx, &ny, &nz, &mut out);
+                finish_chunk(&f.faces[1], &out, separate, objs.len(), back);
             }
         }
     }
+}
+
+/// Appends the colours of the first `len` vertices of a lit chunk `o`.
+#[inline(always)]
+fn finish_chunk(
+    face: &FastFace,
+    o: &[[f32; CHUNK]; 6],
+    separate: bool,
+    len: usize,
+    out: &mut Vec<LitPair>,
+) {
+    let lanes = finish_lanes(face, o, separate);
+    out.extend((0..len.min(CHUNK)).map(|j| lit_pair(face, &lanes, j)));
+}
+
+/// Primary and secondary r, g, b of a lit chunk, lane-wise: the base colour added and
+/// clamped, the specular term in the primary colour or (separate specular) on its own.
+#[inline(always)]
+fn finish_lanes(face: &FastFace, o: &[[f32; CHUNK]; 6], separate: bool) -> [[[f32; CHUNK]; 3]; 2] {
+    let cl = |x: f32| x.clamp(0.0, 1.0);
+    let mut p = [[0.0f32; CHUNK]; 3];
+    let mut s = [[0.0f32; CHUNK]; 3];
+    if separate {
+        for k in 0..3 {
+            for j in 0..CHUNK {
+                p[k][j] = cl(face.base[k] + o[k][j]);
+                s[k][j] = cl(o[3 + k][j]);
+            }
+        }
+    } else {
+        for k in 0..3 {
+            for j in 0..CHUNK {
+                p[k][j] = cl(face.base[k] + o[k][j] + o[3 + k][j]);
+            }
+        }
+    }
+    [p, s]
+}
+
+/// The colours of vertex `j` of `finish_lanes`' result.
+#[inline(always)]
+fn lit_pair(face: &FastFace, [p, s]: &[[[f32; CHUNK]; 3]; 2], j: usize) -> LitPair {
+    [
+        [p[0][j], p[1][j], p[2][j], face.alpha],
+        [s[0][j], s[1][j], s[2][j], 1.0],
+    ]
 }
 
 fn pair(c: ([f32; 4], [f32; 4])) -> LitPair {
@@ -321,30 +355,6 @@ fn chunk(
     }
 }
 
-/// The colours of vertex `j` of a lit chunk.
-#[inline(always)]
-fn finish(face: &FastFace, o: &[[f32; CHUNK]; 6], j: usize, separate: bool) -> LitPair {
-    let cl = |x: f32| x.clamp(0.0, 1.0);
-    let c: [f32; 3] = std::array::from_fn(|k| face.base[k] + o[k][j]);
-    let s: [f32; 3] = std::array::from_fn(|k| o[3 + k][j]);
-    if separate {
-        [
-            [cl(c[0]), cl(c[1]), cl(c[2]), face.alpha],
-            [cl(s[0]), cl(s[1]), cl(s[2]), 1.0],
-        ]
-    } else {
-        [
-            [
-                cl(c[0] + s[0]),
-                cl(c[1] + s[1]),
-                cl(c[2] + s[2]),
-                face.alpha,
-            ],
-            [0.0, 0.0, 0.0, 1.0],
-        ]
-    }
-}
-
 /// Front and back colours of one eye normal in the fast case.
 fn one_vertex(f: &FastLights, n: [f32; 3], two_side: bool, separate: bool) -> (LitPair, LitPair) {
     let mut nx = [0.0; CHUNK];
@@ -353,12 +363,13 @@ fn one_vertex(f: &FastLights, n: [f32; 3], two_side: bool, separate: bool) -> (L
     (nx[0], ny[0], nz[0]) = (n[0], n[1], n[2]);
     let mut o = [[0.0; CHUNK]; 6];
     chunk(f, &f.faces[0], 1.0, &nx, &ny, &nz, &mut o);
-    let fr = finish(&f.faces[0], &o, 0, separate);
+    let fr = lit_pair(&f.faces[0], &finish_lanes(&f.faces[0], &o, separate), 0);
     if !two_side {
         return (fr, fr);
     }
     chunk(f, &f.faces[1], -1.0, &nx, &ny, &nz, &mut o);
-    (fr, finish(&f.faces[1], &o, 0, separate))
+    let bk = lit_pair(&f.faces[1], &finish_lanes(&f.faces[1], &o, separate), 0);
+    (fr, bk)
 }
 
 #[cfg(test)]

@@ -156,13 +156,16 @@ impl Setup {
         self.lighting.as_ref().is_some_and(|l| l.two_side)
     }
 
-    /// Eye coordinates are needed: user clip planes, fog from the eye distance, or point
-    /// attenuation.
+    /// Eye coordinates are needed: user clip planes, fog from the eye distance, point
+    /// attenuation, texgen, or lighting with a positional light or a local viewer (with only
+    /// infinite lights and an infinite viewer the lit colour does not depend on the vertex's
+    /// position). Without them the clip coordinates are the modelview-projection product's,
+    /// as Mesa computes them, so lit and unlit passes over the same geometry agree.
     pub fn need_eye(&self) -> bool {
         !self.planes.is_empty()
             || (self.fog && !self.fog_coord_source)
             || self.point.atten.is_some()
-            || self.lighting.is_some()
+            || self.lighting.as_ref().is_some_and(|l| l.needs_eye())
             || !self.texgen.is_empty()
     }
 

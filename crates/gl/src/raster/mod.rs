@@ -100,7 +100,7 @@ const SCENE_TRIS: usize = 2048;
 /// Tiles a triangle must be binned into for its setup to be shared between them (made once,
 /// copied by the others) rather than repeated by each: sharing costs a synchronised slot
 /// and a copy per tile, about as much as a setup for two tiles.
-const SHARE_TILES: i32 = 3;
+const SHARE_TILES: u32 = 3;
 
 #[derive(Debug)]
 pub struct Renderer {
@@ -223,14 +223,15 @@ impl Renderer {
         };
         let scene = &mut self.scene;
         let idx = scene.triangles() as u32;
-        let ts = TILE_SIZE as i32;
-        // The box is within the framebuffer: non-negative.
+        // The box is within the framebuffer: non-negative, so unsigned division (a shift).
+        let ts = TILE_SIZE as u32;
+        let (x0, y0, x1, y1) = (x0 as u32, y0 as u32, x1 as u32, y1 as u32);
         let (tx0, ty0, tx1, ty1) = (x0 / ts, y0 / ts, (x1 - 1) / ts, (y1 - 1) / ts);
         let entry = BinEntry { state, item: idx };
         let tiles = (tx1 - tx0 + 1) * (ty1 - ty0 + 1);
         if tiles == 1 {
             // The common case for small triangles: one tile.
-            let b = (ty0 as u32 * scene.tiles_x + tx0 as u32) as usize;
+            let b = (ty0 * scene.tiles_x + tx0) as usize;
             let Some(bin) = scene.bins.get_mut(b) else {
                 return;
             };
@@ -240,7 +241,7 @@ impl Renderer {
         } else {
             for ty in ty0..=ty1 {
                 for tx in tx0..=tx1 {
-                    let b = (ty as u32 * scene.tiles_x + tx as u32) as usize;
+                    let b = (ty * scene.tiles_x + tx) as usize;
                     if let Some(bin) = scene.bins.get_mut(b) {
                         bin.push(entry);
                         scene.entries += 1;

@@ -27,8 +27,15 @@ impl Context {
             return;
         }
         if self.vertex.batch.len() >= BATCH_CAP {
-            self.flush_partial();
+            self.flush_full();
         }
+    }
+
+    /// `flush_partial` out of line, so that appending a vertex keeps few registers live.
+    #[cold]
+    #[inline(never)]
+    fn flush_full(&mut self) {
+        self.flush_partial();
     }
 
     /// Appends a vertex with attributes of its own that do not become current (evaluators,
