@@ -330,14 +330,18 @@ impl CapiContext {
         self.gl.finish();
     }
 
-    /// glXSwapBuffers on the current context's draw drawable: implicit glFlush, swap,
+    /// glXSwapBuffers on the current context's draw drawable: implicit glFlush (the
+    /// rendering is finished while the frame is converted: `finish_and_swap`), swap,
     /// resize check.
     pub fn glx_swap(&mut self) {
         self.rendered = false;
-        self.gl.finish();
-        let Some(b) = &self.glx else { return };
+        let Some(b) = &self.glx else {
+            self.gl.finish();
+            return;
+        };
+        let draw = b.draw.clone();
         // The swap asks for the window's size (None: it did not).
-        let size = b.draw.swap_buffers().ok().flatten();
+        let size = draw.finish_and_swap(&mut self.gl).ok().flatten();
         self.glx_follow(size, false);
     }
 }

@@ -303,6 +303,77 @@ impl GlxDrawable {
         Ok(Some(size))
     }
 
+    /// glXSwapBuffers for the context drawing into this drawable: finishes its rendering
+    /// (`gl`), then swaps and presents as `swap_buffers` does, converting the back buffer
+    /// into the image tile by tile as the tiles are drawn (`gl::Context::finish_visiting`),
+    /// so that the conversion reads pixels still in the cache and costs no pass of its own.
+    /// The image converted into is the presenter's spare one (`Presenter::take_spare`): the
+    /// server may still be reading the last frame's meanwhile. No lock is held while drawing.
+    pub fn finish_and_swap(&self, gl: &mut gl::Context) -> Result<Option<(u32, u32)>, u8> {
+        let Kind::Window { window, .. } = self.kind else {
+            gl.finish();
+            return self.swap_buffers();
+        };
+        if !self.format.double_buffered || !self.is_live() {
+            gl.finish();
+            return self.swap_buffers();
+        }
+        let dpy = self.dpy as *mut Display;
+        let size = {
+            let fb = self.lock_fb();
+            (fb.width(), fb.height())
+        };
+        // SAFETY: a live drawable's display is open; `visual`/`x_depth` come from the
+        // format, which `config` built from this display's visuals.
+        let taken = unsafe {
+            self.presenter().take_spare(
+                dpy,
+                self.format.visual as *mut Visual,
+                self.format.x_depth,
+                size,
+            )
+        };
+        let Ok(mut target) = taken else {
+            gl.finish();
+            return self.swap_buffers();
+        };
+        // The back buffer is converted: after the swap it is the front one.
+        let conversion = target.conversion(&self.lock_fb(), ColorBuffer::Back);
+        let converted = match conversion {
+            Some(c) => {
+                gl.finish_visiting(&self.fb, &|i, t| c.convert(i, t));
+                c.fits(&self.lock_fb())
+            }
+            None => {
+                gl.finish();
+                false
+            }
+        };
+        let mut fb = self.lock_fb();
+        fb.swap_buffers();
+        let mut p = self.presenter();
+        // SAFETY: as above; `target` came from this presenter's `take_spare` on `dpy`.
+        unsafe {
+            // The swap's one round trip, which also completes the last put.
+            let win = match p.window_size(dpy, window) {
+                Ok(win) => win,
+                Err(e) => {
+                    p.restore_spare(dpy, target);
+                    return Err(e);
+                }
+            };
+            if converted {
+                p.put_target(dpy, window, target, false)?;
+            } else {
+                // The framebuffer changed size meanwhile: a present of its own.
+                p.restore_spare(dpy, target);
+                drop(p);
+                self.put(&fb, false)?;
+            }
+            Ok(Some(win))
+        }
+    }
+
     /// glXQueryDrawable (GLX 1.4 section 3.3.6, table 3.5); None for other attributes.
     pub fn query(&self, attribute: u32) -> Option<u32> {
         let (w, h) = {

@@ -32,6 +32,7 @@
 
 use std::os::raw::{c_char, c_int, c_uint, c_ulong};
 use std::ptr;
+use std::sync::Mutex;
 
 use gl::framebuffer::{ColorBuffer, Framebuffer, Run, Tile, TILE_SIZE};
 use rayon::prelude::*;
@@ -147,118 +148,97 @@ fn rgba_to_bgra(p: u32) -> u32 {
     (p & 0xff00_ff00) | ((p & 0xff) << 16) | ((p >> 16) & 0xff)
 }
 
-/// What every band of one conversion shares.
+/// What every tile of one conversion shares.
 #[derive(Clone, Copy)]
-struct BandParams<'a> {
-    stride: usize,
-    /// Bytes of an X row that the framebuffer's width covers.
-    row_bytes: usize,
+struct ConvertParams<'a> {
     layout: &'a PixelLayout,
     /// ORed into every framebuffer word (opaque alpha without destination alpha).
     fill: u32,
-}
-
-impl<'a> BandParams<'a> {
-    fn of(fb: &Framebuffer, layout: &'a PixelLayout, stride: usize) -> Self {
-        BandParams {
-            stride,
-            row_bytes: (fb.width() as usize * layout.bytes_per_pixel).min(stride),
-            layout,
-            fill: fb.alpha_fill(),
-        }
-    }
-}
-
-/// One band of X rows: the rows of one row of tiles, converted at the best SIMD level
-/// (`simd::Kernel`: the loops are compiled for each level and auto-vectorized).
-struct Band<'a> {
-    tiles: &'a [Tile],
-    /// Per tile of the band: the framebuffer word that the tile's part of `out` is filled with
-    /// (None: anything else). Read to skip tiles already holding their deferred clear's value,
-    /// and updated.
-    shown: &'a mut [Option<u32>],
+    /// The colour buffer converted (`ColorBuffer::index`).
     buffer: usize,
-    /// X rows of the band (the tile row's rows inside the framebuffer).
-    rows: usize,
-    out: &'a mut [u8],
-    p: BandParams<'a>,
 }
 
-impl simd::Kernel for Band<'_> {
+/// Where one tile's pixels go in the image: the segments of its X rows, the tile's top row
+/// first (fewer than the tile's height when the image ends first), and which framebuffer word
+/// the image shows there (see [`convert_cached`]).
+struct TileOut<'a> {
+    rows: Vec<&'a mut [u8]>,
+    shown: &'a mut Option<u32>,
+}
+
+/// One tile converted at the best SIMD level (`simd::Kernel`: the loops are compiled for each
+/// level and auto-vectorized).
+struct TileJob<'a, 'b> {
+    tile: &'a Tile,
+    out: &'a mut TileOut<'b>,
+    p: ConvertParams<'a>,
+}
+
+impl simd::Kernel for TileJob<'_, '_> {
     type Output = ();
 
     #[inline(always)]
     fn run(self) {
-        let rows = self.rows;
-        let BandParams {
-            stride,
-            row_bytes,
+        let ConvertParams {
             layout,
             fill,
+            buffer,
         } = self.p;
+        let t = self.tile;
+        // A tile that already shows its deferred clear's value is skipped.
+        let view = t.color_view(buffer);
+        let now = match view {
+            Run::Fill(v, _) => Some(v | fill),
+            Run::Data(_) => None,
+        };
+        let skip = now.is_some() && now == *self.out.shown;
+        *self.out.shown = now;
+        if skip {
+            return;
+        }
         let bpp = layout.bytes_per_pixel;
         let bgra = layout.is_bgra8();
-        // What each tile of the band shows after this conversion; tiles that already show it
-        // are skipped.
-        let mut skip = [false; MAX_TILES_X];
-        for (i, (t, shown)) in self.tiles.iter().zip(self.shown.iter_mut()).enumerate() {
-            let now = match t.color_view(self.buffer) {
-                Run::Fill(v, _) => Some(v | fill),
-                Run::Data(_) => None,
-            };
-            skip[i] = now.is_some() && now == *shown;
-            *shown = now;
-        }
-        for (xr, out) in self.out.chunks_mut(stride).enumerate() {
-            // X rows go down, GL rows up: the band's first X row is the tile row's top row.
+        let rows = t.h as usize;
+        for (xr, seg) in self.out.rows.iter_mut().enumerate().take(rows) {
+            // X rows go down, GL rows up: the tile's first X row is its top row.
             let in_tile = (rows - 1 - xr) * TILE_SIZE;
-            let n = row_bytes.min(out.len());
-            let segs = out[..n].chunks_mut(TILE_SIZE * bpp);
-            for ((t, seg), skip) in self.tiles.iter().zip(segs).zip(skip) {
-                if skip {
+            let src = match view {
+                Run::Data(d) => &d[in_tile..in_tile + t.w as usize],
+                Run::Fill(v, _) => {
+                    // A deferred clear: the value converted once, its bytes repeated.
+                    fill_pixels(seg, layout, v | fill);
                     continue;
                 }
-                let src = match t.color_view(self.buffer) {
-                    Run::Data(d) => &d[in_tile..in_tile + t.w as usize],
-                    Run::Fill(v, _) => {
-                        // A deferred clear: the value converted once, its bytes repeated.
-                        fill_pixels(seg, layout, v | fill);
-                        continue;
-                    }
-                };
-                if bgra {
-                    let (px, _) = seg.as_chunks_mut::<4>();
-                    for (d, s) in px.iter_mut().zip(src) {
-                        *d = rgba_to_bgra(s | fill).to_le_bytes();
-                    }
-                } else if bpp == 4 {
-                    let (px, _) = seg.as_chunks_mut::<4>();
-                    for (d, s) in px.iter_mut().zip(src) {
-                        let v = layout.pixel(s | fill);
-                        *d = if layout.msb_first {
-                            v.to_be_bytes()
-                        } else {
-                            v.to_le_bytes()
-                        };
-                    }
-                } else {
-                    let (px, _) = seg.as_chunks_mut::<2>();
-                    for (d, s) in px.iter_mut().zip(src) {
-                        let v = layout.pixel(s | fill) as u16;
-                        *d = if layout.msb_first {
-                            v.to_be_bytes()
-                        } else {
-                            v.to_le_bytes()
-                        };
-                    }
+            };
+            if bgra {
+                let (px, _) = seg.as_chunks_mut::<4>();
+                for (d, s) in px.iter_mut().zip(src) {
+                    *d = rgba_to_bgra(s | fill).to_le_bytes();
+                }
+            } else if bpp == 4 {
+                let (px, _) = seg.as_chunks_mut::<4>();
+                for (d, s) in px.iter_mut().zip(src) {
+                    let v = layout.pixel(s | fill);
+                    *d = if layout.msb_first {
+                        v.to_be_bytes()
+                    } else {
+                        v.to_le_bytes()
+                    };
+                }
+            } else {
+                let (px, _) = seg.as_chunks_mut::<2>();
+                for (d, s) in px.iter_mut().zip(src) {
+                    let v = layout.pixel(s | fill) as u16;
+                    *d = if layout.msb_first {
+                        v.to_be_bytes()
+                    } else {
+                        v.to_le_bytes()
+                    };
                 }
             }
         }
     }
 }
-
-/// Tiles across the widest framebuffer (16384 pixels).
-const MAX_TILES_X: usize = 16384 / TILE_SIZE;
 
 /// Fills `seg` with the X pixel of framebuffer word `p`.
 #[inline(always)]
@@ -285,22 +265,6 @@ fn fill_pixels(seg: &mut [u8], layout: &PixelLayout, p: u32) {
     }
 }
 
-/// `dst` cut into one band of X rows per row of tiles, in tile-row order (bottom first), each
-/// with its number of rows. Rows past the end of `dst` are cut off.
-fn bands(dst: &mut [u8], stride: usize, height: usize, tiles_y: usize) -> Vec<(usize, &mut [u8])> {
-    let mut bands = Vec::with_capacity(tiles_y);
-    let len = (stride * height).min(dst.len());
-    let mut rest = &mut dst[..len];
-    for ty in (0..tiles_y).rev() {
-        let rows = (height - ty * TILE_SIZE).min(TILE_SIZE);
-        let (band, r) = rest.split_at_mut((rows * stride).min(rest.len()));
-        bands.push((rows, band));
-        rest = r;
-    }
-    bands.reverse();
-    bands
-}
-
 /// Converts `buffer` of `fb` into `dst`, X's layout: rows from the top, `stride` bytes apart,
 /// pixels in `layout`. `dst` holds `stride * height` bytes (rows beyond it are skipped); the
 /// bytes of a row past the framebuffer's width are left alone.
@@ -319,6 +283,7 @@ pub fn convert(
 /// `fb` (resized to that, with None, when it has not) saying which framebuffer word the tile's
 /// part of `dst` is filled with (None: anything else). A tile with a deferred clear of that
 /// value is not written again; `shown` is updated. Whoever writes `dst` otherwise resets it.
+/// The tiles are converted in parallel (rayon).
 pub fn convert_cached(
     fb: &Framebuffer,
     buffer: ColorBuffer,
@@ -327,28 +292,100 @@ pub fn convert_cached(
     stride: usize,
     shown: &mut Vec<Option<u32>>,
 ) {
-    if !fb.has_buffer(buffer) || stride == 0 {
-        return;
+    if let Some(frame) = FrameConversion::new(fb, buffer, layout, dst, stride, shown) {
+        fb.tiles()
+            .par_iter()
+            .enumerate()
+            .for_each(|(i, t)| frame.convert(i, t));
     }
-    let (tiles_x, tiles_y) = fb.tile_grid();
-    let p = BandParams::of(fb, layout, stride);
-    let buffer = buffer.index();
-    let bands = bands(dst, stride, fb.height() as usize, tiles_y as usize);
-    shown.resize(fb.tiles().len(), None);
-    fb.tiles()
-        .par_chunks(tiles_x as usize)
-        .zip(shown.par_chunks_mut(tiles_x as usize))
-        .zip(bands)
-        .for_each(|((tiles, shown), (rows, out))| {
-            simd::dispatch(Band {
-                tiles,
+}
+
+/// A conversion of one colour buffer into an image, tile by tile, in any order and on any
+/// threads: for `gl::Context::finish_visiting`, which hands each tile over as soon as it is
+/// drawn (while its pixels are in the cache), and for [`convert_cached`].
+pub struct FrameConversion<'a> {
+    tiles: Vec<Mutex<TileOut<'a>>>,
+    /// The framebuffer's grid and size the image was cut for.
+    grid: (u32, u32),
+    size: (u32, u32),
+    p: ConvertParams<'a>,
+}
+
+impl<'a> FrameConversion<'a> {
+    /// A conversion of `buffer` of `fb` (of its present size) into `dst`, as `convert_cached`
+    /// describes; None when `fb` has no such buffer or `stride` is 0.
+    pub fn new(
+        fb: &Framebuffer,
+        buffer: ColorBuffer,
+        layout: &'a PixelLayout,
+        dst: &'a mut [u8],
+        stride: usize,
+        shown: &'a mut Vec<Option<u32>>,
+    ) -> Option<Self> {
+        if !fb.has_buffer(buffer) || stride == 0 {
+            return None;
+        }
+        let (width, height) = (fb.width() as usize, fb.height() as usize);
+        let (tiles_x, _) = fb.tile_grid();
+        let tiles_x = tiles_x as usize;
+        shown.resize(fb.tiles().len(), None);
+        let mut tiles: Vec<_> = shown
+            .iter_mut()
+            .map(|shown| TileOut {
+                rows: Vec::with_capacity(TILE_SIZE),
                 shown,
-                buffer,
-                rows,
-                out,
-                p,
-            });
+            })
+            .collect();
+        // Each X row cut into its tiles' segments: X row `xr` is GL row `height - 1 - xr`, of
+        // tile row `y / TILE_SIZE`; rows past the end of `dst` and bytes past the
+        // framebuffer's width are in no segment.
+        let bpp = layout.bytes_per_pixel;
+        let row_bytes = (width * bpp).min(stride);
+        let len = (stride * height).min(dst.len());
+        for (xr, row) in dst[..len].chunks_mut(stride).enumerate() {
+            let first = (height - 1 - xr) / TILE_SIZE * tiles_x;
+            let n = row_bytes.min(row.len());
+            for (t, seg) in tiles[first..]
+                .iter_mut()
+                .zip(row[..n].chunks_mut(TILE_SIZE * bpp))
+            {
+                t.rows.push(seg);
+            }
+        }
+        Some(FrameConversion {
+            tiles: tiles.into_iter().map(Mutex::new).collect(),
+            grid: fb.tile_grid(),
+            size: (fb.width(), fb.height()),
+            p: ConvertParams {
+                layout,
+                fill: fb.alpha_fill(),
+                buffer: buffer.index(),
+            },
+        })
+    }
+
+    /// Converts tile `i` of the framebuffer; ignores a tile that is not the framebuffer's
+    /// `i`th of the grid the conversion was made for (after a resize behind its back).
+    pub fn convert(&self, i: usize, tile: &Tile) {
+        let Some(out) = self.tiles.get(i) else {
+            return;
+        };
+        let (tiles_x, ts) = (self.grid.0.max(1) as usize, TILE_SIZE as i32);
+        if (tile.x0, tile.y0) != ((i % tiles_x) as i32 * ts, (i / tiles_x) as i32 * ts) {
+            return;
+        }
+        let mut out = out.lock().unwrap_or_else(|e| e.into_inner());
+        simd::dispatch(TileJob {
+            tile,
+            out: &mut out,
+            p: self.p,
         });
+    }
+
+    /// Whether this conversion was made for a framebuffer of `fb`'s size and grid.
+    pub fn fits(&self, fb: &Framebuffer) -> bool {
+        (fb.width(), fb.height()) == self.size && fb.tile_grid() == self.grid
+    }
 }
 
 /// Where an image's pixels live.
@@ -361,7 +398,7 @@ enum Memory {
 }
 
 /// An XImage the size of the framebuffer, and its memory.
-struct Target {
+pub struct Target {
     image: *mut XImage,
     width: u32,
     height: u32,
@@ -372,19 +409,43 @@ struct Target {
 }
 
 impl Target {
-    /// The image's pixel memory.
-    fn pixels(&mut self) -> &mut [u8] {
+    /// The image's pixel memory, its layout and what its tiles show (split borrows).
+    fn parts(&mut self) -> (&mut [u8], &PixelLayout, &mut Vec<Option<u32>>) {
         // SAFETY: `image` is a live XImage owned by this Target.
         let len = unsafe { (*self.image).bytes_per_line as usize * (*self.image).height as usize };
-        match &mut self.memory {
+        let pixels = match &mut self.memory {
             Memory::Heap(v) => &mut v[..len],
             // SAFETY: the segment is attached to this process at `shmaddr` with at least `len`
             // bytes (it was created for this image), and only this Target accesses it (the
-            // server reads it only during a put, which `present` waits for with XSync).
+            // server reads it only during a put, which is completed before the Target is
+            // handed out again: `Presenter::take_target`).
             Memory::Shm(info) => unsafe {
                 std::slice::from_raw_parts_mut(info.shmaddr as *mut u8, len)
             },
+        };
+        (pixels, &self.layout, &mut self.shown)
+    }
+
+    /// Converts `buffer` of `fb` into the image (see [`convert_cached`]).
+    pub fn convert(&mut self, fb: &Framebuffer, buffer: ColorBuffer) {
+        let stride = self.stride();
+        let (pixels, layout, shown) = self.parts();
+        convert_cached(fb, buffer, layout, pixels, stride, shown);
+    }
+
+    /// A conversion of `buffer` of `fb` into the image, tile by tile (see
+    /// [`FrameConversion`]); None when `fb` has no such buffer or is not the image's size.
+    pub fn conversion(
+        &mut self,
+        fb: &Framebuffer,
+        buffer: ColorBuffer,
+    ) -> Option<FrameConversion<'_>> {
+        if (fb.width(), fb.height()) != (self.width, self.height) {
+            return None;
         }
+        let stride = self.stride();
+        let (pixels, layout, shown) = self.parts();
+        FrameConversion::new(fb, buffer, layout, pixels, stride, shown)
     }
 
     fn stride(&self) -> usize {
@@ -396,9 +457,12 @@ impl Target {
     /// Server-side resources (the SHM attachment) are released by `Presenter::release`, or by
     /// the server when the connection closes.
     fn free_local(&mut self) {
-        // SAFETY: `image` is a live XImage owned by this Target; its `data` is cleared first so
-        // that XDestroyImage frees only the structure (the pixel memory is ours). The segment
-        // was attached by shmat and is detached once.
+        if self.image.is_null() {
+            return;
+        }
+        // SAFETY: `image` is a live XImage owned by this Target (not yet freed: it is null
+        // after); its `data` is cleared first so that XDestroyImage frees only the structure
+        // (the pixel memory is ours). The segment was attached by shmat and is detached once.
         unsafe {
             (*self.image).data = ptr::null_mut();
             if let Some(x) = xlib::xlib() {
@@ -413,10 +477,20 @@ impl Target {
     }
 }
 
+impl Drop for Target {
+    fn drop(&mut self) {
+        self.free_local();
+    }
+}
+
 /// Per drawable: the GC and image used to put frames, kept between frames.
 pub struct Presenter {
     gc: usize,
+    /// The image of the last put.
     target: Option<Target>,
+    /// A second image, whose put is complete: a swap converts into it while the server may
+    /// still be reading `target` (see `take_spare`).
+    spare: Option<Target>,
     /// The serial of the last put that was not waited for (0: none): the server may still be
     /// reading the image's shared memory, and its error may still be unread.
     unsynced: c_ulong,
@@ -435,16 +509,9 @@ impl Default for Presenter {
         Presenter {
             gc: 0,
             target: None,
+            spare: None,
             unsynced: 0,
             use_shm: !env_off,
-        }
-    }
-}
-
-impl Drop for Presenter {
-    fn drop(&mut self) {
-        if let Some(t) = &mut self.target {
-            t.free_local();
         }
     }
 }
@@ -473,9 +540,8 @@ impl Presenter {
     /// Frees what is local to this process, sending nothing to X (for a display being
     /// closed: the server frees the GC and the segment attachment with the connection).
     pub fn forget(&mut self) {
-        if let Some(mut t) = self.target.take() {
-            t.free_local();
-        }
+        self.target = None;
+        self.spare = None;
         self.gc = 0;
         self.unsynced = 0;
     }
@@ -486,12 +552,12 @@ impl Presenter {
     /// `dpy` is the open display the presenter has been putting to.
     pub unsafe fn release(&mut self, dpy: *mut Display) {
         let Some(x) = xlib::xlib() else { return };
-        if let Some(mut t) = self.target.take() {
-            if let (Memory::Shm(info), Some(xe)) = (&mut t.memory, xlib::xext()) {
-                // SAFETY: the segment was attached on `dpy` (open, per the caller).
-                unsafe { (xe.XShmDetach)(dpy, &mut **info) };
-            }
-            t.free_local();
+        for mut t in [self.target.take(), self.spare.take()]
+            .into_iter()
+            .flatten()
+        {
+            // SAFETY: the target was made on `dpy` (open, per the caller).
+            unsafe { Self::release_target(dpy, &mut t) };
         }
         if self.gc != 0 {
             // SAFETY: the GC was created on `dpy`.
@@ -540,36 +606,141 @@ impl Presenter {
         buffer: ColorBuffer,
         wait: bool,
     ) -> Result<(), u8> {
+        // SAFETY: as this function's contract.
+        let mut t = unsafe { self.take_target(dpy, visual, depth, (fb.width(), fb.height())) }?;
+        t.convert(fb, buffer);
+        // SAFETY: as this function's contract.
+        unsafe { self.put_target(dpy, drawable, t, wait) }
+    }
+
+    /// The image to present a framebuffer of `size` with, taken out of the presenter (to be
+    /// converted into with the presenter unlocked, and given back by `put_target`): the
+    /// last put is completed first (the server has read the image), and the image is made
+    /// anew when its size is not `size`. Err: the last put's X error, BadMatch for a visual
+    /// softgl cannot convert to, BadAlloc when memory for the image ran out.
+    ///
+    /// # Safety
+    /// `dpy` is an open display and `visual` a visual of it, of depth `depth`.
+    pub unsafe fn take_target(
+        &mut self,
+        dpy: *mut Display,
+        visual: *mut Visual,
+        depth: i32,
+        (w, h): (u32, u32),
+    ) -> Result<Target, u8> {
         let Some(x) = xlib::xlib() else {
             return Err(BAD_MATCH);
         };
-        let (w, h) = (fb.width(), fb.height());
         // SAFETY: as this function's contract.
         unsafe { self.complete(x, dpy) }?;
-        if self
-            .target
-            .as_ref()
-            .is_none_or(|t| (t.width, t.height) != (w, h))
-        {
-            // SAFETY: as this function's contract.
-            unsafe {
-                if let Some(mut old) = self.target.take() {
-                    if let (Memory::Shm(info), Some(xe)) = (&mut old.memory, xlib::xext()) {
-                        (xe.XShmDetach)(dpy, &mut **info);
+        let old = self.target.take();
+        // SAFETY: as this function's contract.
+        unsafe { self.reuse_or_create(x, dpy, old, visual, depth, (w, h)) }
+    }
+
+    /// `old` when it has size `(w, h)`, else (freeing `old`) a new image.
+    ///
+    /// # Safety
+    /// As `take_target`; `old` was made on `dpy`.
+    unsafe fn reuse_or_create(
+        &mut self,
+        x: &Xlib,
+        dpy: *mut Display,
+        old: Option<Target>,
+        visual: *mut Visual,
+        depth: i32,
+        (w, h): (u32, u32),
+    ) -> Result<Target, u8> {
+        match old {
+            Some(t) if (t.width, t.height) == (w, h) => Ok(t),
+            old => {
+                // SAFETY: as this function's contract.
+                unsafe {
+                    if let Some(mut old) = old {
+                        Self::release_target(dpy, &mut old);
                     }
-                    old.free_local();
+                    self.create_target(x, dpy, visual, depth, w, h)
                 }
-                self.target = Some(self.create_target(x, dpy, visual, depth, w, h)?);
             }
         }
+    }
+
+    /// As `take_target`, for a swap that converts the next frame while the server may still
+    /// be reading the last one (MIT-SHM reads the image's memory during the put): the image
+    /// taken is the spare one, whose put is complete, so the last put need not be waited
+    /// for; `put_target` then keeps the last put's image as the spare once its put is
+    /// complete. The two images take turns, each remembering what it shows.
+    ///
+    /// # Safety
+    /// As `take_target`.
+    pub unsafe fn take_spare(
+        &mut self,
+        dpy: *mut Display,
+        visual: *mut Visual,
+        depth: i32,
+        (w, h): (u32, u32),
+    ) -> Result<Target, u8> {
+        let Some(x) = xlib::xlib() else {
+            return Err(BAD_MATCH);
+        };
+        let old = self.spare.take();
+        // SAFETY: as this function's contract.
+        unsafe { self.reuse_or_create(x, dpy, old, visual, depth, (w, h)) }
+    }
+
+    /// Gives back an image `take_spare` took, as the spare again (its put, if any, is
+    /// complete), for a swap that puts nothing.
+    ///
+    /// # Safety
+    /// `dpy` is the open display it was made on.
+    pub unsafe fn restore_spare(&mut self, dpy: *mut Display, t: Target) {
+        if let Some(mut other) = self.spare.replace(t) {
+            // SAFETY: caller.
+            unsafe { Self::release_target(dpy, &mut other) };
+        }
+    }
+
+    /// Frees a target's server-side attachment and local memory.
+    ///
+    /// # Safety
+    /// `dpy` is the open display the target was made on.
+    unsafe fn release_target(dpy: *mut Display, t: &mut Target) {
+        if let (Memory::Shm(info), Some(xe)) = (&mut t.memory, xlib::xext()) {
+            // SAFETY: the segment was attached on `dpy` (open, per the caller).
+            unsafe { (xe.XShmDetach)(dpy, &mut **info) };
+        }
+        t.free_local();
+    }
+
+    /// Gives back the image `take_target` or `take_spare` took, holding a converted frame, and puts it at
+    /// the top-left of `drawable` (see `present` for `wait` and the errors).
+    ///
+    /// # Safety
+    /// As `present`; `t` came from `take_target` on this presenter and `dpy`.
+    pub unsafe fn put_target(
+        &mut self,
+        dpy: *mut Display,
+        drawable: u64,
+        t: Target,
+        wait: bool,
+    ) -> Result<(), u8> {
+        if let Some(mut last) = self.target.replace(t) {
+            // The last put's image (when another present did not take it meanwhile): the
+            // spare one once its put is complete, else freed.
+            if self.unsynced == 0 && self.spare.is_none() {
+                self.spare = Some(last);
+            } else {
+                // SAFETY: made on `dpy` (caller).
+                unsafe { Self::release_target(dpy, &mut last) };
+            }
+        }
+        let Some(x) = xlib::xlib() else {
+            return Err(BAD_MATCH);
+        };
         let Some(t) = self.target.as_mut() else {
             return Err(BAD_ALLOC);
         };
-        let layout = t.layout;
-        let stride = t.stride();
-        let mut shown = std::mem::take(&mut t.shown);
-        convert_cached(fb, buffer, &layout, t.pixels(), stride, &mut shown);
-        t.shown = shown;
+        let (w, h) = (t.width, t.height);
         let image = t.image;
         let shm = matches!(t.memory, Memory::Shm(_));
         let put = |x: &Xlib, gc: usize| {
@@ -965,6 +1136,45 @@ mod tests {
                 assert_eq!(shown[0], (i != 2).then_some(fill), "frame {i}");
                 assert_eq!(shown[1], Some(fill), "frame {i}");
             }
+        }
+    }
+
+    /// A conversion tile by tile, in any order (as `finish_visiting` hands tiles over), gives
+    /// the image `convert` gives; a tile that is not the one of its index (after a resize) is
+    /// ignored, and `fits` tells the framebuffer changed.
+    #[test]
+    fn tile_by_tile_conversion_in_any_order_equals_convert() {
+        let (w, h) = (200u32, 130u32);
+        let fb = fb_with_pattern(w, h);
+        for layout in [
+            PixelLayout::new([0xff0000, 0xff00, 0xff], 24, 32, false).unwrap(),
+            PixelLayout::new([0xf800, 0x7e0, 0x1f], 16, 16, false).unwrap(),
+        ] {
+            let stride = w as usize * layout.bytes_per_pixel + 12;
+            let mut want = vec![3u8; stride * h as usize];
+            convert(&fb, ColorBuffer::Front, &layout, &mut want, stride);
+            // The image one row short: the bottom X row is left alone.
+            let mut got = vec![3u8; stride * (h as usize - 1)];
+            let mut shown = Vec::new();
+            let c = FrameConversion::new(
+                &fb,
+                ColorBuffer::Front,
+                &layout,
+                &mut got,
+                stride,
+                &mut shown,
+            )
+            .unwrap();
+            let tiles = fb.tiles();
+            for i in (0..tiles.len()).rev() {
+                c.convert(i, &tiles[i]);
+                // Another tile under this index is not this conversion's.
+                c.convert(i, &tiles[(i + 1) % tiles.len()]);
+            }
+            assert!(c.fits(&fb));
+            assert!(!c.fits(&fb_with_pattern(w, h + 1)));
+            drop(c);
+            assert!(got[..] == want[..got.len()], "{layout:?}");
         }
     }
 

@@ -30,6 +30,7 @@ mod scene;
 pub mod setup;
 mod state;
 mod tile_tri;
+mod visit;
 
 #[cfg(test)]
 mod context_tests;

@@ -19,16 +19,33 @@ fn draw_with(
     scene: Option<usize>,
     workers: Option<usize>,
 ) -> (Vec<u32>, u64) {
+    let (f, states, mut r) = setup(scene, workers);
+    send(&mut r, &states, tris);
+    r.flush();
+    (read(&f), r.samples_passed())
+}
+
+/// A 200x150 framebuffer (depth 1.0), three states for it, and a renderer handing scenes
+/// off every `scene` triangles to `workers` render threads (None: the defaults).
+fn setup(
+    scene: Option<usize>,
+    workers: Option<usize>,
+) -> (SharedFramebuffer, [Arc<RenderState>; 3], Renderer) {
     let f = fb(200, 150);
     f.lock()
         .unwrap()
         .write_depth_f32(0, 0, 200, 150, &[1.0; 200 * 150]);
     let states = three_states(RenderState::for_framebuffer(&f));
-    let mut r = match (scene, workers) {
+    let r = match (scene, workers) {
         (Some(n), Some(w)) => Renderer::with_pipeline(n, w),
         (Some(n), None) => Renderer::with_scene_size(n),
         (None, _) => Renderer::default(),
     };
+    (f, states, r)
+}
+
+/// Sends `tris` to `r` as `draw` describes.
+fn send(r: &mut Renderer, states: &[Arc<RenderState>], tris: &[[RasterVertex; 3]]) {
     for (i, t) in tris.iter().enumerate() {
         let st = &states[i % 3];
         r.triangle(st, &t[0], &t[1], &t[2]);
@@ -39,8 +56,6 @@ fn draw_with(
             r.line(st, &t[0], &t[2], 0);
         }
     }
-    r.flush();
-    (read(&f), r.samples_passed())
 }
 
 #[test]
@@ -170,4 +185,54 @@ fn records_keep_what_the_state_reads() {
         "{:x}",
         read(&f)[0]
     );
+}
+
+/// `finish_visiting` visits every tile once, after everything sent is drawn into it: what
+/// the visitor reads is the image and count a flush leaves, for every scene size and number
+/// of render threads (with scenes in flight at the call, the fused pass is not taken), and a
+/// clear-only frame (nothing binned) is visited too.
+#[test]
+fn finish_visiting_sees_every_tile_drawn() {
+    use crate::framebuffer::Run;
+    use std::sync::Mutex;
+    let tris = random_tris(31, 300);
+    let want = draw(&tris, None);
+    for (scene, workers) in [
+        (None, None),
+        (Some(1), Some(1)),
+        (Some(7), Some(2)),
+        (Some(50), Some(0)),
+    ] {
+        let (f, states, mut r) = setup(scene, workers);
+        for round in 0..2 {
+            if round == 0 {
+                send(&mut r, &states, &tris);
+            }
+            let tiles = f.lock().unwrap().tiles().len();
+            let seen: Vec<Mutex<Vec<Vec<u32>>>> = (0..tiles).map(|_| Mutex::default()).collect();
+            r.finish_visiting(&f, &|i, t| {
+                let px = match t.color_view(0) {
+                    Run::Data(d) => d.to_vec(),
+                    Run::Fill(v, n) => vec![v; n],
+                };
+                seen[i].lock().unwrap().push(px);
+            });
+            let g = f.lock().unwrap();
+            for (i, t) in g.tiles().iter().enumerate() {
+                let s = seen[i].lock().unwrap();
+                assert_eq!(s.len(), 1, "tile {i} visited once ({scene:?}, {workers:?})");
+                let mut now = Vec::new();
+                t.color_view(0).for_each(|p| now.push(p));
+                assert!(
+                    s[0] == now,
+                    "tile {i} seen as drawn ({scene:?}, {workers:?})"
+                );
+            }
+            drop(g);
+            assert!(
+                (read(&f), r.samples_passed()) == want,
+                "{scene:?}, {workers:?}"
+            );
+        }
+    }
 }
