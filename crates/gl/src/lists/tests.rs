@@ -283,6 +283,42 @@ fn array_draws_keep_the_array_layout_of_compile_time() {
     assert_eq!(c.state.arrays.vertex.ty, GL_SHORT, "restored");
 }
 
+/// Whether `d` and `l` hold the same quads: display lists split GL_QUADS along q1-q3 (as
+/// Mesa's compiled quads are drawn), direct execution of an unclipped quad along q0-q2, so
+/// each pair of triangles is compared as the set of its four corners.
+fn same_quads<T: PartialEq + Copy>(d: &[[T; 3]], l: &[[T; 3]]) -> bool {
+    let corners = |pair: &[[T; 3]]| {
+        let mut c: Vec<T> = Vec::new();
+        for v in pair.iter().flatten() {
+            if !c.contains(v) {
+                c.push(*v);
+            }
+        }
+        c
+    };
+    d.len() == l.len()
+        && d.len() % 2 == 0
+        && d.chunks(2).zip(l.chunks(2)).all(|(a, b)| {
+            let (a, b) = (corners(a), corners(b));
+            a.len() == b.len() && a.iter().all(|v| b.contains(v))
+        })
+}
+
+/// The same multiset of line segments, whatever their order and stipple counters (the two
+/// quad splits give a quad's outline edges in different orders).
+fn same_segments<T: PartialEq + Copy>(d: &[(T, T, u32)], l: &[(T, T, u32)]) -> bool {
+    let mut rest: Vec<(T, T)> = l.iter().map(|s| (s.0, s.1)).collect();
+    d.len() == l.len()
+        && d.iter()
+            .all(|s| match rest.iter().position(|r| *r == (s.0, s.1)) {
+                Some(k) => {
+                    rest.swap_remove(k);
+                    true
+                }
+                None => false,
+            })
+}
+
 /// Runs longer than a batch are replayed a batch at a time: every mode gives the same
 /// primitives (positions, colours, edge flags, strip parity) as the commands executed
 /// directly, with the colour first set in the middle of the run and an edge flag later.
@@ -329,7 +365,11 @@ fn long_prebatched_runs_equal_direct_execution() {
         );
         assert_eq!(d.points, l.points, "mode {mode:#x}");
         assert_eq!(d.lines, l.lines, "mode {mode:#x}");
-        assert_eq!(d.triangles, l.triangles, "mode {mode:#x}");
+        if mode == GL_QUADS {
+            assert!(same_quads(&d.triangles, &l.triangles), "mode {mode:#x}");
+        } else {
+            assert_eq!(d.triangles, l.triangles, "mode {mode:#x}");
+        }
         assert_eq!(direct.state.current.color, listed.state.current.color);
     }
 }
@@ -422,12 +462,18 @@ fn meshes_replay_through_their_distinct_vertices() {
                 let (d, l) = (probe(&direct), probe(&listed));
                 let what = format!("mode {mode:#x} late {late} state {state:?}");
                 assert_eq!(d.points, l.points, "{what}");
-                assert_eq!(d.lines, l.lines, "{what}");
-                assert_eq!(d.triangles, l.triangles, "{what}");
+                if mode == GL_QUADS {
+                    assert!(same_segments(&d.lines, &l.lines), "{what}");
+                    assert!(same_quads(&d.triangles, &l.triangles), "{what}");
+                } else {
+                    assert_eq!(d.lines, l.lines, "{what}");
+                    assert_eq!(d.triangles, l.triangles, "{what}");
+                }
                 let count = d.points.len() + d.lines.len() + d.triangles.len();
                 if direct.vertex.render_mode == GL_FEEDBACK {
                     let end = |c: &mut crate::Context| c.execute(C::RenderMode { mode: GL_RENDER });
                     let (fd, fl) = (end(&mut direct), end(&mut listed));
+                    // Feedback gets each quad as one polygon either way.
                     assert_eq!(fd, fl, "{what}");
                     assert!(!matches!(fd, Reply::Feedback { count: 0, .. }), "{what}");
                 } else {

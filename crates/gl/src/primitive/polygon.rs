@@ -210,7 +210,9 @@ impl Pipe {
         t: &mut Target,
     ) {
         let use_edges = true;
-        if split_13 && s.poly_mode == [GL_FILL, GL_FILL] {
+        // Feedback and selection see the quad as one polygon of four vertices (spec 5.3).
+        let drawn = !matches!(t, Target::Feedback(_) | Target::Select(_));
+        if split_13 && drawn && s.poly_mode == [GL_FILL, GL_FILL] {
             self.polygon(s, batch, &[q[0], q[1], q[3]], use_edges, prov, t);
             self.polygon(s, batch, &[q[1], q[2], q[3]], use_edges, prov, t);
         } else {
