@@ -297,7 +297,7 @@ fn same_quads<T: PartialEq + Copy>(d: &[[T; 3]], l: &[[T; 3]]) -> bool {
         c
     };
     d.len() == l.len()
-        && d.len() % 2 == 0
+        && d.len().is_multiple_of(2)
         && d.chunks(2).zip(l.chunks(2)).all(|(a, b)| {
             let (a, b) = (corners(a), corners(b));
             a.len() == b.len() && a.iter().all(|v| b.contains(v))
