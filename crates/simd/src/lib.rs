@@ -11,8 +11,10 @@
 //! kernels do the same lane-wise operations in the same order at every width, so every level
 //! produces bit-identical pixels (the renderer's tests check this).
 
+mod fill;
 mod gather;
 
+pub use fill::fill_u32;
 pub use gather::{gather, gather_words};
 use std::sync::OnceLock;
 

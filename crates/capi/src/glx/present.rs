@@ -158,23 +158,58 @@ struct ConvertParams<'a> {
     buffer: usize,
 }
 
-/// Where one tile's pixels go in the image: the segments of its X rows, the tile's top row
-/// first (fewer than the tile's height when the image ends first), and which framebuffer word
-/// the image shows there (see [`convert_cached`]).
-struct TileOut<'a> {
-    rows: Vec<&'a mut [u8]>,
-    shown: &'a mut Option<u32>,
+/// Where one tile's pixels go in the image: its X rows' segments, the tile's top row first
+/// (fewer than the tile's height when the image ends first), found by `TileRows::row`.
+#[derive(Clone, Copy)]
+struct TileRows {
+    /// The image's first byte and length (borrowed uniquely by the `FrameConversion`).
+    dst: *mut u8,
+    len: usize,
+    stride: usize,
+    /// Bytes of a row that hold framebuffer pixels (min(width * bpp, stride)).
+    row_bytes: usize,
+    /// The tile's top X row, its rows in the image, and its first byte in each row.
+    top: usize,
+    rows: usize,
+    first_byte: usize,
+    /// Bytes of a whole tile row (TILE_SIZE * bpp).
+    seg_bytes: usize,
+}
+
+impl TileRows {
+    /// The segment of the tile's X row `k` (0: its top row), None past the image's end.
+    #[inline(always)]
+    fn row(&mut self, k: usize) -> Option<&mut [u8]> {
+        if k >= self.rows {
+            return None;
+        }
+        let start = (self.top + k).checked_mul(self.stride)?;
+        let n = self.row_bytes.min(self.len.checked_sub(start)?);
+        if self.first_byte >= n {
+            return None;
+        }
+        let seg = (n - self.first_byte).min(self.seg_bytes);
+        // SAFETY: [start + first_byte, start + first_byte + seg) lies inside the image's
+        // `len` bytes (n <= len - start). `FrameConversion::new` borrowed the image uniquely
+        // for the conversion's lifetime, and distinct tiles' segments are disjoint: each tile
+        // has its own X rows (its band of TILE_SIZE GL rows, `FrameConversion::convert`) or
+        // its own bytes of them (TILE_SIZE pixels from its column, within `row_bytes`), and a
+        // tile is converted only under its own mutex, by one thread at a time; the returned
+        // slice borrows `self` mutably, so one tile's segments are never aliased either.
+        Some(unsafe { std::slice::from_raw_parts_mut(self.dst.add(start + self.first_byte), seg) })
+    }
 }
 
 /// One tile converted at the best SIMD level (`simd::Kernel`: the loops are compiled for each
 /// level and auto-vectorized).
-struct TileJob<'a, 'b> {
+struct TileJob<'a> {
     tile: &'a Tile,
-    out: &'a mut TileOut<'b>,
+    shown: &'a mut Option<u32>,
+    out: TileRows,
     p: ConvertParams<'a>,
 }
 
-impl simd::Kernel for TileJob<'_, '_> {
+impl simd::Kernel for TileJob<'_> {
     type Output = ();
 
     #[inline(always)]
@@ -191,15 +226,19 @@ impl simd::Kernel for TileJob<'_, '_> {
             Run::Fill(v, _) => Some(v | fill),
             Run::Data(_) => None,
         };
-        let skip = now.is_some() && now == *self.out.shown;
-        *self.out.shown = now;
+        let skip = now.is_some() && now == *self.shown;
+        *self.shown = now;
         if skip {
             return;
         }
         let bpp = layout.bytes_per_pixel;
         let bgra = layout.is_bgra8();
-        let rows = t.h as usize;
-        for (xr, seg) in self.out.rows.iter_mut().enumerate().take(rows) {
+        let mut out = self.out;
+        let rows = out.rows;
+        for xr in 0..rows {
+            let Some(seg) = out.row(xr) else {
+                break;
+            };
             // X rows go down, GL rows up: the tile's first X row is its top row.
             let in_tile = (rows - 1 - xr) * TILE_SIZE;
             let src = match view {
@@ -304,16 +343,37 @@ pub fn convert_cached(
 /// threads: for `gl::Context::finish_visiting`, which hands each tile over as soon as it is
 /// drawn (while its pixels are in the cache), and for [`convert_cached`].
 pub struct FrameConversion<'a> {
-    tiles: Vec<Mutex<TileOut<'a>>>,
+    /// What each tile's part of the image shows; a tile is converted holding its mutex
+    /// (one cache line each: neighbouring tiles are converted by different threads).
+    tiles: Vec<Padded<Mutex<&'a mut Option<u32>>>>,
+    /// The image, borrowed uniquely for 'a (see `TileRows::row`).
+    dst: *mut u8,
+    len: usize,
+    stride: usize,
+    _dst: std::marker::PhantomData<&'a mut [u8]>,
     /// The framebuffer's grid and size the image was cut for.
     grid: (u32, u32),
     size: (u32, u32),
     p: ConvertParams<'a>,
 }
 
+/// A value alone in its cache line.
+#[repr(align(64))]
+struct Padded<T>(T);
+
+// SAFETY: the raw image pointer stands for the `&'a mut [u8]` the conversion was made from
+// (which is Send and Sync); threads write through it only the disjoint segments of the tiles
+// they hold the mutex of (`TileRows::row`).
+unsafe impl Send for FrameConversion<'_> {}
+// SAFETY: as for Send.
+unsafe impl Sync for FrameConversion<'_> {}
+
 impl<'a> FrameConversion<'a> {
     /// A conversion of `buffer` of `fb` (of its present size) into `dst`, as `convert_cached`
     /// describes; None when `fb` has no such buffer or `stride` is 0.
+    ///
+    /// Nothing is computed per row here (this runs on the calling thread before the tiles
+    /// are drawn): each tile finds its rows' segments when it is converted.
     pub fn new(
         fb: &Framebuffer,
         buffer: ColorBuffer,
@@ -325,35 +385,14 @@ impl<'a> FrameConversion<'a> {
         if !fb.has_buffer(buffer) || stride == 0 {
             return None;
         }
-        let (width, height) = (fb.width() as usize, fb.height() as usize);
-        let (tiles_x, _) = fb.tile_grid();
-        let tiles_x = tiles_x as usize;
         shown.resize(fb.tiles().len(), None);
-        let mut tiles: Vec<_> = shown
-            .iter_mut()
-            .map(|shown| TileOut {
-                rows: Vec::with_capacity(TILE_SIZE),
-                shown,
-            })
-            .collect();
-        // Each X row cut into its tiles' segments: X row `xr` is GL row `height - 1 - xr`, of
-        // tile row `y / TILE_SIZE`; rows past the end of `dst` and bytes past the
-        // framebuffer's width are in no segment.
-        let bpp = layout.bytes_per_pixel;
-        let row_bytes = (width * bpp).min(stride);
-        let len = (stride * height).min(dst.len());
-        for (xr, row) in dst[..len].chunks_mut(stride).enumerate() {
-            let first = (height - 1 - xr) / TILE_SIZE * tiles_x;
-            let n = row_bytes.min(row.len());
-            for (t, seg) in tiles[first..]
-                .iter_mut()
-                .zip(row[..n].chunks_mut(TILE_SIZE * bpp))
-            {
-                t.rows.push(seg);
-            }
-        }
+        let height = fb.height() as usize;
         Some(FrameConversion {
-            tiles: tiles.into_iter().map(Mutex::new).collect(),
+            tiles: shown.iter_mut().map(|s| Padded(Mutex::new(s))).collect(),
+            len: (stride * height).min(dst.len()),
+            dst: dst.as_mut_ptr(),
+            stride,
+            _dst: std::marker::PhantomData,
             grid: fb.tile_grid(),
             size: (fb.width(), fb.height()),
             p: ConvertParams {
@@ -367,17 +406,37 @@ impl<'a> FrameConversion<'a> {
     /// Converts tile `i` of the framebuffer; ignores a tile that is not the framebuffer's
     /// `i`th of the grid the conversion was made for (after a resize behind its back).
     pub fn convert(&self, i: usize, tile: &Tile) {
-        let Some(out) = self.tiles.get(i) else {
+        let Some(shown) = self.tiles.get(i) else {
             return;
         };
         let (tiles_x, ts) = (self.grid.0.max(1) as usize, TILE_SIZE as i32);
-        if (tile.x0, tile.y0) != ((i % tiles_x) as i32 * ts, (i / tiles_x) as i32 * ts) {
+        let (tx, ty) = (i % tiles_x, i / tiles_x);
+        if (tile.x0, tile.y0) != (tx as i32 * ts, ty as i32 * ts) {
             return;
         }
-        let mut out = out.lock().unwrap_or_else(|e| e.into_inner());
+        let (width, height) = (self.size.0 as usize, self.size.1 as usize);
+        // The tile's GL rows [ty * TILE_SIZE, + rows), within its band of the image: X row
+        // `xr` is GL row `height - 1 - xr`.
+        let Some(band) = height.checked_sub(ty * TILE_SIZE) else {
+            return;
+        };
+        let rows = (tile.h as usize).min(TILE_SIZE).min(band);
+        let bpp = self.p.layout.bytes_per_pixel;
+        let out = TileRows {
+            dst: self.dst,
+            len: self.len,
+            stride: self.stride,
+            row_bytes: (width * bpp).min(self.stride),
+            top: band - rows,
+            rows,
+            first_byte: tx * TILE_SIZE * bpp,
+            seg_bytes: TILE_SIZE * bpp,
+        };
+        let mut shown = shown.0.lock().unwrap_or_else(|e| e.into_inner());
         simd::dispatch(TileJob {
             tile,
-            out: &mut out,
+            shown: &mut shown,
+            out,
             p: self.p,
         });
     }

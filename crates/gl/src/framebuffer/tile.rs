@@ -130,7 +130,7 @@ impl Tile {
         let p = std::mem::take(&mut self.pending);
         for (b, c) in p.color.iter().enumerate() {
             if let Some(v) = c {
-                self.color[b].fill(*v);
+                simd::fill_u32(&mut self.color[b], *v);
             }
         }
         if p.back_is_front {
@@ -138,7 +138,7 @@ impl Tile {
             back[0].copy_from_slice(&front[0]);
         }
         if let Some(d) = p.depth {
-            self.depth.fill(d);
+            simd::fill_u32(&mut self.depth, d);
         }
         if let Some(s) = p.stencil {
             self.stencil.fill(s);
