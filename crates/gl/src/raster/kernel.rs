@@ -275,7 +275,8 @@ impl<const DF: u32, const DW: bool> simd::Kernel for Run<'_, DF, DW> {
                     TilePlane::default()
                 },
                 color: if persp {
-                    tri.color.each_ref().map(tp)
+                    let c = &tri.color;
+                    [tp(&c[0]), tp(&c[1]), tp(&c[2]), tp(&c[3])]
                 } else {
                     Default::default()
                 },
@@ -301,18 +302,55 @@ fn lane_xy<const BW: usize>(j: usize) -> (i32, i32) {
     ((j % BW) as i32, (j / BW) as i32)
 }
 
+/// Lane j's column (`X`) and row (`Y`) inside a block BW pixels wide, as constant arrays
+/// (`lane_xy`), so that per-lane offsets are one vector multiply-add.
+struct LaneXY<const BW: usize>;
+
+impl<const BW: usize> LaneXY<BW> {
+    /// `X` and `Y` as values the compiler does not see through: with the constants visible,
+    /// it folds every lane's multiplication into its own scalar instruction (a product by 0,
+    /// 1, 2, ... each) instead of one vector multiply for all lanes. Same values, so the
+    /// same offsets; only the instructions differ.
+    #[inline(always)]
+    fn opaque() -> ([i32; LANES], [i32; LANES]) {
+        std::hint::black_box((Self::X, Self::Y))
+    }
+
+    const X: [i32; LANES] = {
+        let mut a = [0; LANES];
+        let mut j = 0;
+        while j < LANES {
+            a[j] = (j % BW) as i32;
+            j += 1;
+        }
+        a
+    };
+    const Y: [i32; LANES] = {
+        let mut a = [0; LANES];
+        let mut j = 0;
+        while j < LANES {
+            a[j] = (j / BW) as i32;
+            j += 1;
+        }
+        a
+    };
+}
+
 /// Each fixed-point colour channel's offset in lane j of a block BW pixels wide from the
 /// block's first pixel (the same integers however the lanes are grouped: exact arithmetic).
+/// Plain loops rather than `map`, whose closure is not always inlined.
 #[inline(always)]
 fn color_offsets<const BW: usize>(f: &[FixedPlane; 4]) -> [[i32; LANES]; 4] {
-    f.map(|p| {
-        let mut o = [0i32; LANES];
+    let (lx, ly) = LaneXY::<BW>::opaque();
+    let mut out = [[0i32; LANES]; 4];
+    for (o, p) in out.iter_mut().zip(f) {
         for j in 0..LANES {
-            let (lx, ly) = lane_xy::<BW>(j);
-            o[j] = p.dx.wrapping_mul(lx).wrapping_add(p.dy.wrapping_mul(ly));
+            o[j] =
+                p.dx.wrapping_mul(lx[j])
+                    .wrapping_add(p.dy.wrapping_mul(ly[j]));
         }
-        o
-    })
+    }
+    out
 }
 
 /// Draws one triangle's part in the tile: the rectangle `rect` (x0, y0, x1, y1 exclusive)
@@ -351,14 +389,24 @@ fn narrow<const BW: usize, const R: usize, const DF: u32, const DW: bool, const 
         [[0; LANES]; 4]
     };
     // Per-lane offsets of each edge's value from the block's first pixel.
-    let offs = tri.edges.map(|e| {
-        let mut o = [0i32; LANES];
+    // (A plain loop: `map`'s closure is not always inlined.)
+    let (lx, ly) = LaneXY::<BW>::opaque();
+    let mut offs = [[0i32; LANES]; 3];
+    for (o, e) in offs.iter_mut().zip(&tri.edges) {
+        let (a, eb) = (e.a as i32, e.b as i32);
         for j in 0..LANES {
-            let (lx, ly) = lane_xy::<BW>(j);
-            o[j] = e.a as i32 * lx + e.b as i32 * ly;
+            o[j] = a * lx[j] + eb * ly[j];
         }
-        o
-    });
+    }
+    // The edges' a, b, c in i32 (wrapping: c may not fit, but every value at a pixel within
+    // 8 of the box does, `TileTri::narrow`, and wrapping i32 arithmetic gives the low 32
+    // bits of the exact i64 value, so the same value).
+    let e = &tri.edges;
+    let ew = [
+        (e[0].a as i32, e[0].b as i32, e[0].c as i32),
+        (e[1].a as i32, e[1].b as i32, e[1].c as i32),
+        (e[2].a as i32, e[2].b as i32, e[2].c as i32),
+    ];
     // Blocks start at the box's corner, moved back inside the tile where they would
     // cross its right or top side (lanes outside the box are masked off).
     let (xmax, ymax) = (
@@ -383,9 +431,12 @@ fn narrow<const BW: usize, const R: usize, const DF: u32, const DW: bool, const 
                     m[j] = in_mask(lx, xlo, xhi) & in_mask(ly, ylo, yhi);
                 }
             }
-            for (e, o) in tri.edges.iter().zip(&offs) {
+            for (&(a, eb, c), o) in ew.iter().zip(&offs) {
                 // Fits i32: `TileTri::narrow`.
-                let e0 = e.at(sx as i64, sy as i64) as i32;
+                let e0 = a
+                    .wrapping_mul(sx)
+                    .wrapping_add(eb.wrapping_mul(sy))
+                    .wrapping_add(c);
                 for j in 0..LANES {
                     m[j] &= !(e0.wrapping_add(o[j]) >> 31) as u32;
                 }
@@ -527,7 +578,13 @@ fn block<const BW: usize, const R: usize, const DF: u32, const DW: bool, const S
     }
     let mut cs = [p.flat; LANES];
     if SHADE == 1 {
-        let base = p.fixed.map(|f| f.at(sx, sy));
+        let f = &p.fixed;
+        let base = [
+            f[0].at(sx, sy),
+            f[1].at(sx, sy),
+            f[2].at(sx, sy),
+            f[3].at(sx, sy),
+        ];
         let u = |ch: usize, j: usize| FixedPlane::unorm8(base[ch].wrapping_add(co[ch][j]));
         for j in 0..LANES {
             cs[j] = u(0, j) | u(1, j) << 8 | u(2, j) << 16 | u(3, j) << 24;

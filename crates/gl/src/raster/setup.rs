@@ -342,7 +342,9 @@ impl PlaneBuilder {
 /// Inlined into `Renderer::triangle`, its only caller on the hot path.
 #[inline]
 pub fn bin_box(rect: [i32; 4], v: [&RasterVertex; 3]) -> Option<[i32; 4]> {
-    let (x, y) = (v.map(|v| v.win[0]), v.map(|v| v.win[1]));
+    // Plain arrays rather than `map`, whose closure is not always inlined.
+    let x = [v[0].win[0], v[1].win[0], v[2].win[0]];
+    let y = [v[0].win[1], v[1].win[1], v[2].win[1]];
     // `abs() < INFINITY` is false for NaN too. The operands are finite from here on, so
     // plain comparisons are min and max (cheaper than `f32::min`'s NaN rules).
     let finite = |c: [f32; 3]| {
