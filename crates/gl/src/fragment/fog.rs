@@ -109,16 +109,45 @@ pub fn apply(fog: &FogState, c: &mut [f32; 4], coord: f32) {
 /// coordinates. The mode is chosen once, then every lane runs the same operations in the same
 /// order as [`apply`] (bit-identical results), in loops without calls or branches per lane.
 #[inline(always)]
+#[allow(clippy::needless_range_loop)] // lane loops index several arrays alike
 pub fn apply_lanes<const N: usize>(fog: &FogState, rgb: &mut [[f32; N]; 3], coord: &[f32; N]) {
-    let mut f = coord.map(f32::abs);
-    match fog.mode {
-        GL_LINEAR => f.iter_mut().for_each(|x| *x = clamp01(linear(fog, *x))),
-        GL_EXP2 => f.iter_mut().for_each(|x| *x = clamp01(exp2(fog, *x))),
-        _ => f.iter_mut().for_each(|x| *x = clamp01(exp(fog, *x))),
+    // The state is read into locals first and every loop indexes plain arrays: written with
+    // iterator chains over `fog`'s fields, the colour blend compiled to scalar code that
+    // reloaded the fog colour after every store (a third of the fog workload's time).
+    let (start, end, density) = (fog.start, fog.end, fog.density);
+    let color = fog.color;
+    let mut f = [0f32; N];
+    for j in 0..N {
+        f[j] = coord[j].abs();
     }
-    for (ch, fc) in rgb.iter_mut().zip(&fog.color) {
-        for (x, f) in ch.iter_mut().zip(&f) {
-            *x = f * *x + (1.0 - f) * fc;
+    match fog.mode {
+        GL_LINEAR => {
+            let span = end - start;
+            if span == 0.0 {
+                f = [1.0; N];
+            } else {
+                for j in 0..N {
+                    f[j] = clamp01((end - f[j]) / span);
+                }
+            }
+        }
+        GL_EXP2 => {
+            for j in 0..N {
+                let dc = density * f[j];
+                f[j] = clamp01(exp_neg(dc * dc));
+            }
+        }
+        _ => {
+            for j in 0..N {
+                f[j] = clamp01(exp_neg(density * f[j]));
+            }
+        }
+    }
+    for ch in 0..3 {
+        let fc = color[ch];
+        let x = &mut rgb[ch];
+        for j in 0..N {
+            x[j] = f[j] * x[j] + (1.0 - f[j]) * fc;
         }
     }
 }

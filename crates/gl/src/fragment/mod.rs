@@ -179,6 +179,14 @@ mod tests {
         }
     }
 
+    /// The block kernel (`kernel_ops`) leaves this round trip out for affine colours.
+    #[test]
+    fn to_u8_inverts_unorm8_f32() {
+        for v in 0..=255u32 {
+            assert_eq!(super::to_u8(super::unorm8_f32(v)), v);
+        }
+    }
+
     #[test]
     fn unorm8_f32_at_every_simd_level() {
         struct Conv;

@@ -157,18 +157,29 @@ impl Shade {
     }
 }
 
-/// `unorm8(f.at(start + j, py)) / 255` of every lane j. The row's value is made once and
-/// each lane adds its offset: wrapping i32 arithmetic is exact modulo 2^32 however it is
-/// grouped, so this is `at` itself, without a multiply and broadcasts per lane.
+/// `unorm8(f.at(start + j, py)) / 255` of every lane j (`fixed_u8` as colour components).
 #[inline(always)]
 fn fixed(f: &FixedPlane, start: i32, py: i32) -> Lanes {
+    let u = fixed_u8(f, start, py);
+    let mut o = [0f32; LANES];
+    for j in 0..LANES {
+        o[j] = unorm8_f32(u[j]);
+    }
+    o
+}
+
+/// `unorm8(f.at(start + j, py))` of every lane j. The row's value is made once and each lane
+/// adds its offset: wrapping i32 arithmetic is exact modulo 2^32 however it is grouped, so
+/// this is `at` itself, without a multiply and broadcasts per lane.
+#[inline(always)]
+pub fn fixed_u8(f: &FixedPlane, start: i32, py: i32) -> [u32; LANES] {
     let base =
         f.c.wrapping_add(f.dy.wrapping_mul(py))
             .wrapping_add(f.dx.wrapping_mul(start));
-    let mut o = [0f32; LANES];
+    let mut o = [0u32; LANES];
     for j in 0..LANES {
         let v = base.wrapping_add(f.dx.wrapping_mul(j as i32));
-        o[j] = unorm8_f32(FixedPlane::unorm8(v));
+        o[j] = FixedPlane::unorm8(v);
     }
     o
 }

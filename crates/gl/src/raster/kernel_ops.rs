@@ -22,17 +22,21 @@
 //! (`stencil::stencil_depth_lanes`), blending or logic op (`blend::blend_lanes`,
 //! `logic::logic_lanes`) and the colour mask into each buffer drawn. The only reordering is
 //! invisible: without an alpha test the stencil and depth tests (which do not read the
-//! colour) run before shading, so blocks that fail them are never shaded.
+//! colour) run before shading, so blocks that fail them are never shaded. An affine primary
+//! colour (`Shade::Fixed`) with no texture, colour sum or fog skips the f32 round trip: its
+//! interpolated unorm8 values are what `to_u8` would give back (`to_u8_inverts_unorm8_f32`),
+//! so the alpha test and the colour words read them directly, and f32 lanes are made from
+//! them only for blending.
 
 #![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
 
 use super::kernel::LANES;
 use super::kernel_tex::lanes::{self, any, inv_w, lanes, mul, Lanes, Mask, Shade};
-use super::setup::TriSetup;
+use super::setup::{FixedPlane, TriSetup};
 use super::tile_tri::{TilePlane, TileTri};
 use super::{BinEntry, RenderState, StencilState, MAX_TEXTURE_UNITS};
 use crate::enums::*;
-use crate::fragment::{self, blend, fog, logic, stencil, to_u8};
+use crate::fragment::{self, blend, fog, logic, stencil, to_u8, unorm8_f32};
 use crate::framebuffer::{Tile, TILE_SIZE};
 use crate::texture::fast::{FastTex, Lanes4};
 
@@ -302,6 +306,62 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
         zs = lanes::depth(&lanes(&p.z, ry, &rx), c.key.zmax);
     }
     let writes = c.key.bufs[0] | c.key.bufs[1];
+    // An affine primary colour that nothing changes reaches the tests and the buffers as the
+    // unorm8 values it is interpolated as: `to_u8(unorm8_f32(v))` is v, so the f32 round
+    // trip is left out (and the f32 lanes are made only for blending).
+    let plain = matches!(c.tex, Tex::None) && !c.st.color_sum && c.st.fog.is_none();
+    let fixed = match &p.shade {
+        Shade::Fixed(fx) if plain => Some(fx),
+        _ => None,
+    };
+    #[inline(always)]
+    fn colour(
+        c: &Ctx,
+        p: &Planes,
+        fixed: Option<&[FixedPlane; 4]>,
+        (start, py, ry, rx): (i32, i32, f32, &Lanes),
+        m: &Mask,
+    ) -> Frags {
+        match fixed {
+            Some(fx) => {
+                let u = [
+                    lanes::fixed_u8(&fx[0], start, py),
+                    lanes::fixed_u8(&fx[1], start, py),
+                    lanes::fixed_u8(&fx[2], start, py),
+                    lanes::fixed_u8(&fx[3], start, py),
+                ];
+                let mut f = [[0.0; LANES]; 4];
+                if c.st.blend.is_some() && c.st.logic_op.is_none() {
+                    f = [
+                        unorm8_lanes(&u[0]),
+                        unorm8_lanes(&u[1]),
+                        unorm8_lanes(&u[2]),
+                        unorm8_lanes(&u[3]),
+                    ];
+                }
+                Frags {
+                    packed: pack_lanes(&u),
+                    alpha: u[3],
+                    f,
+                }
+            }
+            None => {
+                let f = shade(c, p, start, py, ry, rx, m);
+                let u = [
+                    to_u8_lanes(&f[0]),
+                    to_u8_lanes(&f[1]),
+                    to_u8_lanes(&f[2]),
+                    to_u8_lanes(&f[3]),
+                ];
+                Frags {
+                    packed: pack_lanes(&u),
+                    alpha: u[3],
+                    f,
+                }
+            }
+        }
+    }
+    let at = (start, py, ry, &rx);
     let col = match c.st.alpha_test {
         None => {
             // The tests do not read the colour: run them first and shade what passes.
@@ -313,16 +373,12 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
                 c.passed += count(&m);
                 return;
             }
-            shade(c, p, start, py, ry, &rx, &m)
+            colour(c, p, fixed, at, &m)
         }
         Some((func, r)) => {
-            let col = shade(c, p, start, py, ry, &rx, &m);
+            let col = colour(c, p, fixed, at, &m);
             // As 8-bit fixed-point values (spec 4.1.4, `fragment::process`).
-            let mut a = [0u32; LANES];
-            for j in 0..LANES {
-                a[j] = to_u8(col[3][j]);
-            }
-            let pass = cmp_lanes(func, &a, &[to_u8(r); LANES]);
+            let pass = cmp_lanes(func, &col.alpha, &[to_u8(r); LANES]);
             for j in 0..LANES {
                 m[j] &= pass[j];
             }
@@ -340,6 +396,46 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
         write_color(c, &col, &m, i0);
     }
     c.passed += count(&m);
+}
+
+/// A block's fragment colours, in the forms the operations read.
+struct Frags {
+    /// As RGBA8 words (`fragment::pack`).
+    packed: [u32; LANES],
+    /// Alpha as unorm8 (what the alpha test compares).
+    alpha: [u32; LANES],
+    /// As f32 lanes (what blending reads); only made when blending.
+    f: Lanes4<LANES>,
+}
+
+/// `to_u8` of every lane.
+#[inline(always)]
+fn to_u8_lanes(f: &Lanes) -> [u32; LANES] {
+    let mut o = [0u32; LANES];
+    for j in 0..LANES {
+        o[j] = to_u8(f[j]);
+    }
+    o
+}
+
+/// `unorm8_f32` of every lane.
+#[inline(always)]
+fn unorm8_lanes(u: &[u32; LANES]) -> Lanes {
+    let mut o = [0f32; LANES];
+    for j in 0..LANES {
+        o[j] = unorm8_f32(u[j]);
+    }
+    o
+}
+
+/// Four unorm8 channels as RGBA8 words.
+#[inline(always)]
+fn pack_lanes(u: &[[u32; LANES]; 4]) -> [u32; LANES] {
+    let mut o = [0u32; LANES];
+    for j in 0..LANES {
+        o[j] = u[0][j] | u[1][j] << 8 | u[2][j] << 16 | u[3][j] << 24;
+    }
+    o
 }
 
 /// The lanes set in `m`.
@@ -483,15 +579,9 @@ fn generic_tex(c: &Ctx, p: &Planes, ry: f32, rx: &Lanes, m: &Mask, cf: &mut Lane
 /// Blending or logic op, then the colour mask, into every colour buffer drawn, for the
 /// lanes `m` (`fragment::process`'s colour writes).
 #[inline(always)]
-fn write_color(c: &mut Ctx, col: &Lanes4<LANES>, m: &Mask, i0: usize) {
+fn write_color(c: &mut Ctx, col: &Frags, m: &Mask, i0: usize) {
     let (wmask, fill) = (c.key.wmask, c.key.fill);
-    let mut src = [0u32; LANES];
-    for j in 0..LANES {
-        src[j] = to_u8(col[0][j])
-            | to_u8(col[1][j]) << 8
-            | to_u8(col[2][j]) << 16
-            | to_u8(col[3][j]) << 24;
-    }
+    let src = col.packed;
     for b in 0..2 {
         if !c.key.bufs[b] {
             continue;
@@ -506,7 +596,7 @@ fn write_color(c: &mut Ctx, col: &Lanes4<LANES>, m: &Mask, i0: usize) {
         let new = if let Some(op) = c.st.logic_op {
             logic::logic_lanes(op, &src, &dst)
         } else if let Some(bl) = &c.st.blend {
-            blend::blend_lanes(bl, col, &dst)
+            blend::blend_lanes(bl, &col.f, &dst)
         } else {
             src
         };
