@@ -14,7 +14,7 @@ use std::cell::{Cell, RefCell, UnsafeCell};
 use std::collections::HashMap;
 use std::ffi::CString;
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
 
 use gl::{Command, GlError, Reply};
@@ -372,6 +372,9 @@ pub fn set_current(id: Option<usize>) -> bool {
                 .as_ref()
                 .map_or(std::ptr::null_mut(), |(_, cell)| cell.ctx.get());
             let _ = HOT.try_with(|h| h.ctx.set(ptr));
+            if !ptr.is_null() {
+                claim_solo();
+            }
             if let Some((_, old)) = slot.take() {
                 if !same {
                     old.release();
@@ -403,10 +406,116 @@ fn contained(ctx: &mut CapiContext) {
     ctx.gl.discard_partial_primitive();
 }
 
-/// This thread's `HOT` (a trivial `with`, so it is inlined down to the TLS address).
+/// This thread's `HOT`: through [`SOLO_HOT`] on the solo thread, else a trivial `with`
+/// (inlined down to the TLS address computation).
 #[inline(always)]
 fn hot() -> *const Hot {
-    HOT.with(|h| h as *const Hot)
+    let tp = thread_pointer();
+    if tp != 0 && SOLO_TP.load(Ordering::Relaxed) == tp {
+        SOLO_HOT.load(Ordering::Relaxed)
+    } else {
+        HOT.with(|h| h as *const Hot)
+    }
+}
+
+/// The solo thread: the first thread that made a context current, recorded by its thread
+/// pointer, and its `HOT`.
+///
+/// Why: softgl is a shared library, so its thread-locals use the general-dynamic TLS model,
+/// a call to `__tls_get_addr` and a check in every GL call (about 25 instructions; 50 per
+/// vertex of glNormal3fv + glVertex3fv, an eighth of all the calling thread does in
+/// immediate mode). Reading the thread pointer register and comparing it with one global is
+/// three instructions. Other threads take the thread-local path.
+///
+/// Soundness: both are written only under [`SOLO_LOCK`] — set (`SOLO_HOT` first) by a thread
+/// that finds `SOLO_TP` zero, cleared to zero only by the solo thread itself, from a
+/// thread-local destructor when it ends, before its thread pointer can be reused by a new
+/// thread. So a thread that reads its own thread pointer from `SOLO_TP` is the solo thread,
+/// and it wrote `SOLO_HOT` itself, before `SOLO_TP` and with no later write by anyone while
+/// `SOLO_TP` holds it: the pointer it reads is its own `HOT`.
+static SOLO_TP: AtomicUsize = AtomicUsize::new(0);
+static SOLO_HOT: AtomicPtr<Hot> = AtomicPtr::new(std::ptr::null_mut());
+static SOLO_LOCK: Mutex<()> = Mutex::new(());
+
+/// Clears the solo thread's record when that thread ends (see [`SOLO_TP`]).
+struct SoloGuard;
+
+impl Drop for SoloGuard {
+    fn drop(&mut self) {
+        let _lock = SOLO_LOCK.lock().unwrap_or_else(|e| e.into_inner());
+        SOLO_TP.store(0, Ordering::Relaxed);
+        SOLO_HOT.store(std::ptr::null_mut(), Ordering::Relaxed);
+    }
+}
+
+thread_local! {
+    static SOLO_GUARD: RefCell<Option<SoloGuard>> = const { RefCell::new(None) };
+}
+
+/// Makes this thread the solo thread if there is none (at make-current).
+fn claim_solo() {
+    let tp = thread_pointer();
+    if tp == 0 || SOLO_TP.load(Ordering::Relaxed) != 0 {
+        return;
+    }
+    let _lock = SOLO_LOCK.lock().unwrap_or_else(|e| e.into_inner());
+    if SOLO_TP.load(Ordering::Relaxed) != 0 {
+        return;
+    }
+    // The guard first: a thread whose thread-locals are already being destroyed (the guard
+    // cannot be registered) does not become the solo thread.
+    let guarded = SOLO_GUARD
+        .try_with(|g| {
+            if let Ok(mut g) = g.try_borrow_mut() {
+                *g = Some(SoloGuard);
+                true
+            } else {
+                false
+            }
+        })
+        .unwrap_or(false);
+    let Ok(h) = HOT.try_with(|h| h as *const Hot as *mut Hot) else {
+        return;
+    };
+    if guarded {
+        SOLO_HOT.store(h, Ordering::Relaxed);
+        SOLO_TP.store(tp, Ordering::Release);
+    }
+}
+
+/// The thread pointer: on x86-64 Linux %fs:0, the thread control block's address of itself
+/// (x86-64 ELF TLS ABI, glibc and musl alike); on AArch64 TPIDR_EL0. Unique among live
+/// threads, never 0. 0 elsewhere, which keeps the solo path off.
+#[inline(always)]
+fn thread_pointer() -> usize {
+    #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+    {
+        let tp: usize;
+        // SAFETY: on x86-64 Linux %fs always addresses the thread control block, whose first
+        // word is its own address (the TLS ABI requires it); the load reads that word only.
+        unsafe {
+            std::arch::asm!("mov {}, qword ptr fs:[0]", out(reg) tp,
+                options(nostack, preserves_flags, readonly, pure));
+        }
+        tp
+    }
+    #[cfg(all(target_arch = "aarch64", target_os = "linux"))]
+    {
+        let tp: usize;
+        // SAFETY: reading TPIDR_EL0 (the thread pointer register) has no side effects.
+        unsafe {
+            std::arch::asm!("mrs {}, tpidr_el0", out(reg) tp,
+                options(nostack, preserves_flags, nomem, pure));
+        }
+        tp
+    }
+    #[cfg(not(any(
+        all(target_arch = "x86_64", target_os = "linux"),
+        all(target_arch = "aarch64", target_os = "linux")
+    )))]
+    {
+        0
+    }
 }
 
 /// Runs `f` on the current context; `default` when there is none or `f` panicked.

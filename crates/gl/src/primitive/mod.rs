@@ -54,6 +54,8 @@ pub(crate) struct Pipe {
     pub(crate) eye: Vec<[f32; 4]>,
     pub(crate) clip: Vec<[f32; 4]>,
     pub(crate) codes: Vec<u32>,
+    /// 1 / w_clip per vertex (see `Pipe::transform`).
+    pub(crate) inv_w: Vec<f32>,
     pub(crate) rv: Vec<RasterVertex>,
     /// Back-face colours per vertex, with two-sided lighting only.
     pub(crate) back: Vec<[[f32; 4]; 2]>,

@@ -70,7 +70,12 @@ pub(crate) fn clip_code(s: &Setup, clip: &[f32; 4], eye: &[f32; 4]) -> u32 {
 /// Perspective division and viewport transformation (spec 2.11.1); w becomes 1/w_clip.
 #[inline(always)]
 pub(crate) fn to_window(s: &Setup, c: &[f32; 4]) -> [f32; 4] {
-    let iw = 1.0 / c[3];
+    to_window_inv(s, c, 1.0 / c[3])
+}
+
+/// `to_window` given `iw` = 1 / c[3].
+#[inline(always)]
+fn to_window_inv(s: &Setup, c: &[f32; 4], iw: f32) -> [f32; 4] {
     let [vx, vy, vw, vh] = s.viewport;
     let [n, f] = s.depth_range;
     [
@@ -101,6 +106,10 @@ impl Pipe {
         } else {
             self.clip.extend(b.obj.iter().map(|o| mat_mul(&s.mvp, o)));
         }
+        // The divisions in a loop of their own, which vectorizes: inside the loops that
+        // build the raster vertices, each vertex waited for its division.
+        self.inv_w.clear();
+        self.inv_w.extend(self.clip.iter().map(|c| 1.0 / c[3]));
         if s.planes.is_empty() {
             self.codes.extend(self.clip.iter().map(view_code));
         } else {
@@ -125,7 +134,7 @@ impl Pipe {
     #[inline(always)]
     fn win(&self, s: &Setup, i: usize) -> [f32; 4] {
         if self.codes[i] == 0 {
-            to_window(s, &self.clip[i])
+            to_window_inv(s, &self.clip[i], self.inv_w[i])
         } else {
             [0.0; 4]
         }
@@ -148,10 +157,13 @@ impl Pipe {
         let point_size = s.point.size;
         let mut rv = std::mem::take(&mut self.rv);
         rv.reserve(n);
-        let at = self.clip[..n].iter().zip(&self.codes[..n]);
-        let win = |(c, &code): (&[f32; 4], &u32)| {
+        let at = self.clip[..n]
+            .iter()
+            .zip(&self.codes[..n])
+            .zip(&self.inv_w[..n]);
+        let win = |((c, &code), &iw): ((&[f32; 4], &u32), &f32)| {
             if code == 0 {
-                to_window(s, c)
+                to_window_inv(s, c, iw)
             } else {
                 [0.0; 4]
             }

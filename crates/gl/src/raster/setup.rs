@@ -624,6 +624,63 @@ mod tests {
         }
     }
 
+    /// Whether the centre of pixel (px, py) is inside the triangle of snapped (subpixel)
+    /// vertices `x`, `y` by the top-left rule, computed directly from the definition (spec
+    /// 3.5.1) in i128.
+    fn covered(x: [i64; 3], y: [i64; 3], px: i64, py: i64) -> bool {
+        let (cx, cy) = ((px * ONE + ONE / 2) as i128, (py * ONE + ONE / 2) as i128);
+        let (x, y) = (x.map(|v| v as i128), y.map(|v| v as i128));
+        let area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+        if area == 0 {
+            return false;
+        }
+        (0..3).all(|i| {
+            let j = (i + 1) % 3;
+            // Counter-clockwise orientation: the inside is where the edge function is positive.
+            let (dx, dy) = if area > 0 {
+                (x[j] - x[i], y[j] - y[i])
+            } else {
+                (x[i] - x[j], y[i] - y[j])
+            };
+            let (ax, ay) = if area > 0 { (x[i], y[i]) } else { (x[j], y[j]) };
+            let e = dx * (cy - ay) - dy * (cx - ax);
+            e > 0 || (e == 0 && (dy < 0 || (dy == 0 && dx > 0)))
+        })
+    }
+
+    proptest! {
+        /// The pixels inside a set-up triangle's box and edges are exactly those whose centres
+        /// the triangle covers by the definition, and setup gives no triangle only when it
+        /// covers none.
+        #[test]
+        fn setup_covers_the_pixel_centres_of_the_definition(
+            x in 10f32..12.0,
+            y in 10f32..12.0,
+            d in proptest::collection::vec(-2.5f32..2.5, 6..=6),
+        ) {
+            let st = RenderState { fb_width: 40, fb_height: 30, ..Default::default() };
+            let v = [0, 1, 2].map(|i| RasterVertex {
+                win: [x + d[2 * i], y + d[2 * i + 1], 0.5, 1.0],
+                ..Default::default()
+            });
+            let (sx, sy) = snap(&v.map(|v| v.win)).unwrap();
+            let t = setup(&st, &v[0], &v[1], &v[2]);
+            for py in 0..30 {
+                for px in 0..40 {
+                    let want = covered(sx, sy, px, py);
+                    // The reference agrees with the edge functions of the triangles set up.
+                    let got = t.as_ref().is_some_and(|t| {
+                        let b = t.bbox;
+                        (b[0] as i64..b[2] as i64).contains(&px)
+                            && (b[1] as i64..b[3] as i64).contains(&py)
+                            && t.edges.iter().all(|e| e.at(px, py) >= 0)
+                    });
+                    prop_assert_eq!(got, want, "pixel {},{} of {:?}", px, py, v);
+                }
+            }
+        }
+    }
+
     proptest! {
         #[test]
         fn fixed_color_plane_matches_the_float_plane(

@@ -384,7 +384,7 @@ impl Batch {
 
     /// Appends a vertex at object coordinates `v` with the attributes of `a`, where only the
     /// `stale` columns may differ from `a`. False when memory is exhausted.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn push_tracked(&mut self, v: [f32; 4], a: &impl AttribSource) -> bool {
         if self.obj.len() == self.obj.capacity() && !self.grow() {
             return false;
@@ -398,6 +398,19 @@ impl Batch {
             self.push_varying(a);
         }
         true
+    }
+
+    /// An attribute command changed the current value of the `bits` columns: the shared
+    /// ones among them are stale. A column already per vertex is left alone, so that the
+    /// command does not write `stale` at all then: a narrow read-modify-write of it (the
+    /// compiler makes `|=` of a low bit a byte store) followed by the next vertex's 32-bit
+    /// load is a load the processor cannot forward from the store (a stall of a dozen
+    /// cycles per vertex in immediate mode).
+    #[inline(always)]
+    pub(crate) fn mark_stale(&mut self, bits: u32) {
+        if bits & !self.varying != 0 {
+            self.stale |= bits;
+        }
     }
 
     /// Makes every shared column hold `a`'s value (before vertices are appended column by

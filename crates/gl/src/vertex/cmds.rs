@@ -33,7 +33,7 @@ impl Context {
         }
         self.end_primitive();
     }
-    #[inline]
+    #[inline(always)]
     pub(crate) fn cmd_vertex(&mut self, v: [f32; 4]) {
         // Outside Begin/End a vertex has no effect (spec 2.6.3 leaves it undefined).
         if self.vertex.in_begin_end() {
@@ -55,22 +55,22 @@ impl Context {
     #[inline]
     pub(crate) fn cmd_color(&mut self, c: [f32; 4]) {
         self.state.current.color = c;
-        self.vertex.batch.stale |= COLOR;
+        self.vertex.batch.mark_stale(COLOR);
         self.state.track_color_material();
     }
     pub(crate) fn cmd_secondary_color(&mut self, c: [f32; 3]) {
         self.state.current.secondary_color = [c[0], c[1], c[2], 1.0];
-        self.vertex.batch.stale |= SECONDARY;
+        self.vertex.batch.mark_stale(SECONDARY);
     }
     pub(crate) fn cmd_normal(&mut self, n: [f32; 3]) {
         self.state.current.normal = n;
-        self.vertex.batch.stale |= NORMAL;
+        self.vertex.batch.mark_stale(NORMAL);
     }
     pub(crate) fn cmd_tex_coord(&mut self, unit: u32, t: [f32; 4]) {
         match self.state.current.tex_coords.get_mut(unit as usize) {
             Some(tc) => {
                 *tc = t;
-                self.vertex.batch.stale |= TEX0 << unit;
+                self.vertex.batch.mark_stale(TEX0 << unit);
             }
             None => self.set_error(GlError::InvalidEnum),
         }
@@ -79,18 +79,18 @@ impl Context {
         match tex_unit(target) {
             Some(u) => {
                 self.state.current.tex_coords[u] = t;
-                self.vertex.batch.stale |= TEX0 << u;
+                self.vertex.batch.mark_stale(TEX0 << u);
             }
             None => self.set_error(GlError::InvalidEnum),
         }
     }
     pub(crate) fn cmd_fog_coord(&mut self, f: f32) {
         self.state.current.fog_coord = f;
-        self.vertex.batch.stale |= FOG;
+        self.vertex.batch.mark_stale(FOG);
     }
     pub(crate) fn cmd_edge_flag(&mut self, flag: bool) {
         self.state.current.edge_flag = flag;
-        self.vertex.batch.stale |= EDGE;
+        self.vertex.batch.mark_stale(EDGE);
     }
     pub(crate) fn cmd_index(&mut self, i: f32) {
         self.state.current.index = i;

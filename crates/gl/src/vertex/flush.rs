@@ -21,7 +21,12 @@ impl Context {
     }
 
     /// Appends a vertex with the current values (between Begin and End).
-    #[inline]
+    ///
+    /// Always inlined, into glVertex's entry points in the end: passed to a function, the
+    /// position would be written to the stack in pieces (the caller's three coordinates and
+    /// w) and read back as one 16-byte value, a load the processor cannot forward from
+    /// those stores (a store-forwarding stall of a dozen cycles per vertex).
+    #[inline(always)]
     pub(crate) fn emit_vertex(&mut self, v: [f32; 4]) {
         if !self.vertex.batch.push_tracked(v, &self.state.current) {
             self.set_error(GlError::OutOfMemory);
