@@ -413,3 +413,44 @@ fn rgba_rows_with_a_row_length_go_straight_into_the_buffer() {
     unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) };
     OSMesaDestroyContext(ctx);
 }
+
+/// Threads that come and go, each drawing with a context of its own, several at once: every
+/// GL call reaches the calling thread's context, whichever thread is the solo thread (the one
+/// whose calls skip the thread-local lookup, `current::hot`) and after it has ended.
+#[test]
+fn every_thread_reaches_its_own_context() {
+    for round in 0..3 {
+        let threads: Vec<_> = (0..4)
+            .map(|t| {
+                std::thread::spawn(move || {
+                    let ctx = OSMesaCreateContext(OSMESA_RGBA, null_mut());
+                    let mut buf = [0u8; 16];
+                    let mine = (round * 4 + t) as f32 / 16.0;
+                    let mut got = [0f32; 4];
+                    // SAFETY: buf is 2x2 RGBA and outlives the binding (released below);
+                    // room for 4 values.
+                    unsafe {
+                        assert_eq!(
+                            OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 2, 2),
+                            1
+                        );
+                        for _ in 0..2000 {
+                            glClearColor(mine, 0.0, 0.0, 1.0);
+                            std::thread::yield_now();
+                            glGetFloatv(GL_COLOR_CLEAR_VALUE, got.as_mut_ptr());
+                            assert_eq!(got, [mine, 0.0, 0.0, 1.0]);
+                        }
+                        glClear(GL_COLOR_BUFFER_BIT);
+                        glFinish();
+                        OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0);
+                    }
+                    OSMesaDestroyContext(ctx);
+                    assert_eq!(buf[0], (mine * 255.0).round() as u8);
+                })
+            })
+            .collect();
+        for t in threads {
+            t.join().unwrap();
+        }
+    }
+}

@@ -242,8 +242,11 @@ impl Scene {
     }
 
     /// The setup of a triangle binned into many tiles (`TriRecord::shared`) into `out`:
-    /// made by the first tile that gets to it, copied by the others.
-    #[inline(never)]
+    /// made by the first tile that gets to it, copied by the others. Made here, in the
+    /// caller's SIMD level, rather than in a `get_or_init` closure (a function of its own,
+    /// compiled without the level's features); two tiles that get to it at once both make
+    /// it, with the same bits, and one of them keeps it.
+    #[inline(always)]
     fn shared_setup(
         &self,
         ss: &SetupState,
@@ -251,16 +254,17 @@ impl Scene {
         slot: &OnceLock<Option<TriSetup>>,
         out: &mut TriSetup,
     ) -> bool {
-        let once = slot.get_or_init(|| {
-            let mut tri = TriSetup::default();
-            self.setup_into(ss, item, &mut tri).then_some(tri)
-        });
-        match once {
-            Some(tri) => {
+        match slot.get() {
+            Some(Some(tri)) => {
                 out.clone_from(tri);
                 true
             }
-            None => false,
+            Some(None) => false,
+            None => {
+                let ok = self.setup_into(ss, item, out);
+                let _ = slot.set(ok.then(|| out.clone()));
+                ok
+            }
         }
     }
 
