@@ -12,6 +12,7 @@
 #![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
 
 use crate::fragment::unorm8_f32;
+use crate::framebuffer::TILE_SIZE;
 use crate::raster::kernel::LANES;
 use crate::raster::setup::{FixedPlane, TriSetup};
 use crate::raster::tile_tri::{self, TilePlane};
@@ -22,27 +23,35 @@ pub type Lanes = [f32; LANES];
 /// One lane mask per lane: all ones (on) or zero.
 pub type Mask = [u32; LANES];
 
-/// The tile columns cx, cx + 1, .. of a block as f32 (exact: tile columns are small). Made
-/// as one broadcast and add of a constant: building it lane by lane as `(cx + j) as f32`
-/// compiled to scalar conversions and narrow stores, and the full-width load that follows
-/// stalled on store forwarding (a fifth of the stencil workload's time).
+/// The tile columns cx, cx + 1, .. of a block as f32 (exact: tile columns are small), loaded
+/// from a table of every tile column. Building them in registers (lane by lane, or as one
+/// broadcast and add of a constant) compiled to a mix of scalar and partial-width stores,
+/// and the full-width load that follows stalled on store forwarding (a fifth of the stencil
+/// workload's time, a tenth of blend's). Blocks start at most TILE_SIZE - LANES columns in.
 #[inline(always)]
 pub fn columns(cx: i32) -> Lanes {
-    const IOTA: Lanes = {
-        let mut o = [0f32; LANES];
+    static TABLE: [f32; TILE_SIZE] = {
+        let mut o = [0f32; TILE_SIZE];
         let mut j = 0;
-        while j < LANES {
+        while j < TILE_SIZE {
             o[j] = j as f32;
             j += 1;
         }
         o
     };
-    let c = cx as f32;
-    let mut o = [0f32; LANES];
-    for j in 0..LANES {
-        o[j] = c + IOTA[j];
+    match TABLE
+        .get(cx as usize..)
+        .and_then(|t| t.first_chunk::<LANES>())
+    {
+        Some(c) => *c,
+        None => {
+            let mut o = [0f32; LANES];
+            for j in 0..LANES {
+                o[j] = (cx + j as i32) as f32;
+            }
+            o
+        }
     }
-    o
 }
 
 /// The value of plane `p` at tile columns `rx` of tile row `ry`, as `tile_tri::generic`
@@ -89,7 +98,10 @@ pub fn inv_w(w: &Option<TilePlane>, ry: f32, rx: &Lanes) -> Lanes {
 /// Whether any lane is set.
 #[inline(always)]
 pub fn any(m: &Mask) -> bool {
-    m.iter().fold(0, |a, &v| a | v) != 0
+    // An array comparison (one wide compare), not a fold: the fold compiled to reloads of
+    // the mask in pieces of several widths, which stalled on store forwarding right after
+    // the mask was stored whole (a sixth of the stencil workload's time).
+    *m != [0; LANES]
 }
 
 /// `tile_tri::depth_value` of every lane for a depth buffer whose largest value is `zmax`.
