@@ -460,9 +460,13 @@ fn stencil_depth(c: &mut Ctx, m: &Mask, zs: &[u32; LANES], i0: usize) -> Mask {
                 out[j] &= pass[j];
             }
             if write {
+                // Made whole, then stored: merged in place, the loop compiled to scalar
+                // loads and stores (a sixth of the blend workload's time).
+                let mut nd = *d;
                 for j in 0..LANES {
-                    d[j] = (zs[j] & out[j]) | (d[j] & !out[j]);
+                    nd[j] = (zs[j] & out[j]) | (nd[j] & !out[j]);
                 }
+                *d = nd;
             }
             out
         }
