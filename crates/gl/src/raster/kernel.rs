@@ -441,7 +441,7 @@ fn narrow<const BW: usize, const R: usize, const DF: u32, const DW: bool, const 
                     m[j] &= !(e0.wrapping_add(o[j]) >> 31) as u32;
                 }
             }
-            if m.iter().fold(0, |a, &v| a | v) != 0 {
+            if super::kernel_tex::lanes::any(&m) {
                 block::<BW, R, DF, DW, SHADE>(p, &co, sx, sy, &m, b);
             }
             bx += BW as i32;
@@ -572,7 +572,7 @@ fn block<const BW: usize, const R: usize, const DF: u32, const DW: bool, const S
                 m[j] &= depth_mask::<DF>(zs[j], dep[j]);
             }
         }
-        if m.iter().fold(0, |a, &v| a | v) == 0 {
+        if !super::kernel_tex::lanes::any(&m) {
             return;
         }
     }

@@ -170,7 +170,9 @@ struct Ctx<'a> {
     stencil: Vec<u8>,
     x0: i32,
     y0: i32,
-    passed: u64,
+    /// Fragments that passed, per lane (summed once per run, as `kernel` counts them: a
+    /// horizontal sum per block compiled to a scalar extract and add per lane).
+    passed: [u32; LANES],
 }
 
 impl simd::Kernel for Run<'_> {
@@ -192,7 +194,7 @@ impl simd::Kernel for Run<'_> {
             stencil: std::mem::take(&mut t.stencil),
             x0: t.x0,
             y0: t.y0,
-            passed: 0,
+            passed: [0; LANES],
         };
         let tile_rect = (t.x0, t.y0, t.w, t.h);
         let xmax = c.x0 + (TILE_SIZE - LANES) as i32;
@@ -221,7 +223,7 @@ impl simd::Kernel for Run<'_> {
         t.color = c.color;
         t.depth = c.depth;
         t.stencil = c.stencil;
-        c.passed
+        c.passed.iter().map(|&n| n as u64).sum()
     }
 }
 
@@ -370,7 +372,7 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
                 return;
             }
             if !writes {
-                c.passed += count(&m);
+                count(c, &m);
                 return;
             }
             colour(c, p, fixed, at, &m)
@@ -395,7 +397,7 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
     if writes {
         write_color(c, &col, &m, i0);
     }
-    c.passed += count(&m);
+    count(c, &m);
 }
 
 /// A block's fragment colours, in the forms the operations read.
@@ -438,10 +440,12 @@ fn pack_lanes(u: &[[u32; LANES]; 4]) -> [u32; LANES] {
     o
 }
 
-/// The lanes set in `m`.
+/// Counts the lanes set in `m` into `c.passed`.
 #[inline(always)]
-fn count(m: &Mask) -> u64 {
-    m.iter().map(|&v| (v & 1) as u64).sum()
+fn count(c: &mut Ctx, m: &Mask) {
+    for j in 0..LANES {
+        c.passed[j] = c.passed[j].wrapping_sub(m[j]);
+    }
 }
 
 /// The stencil and depth tests and updates of the lanes `m` at tile index `i0`; returns the

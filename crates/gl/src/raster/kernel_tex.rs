@@ -94,7 +94,10 @@ struct Ctx<'a> {
     depth_bits: Option<u32>,
     dw: bool,
     zmax: u32,
+    /// Fragments the generic path drew for triangles without texture coordinates.
     passed: u64,
+    /// Fragments that passed, per lane (summed once per run, as `kernel` counts them).
+    passed_lanes: [u32; LANES],
 }
 
 impl simd::Kernel for Run<'_> {
@@ -115,6 +118,7 @@ impl simd::Kernel for Run<'_> {
             dw: self.key.dw,
             zmax: self.key.zmax,
             passed: 0,
+            passed_lanes: [0; LANES],
         };
         let unit = self.fast.unit;
         for e in self.items {
@@ -159,7 +163,7 @@ impl simd::Kernel for Run<'_> {
         }
         self.tile.color[buf] = c.color;
         self.tile.depth = c.depth;
-        c.passed
+        c.passed + c.passed_lanes.iter().map(|&n| n as u64).sum::<u64>()
     }
 }
 
@@ -234,10 +238,9 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
         }
     }
     let dst = &mut c.color[i0..i0 + LANES];
-    let mut n = 0u32;
     for j in 0..LANES {
         dst[j] = (words[j] & m[j]) | (dst[j] & !m[j]);
-        n += m[j] & 1;
+        c.passed_lanes[j] = c.passed_lanes[j].wrapping_sub(m[j]);
     }
     if c.depth_bits.is_some() && c.dw {
         let dep = &mut c.depth[i0..i0 + LANES];
@@ -245,7 +248,6 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
             dep[j] = (zs[j] & m[j]) | (dep[j] & !m[j]);
         }
     }
-    c.passed += n as u64;
 }
 
 #[cfg(test)]

@@ -391,7 +391,9 @@ fn mask(b: bool) -> u32 {
 /// Whether some lane of `m` is on.
 #[inline(always)]
 fn any<const N: usize>(m: &[u32; N]) -> bool {
-    m.iter().fold(0, |a, &v| a | v) != 0
+    // One array compare: a fold compiled to piecewise reloads of the stored mask, which
+    // stall on store forwarding (`raster::kernel_lanes::any`).
+    *m != [0; N]
 }
 
 /// Copies the lanes of `r` on in `on` into `out` (by bits: a blend, so the loop vectorizes).
@@ -399,8 +401,7 @@ fn any<const N: usize>(m: &[u32; N]) -> bool {
 /// whole copy (or nothing) is the same result without the per-lane blend.
 #[inline(always)]
 fn select<const N: usize>(out: &mut Lanes4<N>, r: &Lanes4<N>, on: &[u32; N]) {
-    let all = on.iter().fold(!0, |a, &v| a & v);
-    if all != 0 {
+    if *on == [!0; N] {
         *out = *r;
         return;
     }
