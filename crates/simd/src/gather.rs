@@ -93,6 +93,79 @@ unsafe fn gather_words_avx512<const N: usize>(v: &[[u8; 4]], idx: &[u32; N]) -> 
     out
 }
 
+/// `(gather_words(level, v, idx), gather_words(level, v, idx + 1))`: each lane's element
+/// and the one after it (a bilinear filter's two texels of a row). At AVX-512, when every
+/// idx + 1 is inside `v`, each pair is read by one 8-byte gather element, half the elements
+/// of two word gathers; otherwise (and at other levels) it is the two word gathers.
+#[inline(always)]
+pub fn gather_word_pairs<const N: usize>(
+    level: Level,
+    v: &[[u8; 4]],
+    idx: &[u32; N],
+) -> ([u32; N], [u32; N]) {
+    #[cfg(target_arch = "x86_64")]
+    if v.len() >= 2
+        && v.len() <= i32::MAX as usize
+        && level >= Level::Avx512
+        && N.is_multiple_of(16)
+        && std::arch::is_x86_feature_detected!("avx512f")
+    {
+        // SAFETY: avx512f was detected on this CPU; v holds at least 2 elements and its last
+        // index fits i32.
+        if let Some(pairs) = unsafe { gather_word_pairs_avx512(v, idx) } {
+            return pairs;
+        }
+    }
+    let mut next = [0u32; N];
+    for k in 0..N {
+        next[k] = idx[k].wrapping_add(1);
+    }
+    (gather_words(level, v, idx), gather_words(level, v, &next))
+}
+
+/// `gather_word_pairs` by AVX-512 64-bit gathers, None unless every idx + 1 is below
+/// v.len(). Callers ensure avx512f is present, v.len() is at least 2 and fits an i32; N is
+/// a multiple of 16.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn gather_word_pairs_avx512<const N: usize>(
+    v: &[[u8; 4]],
+    idx: &[u32; N],
+) -> Option<([u32; N], [u32; N])> {
+    use std::arch::x86_64::*;
+    // Every index must be at most v.len() - 2, so that the 8 bytes read are inside v.
+    let limit = _mm512_set1_epi32((v.len() - 2) as i32);
+    let mut over = 0u16;
+    for c in 0..N / 16 {
+        // SAFETY: lanes 16c..16c + 16 lie inside idx (16c + 16 <= N).
+        unsafe {
+            let i = _mm512_loadu_si512(idx.as_ptr().add(16 * c) as *const _);
+            over |= _mm512_cmpgt_epu32_mask(i, limit);
+        }
+    }
+    if over != 0 {
+        return None;
+    }
+    let (mut lo, mut hi) = ([0u32; N], [0u32; N]);
+    let base = v.as_ptr() as *const i64;
+    for c in 0..N / 8 {
+        // SAFETY: lanes 8c..8c + 8 lie inside idx, lo and hi (8c + 8 <= N). Each index i is
+        // at most v.len() - 2 <= i32::MAX (checked above), so the gather element at byte
+        // 4 * i reads elements i and i + 1 of v: in bounds. Reads need no alignment.
+        unsafe {
+            let i = _mm256_loadu_si256(idx.as_ptr().add(8 * c) as *const __m256i);
+            let q = _mm512_i32gather_epi64::<4>(i, base);
+            let (a, b) = (
+                _mm512_cvtepi64_epi32(q),
+                _mm512_cvtepi64_epi32(_mm512_srli_epi64::<32>(q)),
+            );
+            _mm256_storeu_si256(lo.as_mut_ptr().add(8 * c) as *mut __m256i, a);
+            _mm256_storeu_si256(hi.as_mut_ptr().add(8 * c) as *mut __m256i, b);
+        }
+    }
+    Some((lo, hi))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -111,6 +184,41 @@ mod tests {
             let eight: [u32; 8] = std::array::from_fn(|k| idx[k]);
             assert_eq!(gather_words(level, &v, &eight)[..], want[..8], "{level:?}");
             assert_eq!(gather_words::<16>(level, &[], &idx), [0; 16], "{level:?}");
+        }
+    }
+
+    #[test]
+    fn pair_gathers_are_two_word_gathers_at_every_level() {
+        let v: Vec<[u8; 4]> = (0..100u32)
+            .map(|i| (i * 0x0103_0507).to_le_bytes())
+            .collect();
+        // Inside (the paired form at AVX-512), then with the last index and past the end.
+        let inside: [u32; 16] = std::array::from_fn(|k| (k as u32 * 13) % 99);
+        let mut edge = inside;
+        edge[5] = 99;
+        let mut past = inside;
+        past[9] = u32::MAX;
+        for idx in [inside, edge, past] {
+            let next: [u32; 16] = std::array::from_fn(|k| idx[k].wrapping_add(1));
+            for level in Level::ALL {
+                let want = (
+                    gather_words(Level::Scalar, &v, &idx),
+                    gather_words(Level::Scalar, &v, &next),
+                );
+                assert_eq!(gather_word_pairs(level, &v, &idx), want, "{level:?}");
+                let one = u32::from_le_bytes(v[0]);
+                assert_eq!(
+                    gather_word_pairs(level, &v[..1], &idx),
+                    ([one; 16], [one; 16]),
+                    "{level:?}"
+                );
+                let eight: [u32; 8] = std::array::from_fn(|k| idx[k]);
+                assert_eq!(
+                    gather_word_pairs(level, &v, &eight).1[..],
+                    want.1[..8],
+                    "{level:?}"
+                );
+            }
         }
     }
 

@@ -286,10 +286,23 @@ impl FastTex {
             Filter::Linear => {
                 let (i0, i1, a) = linear_axis(s, w, l.sizef[0], self.wrap[0]);
                 let (j0, j1, b) = linear_axis(t, h, l.sizef[1], self.wrap[1]);
-                let t00 = fetch(lv, v, w, &i0, &j0);
-                let t10 = fetch(lv, v, w, &i1, &j0);
-                let t01 = fetch(lv, v, w, &i0, &j1);
-                let t11 = fetch(lv, v, w, &i1, &j1);
+                // Mostly i1 = i0 + 1 in every lane (no lane at a wrapped or clamped edge):
+                // then each row's two texels are neighbours in memory, read as pairs.
+                let mut split = 0;
+                for k in 0..N {
+                    split |= i1[k] ^ i0[k].wrapping_add(1);
+                }
+                let ((t00, t10), (t01, t11)) = if split == 0 {
+                    (
+                        fetch_pairs(lv, v, w, &i0, &j0),
+                        fetch_pairs(lv, v, w, &i0, &j1),
+                    )
+                } else {
+                    (
+                        (fetch(lv, v, w, &i0, &j0), fetch(lv, v, w, &i1, &j0)),
+                        (fetch(lv, v, w, &i0, &j1), fetch(lv, v, w, &i1, &j1)),
+                    )
+                };
                 let mut out = [[0f32; N]; 4];
                 for ch in 0..4 {
                     if !self.slots[ch] {
@@ -493,11 +506,29 @@ fn fetch<const N: usize>(
     i: &[i32; N],
     j: &[i32; N],
 ) -> [u32; N] {
+    simd::gather_words(level, v, &texel_index(w, i, j))
+}
+
+/// The indices of the texels (i, j) of a level `w` texels wide.
+#[inline(always)]
+fn texel_index<const N: usize>(w: i32, i: &[i32; N], j: &[i32; N]) -> [u32; N] {
     let mut idx = [0u32; N];
     for k in 0..N {
         idx[k] = (i[k] + j[k] * w) as u32;
     }
-    simd::gather_words(level, v, &idx)
+    idx
+}
+
+/// `(fetch(i, j), fetch(i + 1, j))`, for indices i + 1 inside the level's rows.
+#[inline(always)]
+fn fetch_pairs<const N: usize>(
+    level: simd::Level,
+    v: &[[u8; 4]],
+    w: i32,
+    i: &[i32; N],
+    j: &[i32; N],
+) -> ([u32; N], [u32; N]) {
+    simd::gather_word_pairs(level, v, &texel_index(w, i, j))
 }
 
 /// Texels as floats in [0, 1] per channel (`sample::unorm4`), of the slots `slots` reads
