@@ -186,12 +186,18 @@ impl Framebuffer {
         self.runs(x, y, w, h, |t, i, cx, cy, n| {
             let start = cy * stride + cx * 4;
             if let Some(dst) = out.get_mut(start..start + n * 4) {
-                let mut px = dst.chunks_exact_mut(4);
-                t.color_run(buffer.index(), i, n).for_each(|s| {
-                    if let Some(d) = px.next() {
-                        d.copy_from_slice(&unpack_rgba8(s | fill));
+                // Whole 4-byte chunks zipped with the run: a loop the compiler vectorizes
+                // (an iterator of chunks advanced per pixel stayed scalar, ~7% of a texmip
+                // frame when OSMesa copies the frame out).
+                let px = dst.as_chunks_mut::<4>().0;
+                match t.color_run(buffer.index(), i, n) {
+                    Run::Data(d) => {
+                        for (o, &s) in px.iter_mut().zip(d) {
+                            *o = unpack_rgba8(s | fill);
+                        }
                     }
-                });
+                    Run::Fill(v, _) => px.fill(unpack_rgba8(v | fill)),
+                }
             }
         });
     }
