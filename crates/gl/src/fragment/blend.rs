@@ -9,6 +9,14 @@
 //! common FUNC_ADD factor pairs are compiled on their own), then every lane runs the same
 //! operations in the same order as `blend`, in loops without calls or branches per lane, so
 //! they vectorize at every SIMD level and give the same bits (checked by `lanes_tests`).
+//!
+//! `blend_unorm8_lanes` is the integer form of the two most common states, FUNC_ADD of
+//! (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) and (ONE, ONE_MINUS_SRC_ALPHA), for sources that are
+//! unorm8 values (an affine colour the block kernel has not changed): per channel
+//! round((s * fs + d * fd) / 255) with fs, fd in 0..=255, clamped to 255. It gives the float
+//! path's bits for every input (checked over every source, alpha and destination byte):
+//! the exact quotient is never within 1/510 of a rounding tie (255 is odd, so no quotient
+//! of an integer by 255 ends in exactly .5), far more than the f32 path's error.
 
 use super::{to_u8, unorm8_f32};
 use crate::enums::*;
@@ -119,6 +127,62 @@ pub fn blend_lanes<const N: usize>(
         out[l] = to_u8(v[0][l]) | to_u8(v[1][l]) << 8 | to_u8(v[2][l]) << 16 | to_u8(v[3][l]) << 24;
     }
     out
+}
+
+/// The source factor of the states `blend_unorm8_lanes` computes: Some(true) for FUNC_ADD
+/// of (SRC_ALPHA, ONE_MINUS_SRC_ALPHA), Some(false) for (ONE, ONE_MINUS_SRC_ALPHA), for RGB
+/// and alpha alike; None for every other state.
+pub fn unorm8_form(b: &BlendState) -> Option<bool> {
+    let uniform = b.src_alpha == b.src_rgb && b.dst_alpha == b.dst_rgb;
+    if !uniform || b.equation != GL_FUNC_ADD || b.dst_rgb != GL_ONE_MINUS_SRC_ALPHA {
+        return None;
+    }
+    match b.src_rgb {
+        GL_SRC_ALPHA => Some(true),
+        GL_ONE => Some(false),
+        _ => None,
+    }
+}
+
+/// `blend_lanes(b, src as unorm8_f32 lanes, dst)` for the state `b` with
+/// `unorm8_form(b) == Some(src_alpha)`, with `src` as RGBA8 words, in integer arithmetic.
+#[inline(always)]
+pub fn blend_unorm8_lanes<const N: usize>(
+    src_alpha: bool,
+    src: &[u32; N],
+    dst: &[u32; N],
+) -> [u32; N] {
+    if src_alpha {
+        unorm8_over::<N, true>(src, dst)
+    } else {
+        unorm8_over::<N, false>(src, dst)
+    }
+}
+
+/// Per channel round((s * fs + d * (255 - a)) / 255), clamped to 255, where fs is the
+/// source alpha a (`SA`) or 255: `(x + 1 + (x >> 8)) >> 8` is x / 255 for x up to 65152
+/// (tested), and adding 127 first rounds, as no quotient is a tie.
+#[inline(always)]
+fn unorm8_over<const N: usize, const SA: bool>(src: &[u32; N], dst: &[u32; N]) -> [u32; N] {
+    let mut out = [0; N];
+    for l in 0..N {
+        let a = src[l] >> 24;
+        let fs = if SA { a } else { 255 };
+        let fd = 255 - a;
+        let mut o = 0;
+        for sh in [0, 8, 16, 24] {
+            let x = ((src[l] >> sh) & 0xff) * fs + ((dst[l] >> sh) & 0xff) * fd + 127;
+            o |= div255(x.min(65152)) << sh;
+        }
+        out[l] = o;
+    }
+    out
+}
+
+/// x / 255 for x in 0..=65152.
+#[inline(always)]
+fn div255(x: u32) -> u32 {
+    (x + 1 + (x >> 8)) >> 8
 }
 
 /// One fragment: `pack(blend(b, clamp01(src), unpack(dst)))`, through `blend_lanes`'s
@@ -258,6 +322,50 @@ fn add_channel<const N: usize, const SF: u32, const DF: u32>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn div255_is_the_quotient() {
+        for x in 0..=65152 {
+            assert_eq!(div255(x), x / 255, "{x}");
+        }
+    }
+
+    /// Every (source, source alpha, destination) byte triple: the red channel sees them
+    /// all and alpha every (a, a, d); the channels share one formula.
+    #[test]
+    fn unorm8_blend_is_the_float_blend_for_every_byte() {
+        for src_alpha in [true, false] {
+            let f = if src_alpha { GL_SRC_ALPHA } else { GL_ONE };
+            let b = st(f, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD);
+            assert_eq!(unorm8_form(&b), Some(src_alpha));
+            for a in 0..256u32 {
+                for s in 0..256u32 {
+                    let w = s | (255 - s) << 8 | (s ^ 0x5a) << 16 | a << 24;
+                    let src = [w; 16];
+                    let fl = [0, 8, 16, 24].map(|sh| [unorm8_f32((w >> sh) & 0xff); 16]);
+                    for d0 in (0..256u32).step_by(16) {
+                        let dst: [u32; 16] = std::array::from_fn(|k| {
+                            let d = d0 + k as u32;
+                            d | (255 - d) << 8 | ((d * 7) & 0xff) << 16 | d << 24
+                        });
+                        assert_eq!(
+                            blend_unorm8_lanes(src_alpha, &src, &dst),
+                            blend_lanes(&b, &fl, &dst),
+                            "{src_alpha} s={s} a={a} d0={d0}"
+                        );
+                    }
+                }
+            }
+        }
+        let mut other = st(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD);
+        other.src_alpha = GL_ONE;
+        assert_eq!(unorm8_form(&other), None);
+        assert_eq!(unorm8_form(&st(GL_ONE, GL_ONE, GL_FUNC_ADD)), None);
+        assert_eq!(
+            unorm8_form(&st(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_MAX)),
+            None
+        );
+    }
 
     fn st(src: u32, dst: u32, eq: u32) -> BlendState {
         BlendState {

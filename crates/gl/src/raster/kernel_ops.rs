@@ -26,7 +26,8 @@
 //! colour (`Shade::Fixed`) with no texture, colour sum or fog skips the f32 round trip: its
 //! interpolated unorm8 values are what `to_u8` would give back (`to_u8_inverts_unorm8_f32`),
 //! so the alpha test and the colour words read them directly, and f32 lanes are made from
-//! them only for blending.
+//! them only for blending, except for the two most common blend states, which
+//! `blend::blend_unorm8_lanes` computes from the unorm8 values in integers (same bits).
 
 #![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
 
@@ -333,7 +334,11 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
                     lanes::fixed_u8(&fx[3], start, py),
                 ];
                 let mut f = [[0.0; LANES]; 4];
-                if c.st.blend.is_some() && c.st.logic_op.is_none() {
+                let float_blend =
+                    c.st.blend
+                        .as_ref()
+                        .is_some_and(|b| blend::unorm8_form(b).is_none());
+                if float_blend && c.st.logic_op.is_none() {
                     f = [
                         unorm8_lanes(&u[0]),
                         unorm8_lanes(&u[1]),
@@ -345,6 +350,7 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
                     packed: pack_lanes(&u),
                     alpha: u[3],
                     f,
+                    unorm8: true,
                 }
             }
             None => {
@@ -359,6 +365,7 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
                     packed: pack_lanes(&u),
                     alpha: u[3],
                     f,
+                    unorm8: false,
                 }
             }
         }
@@ -406,8 +413,11 @@ struct Frags {
     packed: [u32; LANES],
     /// Alpha as unorm8 (what the alpha test compares).
     alpha: [u32; LANES],
-    /// As f32 lanes (what blending reads); only made when blending.
+    /// As f32 lanes (what blending reads); only made when blending, and not when the
+    /// colours are `unorm8` and the blend state has `blend::unorm8_form`.
     f: Lanes4<LANES>,
+    /// Whether the colours are unorm8 values (f32 lanes `unorm8_f32` of `packed`).
+    unorm8: bool,
 }
 
 /// `to_u8` of every lane.
@@ -604,7 +614,11 @@ fn write_color(c: &mut Ctx, col: &Frags, m: &Mask, i0: usize) {
         let new = if let Some(op) = c.st.logic_op {
             logic::logic_lanes(op, &src, &dst)
         } else if let Some(bl) = &c.st.blend {
-            blend::blend_lanes(bl, &col.f, &dst)
+            match blend::unorm8_form(bl).filter(|_| col.unorm8) {
+                // The same bits in integer arithmetic (`blend_unorm8_lanes`).
+                Some(src_alpha) => blend::blend_unorm8_lanes(src_alpha, &src, &dst),
+                None => blend::blend_lanes(bl, &col.f, &dst),
+            }
         } else {
             src
         };
