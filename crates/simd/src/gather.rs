@@ -93,6 +93,13 @@ unsafe fn gather_words_avx512<const N: usize>(v: &[[u8; 4]], idx: &[u32; N]) -> 
     out
 }
 
+/// Whether `gather_word_pairs` at `level` reads pairs with one gather element each (else it
+/// is two `gather_words`, and callers need not bother finding out whether pairs apply).
+#[inline(always)]
+pub fn gathers_pairs(level: Level) -> bool {
+    cfg!(target_arch = "x86_64") && level >= Level::Avx512
+}
+
 /// `(gather_words(level, v, idx), gather_words(level, v, idx + 1))`: each lane's element
 /// and the one after it (a bilinear filter's two texels of a row). At AVX-512, when every
 /// idx + 1 is inside `v`, each pair is read by one 8-byte gather element, half the elements

@@ -15,7 +15,7 @@ mod fill;
 mod gather;
 
 pub use fill::fill_u32;
-pub use gather::{gather, gather_word_pairs, gather_words};
+pub use gather::{gather, gather_word_pairs, gather_words, gathers_pairs};
 use std::sync::OnceLock;
 
 /// The instruction-set level kernels are compiled for.

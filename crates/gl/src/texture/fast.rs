@@ -287,10 +287,13 @@ impl FastTex {
                 let (i0, i1, a) = linear_axis(s, w, l.sizef[0], self.wrap[0]);
                 let (j0, j1, b) = linear_axis(t, h, l.sizef[1], self.wrap[1]);
                 // Mostly i1 = i0 + 1 in every lane (no lane at a wrapped or clamped edge):
-                // then each row's two texels are neighbours in memory, read as pairs.
-                let mut split = 0;
-                for k in 0..N {
-                    split |= i1[k] ^ i0[k].wrapping_add(1);
+                // then each row's two texels are neighbours in memory, read as pairs (at
+                // the levels whose gathers read pairs faster; elsewhere the check only costs).
+                let mut split = !simd::gathers_pairs(lv) as i32;
+                if split == 0 {
+                    for k in 0..N {
+                        split |= i1[k] ^ i0[k].wrapping_add(1);
+                    }
                 }
                 let ((t00, t10), (t01, t11)) = if split == 0 {
                     (
