@@ -26,7 +26,8 @@
 //! colour (`Shade::Fixed`) with no texture, colour sum or fog skips the f32 round trip: its
 //! interpolated unorm8 values are what `to_u8` would give back (`to_u8_inverts_unorm8_f32`),
 //! so the alpha test and the colour words read them directly, and f32 lanes are made from
-//! them only for blending.
+//! them only for blending, except for the two most common blend states, which
+//! `blend::blend_unorm8_lanes` computes from the unorm8 values in integers (same bits).
 
 #![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
 
@@ -170,7 +171,9 @@ struct Ctx<'a> {
     stencil: Vec<u8>,
     x0: i32,
     y0: i32,
-    passed: u64,
+    /// Fragments that passed, per lane (summed once per run, as `kernel` counts them: a
+    /// horizontal sum per block compiled to a scalar extract and add per lane).
+    passed: [u32; LANES],
 }
 
 impl simd::Kernel for Run<'_> {
@@ -192,7 +195,7 @@ impl simd::Kernel for Run<'_> {
             stencil: std::mem::take(&mut t.stencil),
             x0: t.x0,
             y0: t.y0,
-            passed: 0,
+            passed: [0; LANES],
         };
         let tile_rect = (t.x0, t.y0, t.w, t.h);
         let xmax = c.x0 + (TILE_SIZE - LANES) as i32;
@@ -221,7 +224,7 @@ impl simd::Kernel for Run<'_> {
         t.color = c.color;
         t.depth = c.depth;
         t.stencil = c.stencil;
-        c.passed
+        c.passed.iter().map(|&n| n as u64).sum()
     }
 }
 
@@ -331,7 +334,11 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
                     lanes::fixed_u8(&fx[3], start, py),
                 ];
                 let mut f = [[0.0; LANES]; 4];
-                if c.st.blend.is_some() && c.st.logic_op.is_none() {
+                let float_blend =
+                    c.st.blend
+                        .as_ref()
+                        .is_some_and(|b| blend::unorm8_form(b).is_none());
+                if float_blend && c.st.logic_op.is_none() {
                     f = [
                         unorm8_lanes(&u[0]),
                         unorm8_lanes(&u[1]),
@@ -343,6 +350,7 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
                     packed: pack_lanes(&u),
                     alpha: u[3],
                     f,
+                    unorm8: true,
                 }
             }
             None => {
@@ -357,6 +365,7 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
                     packed: pack_lanes(&u),
                     alpha: u[3],
                     f,
+                    unorm8: false,
                 }
             }
         }
@@ -370,7 +379,7 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
                 return;
             }
             if !writes {
-                c.passed += count(&m);
+                count(c, &m);
                 return;
             }
             colour(c, p, fixed, at, &m)
@@ -395,7 +404,7 @@ fn block(c: &mut Ctx, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
     if writes {
         write_color(c, &col, &m, i0);
     }
-    c.passed += count(&m);
+    count(c, &m);
 }
 
 /// A block's fragment colours, in the forms the operations read.
@@ -404,8 +413,11 @@ struct Frags {
     packed: [u32; LANES],
     /// Alpha as unorm8 (what the alpha test compares).
     alpha: [u32; LANES],
-    /// As f32 lanes (what blending reads); only made when blending.
+    /// As f32 lanes (what blending reads); only made when blending, and not when the
+    /// colours are `unorm8` and the blend state has `blend::unorm8_form`.
     f: Lanes4<LANES>,
+    /// Whether the colours are unorm8 values (f32 lanes `unorm8_f32` of `packed`).
+    unorm8: bool,
 }
 
 /// `to_u8` of every lane.
@@ -438,10 +450,12 @@ fn pack_lanes(u: &[[u32; LANES]; 4]) -> [u32; LANES] {
     o
 }
 
-/// The lanes set in `m`.
+/// Counts the lanes set in `m` into `c.passed`.
 #[inline(always)]
-fn count(m: &Mask) -> u64 {
-    m.iter().map(|&v| (v & 1) as u64).sum()
+fn count(c: &mut Ctx, m: &Mask) {
+    for j in 0..LANES {
+        c.passed[j] = c.passed[j].wrapping_sub(m[j]);
+    }
 }
 
 /// The stencil and depth tests and updates of the lanes `m` at tile index `i0`; returns the
@@ -460,9 +474,13 @@ fn stencil_depth(c: &mut Ctx, m: &Mask, zs: &[u32; LANES], i0: usize) -> Mask {
                 out[j] &= pass[j];
             }
             if write {
+                // Made whole, then stored: merged in place, the loop compiled to scalar
+                // loads and stores (a sixth of the blend workload's time).
+                let mut nd = *d;
                 for j in 0..LANES {
-                    d[j] = (zs[j] & out[j]) | (d[j] & !out[j]);
+                    nd[j] = (zs[j] & out[j]) | (nd[j] & !out[j]);
                 }
+                *d = nd;
             }
             out
         }
@@ -596,7 +614,11 @@ fn write_color(c: &mut Ctx, col: &Frags, m: &Mask, i0: usize) {
         let new = if let Some(op) = c.st.logic_op {
             logic::logic_lanes(op, &src, &dst)
         } else if let Some(bl) = &c.st.blend {
-            blend::blend_lanes(bl, &col.f, &dst)
+            match blend::unorm8_form(bl).filter(|_| col.unorm8) {
+                // The same bits in integer arithmetic (`blend_unorm8_lanes`).
+                Some(src_alpha) => blend::blend_unorm8_lanes(src_alpha, &src, &dst),
+                None => blend::blend_lanes(bl, &col.f, &dst),
+            }
         } else {
             src
         };
