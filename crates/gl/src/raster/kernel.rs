@@ -32,6 +32,15 @@ use crate::framebuffer::{Tile, TILE_SIZE};
 /// Pixels processed together (one AVX-512 register of f32).
 pub const LANES: usize = 16;
 
+/// Whether any lane of `m` is set, as a fold: here, in the small-triangle blocks, the array
+/// comparison `kernel_lanes::any` uses compiles to a call of `bcmp` per block (the bench
+/// `immediate` was 18-32% slower with it; `kernel_ops`, whose masks are stored and reloaded,
+/// is faster with the comparison).
+#[inline(always)]
+fn any_lane(m: &[u32; LANES]) -> bool {
+    m.iter().fold(0, |a, &v| a | v) != 0
+}
+
 /// Width of the blocks narrow triangles are drawn in (LANES / NARROW_W rows).
 const NARROW_W: usize = 8;
 
@@ -441,7 +450,7 @@ fn narrow<const BW: usize, const R: usize, const DF: u32, const DW: bool, const 
                     m[j] &= !(e0.wrapping_add(o[j]) >> 31) as u32;
                 }
             }
-            if super::kernel_tex::lanes::any(&m) {
+            if any_lane(&m) {
                 block::<BW, R, DF, DW, SHADE>(p, &co, sx, sy, &m, b);
             }
             bx += BW as i32;
@@ -572,7 +581,7 @@ fn block<const BW: usize, const R: usize, const DF: u32, const DW: bool, const S
                 m[j] &= depth_mask::<DF>(zs[j], dep[j]);
             }
         }
-        if !super::kernel_tex::lanes::any(&m) {
+        if !any_lane(&m) {
             return;
         }
     }
