@@ -427,24 +427,26 @@ fn hot() -> *const Hot {
 /// immediate mode). Reading the thread pointer register and comparing it with one global is
 /// three instructions. Other threads take the thread-local path.
 ///
-/// Soundness: both are written only under [`SOLO_LOCK`] — set (`SOLO_HOT` first) by a thread
-/// that finds `SOLO_TP` zero, cleared to zero only by the solo thread itself, from a
-/// thread-local destructor when it ends, before its thread pointer can be reused by a new
-/// thread. So a thread that reads its own thread pointer from `SOLO_TP` is the solo thread,
-/// and it wrote `SOLO_HOT` itself, before `SOLO_TP` and with no later write by anyone while
-/// `SOLO_TP` holds it: the pointer it reads is its own `HOT`.
+/// Soundness: `SOLO_TP` goes from 0 to `CLAIMING` by a compare-exchange (one thread wins),
+/// then the winner writes `SOLO_HOT` and last `SOLO_TP` = its thread pointer. Only the solo
+/// thread itself sets it back to 0, from a thread-local destructor when it ends, before its
+/// thread pointer can be reused by a new thread; in a child process, whose only thread is
+/// the one that forked, a fork handler clears it unless that thread is the solo thread (the
+/// others' thread pointers may be reused there). So a thread that reads its own thread
+/// pointer from `SOLO_TP` is the solo thread, and it wrote `SOLO_HOT` itself, before
+/// `SOLO_TP`, with no write by anyone since: the pointer it reads is its own `HOT`.
 static SOLO_TP: AtomicUsize = AtomicUsize::new(0);
 static SOLO_HOT: AtomicPtr<Hot> = AtomicPtr::new(std::ptr::null_mut());
-static SOLO_LOCK: Mutex<()> = Mutex::new(());
+/// `SOLO_TP` while a thread is claiming (never a thread pointer: those are aligned).
+const CLAIMING: usize = 1;
 
-/// Clears the solo thread's record when that thread ends (see [`SOLO_TP`]).
-struct SoloGuard;
+/// Clears the solo thread's record when that thread (thread pointer `.0`) ends, if it is
+/// still its record (see [`SOLO_TP`]).
+struct SoloGuard(usize);
 
 impl Drop for SoloGuard {
     fn drop(&mut self) {
-        let _lock = SOLO_LOCK.lock().unwrap_or_else(|e| e.into_inner());
-        SOLO_TP.store(0, Ordering::Relaxed);
-        SOLO_HOT.store(std::ptr::null_mut(), Ordering::Relaxed);
+        let _ = SOLO_TP.compare_exchange(self.0, 0, Ordering::Release, Ordering::Relaxed);
     }
 }
 
@@ -452,34 +454,50 @@ thread_local! {
     static SOLO_GUARD: RefCell<Option<SoloGuard>> = const { RefCell::new(None) };
 }
 
+/// In the child of a fork: the solo record names a thread that does not exist there, unless
+/// it is the forking thread (see [`SOLO_TP`]).
+extern "C" fn solo_after_fork() {
+    if SOLO_TP.load(Ordering::Relaxed) != thread_pointer() {
+        SOLO_TP.store(0, Ordering::Relaxed);
+    }
+}
+
 /// Makes this thread the solo thread if there is none (at make-current).
 fn claim_solo() {
     let tp = thread_pointer();
-    if tp == 0 || SOLO_TP.load(Ordering::Relaxed) != 0 {
+    if tp == 0
+        || SOLO_TP
+            .compare_exchange(0, CLAIMING, Ordering::Acquire, Ordering::Relaxed)
+            .is_err()
+    {
         return;
     }
-    let _lock = SOLO_LOCK.lock().unwrap_or_else(|e| e.into_inner());
-    if SOLO_TP.load(Ordering::Relaxed) != 0 {
-        return;
-    }
+    static AT_FORK: OnceLock<bool> = OnceLock::new();
+    let forkable = *AT_FORK.get_or_init(|| {
+        // SAFETY: registers a handler that only touches atomics; no other arguments.
+        unsafe { libc::pthread_atfork(None, None, Some(solo_after_fork)) == 0 }
+    });
     // The guard first: a thread whose thread-locals are already being destroyed (the guard
     // cannot be registered) does not become the solo thread.
     let guarded = SOLO_GUARD
-        .try_with(|g| {
-            if let Ok(mut g) = g.try_borrow_mut() {
-                *g = Some(SoloGuard);
+        .try_with(|g| match g.try_borrow_mut() {
+            Ok(mut g) => {
+                *g = Some(SoloGuard(tp));
                 true
-            } else {
-                false
             }
+            Err(_) => false,
         })
         .unwrap_or(false);
-    let Ok(h) = HOT.try_with(|h| h as *const Hot as *mut Hot) else {
-        return;
-    };
-    if guarded {
-        SOLO_HOT.store(h, Ordering::Relaxed);
-        SOLO_TP.store(tp, Ordering::Release);
+    match HOT.try_with(|h| h as *const Hot as *mut Hot) {
+        Ok(h) if guarded && forkable => {
+            SOLO_HOT.store(h, Ordering::Relaxed);
+            SOLO_TP.store(tp, Ordering::Release);
+        }
+        _ => {
+            // No solo thread after all (a guard set here only ever clears this thread's
+            // own thread pointer).
+            SOLO_TP.store(0, Ordering::Release);
+        }
     }
 }
 
