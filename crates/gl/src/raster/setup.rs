@@ -335,10 +335,18 @@ impl PlaneBuilder {
     }
 }
 
+/// Slack of `bin_box` for snapping (a vertex moves by at most 1/512 pixel) and for the f32
+/// rounding of its sums (below 2^-10 within 2^14 pixels of the origin; farther out the box
+/// is clamped to the rectangle anyway).
+const BIN_SLACK: f32 = 1.0 / 128.0;
+
 /// A box x0, y0, x1, y1 (exclusive) within `rect` holding every pixel the triangle can
 /// cover (its setup's `bbox` lies inside), for binning; None when it is empty or a coordinate
-/// is not finite. Snapping moves a vertex by at most 1/512 pixel, so a pixel px whose centre
-/// can be covered has floor(min x) <= px <= floor(max x).
+/// is not finite. A pixel px can only be covered when its centre px + 1/2 lies within the
+/// snapped vertices' extent, so within `BIN_SLACK` of the unsnapped one: ceil(min x - 1/2 -
+/// slack) <= px < floor(max x + 1/2 + slack). Thin and tiny triangles between pixel centres
+/// are dropped here, before they are binned and set up, and a triangle touching a tile only
+/// between the centres is not binned there.
 /// Inlined into `Renderer::triangle`, its only caller on the hot path.
 #[inline]
 pub fn bin_box(rect: [i32; 4], v: [&RasterVertex; 3]) -> Option<[i32; 4]> {
@@ -355,13 +363,22 @@ pub fn bin_box(rect: [i32; 4], v: [&RasterVertex; 3]) -> Option<[i32; 4]> {
     }
     let min = |a: f32, b: f32| if a < b { a } else { b };
     let max = |a: f32, b: f32| if a > b { a } else { b };
-    // Clamped into the rectangle first (which is non-negative), truncation is floor, and
-    // the value is in i32's range (no saturation fix-up needed).
+    // Clamped into the rectangle (which is non-negative) first: truncation is floor, and
+    // the value is in i32's range (no saturation fix-up needed). The ceiling without a
+    // library call: the truncation, plus one when it is below.
     let lo = |c: [f32; 3], r0: i32, r1: i32| {
-        simd::f32_to_i32(min(max(min(min(c[0], c[1]), c[2]), r0 as f32), r1 as f32))
+        let m = min(
+            max(min(min(c[0], c[1]), c[2]) - (0.5 + BIN_SLACK), r0 as f32),
+            r1 as f32,
+        );
+        let t = simd::f32_to_i32(m);
+        t + ((t as f32) < m) as i32
     };
     let hi = |c: [f32; 3], r0: i32, r1: i32| {
-        (simd::f32_to_i32(min(max(max(max(c[0], c[1]), c[2]), r0 as f32), r1 as f32)) + 1).min(r1)
+        simd::f32_to_i32(min(
+            max(max(max(c[0], c[1]), c[2]) + (0.5 + BIN_SLACK), r0 as f32),
+            r1 as f32,
+        ))
     };
     let b = [
         lo(x, rect[0], rect[2]),
@@ -599,6 +616,32 @@ mod tests {
     use proptest::prelude::*;
 
     proptest! {
+        /// Vertices within snapping distance of pixel centres and edges, where the box's
+        /// slack decides: every pixel setup can cover is in the box.
+        #[test]
+        fn bin_box_holds_the_setup_box_near_centres(
+            k in proptest::collection::vec(0i32..40, 6..=6),
+            d in proptest::collection::vec(-3i32..=3, 6..=6),
+        ) {
+            let st = RenderState {
+                fb_width: 16,
+                fb_height: 16,
+                ..Default::default()
+            };
+            let c: Vec<f32> = k.iter().zip(&d).map(|(&k, &d)| k as f32 * 0.5 - 2.0 + d as f32 / 1024.0).collect();
+            let v = [0, 1, 2].map(|i| RasterVertex {
+                win: [c[2 * i], c[2 * i + 1], 0.5, 1.0],
+                ..Default::default()
+            });
+            let b = bin_box(st.write_rect(), [&v[0], &v[1], &v[2]]);
+            if let Some(t) = setup(&st, &v[0], &v[1], &v[2]) {
+                prop_assert!(b.is_some(), "{c:?}: setup {:?}", t.bbox);
+                let b = b.unwrap();
+                prop_assert!(b[0] <= t.bbox[0] && b[1] <= t.bbox[1], "{b:?} {:?}", t.bbox);
+                prop_assert!(b[2] >= t.bbox[2] && b[3] >= t.bbox[3], "{b:?} {:?}", t.bbox);
+            }
+        }
+
         #[test]
         fn bin_box_holds_the_setup_box(
             c in proptest::collection::vec(-40f32..300.0, 6..=6),

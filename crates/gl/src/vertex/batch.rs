@@ -292,6 +292,30 @@ impl<T: Same> Column<T> {
     }
 }
 
+/// Replaces `dst` with `src`'s elements at `at`; false when memory is exhausted.
+fn gather_into<T: Copy>(dst: &mut Vec<T>, src: &[T], at: &[u32]) -> bool {
+    dst.clear();
+    if dst.try_reserve(at.len()).is_err() {
+        return false;
+    }
+    dst.extend(at.iter().map(|&i| src[i as usize]));
+    true
+}
+
+impl<T: Copy> Column<T> {
+    /// `src` with only its values at `at` (in that order).
+    fn gather(&mut self, src: &Column<T>, at: &[u32]) -> bool {
+        self.value = src.value;
+        self.varying = src.varying;
+        if src.varying {
+            gather_into(&mut self.per_vertex, &src.per_vertex, at)
+        } else {
+            self.per_vertex.clear();
+            true
+        }
+    }
+}
+
 /// Keeps only the elements at `keep` (in that order).
 fn keep_at<T: Copy>(v: &mut Vec<T>, keep: &[usize]) {
     for (dst, &src) in keep.iter().enumerate() {
@@ -507,6 +531,31 @@ impl Batch {
                 t.push(a.tex(u));
             }
         }
+    }
+
+    /// The columns with one value per vertex (bits `COLOR`, ...).
+    pub(crate) fn varying_columns(&self) -> u32 {
+        self.varying
+    }
+
+    /// Makes this batch hold `src`'s vertices at `at` (in that order), with `src`'s shared
+    /// values and per-vertex columns (`vertex::reuse`). `src` must not carry lit colours.
+    /// False when memory is exhausted.
+    pub(crate) fn gather(&mut self, src: &Batch, at: &[u32]) -> bool {
+        debug_assert!(src.lit.is_empty());
+        let mut ok = gather_into(&mut self.obj, &src.obj, at);
+        ok &= self.color.gather(&src.color, at);
+        ok &= self.secondary.gather(&src.secondary, at);
+        ok &= self.normal.gather(&src.normal, at);
+        for (d, s) in self.tex.iter_mut().zip(&src.tex) {
+            ok &= d.gather(s, at);
+        }
+        ok &= self.fog.gather(&src.fog, at);
+        ok &= self.edge.gather(&src.edge, at);
+        self.lit.clear();
+        self.varying = src.varying;
+        self.stale = ALL;
+        ok
     }
 
     /// Keeps only the vertices at `keep` (in that order), e.g. the last two of a strip.

@@ -94,9 +94,24 @@ impl Context {
         self.vertex.begin_mode = None;
     }
 
-    /// Runs the batch through the primitive pipeline into the current render-mode target.
+    /// Runs the batch through the primitive pipeline into the current render-mode target:
+    /// independent points, lines and triangles that name vertices several times as their
+    /// distinct vertices plus indices (`reuse`).
     fn draw_batch(&mut self, last: bool) {
-        self.draw_batch_indexed(None, last);
+        let v = &mut self.vertex;
+        let independent = matches!(v.begin_mode, Some(GL_POINTS | GL_LINES | GL_TRIANGLES));
+        if independent && v.render_mode == GL_RENDER && v.reuse.share(&v.batch) {
+            // The shared batch stands in for the batch while it is drawn; the batch's
+            // columns keep tracking the current values.
+            std::mem::swap(&mut v.batch, &mut v.reuse.batch);
+            let idx = std::mem::take(&mut v.reuse.idx);
+            self.draw_batch_indexed(Some(&idx), last);
+            let v = &mut self.vertex;
+            v.reuse.idx = idx;
+            std::mem::swap(&mut v.batch, &mut v.reuse.batch);
+        } else {
+            self.draw_batch_indexed(None, last);
+        }
     }
 
     /// After `begin_primitive` and filling the batch directly: draws the primitives whose

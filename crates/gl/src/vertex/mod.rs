@@ -11,10 +11,13 @@ mod flush;
 mod quad_run;
 pub(crate) use quad_run::keeps_quads_open;
 mod rasterpos;
+mod reuse;
 mod setup_state;
 
 #[cfg(test)]
 mod quad_run_tests;
+#[cfg(test)]
+mod reuse_tests;
 #[cfg(test)]
 mod tests;
 
@@ -60,6 +63,8 @@ pub struct VertexStage {
     /// A GL_QUADS Begin/End pair ended but not drawn yet, so that the next pair can join it
     /// (`quad_run`): its vertices are in `batch`.
     pub(crate) quads_open: bool,
+    /// Distinct vertices of immediate-mode batches (`reuse`).
+    pub(crate) reuse: reuse::Reuse,
     /// Records what reaches the renderer instead of rendering (unit tests).
     #[cfg(test)]
     pub(crate) probe: Option<crate::primitive::target::Probe>,
@@ -79,6 +84,7 @@ impl Default for VertexStage {
             select: Select::default(),
             index_scratch: Vec::new(),
             quads_open: false,
+            reuse: reuse::Reuse::default(),
             #[cfg(test)]
             probe: None,
         }
