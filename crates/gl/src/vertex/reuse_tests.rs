@@ -133,6 +133,7 @@ proptest! {
         picks in proptest::collection::vec(any::<prop::sample::Index>(), 30..1500),
         mode in prop::sample::select(vec![GL_POINTS, GL_LINES, GL_TRIANGLES]),
         lit in any::<bool>(),
+        flat_two_sided in any::<bool>(),
         v in varies(),
     ) {
         // Positions repeat among the pool's vertices (as at a cube's corners), so that
@@ -143,9 +144,19 @@ proptest! {
             pool[k].0 = pool[k - corners].0;
         }
         let idx: Vec<usize> = picks.iter().map(|p| p.index(pool.len())).collect();
-        let mut on = scene(lit, false);
+        let [mut on, mut off] = [false, true].map(|off| {
+            let mut c = scene(lit, off);
+            if flat_two_sided {
+                // The provoking vertex's colour, and back faces lit with the back material.
+                c.execute(C::ShadeModel { mode: GL_FLAT });
+                c.execute(C::LightModel {
+                    pname: GL_LIGHT_MODEL_TWO_SIDE,
+                    params: Params::F([1.0, 0.0, 0.0, 0.0]),
+                });
+            }
+            c
+        });
         draw(&mut on, mode, &pool, &idx, v);
-        let mut off = scene(lit, true);
         draw(&mut off, mode, &pool, &idx, v);
         assert_same(probe(&on), probe(&off));
         let drawn = probe(&off);
