@@ -19,6 +19,10 @@ use std::ops::Range;
 
 use super::Batch;
 
+/// Indices per piece of a long DrawElements of independent primitives (a multiple of 2 and
+/// 3; `draw_elements_indexed`): 2048 triangles, a scene's worth (`raster::SCENE_TRIS`).
+const ELEMENT_PIECE: usize = 6144;
+
 /// One enabled array: its bytes and where element `i` lives in them.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Source<'a> {
@@ -543,7 +547,24 @@ impl Context {
     /// DrawElements: decodes the vertices from the smallest to the largest index once and
     /// draws them indexed, so shared vertices are transformed once. Sparse or huge index
     /// ranges go through `draw_array_range` instead.
+    ///
+    /// Independent points, lines and triangles are drawn in pieces of `ELEMENT_PIECE`
+    /// indices (whole primitives, in order, so the same primitives as one draw): the first
+    /// piece's triangles reach the render threads after its own vertices are transformed,
+    /// instead of after all of the draw's, so rasterization starts early in the draw. A
+    /// vertex used by two pieces is transformed by each (a mesh row per piece).
     pub(crate) fn draw_elements_indexed(&mut self, mode: u32, idx: &[u32], arrays: &ClientArrays) {
+        if matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES) && idx.len() > ELEMENT_PIECE {
+            for piece in idx.chunks(ELEMENT_PIECE) {
+                self.draw_elements_piece(mode, piece, arrays);
+            }
+        } else {
+            self.draw_elements_piece(mode, idx, arrays);
+        }
+    }
+
+    /// `draw_elements_indexed` of one piece.
+    fn draw_elements_piece(&mut self, mode: u32, idx: &[u32], arrays: &ClientArrays) {
         if !self.state.arrays.vertex.enabled || idx.is_empty() {
             return;
         }

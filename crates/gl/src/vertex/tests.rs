@@ -628,3 +628,70 @@ fn sparse_draw_elements_polygon_longer_than_a_batch() {
     });
     assert_eq!(probe(&c).triangles.len(), n - 2);
 }
+
+#[test]
+fn long_draw_elements_in_pieces_draw_what_the_vertices_in_order_draw() {
+    // A 41x41 grid of shared vertices, two triangles per cell: 9600 indices, more than one
+    // piece (`ELEMENT_PIECE`). Each mode of independent primitives must give exactly the
+    // primitives (positions and colours) of the dereferenced vertices drawn in order.
+    let n = 41;
+    let pts: Vec<[f32; 2]> = (0..n * n)
+        .map(|i| [(i % n) as f32 / 20.0 - 1.0, (i / n) as f32 / 20.0 - 1.0])
+        .collect();
+    let mut idx: Vec<u32> = Vec::new();
+    for j in 0..n - 1 {
+        for i in 0..n - 1 {
+            let a = (j * n + i) as u32;
+            let (b, c, d) = (a + 1, a + n as u32 + 1, a + n as u32);
+            idx.extend([a, d, c, a, c, b]);
+        }
+    }
+    assert!(idx.len() > 6144);
+    let color = |i: u32| [(i % 7) as f32 / 7.0, (i % 11) as f32 / 11.0, 0.5, 1.0];
+    let arrays_of = |p: &[[f32; 2]], c: &[[f32; 4]]| ClientArrays {
+        first: 0,
+        count: p.len() as i32,
+        blocks: vec![
+            (
+                ArrayKind::Vertex,
+                f32_bytes(&p.iter().flatten().copied().collect::<Vec<_>>()),
+            ),
+            (
+                ArrayKind::Color,
+                f32_bytes(&c.iter().flatten().copied().collect::<Vec<_>>()),
+            ),
+        ],
+    };
+    let setup = || {
+        let mut c = ctx();
+        let a = &mut c.state.arrays;
+        a.vertex.enabled = true;
+        a.vertex.size = 2;
+        a.color.enabled = true;
+        c
+    };
+    let cols: Vec<[f32; 4]> = (0..pts.len() as u32).map(color).collect();
+    for mode in [GL_POINTS, GL_LINES, GL_TRIANGLES] {
+        let mut c = setup();
+        c.execute(C::DrawElements {
+            mode,
+            count: idx.len() as i32,
+            indices: Indices::Client(idx.clone()),
+            arrays: arrays_of(&pts, &cols),
+        });
+        let dp: Vec<[f32; 2]> = idx.iter().map(|&i| pts[i as usize]).collect();
+        let dc: Vec<[f32; 4]> = idx.iter().map(|&i| color(i)).collect();
+        let mut d = setup();
+        d.execute(C::DrawArrays {
+            mode,
+            first: 0,
+            count: dp.len() as i32,
+            arrays: arrays_of(&dp, &dc),
+        });
+        let (got, want) = (probe(&c), probe(&d));
+        assert_eq!(got.points, want.points, "mode {mode:#x}");
+        assert_eq!(got.lines, want.lines, "mode {mode:#x}");
+        assert_eq!(got.triangles, want.triangles, "mode {mode:#x}");
+        assert!(got.points.len() + got.lines.len() + got.triangles.len() >= 3200);
+    }
+}
