@@ -1,7 +1,8 @@
-//! Vertex array pointers (spec 2.8): the address is stored as given (`usize`); it is either
-//! client memory, copied at each draw call (see `draw`), or an offset into the bound
-//! ARRAY_BUFFER, which the server reads itself. Also the GL_EXT_vertex_array forms, whose
-//! extra `count` only has to be non-negative.
+//! Vertex array pointers (spec 2.8): with an ARRAY_BUFFER bound the pointer is an offset into
+//! it, which the command carries and the server reads; otherwise it is client memory, whose
+//! address stays on the client side (`client_pointers`) and whose elements each draw copies
+//! (see `draw`). Also the GL_EXT_vertex_array forms, whose extra `count` only has to be
+//! non-negative.
 #![allow(non_snake_case)]
 
 use std::ffi::c_void;
@@ -10,100 +11,32 @@ use gl::{Command, GlError};
 
 use crate::current::with_current;
 
-#[no_mangle]
-pub extern "C" fn glVertexPointer(size: i32, ty: u32, stride: i32, pointer: *const c_void) {
-    let ptr = pointer as usize;
-    with_current((), |cx| {
-        cx.execute(Command::VertexPointer {
-            size,
-            ty,
-            stride,
-            ptr,
-        });
-    })
+/// The gl*Pointer entry points: each sends its command with the offset `set_pointer` gives
+/// (`client_pointers`), the arguments other than the pointer as they are.
+macro_rules! pointer_entry_points {
+    ($($name:ident => $variant:ident { $($arg:ident: $ty:ty),* };)*) => {$(
+        #[no_mangle]
+        pub extern "C" fn $name($($arg: $ty,)* pointer: *const c_void) {
+            with_current((), |cx| {
+                cx.set_pointer(pointer as usize, |offset| Command::$variant {
+                    $($arg,)*
+                    offset,
+                })
+            })
+        }
+    )*};
 }
 
-#[no_mangle]
-pub extern "C" fn glNormalPointer(ty: u32, stride: i32, pointer: *const c_void) {
-    let ptr = pointer as usize;
-    with_current((), |cx| {
-        cx.execute(Command::NormalPointer { ty, stride, ptr });
-    })
-}
-
-#[no_mangle]
-pub extern "C" fn glColorPointer(size: i32, ty: u32, stride: i32, pointer: *const c_void) {
-    let ptr = pointer as usize;
-    with_current((), |cx| {
-        cx.execute(Command::ColorPointer {
-            size,
-            ty,
-            stride,
-            ptr,
-        });
-    })
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColorPointer(size: i32, ty: u32, stride: i32, pointer: *const c_void) {
-    let ptr = pointer as usize;
-    with_current((), |cx| {
-        cx.execute(Command::SecondaryColorPointer {
-            size,
-            ty,
-            stride,
-            ptr,
-        });
-    })
-}
-
-#[no_mangle]
-pub extern "C" fn glIndexPointer(ty: u32, stride: i32, pointer: *const c_void) {
-    let ptr = pointer as usize;
-    with_current((), |cx| {
-        cx.execute(Command::IndexPointer { ty, stride, ptr });
-    })
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoordPointer(size: i32, ty: u32, stride: i32, pointer: *const c_void) {
-    let ptr = pointer as usize;
-    with_current((), |cx| {
-        cx.execute(Command::TexCoordPointer {
-            size,
-            ty,
-            stride,
-            ptr,
-        });
-    })
-}
-
-#[no_mangle]
-pub extern "C" fn glFogCoordPointer(ty: u32, stride: i32, pointer: *const c_void) {
-    let ptr = pointer as usize;
-    with_current((), |cx| {
-        cx.execute(Command::FogCoordPointer { ty, stride, ptr });
-    })
-}
-
-#[no_mangle]
-pub extern "C" fn glEdgeFlagPointer(stride: i32, pointer: *const c_void) {
-    let ptr = pointer as usize;
-    with_current((), |cx| {
-        cx.execute(Command::EdgeFlagPointer { stride, ptr });
-    })
-}
-
-#[no_mangle]
-pub extern "C" fn glInterleavedArrays(format: u32, stride: i32, pointer: *const c_void) {
-    let ptr = pointer as usize;
-    with_current((), |cx| {
-        cx.execute(Command::InterleavedArrays {
-            format,
-            stride,
-            ptr,
-        });
-    })
+pointer_entry_points! {
+    glVertexPointer => VertexPointer { size: i32, ty: u32, stride: i32 };
+    glNormalPointer => NormalPointer { ty: u32, stride: i32 };
+    glColorPointer => ColorPointer { size: i32, ty: u32, stride: i32 };
+    glSecondaryColorPointer => SecondaryColorPointer { size: i32, ty: u32, stride: i32 };
+    glIndexPointer => IndexPointer { ty: u32, stride: i32 };
+    glTexCoordPointer => TexCoordPointer { size: i32, ty: u32, stride: i32 };
+    glFogCoordPointer => FogCoordPointer { ty: u32, stride: i32 };
+    glEdgeFlagPointer => EdgeFlagPointer { stride: i32 };
+    glInterleavedArrays => InterleavedArrays { format: u32, stride: i32 };
 }
 
 /// GL_EXT_vertex_array: `count` (elements the application promises) must not be negative.
@@ -115,57 +48,24 @@ fn ext_count_ok(count: i32) -> bool {
     true
 }
 
-#[no_mangle]
-pub extern "C" fn glVertexPointerEXT(
-    size: i32,
-    ty: u32,
-    stride: i32,
-    count: i32,
-    pointer: *const c_void,
-) {
-    if ext_count_ok(count) {
-        glVertexPointer(size, ty, stride, pointer);
-    }
+/// The GL_EXT_vertex_array forms: the core call once `count` is checked.
+macro_rules! ext_pointer_entry_points {
+    ($($name:ident => $core:ident($($arg:ident: $ty:ty),*);)*) => {$(
+        #[no_mangle]
+        pub extern "C" fn $name($($arg: $ty,)* count: i32, pointer: *const c_void) {
+            if ext_count_ok(count) {
+                $core($($arg,)* pointer);
+            }
+        }
+    )*};
 }
 
-#[no_mangle]
-pub extern "C" fn glNormalPointerEXT(ty: u32, stride: i32, count: i32, pointer: *const c_void) {
-    if ext_count_ok(count) {
-        glNormalPointer(ty, stride, pointer);
-    }
-}
-
-#[no_mangle]
-pub extern "C" fn glColorPointerEXT(
-    size: i32,
-    ty: u32,
-    stride: i32,
-    count: i32,
-    pointer: *const c_void,
-) {
-    if ext_count_ok(count) {
-        glColorPointer(size, ty, stride, pointer);
-    }
-}
-
-#[no_mangle]
-pub extern "C" fn glIndexPointerEXT(ty: u32, stride: i32, count: i32, pointer: *const c_void) {
-    if ext_count_ok(count) {
-        glIndexPointer(ty, stride, pointer);
-    }
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoordPointerEXT(
-    size: i32,
-    ty: u32,
-    stride: i32,
-    count: i32,
-    pointer: *const c_void,
-) {
-    if ext_count_ok(count) {
-        glTexCoordPointer(size, ty, stride, pointer);
-    }
+ext_pointer_entry_points! {
+    glVertexPointerEXT => glVertexPointer(size: i32, ty: u32, stride: i32);
+    glNormalPointerEXT => glNormalPointer(ty: u32, stride: i32);
+    glColorPointerEXT => glColorPointer(size: i32, ty: u32, stride: i32);
+    glIndexPointerEXT => glIndexPointer(ty: u32, stride: i32);
+    glTexCoordPointerEXT => glTexCoordPointer(size: i32, ty: u32, stride: i32);
 }
 
 /// GL_EXT_vertex_array's edge flags are GLboolean, as the core's.

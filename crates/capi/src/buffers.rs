@@ -44,7 +44,7 @@ pub unsafe extern "C" fn glBufferData(target: u32, size: isize, data: *const c_v
         cx.mapped.remove(&name);
         cx.execute(Command::BufferData {
             target,
-            size,
+            size: size as i64,
             data: bytes,
             usage,
         });
@@ -67,7 +67,7 @@ pub unsafe extern "C" fn glBufferSubData(
             let data = Vec::new();
             cx.execute(Command::BufferSubData {
                 target,
-                offset,
+                offset: offset as i64,
                 data,
             });
             return negative_size(cx, size as i64);
@@ -80,7 +80,7 @@ pub unsafe extern "C" fn glBufferSubData(
             Ok(data) => {
                 cx.execute(Command::BufferSubData {
                     target,
-                    offset,
+                    offset: offset as i64,
                     data,
                 });
             }
@@ -104,8 +104,8 @@ pub unsafe extern "C" fn glGetBufferSubData(
         }
         let r = cx.execute(Command::GetBufferSubData {
             target,
-            offset,
-            size,
+            offset: offset as i64,
+            size: size as i64,
         });
         // SAFETY: room for size bytes (caller's contract).
         unsafe { reply_out(&r, data, size.max(0) as usize) };

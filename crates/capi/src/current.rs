@@ -19,8 +19,8 @@ use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
 
 use gl::{Command, GlError, Reply};
 
-use crate::glx::context::GlxBinding;
 use crate::osmesa_buffer::OsmesaBinding;
+use crate::surface::Surface;
 
 /// A client-side copy of a mapped buffer object (glMapBuffer).
 pub struct Mapping {
@@ -40,10 +40,13 @@ pub struct CapiContext {
     pub strings: HashMap<u32, CString>,
     /// The mapped buffer objects, by buffer name.
     pub mapped: HashMap<u32, Mapping>,
+    /// The vertex arrays' client addresses (client state: commands carry none).
+    pub pointers: crate::client_pointers::ClientPointers,
     /// The OSMesa drawable, when made current with OSMesaMakeCurrent.
     pub osmesa: Option<OsmesaBinding>,
-    /// The GLX display and drawables, when made current with glXMakeCurrent.
-    pub glx: Option<GlxBinding>,
+    /// What the context presents to (a GLX binding, see `surface`), when made current with
+    /// glXMakeCurrent; None otherwise, so GL commands pay a None check only.
+    pub surface: Option<Box<dyn Surface>>,
     /// Whether commands ran since the rendering was last copied to the OSMesa buffer (or
     /// presented to the GLX drawable).
     pub rendered: bool,
@@ -73,8 +76,9 @@ impl CapiContext {
             feedback: None,
             strings: HashMap::new(),
             mapped: HashMap::new(),
+            pointers: Default::default(),
             osmesa: None,
-            glx: None,
+            surface: None,
             rendered: false,
             depth_requested: false,
             osmesa_format: format,
@@ -93,7 +97,7 @@ impl CapiContext {
     /// Executes one command on the server. After glFlush/glFinish on an OSMesa context the
     /// rendering is copied into the application's buffer, on a GLX context the front buffer
     /// is presented when it is drawn to; glViewport on a GLX context first checks the
-    /// window's size (`glx::context`).
+    /// window's size (`surface`).
     pub fn execute(&mut self, cmd: Command) -> Reply {
         #[cfg(test)]
         {
@@ -107,12 +111,24 @@ impl CapiContext {
             self.rendered = true;
         }
         if matches!(cmd, Command::Viewport { .. }) {
-            self.glx_viewport();
+            if let Some(s) = &mut self.surface {
+                s.follow_size(&mut self.gl);
+            }
         }
+        let client_attrib = match cmd {
+            Command::PushClientAttrib { mask } => Some(Some(mask)),
+            Command::PopClientAttrib => Some(None),
+            _ => None,
+        };
+        let depth = self.gl.client_attrib_depth();
         let reply = self.gl.execute(cmd);
+        if let Some(mask) = client_attrib {
+            let after = self.gl.client_attrib_depth();
+            self.pointers.track_client_attrib(mask, depth, after);
+        }
         if flush {
             self.copy_out();
-            self.glx_flush();
+            self.present();
         }
         reply
     }

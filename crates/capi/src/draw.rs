@@ -10,6 +10,7 @@ use std::ffi::c_void;
 use gl::enums::*;
 use gl::{ClientArrays, Command, GlError, Indices, Reply};
 
+use crate::client_pointers::client_address;
 use crate::convert::{copy_bytes, read_slice};
 use crate::current::{with_current, CapiContext};
 
@@ -25,27 +26,30 @@ unsafe fn copy_arrays(
     let mut out = ClientArrays {
         first,
         count,
-        blocks: Vec::new(),
+        ..ClientArrays::default()
     };
     if first < 0 || count <= 0 {
         return Ok(out);
     }
+    let mut blocks = Vec::new();
     for a in cx.gl.client_arrays() {
-        if a.ptr == 0 {
+        if cx.pointers.base(a.kind) == 0 {
             continue;
         }
+        let addr = client_address(cx, a.kind, a.offset);
         let len = (count as usize - 1)
             .checked_mul(a.stride)
             .and_then(|x| x.checked_add(a.element_size))
             .ok_or(GlError::OutOfMemory)?;
         let start = (first as usize)
             .checked_mul(a.stride)
-            .and_then(|x| x.checked_add(a.ptr))
+            .and_then(|x| x.checked_add(addr))
             .ok_or(GlError::OutOfMemory)?;
         // SAFETY: the array holds these elements (caller's contract).
         let bytes = unsafe { copy_bytes(start as *const u8, len) }?;
-        out.blocks.push((a.kind, bytes));
+        blocks.push(a.block(bytes.into()));
     }
+    out.blocks = blocks.into();
     Ok(out)
 }
 
@@ -112,13 +116,13 @@ unsafe fn draw_elements(
     };
     let n = count.max(0) as usize;
     let result = if cx.get_int(GL_ELEMENT_ARRAY_BUFFER_BINDING) != 0 {
-        let offset = indices as usize;
+        let offset = indices as u64;
         let mut arrays = Ok(ClientArrays::default());
         if n > 0 && !cx.gl.client_arrays().is_empty() {
             let r = cx.gl.execute(Command::GetBufferSubData {
                 target: GL_ELEMENT_ARRAY_BUFFER,
-                offset: offset as isize,
-                size: (n * size) as isize,
+                offset: offset as i64,
+                size: (n * size) as i64,
             });
             if let Reply::Bytes(b) = r {
                 arrays = decode_indices(&b, size).and_then(|idx| {
@@ -141,7 +145,7 @@ unsafe fn draw_elements(
         };
         decode_indices(bytes, size).and_then(|idx| {
             // SAFETY: caller's contract.
-            unsafe { arrays_for(cx, &idx) }.map(|a| (Indices::Client(idx), a))
+            unsafe { arrays_for(cx, &idx) }.map(|a| (Indices::Client(idx.into()), a))
         })
     };
     match result {
@@ -224,6 +228,37 @@ pub unsafe extern "C" fn glDrawRangeElements(
     })
 }
 
+/// The `primcount` (count, value of `other`) pairs of a glMultiDraw* call, or None after
+/// recording its error. A negative primcount, or a negative count anywhere, is
+/// GL_INVALID_VALUE and nothing is drawn (the command is ignored as a whole, spec 2.5), not
+/// just the ranges after it.
+///
+/// # Safety
+/// `count` and `other` hold `primcount` values each.
+unsafe fn multi_draw_ranges<T: Copy>(
+    cx: &mut CapiContext,
+    primcount: i32,
+    count: *const i32,
+    other: *const T,
+) -> Option<Vec<(i32, T)>> {
+    if primcount < 0 {
+        cx.error(GlError::InvalidValue);
+        return None;
+    }
+    let n = primcount as usize;
+    // SAFETY: primcount values each (caller's contract).
+    let (Some(counts), Some(others)) = (unsafe { (read_slice(count, n), read_slice(other, n)) })
+    else {
+        cx.null_pointer();
+        return None;
+    };
+    if counts.iter().any(|&c| c < 0) {
+        cx.error(GlError::InvalidValue);
+        return None;
+    }
+    Some(counts.into_iter().zip(others).collect())
+}
+
 /// # Safety
 /// `first` and `count` hold `primcount` values; the arrays hold every range.
 #[no_mangle]
@@ -234,22 +269,11 @@ pub unsafe extern "C" fn glMultiDrawArrays(
     primcount: i32,
 ) {
     with_current((), |cx| {
-        if primcount < 0 {
-            return cx.error(GlError::InvalidValue);
-        }
-        let n = primcount as usize;
-        // SAFETY: primcount values each (caller's contract).
-        let (Some(firsts), Some(counts)) =
-            (unsafe { (read_slice(first, n), read_slice(count, n)) })
-        else {
-            return cx.null_pointer();
+        // SAFETY: caller's contract.
+        let Some(ranges) = (unsafe { multi_draw_ranges(cx, primcount, count, first) }) else {
+            return;
         };
-        // A negative count anywhere is INVALID_VALUE and nothing is drawn (the command is
-        // ignored as a whole, spec 2.5), not just the ranges after it.
-        if counts.iter().any(|&c| c < 0) {
-            return cx.error(GlError::InvalidValue);
-        }
-        for (f, c) in firsts.into_iter().zip(counts) {
+        for (c, f) in ranges {
             // SAFETY: caller's contract.
             match unsafe { copy_arrays(cx, f, c) } {
                 Ok(arrays) => {
@@ -277,20 +301,11 @@ pub unsafe extern "C" fn glMultiDrawElements(
     primcount: i32,
 ) {
     with_current((), |cx| {
-        if primcount < 0 {
-            return cx.error(GlError::InvalidValue);
-        }
-        let n = primcount as usize;
-        // SAFETY: primcount values each (caller's contract).
-        let (Some(counts), Some(lists)) =
-            (unsafe { (read_slice(count, n), read_slice(indices, n)) })
-        else {
-            return cx.null_pointer();
+        // SAFETY: caller's contract.
+        let Some(ranges) = (unsafe { multi_draw_ranges(cx, primcount, count, indices) }) else {
+            return;
         };
-        if counts.iter().any(|&c| c < 0) {
-            return cx.error(GlError::InvalidValue);
-        }
-        for (c, i) in counts.into_iter().zip(lists) {
+        for (c, i) in ranges {
             // SAFETY: caller's contract.
             unsafe { draw_elements(cx, mode, c, ty, i) };
         }

@@ -75,16 +75,15 @@ unsafe fn gather<T: Copy + Into<f64>>(
     Some(out)
 }
 
+/// glMap1: the control points copied and widened to f64.
+///
 /// # Safety
 /// `points` holds `order` points `stride` values apart.
-#[no_mangle]
-pub unsafe extern "C" fn glMap1d(
+unsafe fn map1<T: Copy + Into<f64>>(
     target: u32,
-    u1: f64,
-    u2: f64,
-    stride: i32,
-    order: i32,
-    points: *const f64,
+    (u1, u2): (f64, f64),
+    (stride, order): (i32, i32),
+    points: *const T,
 ) {
     with_current((), |cx| {
         let k = map_components(target);
@@ -97,9 +96,54 @@ pub unsafe extern "C" fn glMap1d(
             u1,
             u2,
             order,
-            points,
+            points: points.into(),
         });
     })
+}
+
+/// glMap2: the control points copied and widened to f64.
+///
+/// # Safety
+/// `points` holds `uorder` x `vorder` points at the given strides.
+unsafe fn map2<T: Copy + Into<f64>>(
+    target: u32,
+    (u1, u2, ustride, uorder): (f64, f64, i32, i32),
+    (v1, v2, vstride, vorder): (f64, f64, i32, i32),
+    points: *const T,
+) {
+    with_current((), |cx| {
+        let k = map_components(target);
+        let (u, v) = ((ustride, uorder), Some((vstride, vorder)));
+        // SAFETY: caller's contract.
+        let Some(points) = (unsafe { gather(cx, points, k, u, v) }) else {
+            return;
+        };
+        cx.execute(Command::Map2 {
+            target,
+            u1,
+            u2,
+            uorder,
+            v1,
+            v2,
+            vorder,
+            points: points.into(),
+        });
+    })
+}
+
+/// # Safety
+/// `points` holds `order` points `stride` values apart.
+#[no_mangle]
+pub unsafe extern "C" fn glMap1d(
+    target: u32,
+    u1: f64,
+    u2: f64,
+    stride: i32,
+    order: i32,
+    points: *const f64,
+) {
+    // SAFETY: caller's contract.
+    unsafe { map1(target, (u1, u2), (stride, order), points) }
 }
 
 /// # Safety
@@ -113,20 +157,9 @@ pub unsafe extern "C" fn glMap1f(
     order: i32,
     points: *const f32,
 ) {
-    with_current((), |cx| {
-        let k = map_components(target);
-        // SAFETY: caller's contract.
-        let Some(points) = (unsafe { gather(cx, points, k, (stride, order), None) }) else {
-            return;
-        };
-        cx.execute(Command::Map1 {
-            target,
-            u1: u1 as f64,
-            u2: u2 as f64,
-            order,
-            points,
-        });
-    })
+    let u = (f64::from(u1), f64::from(u2));
+    // SAFETY: caller's contract.
+    unsafe { map1(target, u, (stride, order), points) }
 }
 
 /// # Safety
@@ -144,25 +177,9 @@ pub unsafe extern "C" fn glMap2d(
     vorder: i32,
     points: *const f64,
 ) {
-    with_current((), |cx| {
-        let k = map_components(target);
-        // SAFETY: caller's contract.
-        let Some(points) =
-            (unsafe { gather(cx, points, k, (ustride, uorder), Some((vstride, vorder))) })
-        else {
-            return;
-        };
-        cx.execute(Command::Map2 {
-            target,
-            u1,
-            u2,
-            uorder,
-            v1,
-            v2,
-            vorder,
-            points,
-        });
-    })
+    let (u, v) = ((u1, u2, ustride, uorder), (v1, v2, vstride, vorder));
+    // SAFETY: caller's contract.
+    unsafe { map2(target, u, v, points) }
 }
 
 /// # Safety
@@ -180,23 +197,8 @@ pub unsafe extern "C" fn glMap2f(
     vorder: i32,
     points: *const f32,
 ) {
-    with_current((), |cx| {
-        let k = map_components(target);
-        // SAFETY: caller's contract.
-        let Some(points) =
-            (unsafe { gather(cx, points, k, (ustride, uorder), Some((vstride, vorder))) })
-        else {
-            return;
-        };
-        cx.execute(Command::Map2 {
-            target,
-            u1: u1 as f64,
-            u2: u2 as f64,
-            uorder,
-            v1: v1 as f64,
-            v2: v2 as f64,
-            vorder,
-            points,
-        });
-    })
+    let (u1, u2, v1, v2) = (f64::from(u1), f64::from(u2), f64::from(v1), f64::from(v2));
+    let (u, v) = ((u1, u2, ustride, uorder), (v1, v2, vstride, vorder));
+    // SAFETY: caller's contract.
+    unsafe { map2(target, u, v, points) }
 }

@@ -254,8 +254,8 @@ pub unsafe extern "C" fn glGetPointerv(pname: u32, params: *mut *mut c_void) {
         let p = match pname {
             GL_SELECTION_BUFFER_POINTER => cx.select.map_or(0, |s| s.0),
             GL_FEEDBACK_BUFFER_POINTER => cx.feedback.map_or(0, |s| s.0),
-            _ => match cx.execute(Command::GetPointerv { pname }) {
-                Reply::Pointer(p) => p,
+            _ => match cx.get_pointer(pname) {
+                Reply::Pointer(p) => p as usize,
                 _ => return,
             },
         };

@@ -4,7 +4,7 @@
 
 use std::ffi::c_void;
 
-use gl::{GlError, Reply};
+use gl::{GlError, Pixels, Reply};
 
 use crate::convert::copy_bytes;
 use crate::current::CapiContext;
@@ -21,8 +21,9 @@ pub enum Layout {
     Volume,
 }
 
-/// The bytes an unpacked image reads: None (no data) for a null pointer, a negative size or an
-/// invalid format/type (the server then reports the error); Err after recording an error.
+/// The bytes an unpacked image reads, with the unpack modes that lay them out (the command
+/// carries both): None (no data) for a null pointer, a negative size or an invalid
+/// format/type (the server then reports the error); Err after recording an error.
 ///
 /// # Safety
 /// `p` is null or points to the image as the unpack state lays it out.
@@ -33,7 +34,7 @@ pub unsafe fn image_in(
     format: u32,
     ty: u32,
     p: *const c_void,
-) -> Result<Option<Vec<u8>>, Recorded> {
+) -> Result<Option<Pixels>, Recorded> {
     if p.is_null() || w < 0 || h < 0 || d < 0 {
         return Ok(None);
     }
@@ -46,7 +47,7 @@ pub unsafe fn image_in(
     };
     // SAFETY: the image covers n bytes (caller's contract).
     match unsafe { copy_bytes(p as *const u8, n) } {
-        Ok(v) => Ok(Some(v)),
+        Ok(v) => Ok(Some(cx.gl.client_pixels(v))),
         Err(e) => {
             cx.error(e);
             Err(Recorded)
@@ -62,7 +63,7 @@ pub unsafe fn bitmap_in(
     cx: &mut CapiContext,
     dims: (i32, i32, i32),
     p: *const u8,
-) -> Result<Option<Vec<u8>>, Recorded> {
+) -> Result<Option<Pixels>, Recorded> {
     use gl::enums::{GL_BITMAP, GL_COLOR_INDEX};
     // SAFETY: caller's contract.
     unsafe {

@@ -7,6 +7,7 @@
 //! modules below, named after what they do. `unsafe` lives here (and in softgl-simd) only:
 //! every block says why it is sound, given the GL spec's contract on the caller's pointers.
 #![allow(clippy::missing_safety_doc)]
+#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
 pub mod convert;
 pub mod current;
@@ -15,6 +16,7 @@ pub mod pnames;
 
 pub mod arrays;
 pub mod buffers;
+pub mod client_pointers;
 pub mod draw;
 pub mod eval;
 pub mod gets;
@@ -28,6 +30,7 @@ pub mod pixels;
 pub mod polygon_offset_ext;
 pub mod procaddr;
 pub mod select;
+pub mod surface;
 pub mod textures;
 
 pub use arrays::*;

@@ -34,7 +34,8 @@ unsafe fn list_names(n: usize, ty: u32, p: *const c_void) -> Result<Vec<u32>, Gl
             .map(|g| g.iter().fold(0u32, |acc, b| (acc << 8) | *b as u32))
             .collect())
     }
-    // SAFETY (all arms): n values of the given type at p (caller's contract).
+    // SAFETY: every arm reads `n` values of the type `ty` names at `p`, which is what the
+    // caller guarantees `p` points to (or null, which read_slice turns into None).
     unsafe {
         match ty {
             GL_BYTE => conv(read_slice(p as *const i8, n), |x| x as i32 as u32),
@@ -65,7 +66,9 @@ pub unsafe extern "C" fn glCallLists(n: i32, ty: u32, lists: *const c_void) {
         } else {
             // SAFETY: caller's contract.
             match unsafe { list_names(n as usize, ty, lists) } {
-                Ok(lists) => Command::CallLists { lists },
+                Ok(lists) => Command::CallLists {
+                    lists: lists.into(),
+                },
                 Err(error) => Command::CallListsError { error },
             }
         };

@@ -157,8 +157,8 @@ pub unsafe extern "C" fn glPrioritizeTextures(
             return cx.null_pointer();
         };
         cx.execute(Command::PrioritizeTextures {
-            textures,
-            priorities,
+            textures: textures.into(),
+            priorities: priorities.into(),
         });
     })
 }

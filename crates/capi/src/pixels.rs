@@ -83,7 +83,7 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const u8) {
             return;
         };
         cx.execute(Command::PolygonStipple {
-            pattern: data.unwrap_or_default(),
+            pattern: data.unwrap_or_else(|| cx.gl.client_pixels(Vec::new())),
         });
     })
 }

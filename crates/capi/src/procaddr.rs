@@ -1,60 +1,42 @@
 //! Entry-point lookup by name (glXGetProcAddress[ARB], OSMesaGetProcAddress): a binary search
 //! in the generated sorted table of every exported GL function, then the window-system
-//! functions (OSMesa, then every glX function of `glx::entry`). Unknown names give NULL.
+//! functions (OSMesa, then every glX function of `glx::procs`). Unknown names give NULL.
 #![allow(non_snake_case)]
 
 use std::ffi::{c_char, CStr};
 
 use crate::generated::proc_table::{Proc, PROCS};
-use crate::glx::entry::GLX_PROCS;
+use crate::glx::procs::GLX_PROCS;
 use crate::osmesa::*;
 
 /// What GetProcAddress returns: a nullable `void (*)(void)`.
 pub type ProcFn = unsafe extern "C" fn();
 
+/// `[(name, Proc(address)), ...]` of the functions listed, named by their own identifiers:
+/// the name tables that GetProcAddress searches besides the generated one.
+macro_rules! named_procs {
+    ($($f:ident),* $(,)?) => {
+        [$((stringify!($f), $crate::generated::proc_table::Proc($f as *const ()))),*]
+    };
+}
+pub(crate) use named_procs;
+
 /// The OSMesa and GLX functions, also found by name (as Mesa's OSMesaGetProcAddress does).
-static WINDOW_SYSTEM: [(&str, Proc); 14] = [
-    ("OSMesaColorClamp", Proc(OSMesaColorClamp as *const ())),
-    (
-        "OSMesaCreateContext",
-        Proc(OSMesaCreateContext as *const ()),
-    ),
-    (
-        "OSMesaCreateContextAttribs",
-        Proc(OSMesaCreateContextAttribs as *const ()),
-    ),
-    (
-        "OSMesaCreateContextExt",
-        Proc(OSMesaCreateContextExt as *const ()),
-    ),
-    (
-        "OSMesaDestroyContext",
-        Proc(OSMesaDestroyContext as *const ()),
-    ),
-    (
-        "OSMesaGetColorBuffer",
-        Proc(OSMesaGetColorBuffer as *const ()),
-    ),
-    (
-        "OSMesaGetCurrentContext",
-        Proc(OSMesaGetCurrentContext as *const ()),
-    ),
-    (
-        "OSMesaGetDepthBuffer",
-        Proc(OSMesaGetDepthBuffer as *const ()),
-    ),
-    ("OSMesaGetIntegerv", Proc(OSMesaGetIntegerv as *const ())),
-    (
-        "OSMesaGetProcAddress",
-        Proc(OSMesaGetProcAddress as *const ()),
-    ),
-    ("OSMesaMakeCurrent", Proc(OSMesaMakeCurrent as *const ())),
-    ("OSMesaPixelStore", Proc(OSMesaPixelStore as *const ())),
-    ("glXGetProcAddress", Proc(glXGetProcAddress as *const ())),
-    (
-        "glXGetProcAddressARB",
-        Proc(glXGetProcAddressARB as *const ()),
-    ),
+static WINDOW_SYSTEM: [(&str, Proc); 14] = named_procs![
+    OSMesaColorClamp,
+    OSMesaCreateContext,
+    OSMesaCreateContextAttribs,
+    OSMesaCreateContextExt,
+    OSMesaDestroyContext,
+    OSMesaGetColorBuffer,
+    OSMesaGetCurrentContext,
+    OSMesaGetDepthBuffer,
+    OSMesaGetIntegerv,
+    OSMesaGetProcAddress,
+    OSMesaMakeCurrent,
+    OSMesaPixelStore,
+    glXGetProcAddress,
+    glXGetProcAddressARB,
 ];
 
 /// The address of the entry point called `name`.

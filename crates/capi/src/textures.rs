@@ -36,65 +36,60 @@ fn is_2d_target(target: u32) -> bool {
     ) || (GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z).contains(&target)
 }
 
+/// What a glTex(Sub)Image* command writes (spec 3.8.1, 3.8.2): a new image of a level, or a
+/// region of the level's image at an offset.
+enum Dest {
+    /// glTexImage: the image's internal format and border.
+    Level(i32, i32),
+    /// glTexSubImage: the region's offset.
+    Region((i32, i32, i32)),
+}
+
+/// Copies the image at `pixels` (`w` x `h` x `d` texels of `format` and `ty`, laid out by the
+/// unpack state) and executes the glTexImage or glTexSubImage command `dest` asks for.
+///
 /// # Safety
 /// `pixels` is null or holds the image as the unpack state lays it out.
 unsafe fn tex_image(
     (dims, layout): (u8, Layout),
-    (target, level, internalformat): (u32, i32, i32),
-    (w, h, d): (i32, i32, i32),
-    border: i32,
-    format: u32,
-    ty: u32,
-    pixels: *const c_void,
-) {
-    with_current((), |cx| {
-        // SAFETY: caller's contract.
-        let Ok(data) = (unsafe { image_in(cx, layout, (w, h, d), format, ty, pixels) }) else {
-            return;
-        };
-        cx.execute(Command::TexImage {
-            target: target_of_dims(dims, target),
-            level,
-            internalformat,
-            w,
-            h,
-            d,
-            border,
-            format,
-            ty,
-            data,
-        });
-    })
-}
-
-/// # Safety
-/// `pixels` holds the image as the unpack state lays it out.
-unsafe fn tex_sub_image(
-    (dims, layout): (u8, Layout),
     (target, level): (u32, i32),
-    (x, y, z): (i32, i32, i32),
+    dest: Dest,
     (w, h, d): (i32, i32, i32),
-    format: u32,
-    ty: u32,
+    (format, ty): (u32, u32),
     pixels: *const c_void,
 ) {
+    let target = target_of_dims(dims, target);
     with_current((), |cx| {
         // SAFETY: caller's contract.
         let Ok(data) = (unsafe { image_in(cx, layout, (w, h, d), format, ty, pixels) }) else {
             return;
         };
-        cx.execute(Command::TexSubImage {
-            target: target_of_dims(dims, target),
-            level,
-            x,
-            y,
-            z,
-            w,
-            h,
-            d,
-            format,
-            ty,
-            data,
+        cx.execute(match dest {
+            Dest::Level(internalformat, border) => Command::TexImage {
+                target,
+                level,
+                internalformat,
+                w,
+                h,
+                d,
+                border,
+                format,
+                ty,
+                data,
+            },
+            Dest::Region((x, y, z)) => Command::TexSubImage {
+                target,
+                level,
+                x,
+                y,
+                z,
+                w,
+                h,
+                d,
+                format,
+                ty,
+                data,
+            },
         });
     })
 }
@@ -112,19 +107,10 @@ pub unsafe extern "C" fn glTexImage1D(
     ty: u32,
     pixels: *const c_void,
 ) {
-    let t = (target, level, internalformat);
+    let dest = Dest::Level(internalformat, border);
+    let (t, s) = ((target, level), (width, 1, 1));
     // SAFETY: caller's contract.
-    unsafe {
-        tex_image(
-            (1, Layout::Flat),
-            t,
-            (width, 1, 1),
-            border,
-            format,
-            ty,
-            pixels,
-        )
-    }
+    unsafe { tex_image((1, Layout::Flat), t, dest, s, (format, ty), pixels) }
 }
 
 /// # Safety
@@ -141,19 +127,10 @@ pub unsafe extern "C" fn glTexImage2D(
     ty: u32,
     pixels: *const c_void,
 ) {
-    let t = (target, level, internalformat);
+    let dest = Dest::Level(internalformat, border);
+    let (t, s) = ((target, level), (width, height, 1));
     // SAFETY: caller's contract.
-    unsafe {
-        tex_image(
-            (2, Layout::Flat),
-            t,
-            (width, height, 1),
-            border,
-            format,
-            ty,
-            pixels,
-        )
-    }
+    unsafe { tex_image((2, Layout::Flat), t, dest, s, (format, ty), pixels) }
 }
 
 /// # Safety
@@ -171,19 +148,10 @@ pub unsafe extern "C" fn glTexImage3D(
     ty: u32,
     pixels: *const c_void,
 ) {
-    let t = (target, level, internalformat);
+    let dest = Dest::Level(internalformat, border);
+    let (t, s) = ((target, level), (width, height, depth));
     // SAFETY: caller's contract.
-    unsafe {
-        tex_image(
-            (3, Layout::Volume),
-            t,
-            (width, height, depth),
-            border,
-            format,
-            ty,
-            pixels,
-        )
-    }
+    unsafe { tex_image((3, Layout::Volume), t, dest, s, (format, ty), pixels) }
 }
 
 /// # Safety
@@ -198,9 +166,10 @@ pub unsafe extern "C" fn glTexSubImage1D(
     ty: u32,
     pixels: *const c_void,
 ) {
-    let (o, s) = ((xoffset, 0, 0), (width, 1, 1));
+    let dest = Dest::Region((xoffset, 0, 0));
+    let (t, s) = ((target, level), (width, 1, 1));
     // SAFETY: caller's contract.
-    unsafe { tex_sub_image((1, Layout::Flat), (target, level), o, s, format, ty, pixels) }
+    unsafe { tex_image((1, Layout::Flat), t, dest, s, (format, ty), pixels) }
 }
 
 /// # Safety
@@ -217,9 +186,10 @@ pub unsafe extern "C" fn glTexSubImage2D(
     ty: u32,
     pixels: *const c_void,
 ) {
-    let (o, s) = ((xoffset, yoffset, 0), (width, height, 1));
+    let dest = Dest::Region((xoffset, yoffset, 0));
+    let (t, s) = ((target, level), (width, height, 1));
     // SAFETY: caller's contract.
-    unsafe { tex_sub_image((2, Layout::Flat), (target, level), o, s, format, ty, pixels) }
+    unsafe { tex_image((2, Layout::Flat), t, dest, s, (format, ty), pixels) }
 }
 
 /// # Safety
@@ -238,19 +208,29 @@ pub unsafe extern "C" fn glTexSubImage3D(
     ty: u32,
     pixels: *const c_void,
 ) {
-    let (o, s) = ((xoffset, yoffset, zoffset), (width, height, depth));
+    let dest = Dest::Region((xoffset, yoffset, zoffset));
+    let (t, s) = ((target, level), (width, height, depth));
     // SAFETY: caller's contract.
-    unsafe {
-        tex_sub_image(
-            (3, Layout::Volume),
-            (target, level),
-            o,
-            s,
-            format,
-            ty,
-            pixels,
-        )
-    }
+    unsafe { tex_image((3, Layout::Volume), t, dest, s, (format, ty), pixels) }
+}
+
+/// Copies the `image_size` bytes of a compressed image at `data` and executes the command
+/// `command` makes of them; a negative size then records GL_INVALID_VALUE ([`compressed_in`]).
+///
+/// # Safety
+/// `data` holds `image_size` bytes.
+unsafe fn send_compressed(
+    image_size: i32,
+    data: *const c_void,
+    command: impl FnOnce(Vec<u8>) -> Command,
+) {
+    with_current((), |cx| {
+        // SAFETY: caller's contract.
+        if let Some(data) = unsafe { compressed_in(cx, image_size, data) } {
+            cx.execute(command(data));
+            negative_size(cx, image_size as i64);
+        }
+    })
 }
 
 /// # Safety
@@ -262,12 +242,9 @@ unsafe fn compressed_image(
     image_size: i32,
     data: *const c_void,
 ) {
-    with_current((), |cx| {
-        // SAFETY: caller's contract.
-        let Some(data) = (unsafe { compressed_in(cx, image_size, data) }) else {
-            return;
-        };
-        let cmd = Command::CompressedTexImage {
+    // SAFETY: caller's contract.
+    unsafe {
+        send_compressed(image_size, data, |data| Command::CompressedTexImage {
             target,
             level,
             internalformat,
@@ -275,11 +252,9 @@ unsafe fn compressed_image(
             h,
             d,
             border,
-            data,
-        };
-        cx.execute(cmd);
-        negative_size(cx, image_size as i64);
-    })
+            data: data.into(),
+        })
+    }
 }
 
 /// # Safety
@@ -292,12 +267,9 @@ unsafe fn compressed_sub_image(
     image_size: i32,
     data: *const c_void,
 ) {
-    with_current((), |cx| {
-        // SAFETY: caller's contract.
-        let Some(data) = (unsafe { compressed_in(cx, image_size, data) }) else {
-            return;
-        };
-        let cmd = Command::CompressedTexSubImage {
+    // SAFETY: caller's contract.
+    unsafe {
+        send_compressed(image_size, data, |data| Command::CompressedTexSubImage {
             target,
             level,
             x,
@@ -307,11 +279,9 @@ unsafe fn compressed_sub_image(
             h,
             d,
             format,
-            data,
-        };
-        cx.execute(cmd);
-        negative_size(cx, image_size as i64);
-    })
+            data: data.into(),
+        })
+    }
 }
 
 /// # Safety

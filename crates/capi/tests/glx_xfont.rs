@@ -3,13 +3,15 @@
 //! XDrawString; advances follow the font's widths; the pixel store state is kept; bad fonts
 //! and list construction mode are errors.
 
+/// The private Xvfb of the GLX crate's tests.
+#[path = "../../glx/tests/xvfb/mod.rs"]
 mod xvfb;
 
 use gl::enums::*;
 use gl::framebuffer::ColorBuffer;
 use gl::{Command, Framebuffer, FramebufferConfig};
+use glx::xfont::{use_x_font, FontError};
 use softgl::current::CapiContext;
-use softgl::glx::xfont::{use_x_font, FontError};
 use x11_dl::xlib::XFontStruct;
 use xvfb::XServer;
 
@@ -106,7 +108,7 @@ fn fixed_font_lists_draw_what_x_draws() {
     });
     let base = 1000;
     // SAFETY: open display.
-    unsafe { use_x_font(&mut ctx, s.dpy, fid, 32, 96, base as i32) }.unwrap();
+    unsafe { use_x_font(&mut |c| ctx.execute(c), s.dpy, fid, 32, 96, base as i32) }.unwrap();
     assert_eq!(ctx.get_int(GL_UNPACK_ALIGNMENT), 8);
     assert_eq!(ctx.get_int(GL_UNPACK_LSB_FIRST), 1);
     assert_eq!(ctx.gl.execute(Command::GetError).as_int(), 0);
@@ -178,7 +180,7 @@ fn missing_glyphs_and_errors() {
         0
     };
     // SAFETY: open display.
-    unsafe { use_x_font(&mut ctx, s.dpy, info.fid, 300, 2, 50) }.unwrap();
+    unsafe { use_x_font(&mut |c| ctx.execute(c), s.dpy, info.fid, 300, 2, 50) }.unwrap();
     ctx.execute(Command::WindowPos {
         v: [10.0, 10.0, 0.0],
     });
@@ -190,7 +192,7 @@ fn missing_glyphs_and_errors() {
     // SAFETY (below): open display.
     unsafe {
         assert_eq!(
-            use_x_font(&mut ctx, s.dpy, 0x7fff_0001, 32, 10, 1),
+            use_x_font(&mut |c| ctx.execute(c), s.dpy, 0x7fff_0001, 32, 10, 1),
             Err(FontError::BadFont)
         );
         assert_eq!(FontError::BadFont.x_code(), Some(7));
@@ -199,7 +201,7 @@ fn missing_glyphs_and_errors() {
             mode: GL_COMPILE,
         });
         assert_eq!(
-            use_x_font(&mut ctx, s.dpy, info.fid, 32, 10, 1),
+            use_x_font(&mut |c| ctx.execute(c), s.dpy, info.fid, 32, 10, 1),
             Err(FontError::BadContextState)
         );
         ctx.execute(Command::EndList);

@@ -4,6 +4,8 @@
 //! against `build/lib` (built by `scripts/build-lib.sh` when missing). Needs Xvfb, cc,
 //! glxinfo and glxgears (mesa-utils).
 
+/// The private Xvfb of the GLX crate's tests.
+#[path = "../../glx/tests/xvfb/mod.rs"]
 mod xvfb;
 
 use std::path::{Path, PathBuf};
@@ -70,6 +72,10 @@ fn text(o: &Output) -> String {
 
 #[test]
 fn x_programs_on_softgl_glx() {
+    use imagetest::xvfb::{need, GLXGEARS, GLXINFO};
+    if !need(&[GLXINFO, GLXGEARS]) {
+        return;
+    }
     let Some(x) = xvfb::XServer::start() else {
         return;
     };

@@ -8,12 +8,15 @@
 use imagetest::harness::{Repo, Target};
 use imagetest::scenes::{find, judge};
 use imagetest::x11::{self, PROGRAMS};
-use imagetest::xvfb::Xvfb;
+use imagetest::xvfb::{need, Xvfb, XVFB};
 use imagetest::Image;
 use std::process::Command;
 
 #[test]
 fn softgl_run_runs_a_glut_program_on_softgl() {
+    if !need(&[XVFB]) {
+        return;
+    }
     let repo = Repo::here();
     let lib = repo.ensure_softgl_lib().unwrap();
     let lib = lib.canonicalize().unwrap();

@@ -8,7 +8,8 @@
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use gl::enums::GL_LESS;
 use gl::framebuffer::{Framebuffer, FramebufferConfig, SharedFramebuffer};
-use gl::raster::{RasterVertex, RenderState, Renderer};
+use gl::raster::{RasterVertex, Renderer};
+use gl::render_state::RenderState;
 use std::sync::Arc;
 
 const W: u32 = 1024;

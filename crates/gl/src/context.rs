@@ -15,6 +15,7 @@ use crate::lists::Lists;
 use crate::objects::Objects;
 use crate::raster::Renderer;
 use crate::share::ShareGroup;
+use crate::state::attrib::{AttribFrame, ClientAttribFrame};
 use crate::state::State;
 use crate::texture::Textures;
 use crate::types::Reply;
@@ -22,6 +23,12 @@ use crate::vertex::VertexStage;
 
 pub struct Context {
     pub(crate) state: State,
+    /// The server attribute stack (table 6.32), GL_ATTRIB_STACK_DEPTH entries. Beside `state`
+    /// rather than in it: a frame holds a copy of the state and the parameters of texture
+    /// objects (`state::attrib`).
+    pub(crate) attrib_stack: Vec<AttribFrame>,
+    /// The client attribute stack, GL_CLIENT_ATTRIB_STACK_DEPTH entries.
+    pub(crate) client_attrib_stack: Vec<ClientAttribFrame>,
     pub(crate) vertex: VertexStage,
     pub(crate) lists: Lists,
     pub(crate) renderer: Renderer,
@@ -60,6 +67,8 @@ impl Context {
     pub fn with_share_group(group: ShareGroup) -> Self {
         Context {
             state: State::default(),
+            attrib_stack: Vec::new(),
+            client_attrib_stack: Vec::new(),
             vertex: VertexStage::default(),
             lists: Lists::sharing(group.lists),
             renderer: Renderer::default(),

@@ -3,7 +3,7 @@
 
 use crate::enums::*;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum GlError {
     InvalidEnum,
     InvalidValue,

@@ -5,11 +5,15 @@
 
 pub mod client;
 pub mod command;
+pub mod compare;
 pub mod context;
 mod dispatch;
 pub mod enums;
 pub mod error;
+pub mod limits;
+mod locks;
 pub mod offscreen;
+pub mod render_state;
 pub mod types;
 
 pub mod eval;
@@ -33,4 +37,6 @@ pub use context::Context;
 pub use error::GlError;
 pub use framebuffer::{Framebuffer, FramebufferConfig, SharedFramebuffer};
 pub use share::ShareGroup;
-pub use types::{ArrayKind, ClientArrays, Indices, Params, Reply};
+pub use types::{
+    ArrayBlock, ArrayKind, Bytes, ClientArrays, Indices, Params, Pixels, Reply, Shared,
+};

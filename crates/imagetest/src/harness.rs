@@ -183,6 +183,17 @@ impl Repo {
 
     /// Runs a built scene and reads the image it wrote.
     pub fn run_scene(&self, exe: &Path, target: Target) -> Result<Image, String> {
+        self.run_scene_with(exe, target, &[]).map(|(img, _)| img)
+    }
+
+    /// Runs a built scene with the extra environment `env` and reads the image it wrote;
+    /// also returns what it wrote to stderr.
+    pub fn run_scene_with(
+        &self,
+        exe: &Path,
+        target: Target,
+        env: &[(&str, &str)],
+    ) -> Result<(Image, String), String> {
         let pam = exe.with_extension("pam");
         std::fs::remove_file(&pam).ok();
         let mut cmd = Command::new(exe);
@@ -191,6 +202,7 @@ impl Repo {
             Target::Mesa => cmd.env_remove("LD_LIBRARY_PATH"),
             Target::Softgl => cmd.env("LD_LIBRARY_PATH", self.lib_dir()),
         };
+        cmd.envs(env.iter().copied());
         let mut child = cmd.spawn().map_err(|e| format!("{}: {e}", exe.display()))?;
         let status = wait_with_timeout(&mut child, exe, SCENE_TIMEOUT)?;
         let mut stderr = String::new();
@@ -204,7 +216,7 @@ impl Repo {
                 stderr.trim()
             ));
         }
-        Image::read_pam(&pam)
+        Ok((Image::read_pam(&pam)?, stderr))
     }
 
     /// Builds and runs scene `name` on `target`.

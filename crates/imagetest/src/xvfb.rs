@@ -7,6 +7,11 @@
 //! Every test program gets its own server: windows of programs that run at the same time then
 //! cannot overlap, which matters because the programs read their windows back with XGetImage
 //! (an obscured window's pixels are undefined, Xlib's XGetImage).
+//!
+//! A test that needs X checks first that the programs it runs are installed ([`need`]): when one
+//! is missing the test fails, saying what to install, so that a machine without Xvfb cannot
+//! pass the X tests by skipping them. Only `SOFTGL_SKIP_X=1`, set on purpose, turns that into
+//! a skip with a printed note.
 
 use std::io::{BufRead, BufReader};
 use std::process::{Child, ChildStdout, Command, Stdio};
@@ -20,6 +25,55 @@ const STOP_TIMEOUT: Duration = Duration::from_secs(10);
 
 /// The default screen: large enough for every test window and glxgears at 1024x768.
 pub const SCREEN: &str = "1280x1024x24";
+
+/// A program an X test runs, and the Debian package that has it.
+pub type Program = (&'static str, &'static str);
+pub const XVFB: Program = ("Xvfb", "xvfb");
+pub const GLXGEARS: Program = ("glxgears", "mesa-utils");
+pub const GLXINFO: Program = ("glxinfo", "mesa-utils");
+
+/// The variable that lets X tests skip when what they need is missing: `SOFTGL_SKIP_X=1`.
+pub const SKIP_X: &str = "SOFTGL_SKIP_X";
+
+/// Whether every program of `programs` is on PATH. When one is missing: the calling test fails
+/// (this panics, naming the package to install), unless `SOFTGL_SKIP_X=1`; then this prints a
+/// note and returns false, and the test returns at once (skips).
+pub fn need(programs: &[Program]) -> bool {
+    let missing: Vec<String> = programs
+        .iter()
+        .filter(|(program, _)| !on_path(program))
+        .map(|(program, package)| format!("{program} (apt-get install {package})"))
+        .collect();
+    if !missing.is_empty() {
+        skip_or_fail(&format!("not installed: {}", missing.join(", ")));
+    }
+    missing.is_empty()
+}
+
+/// For a test that cannot run because `why`: a note when `SOFTGL_SKIP_X=1` (the caller then
+/// returns, skipping the test), otherwise a panic that fails the test.
+pub fn skip_or_fail(why: &str) {
+    let thread = std::thread::current();
+    let test = thread.name().unwrap_or("an X test");
+    if std::env::var(SKIP_X).is_ok_and(|v| v == "1") {
+        eprintln!("SKIP {test}: {why} ({SKIP_X}=1)");
+        return;
+    }
+    panic!(
+        "{test} needs X: {why}; install it (.ci/run does) or set {SKIP_X}=1 to skip the X tests \
+         on purpose"
+    );
+}
+
+/// Whether `program` is an executable file in a directory of PATH.
+fn on_path(program: &str) -> bool {
+    use std::os::unix::fs::PermissionsExt;
+    let path = std::env::var_os("PATH").unwrap_or_default();
+    std::env::split_paths(&path).any(|dir| {
+        std::fs::metadata(dir.join(program))
+            .is_ok_and(|m| m.is_file() && m.permissions().mode() & 0o111 != 0)
+    })
+}
 
 /// A running Xvfb, stopped on drop.
 #[derive(Debug)]
@@ -135,6 +189,13 @@ fn stop(child: &mut Child) {
 mod tests {
     use super::*;
 
+    #[test]
+    fn programs_are_found_on_path() {
+        assert!(on_path("sh"));
+        assert!(!on_path("softgl-no-such-program"));
+        assert!(need(&[("sh", "dash")]));
+    }
+
     fn process_exists(pid: u32) -> bool {
         std::path::Path::new(&format!("/proc/{pid}")).exists()
     }
@@ -143,6 +204,9 @@ mod tests {
     /// ends that process (and only that one).
     #[test]
     fn servers_are_private_and_stopped_on_drop() {
+        if !need(&[XVFB]) {
+            return;
+        }
         let a = Xvfb::start().expect("Xvfb");
         let b = Xvfb::start().expect("Xvfb");
         assert_ne!(a.display(), b.display());

@@ -1,11 +1,13 @@
 //! The X11 tests: every program of `tests/x11` run on softgl (`LD_LIBRARY_PATH=build/lib`)
 //! under its own Xvfb, compared with Mesa's reference in `tests/refs/x11`, judged by the table
 //! in `crates/imagetest/src/x11.rs`; and glxgears on softgl. Set `X11=name,name` to run only
-//! some programs.
+//! some programs. Without Xvfb (or glxgears) they fail unless `SOFTGL_SKIP_X=1`
+//! ([`imagetest::xvfb::need`]).
 
 use imagetest::harness::{Repo, Target};
 use imagetest::scenes::{find, judge_all, Expect};
 use imagetest::x11::{self, PROGRAMS};
+use imagetest::xvfb::{need, GLXGEARS, XVFB};
 use imagetest::{compare::reproduces, Image};
 
 fn wanted(name: &str) -> bool {
@@ -41,6 +43,9 @@ fn every_program_has_a_table_entry_and_a_reference() {
 /// (this checks the harness, the X server set-up and that the programs are deterministic).
 #[test]
 fn mesa_reproduces_the_references() {
+    if !need(&[XVFB]) {
+        return;
+    }
     let repo = Repo::here();
     let mut problems = Vec::new();
     for name in x11::program_names(&repo).iter().filter(|n| wanted(n)) {
@@ -59,6 +64,9 @@ fn mesa_reproduces_the_references() {
 
 #[test]
 fn softgl_matches_the_references() {
+    if !need(&[XVFB]) {
+        return;
+    }
     let repo = Repo::here();
     let (report, problems) = judge_all(PROGRAMS.iter().filter(|s| wanted(s.name)), |spec| {
         x11::check(&repo, spec)
@@ -71,7 +79,7 @@ fn softgl_matches_the_references() {
 /// and its window must show all three gears (at least 1% of the pixels each mostly red, green
 /// and blue). `on` is the implementation, `expect` what is expected of it.
 fn glxgears_on(target: Target, expect: Expect) {
-    if !wanted("glxgears") {
+    if !wanted("glxgears") || !need(&[XVFB, GLXGEARS]) {
         return;
     }
     let repo = Repo::here();

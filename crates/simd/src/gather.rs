@@ -49,49 +49,50 @@ pub fn gather_words<const N: usize>(level: Level, v: &[[u8; 4]], idx: &[u32; N])
     gather(v, idx).map(u32::from_le_bytes)
 }
 
-/// `gather_words` by 8-lane AVX2 gathers. Callers ensure avx2 is present, `v` is non-empty
-/// and `v.len() - 1` fits an i32; N is a multiple of 8.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn gather_words_avx2<const N: usize>(v: &[[u8; 4]], idx: &[u32; N]) -> [u32; N] {
-    use std::arch::x86_64::*;
-    let mut out = [0u32; N];
-    let last = _mm256_set1_epi32((v.len() - 1) as i32);
-    let base = v.as_ptr() as *const i32;
-    for c in 0..N / 8 {
-        // SAFETY: lanes 8c..8c + 8 lie inside idx and out (8c + 8 <= N). Each index is
-        // clamped (unsigned) to v.len() - 1 <= i32::MAX, so it is a non-negative i32 and the
-        // gather reads the 4 bytes of element i of v: in bounds. Reads need no alignment.
-        unsafe {
-            let i = _mm256_loadu_si256(idx.as_ptr().add(8 * c) as *const __m256i);
-            let i = _mm256_min_epu32(i, last);
-            let w = _mm256_i32gather_epi32::<4>(base, i);
-            _mm256_storeu_si256(out.as_mut_ptr().add(8 * c) as *mut __m256i, w);
+/// A `gather_words` by LANES-lane gathers of one instruction set: its target feature, the
+/// broadcast, load, unsigned minimum and store, and its gather of the 4-byte
+/// elements at the indices `$i` from `$base` (scale 4). Callers ensure the feature is
+/// present, `v` is non-empty and `v.len() - 1` fits an i32; N is a multiple of LANES.
+macro_rules! gather_words_by {
+    ($(#[$doc:meta])* $name:ident, $feature:literal, $lanes:literal,
+     $set1:ident, $load:ident, $min:ident, $store:ident, |$i:ident, $base:ident| $gather:expr) => {
+        $(#[$doc])*
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = $feature)]
+        unsafe fn $name<const N: usize>(v: &[[u8; 4]], idx: &[u32; N]) -> [u32; N] {
+            use std::arch::x86_64::*;
+            let mut out = [0u32; N];
+            let last = $set1((v.len() - 1) as i32);
+            let $base = v.as_ptr() as *const i32;
+            for c in 0..N / $lanes {
+                // SAFETY: lanes LANES * c to LANES * (c + 1) lie inside idx and out (N is a
+                // multiple of LANES).
+                // Each index is clamped (unsigned) to v.len() - 1 <= i32::MAX, so it is a
+                // non-negative i32 and the gather reads the 4 bytes of element i of v: in
+                // bounds. Reads need no alignment.
+                unsafe {
+                    let i = $load(idx.as_ptr().add($lanes * c) as *const _);
+                    let $i = $min(i, last);
+                    let w = $gather;
+                    $store(out.as_mut_ptr().add($lanes * c) as *mut _, w);
+                }
+            }
+            out
         }
-    }
-    out
+    };
 }
 
-/// `gather_words` by 16-lane AVX-512 gathers. Callers ensure avx512f is present, `v` is
-/// non-empty and `v.len() - 1` fits an i32; N is a multiple of 16.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-unsafe fn gather_words_avx512<const N: usize>(v: &[[u8; 4]], idx: &[u32; N]) -> [u32; N] {
-    use std::arch::x86_64::*;
-    let mut out = [0u32; N];
-    let last = _mm512_set1_epi32((v.len() - 1) as i32);
-    let base = v.as_ptr() as *const i32;
-    for c in 0..N / 16 {
-        // SAFETY: as in gather_words_avx2, for lanes 16c..16c + 16 (16c + 16 <= N).
-        unsafe {
-            let i = _mm512_loadu_si512(idx.as_ptr().add(16 * c) as *const _);
-            let i = _mm512_min_epu32(i, last);
-            let w = _mm512_i32gather_epi32::<4>(i, base);
-            _mm512_storeu_si512(out.as_mut_ptr().add(16 * c) as *mut _, w);
-        }
-    }
-    out
-}
+gather_words_by!(
+    /// `gather_words` by 8-lane AVX2 gathers.
+    gather_words_avx2, "avx2", 8, _mm256_set1_epi32, _mm256_loadu_si256,
+    _mm256_min_epu32, _mm256_storeu_si256, |i, base| _mm256_i32gather_epi32::<4>(base, i)
+);
+
+gather_words_by!(
+    /// `gather_words` by 16-lane AVX-512 gathers.
+    gather_words_avx512, "avx512f", 16, _mm512_set1_epi32, _mm512_loadu_si512,
+    _mm512_min_epu32, _mm512_storeu_si512, |i, base| _mm512_i32gather_epi32::<4>(i, base)
+);
 
 /// Whether `gather_word_pairs` at `level` reads pairs with one gather element each (else it
 /// is two `gather_words`, and callers need not bother finding out whether pairs apply).

@@ -11,6 +11,8 @@
 //! kernels do the same lane-wise operations in the same order at every width, so every level
 //! produces bit-identical pixels (the renderer's tests check this).
 
+#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
+
 mod fill;
 mod gather;
 

@@ -400,7 +400,7 @@ fn call_lists_converts_all_ten_types() {
         glCallLists(1, GL_DOUBLE, ui.as_ptr().cast());
         glCallLists(-1, GL_INT, i.as_ptr().cast());
     }
-    let lists = |v: Vec<u32>| Command::CallLists { lists: v };
+    let lists = |v: Vec<u32>| Command::CallLists { lists: v.into() };
     assert_eq!(
         take_log(),
         vec![
@@ -461,7 +461,7 @@ fn evaluator_maps_gather_strided_points() {
                 u1: 0.0,
                 u2: 1.0,
                 order: 2,
-                points: vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0]
+                points: vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0].into()
             },
             Command::Map2 {
                 target: GL_MAP2_TEXTURE_COORD_1,
@@ -471,7 +471,7 @@ fn evaluator_maps_gather_strided_points() {
                 v1: 0.0,
                 v2: 1.0,
                 vorder: 2,
-                points: vec![1.0, 2.0, 3.0, 4.0]
+                points: vec![1.0, 2.0, 3.0, 4.0].into()
             },
         ]
     );
@@ -540,7 +540,7 @@ fn ext_vertex_array_pointers_drop_the_count() {
     glVertexPointerEXT(2, GL_FLOAT, 8, 4, p);
     glColorPointerEXT(4, GL_FLOAT, 0, -1, p);
     glEdgeFlagPointerEXT(1, 4, data.as_ptr().cast());
-    let ptr = p as usize;
+    // Client memory: the commands carry offset 0, the addresses stay in the C ABI.
     assert_eq!(
         take_log(),
         vec![
@@ -548,9 +548,12 @@ fn ext_vertex_array_pointers_drop_the_count() {
                 size: 2,
                 ty: GL_FLOAT,
                 stride: 8,
-                ptr
+                offset: 0
             },
-            Command::EdgeFlagPointer { stride: 1, ptr },
+            Command::EdgeFlagPointer {
+                stride: 1,
+                offset: 0
+            },
         ]
     );
     assert_eq!(take_errors(), vec![GlError::InvalidValue]);

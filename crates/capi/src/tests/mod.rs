@@ -1,5 +1,6 @@
 //! Unit tests of the C ABI, calling the extern functions directly on an OSMesa context.
 
+mod client_pointers;
 mod conversions;
 mod osmesa_api;
 mod procs;

@@ -191,7 +191,10 @@ fn pixel_commands_copy_exactly_the_image_bytes() {
             h: 2,
             format: GL_RGBA,
             ty: GL_UNSIGNED_BYTE,
-            data: Some(src)
+            data: Some(gl::Pixels {
+                unpack: Default::default(),
+                bytes: src.into()
+            })
         }
     );
     assert!(matches!(
@@ -373,10 +376,9 @@ fn a_thread_that_exits_with_a_context_current_releases_it() {
         // Leaked, so the buffer outlives the binding the thread never releases.
         let p = Box::leak(Box::new([0u8; 16])).as_mut_ptr();
         // SAFETY: p holds 2x2 RGBA pixels forever.
-        assert_eq!(
-            unsafe { OSMesaMakeCurrent(ctx as *mut c_void, p.cast(), GL_UNSIGNED_BYTE, 2, 2) },
-            1
-        );
+        let made =
+            unsafe { OSMesaMakeCurrent(ctx as *mut c_void, p.cast(), GL_UNSIGNED_BYTE, 2, 2) };
+        assert_eq!(made, 1);
     })
     .join()
     .unwrap();

@@ -5,7 +5,7 @@
 use std::ffi::CStr;
 
 use gl::enums::*;
-use gl::{ArrayKind, ClientArrays, Command, Indices};
+use gl::{ArrayBlock, ArrayKind, ClientArrays, Command, Indices};
 
 use super::{take_log, TestCtx};
 use crate::*;
@@ -127,6 +127,23 @@ fn selection_hits_land_in_the_select_buffer() {
     assert_eq!(buf[3], 7);
 }
 
+/// The copied vertex elements `first..first+count` of a 2-float vertex array with `stride`.
+fn vertex_arrays(first: i32, count: i32, stride: u32, bytes: Vec<u8>) -> ClientArrays {
+    ClientArrays {
+        first,
+        count,
+        blocks: vec![ArrayBlock {
+            kind: ArrayKind::Vertex,
+            size: 2,
+            ty: GL_FLOAT,
+            stride,
+            bytes: bytes.into(),
+        }]
+        .into(),
+        complete: false,
+    }
+}
+
 #[test]
 fn draws_copy_the_referenced_client_array_range() {
     let _c = TestCtx::new(4, 4);
@@ -153,11 +170,7 @@ fn draws_copy_the_referenced_client_array_range() {
             mode: GL_POINTS,
             first: 1,
             count: 2,
-            arrays: ClientArrays {
-                first: 1,
-                count: 2,
-                blocks: vec![(ArrayKind::Vertex, bytes(3, 8))]
-            }
+            arrays: vertex_arrays(1, 2, 12, bytes(3, 8))
         }
     );
     assert_eq!(
@@ -165,23 +178,15 @@ fn draws_copy_the_referenced_client_array_range() {
         Command::DrawElements {
             mode: GL_POINTS,
             count: 3,
-            indices: Indices::Client(vec![3, 1, 2]),
-            arrays: ClientArrays {
-                first: 1,
-                count: 3,
-                blocks: vec![(ArrayKind::Vertex, bytes(3, 11))]
-            }
+            indices: Indices::Client(vec![3, 1, 2].into()),
+            arrays: vertex_arrays(1, 3, 12, bytes(3, 11))
         }
     );
     assert_eq!(
         log[2],
         Command::ArrayElement {
             i: 4,
-            arrays: ClientArrays {
-                first: 4,
-                count: 1,
-                blocks: vec![(ArrayKind::Vertex, bytes(12, 14))]
-            }
+            arrays: vertex_arrays(4, 1, 12, bytes(12, 14))
         }
     );
     assert_eq!(glGetError(), GL_NO_ERROR);
@@ -304,11 +309,7 @@ fn element_buffer_indices_and_multi_draws() {
                 ty: GL_UNSIGNED_BYTE,
                 offset: 0
             },
-            arrays: ClientArrays {
-                first: 1,
-                count: 3,
-                blocks: vec![(ArrayKind::Vertex, bytes(2, 8))]
-            }
+            arrays: vertex_arrays(1, 3, 8, bytes(2, 8))
         }]
     );
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
@@ -334,11 +335,11 @@ fn element_buffer_indices_and_multi_draws() {
     assert_eq!(log.len(), 4);
     assert!(
         matches!(&log[1], Command::DrawArrays { first: 2, count: 2, arrays, .. }
-        if arrays.block(ArrayKind::Vertex) == Some(&bytes(4, 8)[..]))
+        if arrays.block(ArrayKind::Vertex).map(|b| &*b.bytes) == Some(&bytes(4, 8)[..]))
     );
     assert!(
         matches!(&log[3], Command::DrawElements { indices: Indices::Client(i), arrays, .. }
-        if i == &vec![2, 3] && arrays.first == 2 && arrays.count == 2)
+        if **i == [2, 3] && arrays.first == 2 && arrays.count == 2)
     );
     assert_eq!(glGetError(), GL_NO_ERROR);
     // A negative count in any range: INVALID_VALUE, and no range is drawn (piglit

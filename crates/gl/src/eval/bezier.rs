@@ -4,7 +4,7 @@
 //! GL_AUTO_NORMAL needs. A control point has up to four values (table 5.1); the unused ones are
 //! zero.
 
-use crate::state::eval::MAX_EVAL_ORDER;
+use crate::limits::MAX_EVAL_ORDER;
 
 /// One control point or evaluated value: up to four coordinates.
 pub(crate) type Point = [f64; 4];

@@ -11,7 +11,8 @@
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
-use crate::state::eval::{MAP1_TARGETS, MAP2_TARGETS, MAP_COMPONENTS, MAX_EVAL_ORDER};
+use crate::limits::MAX_EVAL_ORDER;
+use crate::state::eval::{MAP1_TARGETS, MAP2_TARGETS, MAP_COMPONENTS};
 use crate::types::*;
 
 fn check_order(order: i32) -> GlResult {
@@ -31,7 +32,14 @@ impl Context {
         Ok(())
     }
 
-    pub(crate) fn cmd_map1(&mut self, target: u32, u1: f64, u2: f64, order: i32, points: Vec<f64>) {
+    pub(crate) fn cmd_map1(
+        &mut self,
+        target: u32,
+        u1: f64,
+        u2: f64,
+        order: i32,
+        points: Shared<f64>,
+    ) {
         self.run(|c| {
             let i = MAP1_TARGETS
                 .iter()
@@ -48,7 +56,7 @@ impl Context {
             let m = &mut c.state.eval_maps.map1[i];
             m.order = order;
             m.domain = [u1, u2];
-            m.points = points;
+            m.points = points.to_vec();
             Ok(())
         })
     }
@@ -63,7 +71,7 @@ impl Context {
         v1: f64,
         v2: f64,
         vorder: i32,
-        points: Vec<f64>,
+        points: Shared<f64>,
     ) {
         self.run(|c| {
             let i = MAP2_TARGETS

@@ -20,11 +20,32 @@
 
 use super::{to_u8, unorm8_f32};
 use crate::enums::*;
-use crate::raster::BlendState;
+use crate::render_state::BlendState;
 
 #[cfg(test)]
 #[path = "lanes_tests.rs"]
 mod lanes_tests;
+
+/// Every blend factor (spec 4.1.8, table 4.2), GL_SRC_ALPHA_SATURATE (a source factor only)
+/// last: what the tests of the lane-wise forms and of the kernels draw states from.
+#[cfg(test)]
+pub(crate) const FACTORS: [u32; 15] = [
+    GL_ZERO,
+    GL_ONE,
+    GL_SRC_COLOR,
+    GL_ONE_MINUS_SRC_COLOR,
+    GL_DST_COLOR,
+    GL_ONE_MINUS_DST_COLOR,
+    GL_SRC_ALPHA,
+    GL_ONE_MINUS_SRC_ALPHA,
+    GL_DST_ALPHA,
+    GL_ONE_MINUS_DST_ALPHA,
+    GL_CONSTANT_COLOR,
+    GL_ONE_MINUS_CONSTANT_COLOR,
+    GL_CONSTANT_ALPHA,
+    GL_ONE_MINUS_CONSTANT_ALPHA,
+    GL_SRC_ALPHA_SATURATE,
+];
 
 /// One blend factor for channel `ch` (0..3) given source `s`, destination `d` and constant `c`.
 #[inline]

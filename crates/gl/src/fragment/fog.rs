@@ -24,7 +24,7 @@
 //! for the fast kernels, giving bit-identical results.
 
 use crate::enums::*;
-use crate::raster::FogState;
+use crate::render_state::FogState;
 
 /// e^(-x) for x >= 0 in plain f32 lane arithmetic (no libm call, no branch, so that lane
 /// loops vectorize at every SIMD level): 2^y with y = -x log2(e) split by round-to-nearest into

@@ -4,32 +4,23 @@
 //! colour, logic op, comparison function, stencil op, mask and reference, colours outside
 //! [0,1] and NaN.
 
-use super::super::{blend::*, logic::*, pack, process, stencil::*, unpack};
+use super::super::{blend, blend::*, logic::*, pack, process, stencil::*, unpack};
 use crate::framebuffer::{Framebuffer, FramebufferConfig};
-use crate::raster::{BlendState, RenderState, StencilState};
+use crate::render_state::{BlendState, RenderState, StencilState};
 use proptest::prelude::*;
 
 const LANES: usize = 16;
 
-const FACTORS: [u32; 16] = [
-    GL_ZERO,
-    GL_ONE,
-    GL_SRC_COLOR,
-    GL_ONE_MINUS_SRC_COLOR,
-    GL_DST_COLOR,
-    GL_ONE_MINUS_DST_COLOR,
-    GL_SRC_ALPHA,
-    GL_ONE_MINUS_SRC_ALPHA,
-    GL_DST_ALPHA,
-    GL_ONE_MINUS_DST_ALPHA,
-    GL_CONSTANT_COLOR,
-    GL_ONE_MINUS_CONSTANT_COLOR,
-    GL_CONSTANT_ALPHA,
-    GL_ONE_MINUS_CONSTANT_ALPHA,
-    GL_SRC_ALPHA_SATURATE,
-    // Never set by glBlendFunc; the scalar path treats it as GL_ZERO.
-    0x1234,
-];
+/// Every blend factor, and one glBlendFunc never sets (the scalar path treats it as GL_ZERO).
+const FACTORS: [u32; 16] = {
+    let mut f = [0x1234; 16];
+    let mut i = 0;
+    while i < blend::FACTORS.len() {
+        f[i] = blend::FACTORS[i];
+        i += 1;
+    }
+    f
+};
 
 const EQUATIONS: [u32; 5] = [
     GL_FUNC_ADD,

@@ -10,14 +10,14 @@
 //! run the same operations lane-wise and must give the same pixels.
 
 pub mod blend;
-pub mod compare;
 pub mod fog;
 pub mod logic;
 pub mod stencil;
 
+use crate::compare::compare;
 use crate::framebuffer::Tile;
-use crate::raster::{RenderState, MAX_TEXTURE_UNITS};
-use compare::compare;
+use crate::limits::MAX_TEXTURE_UNITS;
+use crate::render_state::RenderState;
 
 /// The interpolated attributes of one fragment, before texturing.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -7,9 +7,9 @@
 //! every operation and function turned into per-call constants (`StencilOp`, `CompareMask`)
 //! so that the lane loop has no branch and vectorizes.
 
-use super::compare::CompareMask;
+use crate::compare::CompareMask;
 use crate::enums::*;
-use crate::raster::StencilState;
+use crate::render_state::StencilState;
 
 /// The new stencil value after `op` on `old`, with the writemask applied.
 #[inline]

@@ -123,7 +123,7 @@ fn reads_and_writes_after_a_deferred_clear_see_the_cleared_values() {
         h: 2,
         format: GL_RGBA,
         ty: GL_UNSIGNED_BYTE,
-        data: Some([9u8, 8, 7, 255].repeat(4)),
+        data: Some(c.client_pixels([9u8, 8, 7, 255].repeat(4))),
     });
     let img3 = colors(&mut c, GL_BACK);
     assert_eq!(at(&img3, 71, 21), [9, 8, 7, 255]);

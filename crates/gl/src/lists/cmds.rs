@@ -9,7 +9,7 @@ const MAX_GEN_LISTS: usize = 1 << 22;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
-use crate::share::lock;
+use crate::locks::lock;
 use crate::types::*;
 
 impl Context {
@@ -37,11 +37,15 @@ impl Context {
     pub(crate) fn cmd_call_list(&mut self, list: u32) {
         self.call_list(list);
     }
-    pub(crate) fn cmd_call_lists(&mut self, lists: Vec<u32>) {
+    pub(crate) fn cmd_call_lists(&mut self, lists: Shared<u32>) {
         let base = self.lists.base;
-        for l in lists {
+        for &l in lists.iter() {
             self.call_list(base.wrapping_add(l));
         }
+    }
+    /// The error the C ABI found in a glCallLists call's arguments (`Command::CallListsError`).
+    pub(crate) fn cmd_call_lists_error(&mut self, error: GlError) {
+        self.set_error(error);
     }
     pub(crate) fn cmd_list_base(&mut self, base: u32) {
         self.lists.base = base;

@@ -136,7 +136,7 @@ fn nesting_is_limited_and_self_calls_terminate() {
     define(&mut c, 13, GL_COMPILE, point(0.3));
     c.execute(C::ListBase { base: 10 });
     c.execute(C::CallLists {
-        lists: vec![1, 3, 2],
+        lists: vec![1, 3, 2].into(),
     });
     let p = &probe(&c).points;
     assert_eq!(p.len(), 66);
@@ -177,18 +177,12 @@ fn gen_and_delete_lists() {
 fn pixel_commands_keep_the_unpack_state_of_compile_time() {
     let mut c = ctx();
     c.state.unpack.alignment = 1;
-    define(
-        &mut c,
-        1,
-        GL_COMPILE,
-        vec![C::PolygonStipple {
-            pattern: vec![0; 128],
-        }],
-    );
+    let pattern = c.client_pixels(vec![0; 128]);
+    define(&mut c, 1, GL_COMPILE, vec![C::PolygonStipple { pattern }]);
     c.state.unpack.alignment = 8;
     let items = c.lists.get(1).unwrap().clone();
     match &items[0] {
-        super::Item::Pixel(u, C::PolygonStipple { .. }) => assert_eq!(u.alignment, 1),
+        super::Item::Cmd(C::PolygonStipple { pattern }) => assert_eq!(pattern.unpack.alignment, 1),
         other => panic!("unexpected {other:?}"),
     }
     c.execute(C::CallList { list: 1 });
@@ -254,11 +248,12 @@ fn prebatched_runs_use_current_values_at_replay_and_leave_theirs_current() {
 
 #[test]
 fn array_draws_keep_the_array_layout_of_compile_time() {
-    use crate::types::{ArrayKind, ClientArrays};
+    use crate::types::ArrayKind;
     let mut c = ctx();
     c.state.arrays.vertex.enabled = true;
     c.state.arrays.vertex.size = 2;
     let bytes: Vec<u8> = [0.5f32, 0.5].iter().flat_map(|x| x.to_ne_bytes()).collect();
+    let arrays = c.client_array_data(0, 1, vec![(ArrayKind::Vertex, bytes)]);
     define(
         &mut c,
         1,
@@ -267,11 +262,7 @@ fn array_draws_keep_the_array_layout_of_compile_time() {
             mode: GL_POINTS,
             first: 0,
             count: 1,
-            arrays: ClientArrays {
-                first: 0,
-                count: 1,
-                blocks: vec![(ArrayKind::Vertex, bytes)],
-            },
+            arrays,
         }],
     );
     c.state.arrays.vertex.size = 4;

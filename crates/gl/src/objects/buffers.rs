@@ -79,7 +79,7 @@ impl Buffers {
 
     /// Validates an (offset, size) range of `buf` (spec 2.9: negative or past the end is
     /// INVALID_VALUE) and returns it as a slice range.
-    pub fn range(buf: &Buffer, offset: isize, size: isize) -> GlResult<std::ops::Range<usize>> {
+    pub fn range(buf: &Buffer, offset: i64, size: i64) -> GlResult<std::ops::Range<usize>> {
         if offset < 0 || size < 0 {
             return Err(GlError::InvalidValue);
         }

@@ -2,11 +2,12 @@
 //! the errors of their man pages.
 
 use super::buffers::{valid_access, valid_usage, Buffer, Buffers};
-use super::queries::{Query, QUERY_COUNTER_BITS};
+use super::queries::Query;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
-use crate::share::write;
+use crate::limits::QUERY_COUNTER_BITS;
+use crate::locks::{read, write};
 use crate::types::*;
 
 impl Context {
@@ -92,7 +93,7 @@ impl Context {
 
     pub(crate) fn cmd_is_buffer(&mut self, buffer: u32) -> Reply {
         Reply::Bool(
-            crate::share::read(&self.objects.buffers)
+            crate::locks::read(&self.objects.buffers)
                 .objects
                 .contains_key(&buffer),
         )
@@ -101,7 +102,7 @@ impl Context {
     pub(crate) fn cmd_buffer_data(
         &mut self,
         target: u32,
-        size: isize,
+        size: i64,
         data: Option<Vec<u8>>,
         usage: u32,
     ) {
@@ -121,9 +122,9 @@ impl Context {
         self.report(r);
     }
 
-    pub(crate) fn cmd_buffer_sub_data(&mut self, target: u32, offset: isize, data: Vec<u8>) {
+    pub(crate) fn cmd_buffer_sub_data(&mut self, target: u32, offset: i64, data: Vec<u8>) {
         let r = self.bound_buffer(target, |buf| {
-            let range = Buffers::range(buf, offset, data.len() as isize)?;
+            let range = Buffers::range(buf, offset, data.len() as i64)?;
             if buf.mapped {
                 return Err(GlError::InvalidOperation);
             }
@@ -133,12 +134,7 @@ impl Context {
         self.report(r);
     }
 
-    pub(crate) fn cmd_get_buffer_sub_data(
-        &mut self,
-        target: u32,
-        offset: isize,
-        size: isize,
-    ) -> Reply {
+    pub(crate) fn cmd_get_buffer_sub_data(&mut self, target: u32, offset: i64, size: i64) -> Reply {
         let r = self.bound_buffer(target, |buf| {
             let range = Buffers::range(buf, offset, size)?;
             if buf.mapped {
@@ -319,5 +315,14 @@ impl Context {
             GL_QUERY_RESULT => Reply::Uint(q.result.min(u32::MAX as u64) as u32),
             _ => Reply::Bool(true),
         }
+    }
+}
+
+impl crate::context::Context {
+    /// Runs `f` on the contents of buffer object `name` (None: no such buffer), read-locked,
+    /// for vertex arrays and DrawElements sourced from buffer objects (owner: vertex reads it).
+    pub(crate) fn with_buffer_data<R>(&self, name: u32, f: impl FnOnce(Option<&[u8]>) -> R) -> R {
+        let buffers = read(&self.objects.buffers);
+        f(buffers.objects.get(&name).map(|b| b.data.as_slice()))
     }
 }

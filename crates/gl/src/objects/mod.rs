@@ -13,11 +13,9 @@ mod tests;
 
 use std::sync::{Arc, RwLock};
 
-use crate::share::read;
-
 pub use buffers::{Buffer, Buffers};
 pub use names::Names;
-pub use queries::{Queries, Query, QUERY_COUNTER_BITS};
+pub use queries::{Queries, Query};
 
 #[derive(Debug, Default)]
 pub struct Objects {
@@ -34,14 +32,5 @@ impl Objects {
             buffers,
             ..Objects::default()
         }
-    }
-}
-
-impl crate::context::Context {
-    /// Runs `f` on the contents of buffer object `name` (None: no such buffer), read-locked,
-    /// for vertex arrays and DrawElements sourced from buffer objects (owner: vertex reads it).
-    pub(crate) fn with_buffer_data<R>(&self, name: u32, f: impl FnOnce(Option<&[u8]>) -> R) -> R {
-        let buffers = read(&self.objects.buffers);
-        f(buffers.objects.get(&name).map(|b| b.data.as_slice()))
     }
 }

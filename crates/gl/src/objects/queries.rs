@@ -4,10 +4,6 @@
 
 use std::collections::HashMap;
 
-/// GL_QUERY_COUNTER_BITS: the counter is 64-bit internally, results are reported as 32-bit
-/// (saturated), so the GL sees 32 bits.
-pub const QUERY_COUNTER_BITS: i32 = 32;
-
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Query {
     /// The result value: 0 when created.

@@ -96,7 +96,7 @@ fn buffer_errors() {
     assert_eq!(err(&mut ctx), Some(GlError::InvalidEnum));
     ctx.execute(data(-1, GL_STATIC_DRAW));
     assert_eq!(err(&mut ctx), Some(GlError::InvalidValue));
-    ctx.execute(data(isize::MAX, GL_STATIC_DRAW));
+    ctx.execute(data(i64::MAX, GL_STATIC_DRAW));
     assert_eq!(err(&mut ctx), Some(GlError::OutOfMemory));
     ctx.execute(data(4, GL_STREAM_READ));
     assert_eq!(err(&mut ctx), None);

@@ -92,7 +92,7 @@ fn draw_and_copy_pixels_errors() {
             h,
             format,
             ty,
-            data: Some(vec![0; 64]),
+            data: Some(ctx.client_pixels(vec![0; 64])),
         });
         ctx.error.take()
     };
@@ -163,7 +163,7 @@ fn bitmap_moves_raster_position() {
         yorig: 0.0,
         xmove: 1.0,
         ymove: 1.0,
-        data: Some(vec![0xff]),
+        data: Some(ctx.client_pixels(vec![0xff])),
     });
     assert_eq!(ctx.state.current.raster_pos, [5.5, 2.0, 0.5, 1.0]);
     ctx.execute(C::Bitmap {
@@ -190,7 +190,7 @@ fn bitmap_moves_raster_position() {
         yorig: 0.0,
         xmove: 0.0,
         ymove: 0.0,
-        data: Some(vec![0xff]),
+        data: Some(ctx.client_pixels(vec![0xff])),
     });
     assert_eq!(err(&mut ctx), None);
     ctx.state.current.raster_pos = [5.5, 2.0, 0.5, 1.0];
@@ -231,7 +231,7 @@ fn pixel_commands_in_feedback_mode_write_tokens() {
         h: 1,
         format: GL_RGBA,
         ty: GL_UNSIGNED_BYTE,
-        data: Some(vec![0; 4]),
+        data: Some(ctx.client_pixels(vec![0; 4])),
     });
     ctx.execute(C::CopyPixels {
         x: 0,
@@ -328,7 +328,7 @@ fn bitmap_at_a_position_just_below_a_whole_pixel_starts_on_it() {
             yorig: 0.0,
             xmove: 0.0,
             ymove: 0.0,
-            data: Some(vec![0x80]),
+            data: Some(ctx.client_pixels(vec![0x80])),
         });
         let px = read(&mut ctx, 8, 1, GL_RED, GL_UNSIGNED_BYTE, 8);
         let lit: Vec<usize> = (0..8).filter(|&i| px[i] != 0).collect();

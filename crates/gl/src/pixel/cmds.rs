@@ -5,7 +5,7 @@ use super::draw::{Coverage, Source, SourceData};
 use super::format::{GroupKind, PixelDesc, PixelFormat, PixelType};
 use super::pack::pack;
 use super::pipeline::transfer;
-use super::store::Layout;
+use super::store::{unpack_modes, Layout};
 use super::unpack::Groups;
 use super::words::WordLayout;
 use crate::context::Context;
@@ -119,7 +119,7 @@ impl Context {
         yorig: f32,
         xmove: f32,
         ymove: f32,
-        data: Option<Vec<u8>>,
+        data: Option<Pixels>,
     ) {
         if w < 0 || h < 0 {
             return self.set_error(GlError::InvalidValue);
@@ -129,9 +129,16 @@ impl Context {
         }
         if self.vertex.render_mode() != GL_RENDER {
             self.raster_feedback(GL_BITMAP_TOKEN);
-        } else if let (Some(bits), true) = (data.as_deref(), self.fb.is_some()) {
+        } else if let (
+            Some(Pixels {
+                unpack,
+                bytes: bits,
+            }),
+            true,
+        ) = (&data, self.fb.is_some())
+        {
             let desc = PixelDesc::new(GL_COLOR_INDEX, GL_BITMAP).expect("valid pair");
-            if let Some(lay) = Layout::new(&self.state.unpack, desc, w, h, 1, false) {
+            if let Some(lay) = Layout::new(unpack, desc, w, h, 1, false) {
                 let pos = self.state.current.raster_pos;
                 // Clamped so that the window arithmetic below cannot overflow.
                 const FAR: f32 = (1u64 << 40) as f32;
@@ -174,7 +181,7 @@ impl Context {
         h: i32,
         format: u32,
         ty: u32,
-        data: Option<Vec<u8>>,
+        data: Option<Pixels>,
     ) {
         let r = (|| {
             let desc = PixelDesc::new(format, ty)?;
@@ -190,13 +197,14 @@ impl Context {
             if !self.state.current.raster_valid {
                 return Ok(());
             }
-            let lay = Layout::new(&self.state.unpack, desc, w, h, 1, false)
-                .ok_or(GlError::OutOfMemory)?;
-            if self.draw_words(&lay, data.as_deref()) {
+            let modes = unpack_modes(&data);
+            let bytes = data.as_ref().map(|p| &*p.bytes);
+            let lay = Layout::new(&modes, desc, w, h, 1, false).ok_or(GlError::OutOfMemory)?;
+            if self.draw_words(&lay, bytes) {
                 return Ok(());
             }
             let groups = self
-                .unpack_transfer(desc, [w, h, 1], false, data.as_deref())
+                .unpack_transfer(&modes, desc, [w, h, 1], false, bytes)
                 .ok_or(GlError::OutOfMemory)?;
             self.draw_groups(w as usize, h as usize, groups);
             Ok(())

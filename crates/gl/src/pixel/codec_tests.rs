@@ -91,57 +91,30 @@ fn unpack_unsigned_and_signed_types() {
 
 #[test]
 fn unpack_packed_types() {
-    let c = |t, raw: &[u8], f| colors(f, t, raw)[0];
-    assert_eq!(
-        c(GL_UNSIGNED_BYTE_3_3_2, &[0b111_000_01], GL_RGB),
-        [1.0, 0.0, 1.0 / 3.0, 1.0]
+    let (b, s, i) = (
+        |v: u8| vec![v],
+        |v: u16| v.to_ne_bytes().to_vec(),
+        |v: u32| v.to_ne_bytes().to_vec(),
     );
-    assert_eq!(
-        c(GL_UNSIGNED_BYTE_2_3_3_REV, &[0b01_000_111], GL_RGB),
-        [1.0, 0.0, 1.0 / 3.0, 1.0]
-    );
-    let s = |v: u16| v.to_ne_bytes();
-    assert_eq!(
-        c(GL_UNSIGNED_SHORT_5_6_5, &s(0xF800), GL_RGB),
-        [1.0, 0.0, 0.0, 1.0]
-    );
-    assert_eq!(
-        c(GL_UNSIGNED_SHORT_5_6_5_REV, &s(0xF800), GL_RGB),
-        [0.0, 0.0, 1.0, 1.0]
-    );
-    assert_eq!(
-        c(GL_UNSIGNED_SHORT_4_4_4_4, &s(0xF00F), GL_RGBA),
-        [1.0, 0.0, 0.0, 1.0]
-    );
-    assert_eq!(
-        c(GL_UNSIGNED_SHORT_4_4_4_4_REV, &s(0x0F0F), GL_RGBA),
-        [1.0, 0.0, 1.0, 0.0]
-    );
-    assert_eq!(
-        c(GL_UNSIGNED_SHORT_5_5_5_1, &s(0x0001), GL_BGRA),
-        [0.0, 0.0, 0.0, 1.0]
-    );
-    assert_eq!(
-        c(GL_UNSIGNED_SHORT_1_5_5_5_REV, &s(0x801F), GL_BGRA),
-        [0.0, 0.0, 1.0, 1.0]
-    );
-    let i = |v: u32| v.to_ne_bytes();
-    assert_eq!(
-        c(GL_UNSIGNED_INT_8_8_8_8, &i(0xFF000033), GL_RGBA),
-        [1.0, 0.0, 0.0, 0.2]
-    );
-    assert_eq!(
-        c(GL_UNSIGNED_INT_8_8_8_8_REV, &i(0xFF000033), GL_RGBA),
-        [0.2, 0.0, 0.0, 1.0]
-    );
-    assert_eq!(
-        c(GL_UNSIGNED_INT_10_10_10_2, &i(0xFFC00003), GL_RGBA),
-        [1.0, 0.0, 0.0, 1.0]
-    );
-    assert_eq!(
-        c(GL_UNSIGNED_INT_2_10_10_10_REV, &i(0xC00003FF), GL_BGRA),
-        [0.0, 0.0, 1.0, 1.0]
-    );
+    // One case a row: type, pixel, format, the colour it unpacks to.
+    #[rustfmt::skip]
+    let cases = [
+        (GL_UNSIGNED_BYTE_3_3_2, b(0b111_000_01), GL_RGB, [1.0, 0.0, 1.0 / 3.0, 1.0]),
+        (GL_UNSIGNED_BYTE_2_3_3_REV, b(0b01_000_111), GL_RGB, [1.0, 0.0, 1.0 / 3.0, 1.0]),
+        (GL_UNSIGNED_SHORT_5_6_5, s(0xF800), GL_RGB, [1.0, 0.0, 0.0, 1.0]),
+        (GL_UNSIGNED_SHORT_5_6_5_REV, s(0xF800), GL_RGB, [0.0, 0.0, 1.0, 1.0]),
+        (GL_UNSIGNED_SHORT_4_4_4_4, s(0xF00F), GL_RGBA, [1.0, 0.0, 0.0, 1.0]),
+        (GL_UNSIGNED_SHORT_4_4_4_4_REV, s(0x0F0F), GL_RGBA, [1.0, 0.0, 1.0, 0.0]),
+        (GL_UNSIGNED_SHORT_5_5_5_1, s(0x0001), GL_BGRA, [0.0, 0.0, 0.0, 1.0]),
+        (GL_UNSIGNED_SHORT_1_5_5_5_REV, s(0x801F), GL_BGRA, [0.0, 0.0, 1.0, 1.0]),
+        (GL_UNSIGNED_INT_8_8_8_8, i(0xFF000033), GL_RGBA, [1.0, 0.0, 0.0, 0.2]),
+        (GL_UNSIGNED_INT_8_8_8_8_REV, i(0xFF000033), GL_RGBA, [0.2, 0.0, 0.0, 1.0]),
+        (GL_UNSIGNED_INT_10_10_10_2, i(0xFFC00003), GL_RGBA, [1.0, 0.0, 0.0, 1.0]),
+        (GL_UNSIGNED_INT_2_10_10_10_REV, i(0xC00003FF), GL_BGRA, [0.0, 0.0, 1.0, 1.0]),
+    ];
+    for (ty, raw, format, want) in cases {
+        assert_eq!(colors(format, ty, &raw)[0], want, "type {ty:#x}");
+    }
 }
 
 #[test]

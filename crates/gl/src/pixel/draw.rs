@@ -20,7 +20,8 @@ use crate::context::Context;
 use crate::fragment::{self, Attrs};
 use crate::framebuffer::access::depth_to_fixed;
 use crate::framebuffer::{FramebufferConfig, Tile, TILE_SIZE};
-use crate::raster::{Fragment, RenderState};
+use crate::raster::Fragment;
+use crate::render_state::RenderState;
 
 /// The colours (or depths, or bits) of a rectangle's groups, in row order, `stride` per row,
 /// the first one being group (`gx0`, `gy0`) of the image.

@@ -14,7 +14,7 @@ use crate::context::Context;
 use crate::enums::*;
 use crate::framebuffer::{Framebuffer, FramebufferConfig};
 use crate::raster::Fragment;
-use crate::types::Params;
+use crate::types::{Params, PixelStoreModes, Pixels};
 use proptest::prelude::*;
 
 /// The reference: the general path as it was before the direct one.
@@ -51,7 +51,7 @@ impl Context {
     fn draw_pixels_reference(&mut self, w: i32, h: i32, format: u32, ty: u32, data: &[u8]) {
         let desc = PixelDesc::new(format, ty).expect("valid pair");
         let g = self
-            .unpack_transfer(desc, [w, h, 1], false, Some(data))
+            .unpack_transfer(&self.state.unpack, desc, [w, h, 1], false, Some(data))
             .expect("unpacked");
         self.draw_groups_reference(w as usize, h as usize, g);
     }
@@ -150,6 +150,17 @@ fn image(r: &mut Rng, ctx: &Context, w: i32, h: i32, format: u32, ty: u32) -> Ve
     }
 }
 
+/// Client pixels under the unpack modes `setup` sets first (GL_UNPACK_ALIGNMENT 1).
+fn align1(bytes: Vec<u8>) -> Pixels {
+    Pixels {
+        unpack: PixelStoreModes {
+            alignment: 1,
+            ..Default::default()
+        },
+        bytes: bytes.into(),
+    }
+}
+
 /// Buffers, contents and fragment state, the same in two contexts.
 fn setup(r: &mut Rng) -> (Vec<C>, FramebufferConfig) {
     let cfg = FramebufferConfig {
@@ -184,7 +195,7 @@ fn setup(r: &mut Rng) -> (Vec<C>, FramebufferConfig) {
         h: bh,
         format: GL_RGBA,
         ty: GL_UNSIGNED_BYTE,
-        data: Some(r.bytes((bw * bh * 4) as usize)),
+        data: Some(align1(r.bytes((bw * bh * 4) as usize))),
     });
     if cfg.depth_bits > 0 {
         c.push(C::Enable { cap: GL_DEPTH_TEST });
@@ -194,7 +205,7 @@ fn setup(r: &mut Rng) -> (Vec<C>, FramebufferConfig) {
             h,
             format: GL_DEPTH_COMPONENT,
             ty: GL_FLOAT,
-            data: Some(float_bytes(r, (w * h * 4) as usize)),
+            data: Some(align1(float_bytes(r, (w * h * 4) as usize))),
         });
         c.push(C::Disable { cap: GL_DEPTH_TEST });
     }
@@ -204,7 +215,7 @@ fn setup(r: &mut Rng) -> (Vec<C>, FramebufferConfig) {
             h,
             format: GL_STENCIL_INDEX,
             ty: GL_UNSIGNED_BYTE,
-            data: Some(r.bytes((w * h) as usize)),
+            data: Some(align1(r.bytes((w * h) as usize))),
         });
     }
     // The fragment state.
@@ -341,7 +352,7 @@ fn setup(r: &mut Rng) -> (Vec<C>, FramebufferConfig) {
             border: 0,
             format: GL_RGBA,
             ty: GL_UNSIGNED_BYTE,
-            data: Some(r.bytes(16)),
+            data: Some(align1(r.bytes(16))),
         });
         c.push(C::Enable { cap: GL_TEXTURE_2D });
         c.push(C::TexCoord {
@@ -447,7 +458,7 @@ fn draw_both(r: &mut Rng, fast: &mut Context, slow: &mut Context, cfg: &Framebuf
                 yorig: yo,
                 xmove: 0.0,
                 ymove: 0.0,
-                data: Some(data.clone()),
+                data: Some(fast.client_pixels(data.clone())),
             });
             slow.bitmap_reference(w, h, xo, yo, &data);
         }
@@ -494,7 +505,7 @@ fn draw_both(r: &mut Rng, fast: &mut Context, slow: &mut Context, cfg: &Framebuf
                 h,
                 format,
                 ty,
-                data: Some(data.clone()),
+                data: Some(fast.client_pixels(data.clone())),
             });
             slow.draw_pixels_reference(w, h, format, ty, &data);
         }
@@ -571,7 +582,10 @@ fn plain_rgba_copy_clips_and_masks() {
                 h: 50,
                 format: GL_RGBA,
                 ty: GL_UNSIGNED_BYTE,
-                data: Some(img.clone()),
+                data: Some(Pixels {
+                    unpack: PixelStoreModes::default(),
+                    bytes: img.clone().into(),
+                }),
             },
         ],
     );

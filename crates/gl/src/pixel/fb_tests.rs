@@ -144,7 +144,7 @@ fn draw_pixels_lands_at_the_raster_position_with_zoom() {
         h: 2,
         format: GL_RGBA,
         ty: GL_UNSIGNED_BYTE,
-        data: Some(img),
+        data: Some(c.client_pixels(img)),
     });
     assert_eq!(c.error.take(), None);
     let row1 = read(&mut c, 1, 1, 4, 1, GL_RGB, GL_UNSIGNED_BYTE, 12);
@@ -159,7 +159,7 @@ fn draw_pixels_lands_at_the_raster_position_with_zoom() {
         h: 1,
         format: GL_LUMINANCE,
         ty: GL_UNSIGNED_BYTE,
-        data: Some(vec![128]),
+        data: Some(c.client_pixels(vec![128])),
     });
     let block = read(&mut c, 7, 4, 4, 1, GL_RED, GL_UNSIGNED_BYTE, 4);
     assert_eq!(block, vec![0, 128, 128, 0]);
@@ -183,7 +183,7 @@ fn copy_pixels_and_bitmap() {
         h: 1,
         format: GL_RGB,
         ty: GL_UNSIGNED_BYTE,
-        data: Some(vec![10, 20, 30, 40, 50, 60]),
+        data: Some(c.client_pixels(vec![10, 20, 30, 40, 50, 60])),
     });
     pos(&mut c, 5.0, 3.0);
     c.execute(C::CopyPixels {
@@ -210,7 +210,7 @@ fn copy_pixels_and_bitmap() {
         yorig: 0.0,
         xmove: 4.0,
         ymove: 0.0,
-        data: Some(vec![0b1010_0000]),
+        data: Some(c.client_pixels(vec![0b1010_0000])),
     });
     assert_eq!(
         read(&mut c, 9, 6, 3, 1, GL_GREEN, GL_UNSIGNED_BYTE, 3),
@@ -238,7 +238,7 @@ fn stencil_and_depth_draw_pixels() {
         h: 1,
         format: GL_STENCIL_INDEX,
         ty: GL_UNSIGNED_BYTE,
-        data: Some(vec![0x37, 0xff]),
+        data: Some(c.client_pixels(vec![0x37, 0xff])),
     });
     assert_eq!(c.error.take(), None);
     assert_eq!(
@@ -253,7 +253,7 @@ fn stencil_and_depth_draw_pixels() {
         h: 1,
         format: GL_DEPTH_COMPONENT,
         ty: GL_FLOAT,
-        data: Some(0.25f32.to_ne_bytes().to_vec()),
+        data: Some(c.client_pixels(0.25f32.to_ne_bytes().to_vec())),
     });
     let z = read(&mut c, 1, 1, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, 4);
     let z = f32::from_ne_bytes([z[0], z[1], z[2], z[3]]);
@@ -328,7 +328,7 @@ fn occlusion_query_counts_drawn_fragments() {
     c.execute(C::Enable { cap: GL_DEPTH_TEST });
     pos(&mut c, 1.0, 1.0);
     let draw = |c: &mut Context, w: i32, h: i32| {
-        let data = Some(vec![200; (w * h * 4) as usize]);
+        let data = Some(c.client_pixels(vec![200; (w * h * 4) as usize]));
         c.execute(C::DrawPixels {
             w,
             h,
@@ -398,11 +398,11 @@ fn copy_tex_image_of_depth_and_index_textures() {
     // Colour indices become RGBA through the I_TO_x maps when loaded as a texture.
     c.execute(C::PixelMap {
         map: GL_PIXEL_MAP_I_TO_R,
-        values: vec![0.0, 1.0],
+        values: vec![0.0, 1.0].into(),
     });
     c.execute(C::PixelMap {
         map: GL_PIXEL_MAP_I_TO_A,
-        values: vec![0.5, 0.5],
+        values: vec![0.5, 0.5].into(),
     });
     c.execute(C::TexImage {
         target: GL_TEXTURE_1D,
@@ -414,7 +414,7 @@ fn copy_tex_image_of_depth_and_index_textures() {
         border: 0,
         format: GL_COLOR_INDEX,
         ty: GL_UNSIGNED_BYTE,
-        data: Some(vec![0, 1]),
+        data: Some(c.client_pixels(vec![0, 1])),
     });
     assert_eq!(c.error.take(), None);
     let r = c.execute(C::GetTexImage {
@@ -490,14 +490,14 @@ fn copy_pixels_depth_stencil_copies_both_from_an_overlapping_source() {
         h: 1,
         format: GL_DEPTH_COMPONENT,
         ty: GL_FLOAT,
-        data: Some(depths),
+        data: Some(c.client_pixels(depths)),
     });
     c.execute(C::DrawPixels {
         w: 3,
         h: 1,
         format: GL_STENCIL_INDEX,
         ty: GL_UNSIGNED_BYTE,
-        data: Some(vec![0x11, 0x22, 0x33]),
+        data: Some(c.client_pixels(vec![0x11, 0x22, 0x33])),
     });
     // The destination starts one pixel right of the source: both buffers come from the
     // source as it was before the copy.

@@ -80,7 +80,7 @@ fn bitmap(c: &mut Context) {
         yorig: 0.0,
         xmove: 0.0,
         ymove: 0.0,
-        data: Some(vec![0xff]),
+        data: Some(c.client_pixels(vec![0xff])),
     });
 }
 
@@ -90,7 +90,7 @@ fn draw_green(c: &mut Context) {
         h: 1,
         format: GL_RGB,
         ty: GL_UNSIGNED_BYTE,
-        data: Some(vec![0, 255, 0, 0, 255, 0]),
+        data: Some(c.client_pixels(vec![0, 255, 0, 0, 255, 0])),
     });
 }
 

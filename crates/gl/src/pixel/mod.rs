@@ -10,6 +10,7 @@ mod cmd_tests;
 mod cmds;
 #[cfg(test)]
 mod codec_tests;
+pub mod depth_stencil;
 mod draw;
 #[cfg(test)]
 mod draw_tests;

@@ -4,7 +4,7 @@
 //! Framebuffer", "Conversion of RGBA values", "Conversion of Depth values").
 
 use super::format::{GroupKind, PixelDesc};
-use super::store::Layout;
+use super::store::{Layout, PixelStoreModes};
 use super::transfer::{index_to_rgba, transfer_color, transfer_depth, transfer_stencil};
 use super::transfer::{PixelMaps, PixelTransferModes};
 use super::unpack::{unpack, Groups};
@@ -47,12 +47,13 @@ impl Context {
     /// allocated (the caller reports GL_OUT_OF_MEMORY).
     pub(crate) fn unpack_transfer(
         &self,
+        modes: &PixelStoreModes,
         desc: PixelDesc,
         size: [i32; 3],
         three_d: bool,
         data: Option<&[u8]>,
     ) -> Option<Groups> {
-        let lay = Layout::new(&self.state.unpack, desc, size[0], size[1], size[2], three_d)?;
+        let lay = Layout::new(modes, desc, size[0], size[1], size[2], three_d)?;
         let g = unpack(&lay, data.unwrap_or(&[]))?;
         Some(transfer(
             &self.state.pixel_transfer,

@@ -6,34 +6,14 @@ use super::format::{PixelDesc, PixelType};
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
 
-/// One set of pixel storage modes: `State` holds one for PACK and one for UNPACK
-/// (`State::pack`, `State::unpack`). Initial values per table 6.17.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct PixelStoreModes {
-    pub swap_bytes: bool,
-    pub lsb_first: bool,
-    pub row_length: i32,
-    pub image_height: i32,
-    pub skip_rows: i32,
-    pub skip_pixels: i32,
-    pub skip_images: i32,
-    /// 1, 2, 4 or 8.
-    pub alignment: i32,
-}
+pub use crate::types::PixelStoreModes;
+use crate::types::Pixels;
 
-impl Default for PixelStoreModes {
-    fn default() -> Self {
-        PixelStoreModes {
-            swap_bytes: false,
-            lsb_first: false,
-            row_length: 0,
-            image_height: 0,
-            skip_rows: 0,
-            skip_pixels: 0,
-            skip_images: 0,
-            alignment: 4,
-        }
-    }
+/// The unpack modes of a command's pixel data: those it carries, or the initial ones for a
+/// null pointer (nothing is read then; the modes only size the zero image).
+pub(crate) fn unpack_modes(data: &Option<Pixels>) -> PixelStoreModes {
+    data.as_ref()
+        .map_or_else(PixelStoreModes::default, |p| p.unpack)
 }
 
 /// Which of the two sets of modes a glPixelStore pname names.
@@ -253,8 +233,8 @@ pub fn image_size(
     ty: u32,
     three_d: bool,
 ) -> Option<usize> {
-    // Texture images also take DEPTH_STENCIL / UNSIGNED_INT_24_8 data (texture::depth_stencil).
-    let desc = match crate::texture::depth_stencil::layout_desc(format, ty) {
+    // Texture images also take DEPTH_STENCIL / UNSIGNED_INT_24_8 data (`depth_stencil`).
+    let desc = match super::depth_stencil::layout_desc(format, ty) {
         Some(desc) => desc.ok()?,
         None => PixelDesc::new(format, ty).ok()?,
     };

@@ -5,9 +5,7 @@
 
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
-
-/// GL_MAX_PIXEL_MAP_TABLE.
-pub const MAX_PIXEL_MAP_TABLE: usize = 256;
+use crate::limits::MAX_PIXEL_MAP_TABLE;
 
 /// The glPixelTransfer state (table 3.2). `State::pixel_transfer`.
 #[derive(Clone, Copy, Debug, PartialEq)]

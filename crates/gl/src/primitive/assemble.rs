@@ -3,9 +3,9 @@
 //! the last vertex of each primitive, the first for POLYGON).
 
 use super::setup::Setup;
+use super::Batch;
 use super::{Pipe, Target};
 use crate::enums::*;
-use crate::vertex::Batch;
 
 /// Assembly state carried across partial flushes of one Begin/End pair.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -15,7 +15,7 @@
 //! inside Begin/End (`Context::cmd_material`) keep the colours they got then.
 
 use super::lighting::{normalized, Lighting};
-use crate::vertex::Batch;
+use super::Batch;
 
 /// Front and back lit colours of one vertex: `[face][primary, secondary]`.
 pub(crate) type LitPair = [[f32; 4]; 2];
@@ -376,8 +376,8 @@ fn one_vertex(f: &FastLights, n: [f32; 3], two_side: bool, separate: bool) -> (L
 mod tests {
     use super::powf_fast;
     use crate::primitive::lighting::{Lighting, NormalXform};
+    use crate::primitive::{Batch, VertexAttribs};
     use crate::state::LightingState;
-    use crate::vertex::{Batch, VertexAttribs};
 
     /// The batch kernel gives bit-identical colours at every SIMD level, one- and two-sided,
     /// with single and separate specular colour, under GL_NORMALIZE, GL_RESCALE_NORMAL or

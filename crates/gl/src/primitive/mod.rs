@@ -2,12 +2,13 @@
 //! transformation to clip and window coordinates, clipping, primitive assembly for the ten
 //! Begin modes, facing, culling, polygon mode, polygon offset and flat shading. Owner: vertex.
 //!
-//! The vertex stage hands a structure-of-arrays batch ([`crate::vertex::Batch`]) and a
+//! The vertex stage hands a structure-of-arrays batch ([`Batch`], `batch.rs`) and a
 //! [`Setup`] snapshot of the transformation state to [`Pipe::run`], which transforms the whole
 //! batch in tight loops, assembles primitives and sends them to a [`Target`]: the renderer,
 //! the feedback buffer or the selection hit recorder (spec 5.2, 5.3).
 
 mod assemble;
+pub(crate) mod batch;
 mod clip;
 pub(crate) mod feedback;
 pub(crate) mod lighting;
@@ -27,6 +28,8 @@ pub(crate) mod tests;
 mod texgen_tests;
 
 pub(crate) use assemble::Carry;
+pub use batch::Batch;
+pub(crate) use batch::VertexAttribs;
 pub(crate) use setup::Setup;
 pub(crate) use target::Target;
 

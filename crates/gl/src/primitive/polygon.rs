@@ -5,10 +5,10 @@
 use super::clip::{clip_line, clip_polygon};
 use super::setup::Setup;
 use super::transform::to_window;
+use super::Batch;
 use super::{ClipVertex, Pipe, Target};
 use crate::enums::*;
 use crate::raster::RasterVertex;
-use crate::vertex::Batch;
 
 /// Twice the signed area of a window-space polygon (spec 3.5.1 eq. 3.6).
 pub(crate) fn signed_area2(v: &[RasterVertex]) -> f32 {

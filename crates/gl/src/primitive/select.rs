@@ -2,7 +2,7 @@
 //! window z of the clipped primitives, and hit records written to the selection array.
 
 /// Maximum depth of the name stack (GL_MAX_NAME_STACK_DEPTH).
-pub(crate) const MAX_NAME_STACK_DEPTH: usize = 64;
+pub(crate) const MAX_NAME_STACK_DEPTH: usize = crate::limits::MAX_NAME_STACK_DEPTH as usize;
 
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Select {

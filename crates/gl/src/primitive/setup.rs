@@ -2,7 +2,7 @@
 //! once per state change instead of being looked up per vertex.
 
 use crate::enums::*;
-use crate::raster::MAX_TEXTURE_UNITS;
+use crate::limits::MAX_TEXTURE_UNITS;
 
 /// Polygon offset (spec 3.5.5): factor, units and the per-mode enables.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -140,14 +140,6 @@ impl Default for Setup {
             texgen_normals: None,
         }
     }
-}
-
-/// a × b for column-major matrices.
-pub(crate) fn mat_mul4(a: &[f32; 16], b: &[f32; 16]) -> [f32; 16] {
-    std::array::from_fn(|k| {
-        let (c, r) = (k / 4, k % 4);
-        (0..4).map(|j| a[j * 4 + r] * b[c * 4 + j]).sum()
-    })
 }
 
 impl Setup {

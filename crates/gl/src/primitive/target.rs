@@ -8,7 +8,8 @@ use std::sync::Arc;
 use super::feedback::Feedback;
 use super::select::Select;
 use crate::enums::*;
-use crate::raster::{RasterVertex, RenderState, Renderer};
+use crate::raster::{RasterVertex, Renderer};
+use crate::render_state::RenderState;
 
 /// What reached the renderer, recorded by tests.
 #[cfg(test)]

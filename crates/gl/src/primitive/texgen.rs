@@ -5,7 +5,7 @@ use super::lighting::{dot3, normalized};
 use super::setup::Setup;
 use super::transform::dot4;
 use crate::enums::*;
-use crate::raster::MAX_TEXTURE_UNITS;
+use crate::limits::MAX_TEXTURE_UNITS;
 
 /// One unit's generation: per coordinate s, t, r, q, the mode and plane (the object plane
 /// for OBJECT_LINEAR, the eye plane, already in eye space, otherwise), None when disabled.

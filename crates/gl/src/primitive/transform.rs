@@ -4,20 +4,12 @@
 
 use super::setup::Setup;
 use super::texgen::generate;
+use super::Batch;
 use super::Pipe;
-use crate::raster::{RasterVertex, MAX_TEXTURE_UNITS};
-use crate::vertex::Batch;
+use crate::limits::MAX_TEXTURE_UNITS;
+use crate::raster::RasterVertex;
 
-/// m (column-major) times v.
-#[inline(always)]
-pub(crate) fn mat_mul(m: &[f32; 16], v: &[f32; 4]) -> [f32; 4] {
-    [
-        m[0] * v[0] + m[4] * v[1] + m[8] * v[2] + m[12] * v[3],
-        m[1] * v[0] + m[5] * v[1] + m[9] * v[2] + m[13] * v[3],
-        m[2] * v[0] + m[6] * v[1] + m[10] * v[2] + m[14] * v[3],
-        m[3] * v[0] + m[7] * v[1] + m[11] * v[2] + m[15] * v[3],
-    ]
-}
+pub(crate) use crate::state::transform::mat_mul;
 
 #[inline(always)]
 pub(crate) fn dot4(a: &[f32; 4], b: &[f32; 4]) -> f32 {

@@ -9,7 +9,8 @@
 
 use super::kernel::FastKey;
 use super::RenderState;
-use crate::fragment::{self, compare::compare, Attrs};
+use crate::compare::compare;
+use crate::fragment::{self, Attrs};
 use crate::framebuffer::{Tile, TILE_SIZE};
 
 /// One fragment with its depth-buffer value.

@@ -50,7 +50,7 @@ const D_OFF: u32 = 0;
 /// The depth test, folded at compile time for a const function.
 #[inline(always)]
 fn depth_pass<const DF: u32>(z: u32, d: u32) -> bool {
-    crate::fragment::compare::compare(DF, z, d)
+    crate::compare::compare(DF, z, d)
 }
 
 /// All ones when a < b, for a, b below 2^31 (the sign of the difference): lane masks by

@@ -35,10 +35,11 @@ use super::kernel::LANES;
 use super::kernel_tex::lanes::{self, any, inv_w, lanes, mul, Lanes, Mask, Shade};
 use super::setup::{FixedPlane, TriSetup};
 use super::tile_tri::{TilePlane, TileTri};
-use super::{BinEntry, RenderState, StencilState, MAX_TEXTURE_UNITS};
+use super::{BinEntry, RenderState, StencilState};
 use crate::enums::*;
 use crate::fragment::{self, blend, fog, logic, stencil, to_u8, unorm8_f32};
 use crate::framebuffer::{Tile, TILE_SIZE};
+use crate::limits::MAX_TEXTURE_UNITS;
 use crate::texture::fast::{FastTex, Lanes4};
 
 /// What the kernel needs to know of a state and a tile's buffers, made once per run.

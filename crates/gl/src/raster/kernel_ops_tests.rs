@@ -9,6 +9,7 @@
 use crate::command::Command as C;
 use crate::context::Context;
 use crate::enums::*;
+use crate::fragment::blend::FACTORS;
 use crate::framebuffer::{ColorBuffer, Framebuffer, FramebufferConfig, SharedFramebuffer};
 use crate::raster::{
     BlendState, FogState, RasterVertex, RenderState, Renderer, StencilState, TextureStage,
@@ -45,7 +46,7 @@ fn load_texture(ctx: &mut Context, ifmt: u32, min: u32, mag: u32, wrap: u32, env
             border: 0,
             format: GL_RGBA,
             ty: GL_UNSIGNED_BYTE,
-            data: Some(data),
+            data: Some(ctx.client_pixels(data)),
         });
         if w == 1 && h == 1 {
             break;
@@ -140,23 +141,6 @@ const STENCIL_OPS: [u32; 8] = [
     GL_INVERT,
     GL_INCR_WRAP,
     GL_DECR_WRAP,
-];
-const FACTORS: [u32; 15] = [
-    GL_ZERO,
-    GL_ONE,
-    GL_SRC_COLOR,
-    GL_ONE_MINUS_SRC_COLOR,
-    GL_DST_COLOR,
-    GL_ONE_MINUS_DST_COLOR,
-    GL_SRC_ALPHA,
-    GL_ONE_MINUS_SRC_ALPHA,
-    GL_DST_ALPHA,
-    GL_ONE_MINUS_DST_ALPHA,
-    GL_CONSTANT_COLOR,
-    GL_ONE_MINUS_CONSTANT_COLOR,
-    GL_CONSTANT_ALPHA,
-    GL_ONE_MINUS_CONSTANT_ALPHA,
-    GL_SRC_ALPHA_SATURATE,
 ];
 const EQUATIONS: [u32; 5] = [
     GL_FUNC_ADD,

@@ -7,7 +7,8 @@ use crate::command::Command as C;
 use crate::context::Context;
 use crate::enums::*;
 use crate::raster::tests::{fb, read};
-use crate::raster::{RasterVertex, RenderState, Renderer, TextureStage};
+use crate::raster::{RasterVertex, Renderer};
+use crate::render_state::{RenderState, TextureStage};
 use crate::types::Params;
 use std::sync::Arc;
 
@@ -53,7 +54,7 @@ fn stage(cfg: &Config, seed: u32) -> (Arc<dyn TextureStage>, u32) {
             border: 0,
             format: GL_RGBA,
             ty: GL_UNSIGNED_BYTE,
-            data: Some(data),
+            data: Some(ctx.client_pixels(data)),
         });
         if !mipmap || (w == 1 && h == 1) {
             break;

@@ -31,7 +31,7 @@ use super::{RasterVertex, RenderState};
 use crate::fragment::{self, pack, to_u8, Attrs};
 use crate::framebuffer::access::depth_to_fixed;
 use crate::framebuffer::TILE_SIZE;
-use crate::state::raster::LINE_WIDTH_RANGE;
+use crate::limits::LINE_WIDTH_RANGE;
 
 /// Sub-pixel precision of window x, y for lines (bits).
 const SUBPIXEL_BITS: i32 = 8;

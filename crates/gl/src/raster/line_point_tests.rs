@@ -4,7 +4,8 @@
 //! sum, texturing, stencil counting, scissor), checked
 //! - against the images of the fragment-list implementation these replaced (commit e14a843:
 //!   fragments made on the calling thread and run through `fragment::process`), recorded as
-//!   hashes of the colour, depth and stencil buffers;
+//!   hashes of the colour, depth and stencil buffers ([`WANT`]; `scripts/gen-hashes.sh`
+//!   regenerates them from that implementation, checked out in a temporary worktree);
 //! - for every SIMD level and thread count, and for scenes handed off every few primitives.
 
 use super::tests::fb;
@@ -209,6 +210,10 @@ fn hash(f: &(Vec<u32>, Vec<u32>, Vec<u8>, u64)) -> u64 {
 }
 
 /// Cases 0..8 with seeds 1 and 2: the hashes of the fragment-list implementation's frames.
+/// Made by `scripts/gen-hashes.sh`, which runs [`frame`] and [`hash`] as they were at commit
+/// 2c7b326 (the fragment-list renderer of e14a843 plus this test) and checks or rewrites this
+/// table; `--at REV` takes them from another implementation, for when the frames are meant to
+/// change.
 const WANT: [[u64; 2]; 8] = [
     [0x451007400feb71aa, 0x3a545e771d629b8c],
     [0xac8c27a51d7c2fa4, 0x0f9c4cd476e63997],

@@ -28,7 +28,7 @@ mod point;
 mod prims;
 mod scene;
 pub mod setup;
-mod state;
+mod snapshot;
 mod tile_tri;
 mod visit;
 
@@ -41,24 +41,23 @@ mod pipeline_tests;
 #[cfg(test)]
 mod tests;
 
-pub use state::{BlendState, FogState, RenderState, StencilState, TextureStage};
-
 use crate::fragment::Attrs;
 use crate::framebuffer::{FramebufferConfig, SharedFramebuffer, TILE_SIZE};
+use crate::limits::MAX_TEXTURE_UNITS;
+#[cfg(test)]
+use crate::render_state::{BlendState, FogState, TextureStage};
+use crate::render_state::{RenderState, StencilState};
 use frags::{FragRec, FragSink};
 use pipeline::Pipeline;
 pub(crate) use scene::BinEntry;
 use scene::{Scene, StateInfo};
-use std::sync::{Arc, TryLockError};
+use std::sync::Arc;
 
 /// Worker threads the renderer draws tiles with (rayon's pool: all cores by default,
 /// RAYON_NUM_THREADS overrides).
 pub fn threads() -> usize {
     rayon::current_num_threads()
 }
-
-/// Texture units the context exposes (GL_MAX_TEXTURE_UNITS).
-pub const MAX_TEXTURE_UNITS: usize = 4;
 
 /// One vertex after the vertex stage, in window coordinates.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -347,69 +346,6 @@ impl Renderer {
             }
             _ => self.samples_passed += pipeline::draw_here(&mut self.scene),
         }
-    }
-}
-
-impl crate::context::Context {
-    /// The render-state snapshot for the current GL state (rebuilt when dirty).
-    pub(crate) fn render_state(&mut self) -> Arc<RenderState> {
-        if !self.render_state_dirty
-            && self.textures.stage_generation == crate::texture::generation()
-        {
-            if let Some(s) = &self.renderer.snapshot {
-                return s.clone();
-            }
-        }
-        self.render_state_dirty = false;
-        let mut st = RenderState::from_state(&self.state);
-        self.textures.stage_generation = crate::texture::generation();
-        (st.texture, st.tex_units) = self.texture_stage();
-        let config = self.bound_fb_config();
-        self.renderer.fb_config = self.fb.clone().zip(config);
-        st.set_framebuffer_with(self.renderer.fb_config.clone());
-        let st = Arc::new(st);
-        self.renderer.snapshot = Some(st.clone());
-        st
-    }
-
-    /// The bound framebuffer's configuration (size, buffer depths). While scenes are in
-    /// flight and the framebuffer is locked (by the render threads drawing them), it is the one
-    /// the last render-state snapshot read: the snapshots of the scenes in flight were made
-    /// with it, and a resize through this context (make-current) first waits for every scene.
-    /// So a state change between primitives does not wait for the scene being drawn.
-    pub(crate) fn bound_fb_config(&self) -> Option<FramebufferConfig> {
-        let fb = self.fb.as_ref()?;
-        let busy = self
-            .renderer
-            .pipeline
-            .as_ref()
-            .is_some_and(|p| p.in_flight() > 0);
-        let cached = match &self.renderer.fb_config {
-            Some((f, c)) if busy && Arc::ptr_eq(f, fb) => Some(*c),
-            _ => None,
-        };
-        Some(match fb.try_lock() {
-            Ok(g) => *g.config(),
-            Err(TryLockError::Poisoned(e)) => *e.into_inner().config(),
-            Err(TryLockError::WouldBlock) => match cached {
-                Some(c) => c,
-                None => *fb.lock().unwrap_or_else(|e| e.into_inner()).config(),
-            },
-        })
-    }
-
-    /// Forgets the current render-state snapshot (rebuilt at the next draw): called before
-    /// texels change in place, so that only images binned primitives still sample are
-    /// copied on write.
-    pub(crate) fn forget_render_state(&mut self) {
-        self.renderer.snapshot = None;
-        self.render_state_dirty = true;
-    }
-
-    /// Draws everything binned so far into the bound framebuffer.
-    pub(crate) fn flush_rendering(&mut self) {
-        self.close_quads();
-        self.renderer.flush();
     }
 }
 

@@ -15,7 +15,7 @@ use super::frags::Out;
 use super::{RasterVertex, RenderState};
 use crate::fragment::{self, pack, Attrs};
 use crate::framebuffer::access::depth_to_fixed;
-use crate::state::raster::POINT_SIZE_RANGE;
+use crate::limits::POINT_SIZE_RANGE;
 
 /// The first pixel of the square for a point at `c` with side `w`.
 fn extent(c: f32, w: i32) -> i64 {

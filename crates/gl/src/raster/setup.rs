@@ -26,10 +26,11 @@
 //! the state needs are kept (no depth plane without a depth test, no 1/w plane for a flat
 //! colour without other attributes).
 
-use super::{RasterVertex, RenderState, MAX_TEXTURE_UNITS};
+use super::{RasterVertex, RenderState};
+use crate::limits::MAX_TEXTURE_UNITS;
 
 /// Subpixel bits of the snapped vertex positions.
-pub const SUBPIXEL_BITS: u32 = 8;
+pub const SUBPIXEL_BITS: u32 = crate::limits::SUBPIXEL_BITS as u32;
 const ONE: i64 = 1 << SUBPIXEL_BITS;
 /// Window coordinates are clamped to +-2^20 pixels so edge products fit in i64.
 const COORD_LIMIT: f32 = (1 << 20) as f32;

@@ -292,7 +292,7 @@ const GREY: u32 = 0x4040_4040;
 
 #[test]
 fn every_depth_function_and_the_depth_mask() {
-    let cases = crate::fragment::compare::TRUTH_TABLE;
+    let cases = crate::compare::TRUTH_TABLE;
     for (func, want) in cases {
         for (k, z) in [0.25f32, 0.5, 0.75].into_iter().enumerate() {
             for generic in [false, true] {

@@ -22,7 +22,7 @@
 //! A single context locks each uncontended lock once per command that touches the namespace,
 //! which costs a few nanoseconds; per-vertex commands touch none.
 
-use std::sync::{Arc, Mutex, MutexGuard, RwLock, RwLockReadGuard, RwLockWriteGuard};
+use std::sync::{Arc, Mutex, RwLock};
 
 use crate::lists::ListStore;
 use crate::objects::Buffers;
@@ -46,23 +46,6 @@ impl ShareGroup {
     pub fn same_as(&self, other: &ShareGroup) -> bool {
         Arc::ptr_eq(&self.lists, &other.lists)
     }
-}
-
-/// Locks `m`. A panic while it was held (which the C ABI contains and reports as
-/// GL_OUT_OF_MEMORY) leaves a poisoned lock; the data is still consistent enough to go on, as
-/// for the rest of the context's state, so poisoning is ignored.
-pub(crate) fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
-    m.lock().unwrap_or_else(|e| e.into_inner())
-}
-
-/// Read-locks `l` (poisoning ignored, as in [`lock`]).
-pub(crate) fn read<T>(l: &RwLock<T>) -> RwLockReadGuard<'_, T> {
-    l.read().unwrap_or_else(|e| e.into_inner())
-}
-
-/// Write-locks `l` (poisoning ignored, as in [`lock`]).
-pub(crate) fn write<T>(l: &RwLock<T>) -> RwLockWriteGuard<'_, T> {
-    l.write().unwrap_or_else(|e| e.into_inner())
 }
 
 #[cfg(test)]

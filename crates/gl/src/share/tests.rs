@@ -6,6 +6,7 @@ use crate::command::Command as C;
 use crate::context::Context;
 use crate::enums::*;
 use crate::framebuffer::{Framebuffer, FramebufferConfig, SharedFramebuffer};
+use crate::texture::tests::rgba8_texel_at;
 use crate::types::{ClientArrays, Params, Reply};
 
 const RED: [f32; 4] = [1.0, 0.0, 0.0, 1.0];
@@ -160,7 +161,7 @@ fn tex_image(c: &mut Context, size: i32, texels: Vec<u8>) {
         border: 0,
         format: GL_RGBA,
         ty: GL_UNSIGNED_BYTE,
-        data: Some(texels),
+        data: Some(c.client_pixels(texels)),
     });
 }
 
@@ -216,19 +217,7 @@ fn texture_objects_are_shared_except_the_defaults() {
         pname: GL_TEXTURE_MIN_FILTER,
         params: Params::I([GL_NEAREST as i32, 0, 0, 0]),
     });
-    b.execute(C::TexSubImage {
-        target: GL_TEXTURE_2D,
-        level: 0,
-        x: 0,
-        y: 0,
-        z: 0,
-        w: 1,
-        h: 1,
-        d: 1,
-        format: GL_RGBA,
-        ty: GL_UNSIGNED_BYTE,
-        data: Some(vec![9, 9, 9, 9]),
-    });
+    b.execute(rgba8_texel_at(0, 0, [9, 9, 9, 9]));
     let mut changed = texels.clone();
     changed[..4].copy_from_slice(&[9, 9, 9, 9]);
     assert_eq!(tex_texels(&mut a, 16), changed);
@@ -289,7 +278,7 @@ fn buffer_objects_are_shared_and_query_objects_are_not() {
     let quad = f32_bytes(&[-1.0, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0, 1.0]);
     a.execute(C::BufferData {
         target: GL_ARRAY_BUFFER,
-        size: quad.len() as isize,
+        size: quad.len() as i64,
         data: Some(quad.clone()),
         usage: GL_STATIC_DRAW,
     });
@@ -302,7 +291,7 @@ fn buffer_objects_are_shared_and_query_objects_are_not() {
     let got = b.execute(C::GetBufferSubData {
         target: GL_ARRAY_BUFFER,
         offset: 0,
-        size: quad.len() as isize,
+        size: quad.len() as i64,
     });
     assert_eq!(got, Reply::Bytes(quad));
     // B draws from A's buffer.
@@ -310,7 +299,7 @@ fn buffer_objects_are_shared_and_query_objects_are_not() {
         size: 2,
         ty: GL_FLOAT,
         stride: 0,
-        ptr: 0,
+        offset: 0,
     });
     b.execute(C::EnableClientState {
         array: GL_VERTEX_ARRAY,

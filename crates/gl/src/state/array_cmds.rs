@@ -3,92 +3,118 @@
 //! array's buffer binding (then the address is an offset into that buffer).
 
 use super::arrays::{type_size, ArrayPointer};
+use crate::command::Command;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
 use crate::types::ArrayKind;
 
 impl Context {
-    /// Validates and stores one array's layout: sizes not in `sizes` are INVALID_VALUE,
-    /// types not in `types` INVALID_ENUM, negative strides INVALID_VALUE.
-    fn set_pointer(
-        &mut self,
-        kind: ArrayKind,
-        (size, sizes): (i32, &[i32]),
-        (ty, types): (u32, &[u32]),
-        stride: i32,
-        ptr: usize,
-    ) {
-        self.run(|c| {
-            if stride < 0 || !sizes.contains(&size) {
-                return Err(GlError::InvalidValue);
-            }
-            if !types.contains(&ty) {
-                return Err(GlError::InvalidEnum);
-            }
-            let buffer = c.state.arrays.array_buffer;
-            let a = c.state.arrays.get_mut(kind);
-            a.size = size;
-            a.ty = ty;
-            a.stride = stride;
-            a.ptr = ptr;
-            a.buffer = buffer;
-            Ok(())
-        })
+    /// Validates and stores one array's layout (spec 2.8, `pointer_error`).
+    fn set_pointer(&mut self, kind: ArrayKind, size: i32, ty: u32, stride: i32, offset: u64) {
+        if let Some(e) = pointer_error(kind, size, ty, stride) {
+            return self.set_error(e);
+        }
+        let buffer = self.state.arrays.array_buffer;
+        let a = self.state.arrays.get_mut(kind);
+        a.size = size;
+        a.ty = ty;
+        a.stride = stride;
+        a.offset = offset;
+        a.buffer = buffer;
     }
 
     fn client_tex_kind(&self) -> ArrayKind {
         ArrayKind::TexCoord(self.state.arrays.client_active as u8)
     }
 
-    pub(crate) fn cmd_vertex_pointer(&mut self, size: i32, ty: u32, stride: i32, ptr: usize) {
-        const T: &[u32] = &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE];
-        self.set_pointer(ArrayKind::Vertex, (size, &[2, 3, 4]), (ty, T), stride, ptr);
+    pub(crate) fn cmd_vertex_pointer(&mut self, size: i32, ty: u32, stride: i32, offset: u64) {
+        self.set_pointer(ArrayKind::Vertex, size, ty, stride, offset);
     }
-    pub(crate) fn cmd_normal_pointer(&mut self, ty: u32, stride: i32, ptr: usize) {
-        const T: &[u32] = &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE];
-        self.set_pointer(ArrayKind::Normal, (3, &[3]), (ty, T), stride, ptr);
+    pub(crate) fn cmd_normal_pointer(&mut self, ty: u32, stride: i32, offset: u64) {
+        self.set_pointer(ArrayKind::Normal, 3, ty, stride, offset);
     }
-    pub(crate) fn cmd_color_pointer(&mut self, size: i32, ty: u32, stride: i32, ptr: usize) {
-        let k = ArrayKind::Color;
-        self.set_pointer(k, (size, &[3, 4]), (ty, COLOR_TYPES), stride, ptr);
+    pub(crate) fn cmd_color_pointer(&mut self, size: i32, ty: u32, stride: i32, offset: u64) {
+        self.set_pointer(ArrayKind::Color, size, ty, stride, offset);
     }
     pub(crate) fn cmd_secondary_color_pointer(
         &mut self,
         size: i32,
         ty: u32,
         stride: i32,
-        ptr: usize,
+        offset: u64,
     ) {
-        let k = ArrayKind::SecondaryColor;
-        self.set_pointer(k, (size, &[3]), (ty, COLOR_TYPES), stride, ptr);
+        self.set_pointer(ArrayKind::SecondaryColor, size, ty, stride, offset);
     }
-    pub(crate) fn cmd_index_pointer(&mut self, ty: u32, stride: i32, ptr: usize) {
-        const T: &[u32] = &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE];
-        self.set_pointer(ArrayKind::Index, (1, &[1]), (ty, T), stride, ptr);
+    pub(crate) fn cmd_index_pointer(&mut self, ty: u32, stride: i32, offset: u64) {
+        self.set_pointer(ArrayKind::Index, 1, ty, stride, offset);
     }
-    pub(crate) fn cmd_tex_coord_pointer(&mut self, size: i32, ty: u32, stride: i32, ptr: usize) {
-        const T: &[u32] = &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE];
+    pub(crate) fn cmd_tex_coord_pointer(&mut self, size: i32, ty: u32, stride: i32, offset: u64) {
         let k = self.client_tex_kind();
-        self.set_pointer(k, (size, &[1, 2, 3, 4]), (ty, T), stride, ptr);
+        self.set_pointer(k, size, ty, stride, offset);
     }
-    pub(crate) fn cmd_fog_coord_pointer(&mut self, ty: u32, stride: i32, ptr: usize) {
-        const T: &[u32] = &[GL_FLOAT, GL_DOUBLE];
-        self.set_pointer(ArrayKind::FogCoord, (1, &[1]), (ty, T), stride, ptr);
+    pub(crate) fn cmd_fog_coord_pointer(&mut self, ty: u32, stride: i32, offset: u64) {
+        self.set_pointer(ArrayKind::FogCoord, 1, ty, stride, offset);
     }
-    pub(crate) fn cmd_edge_flag_pointer(&mut self, stride: i32, ptr: usize) {
-        const T: &[u32] = &[GL_UNSIGNED_BYTE];
-        let ty = GL_UNSIGNED_BYTE;
-        self.set_pointer(ArrayKind::EdgeFlag, (1, &[1]), (ty, T), stride, ptr);
+    pub(crate) fn cmd_edge_flag_pointer(&mut self, stride: i32, offset: u64) {
+        self.set_pointer(ArrayKind::EdgeFlag, 1, GL_UNSIGNED_BYTE, stride, offset);
+    }
+
+    /// The arrays whose pointers `cmd` (a gl*Pointer command or glInterleavedArrays) sets when
+    /// executed now: none when it fails (inside Begin/End, or an error of spec 2.8). The C ABI
+    /// records the client address of exactly these (client state it keeps itself).
+    pub fn pointer_targets(&self, cmd: &Command) -> Vec<ArrayKind> {
+        use Command as C;
+        if self.vertex.in_begin_end() {
+            return Vec::new();
+        }
+        let one = |kind: ArrayKind, size: i32, ty: u32, stride: i32| {
+            if pointer_error(kind, size, ty, stride).is_none() {
+                vec![kind]
+            } else {
+                Vec::new()
+            }
+        };
+        match *cmd {
+            C::VertexPointer {
+                size, ty, stride, ..
+            } => one(ArrayKind::Vertex, size, ty, stride),
+            C::NormalPointer { ty, stride, .. } => one(ArrayKind::Normal, 3, ty, stride),
+            C::ColorPointer {
+                size, ty, stride, ..
+            } => one(ArrayKind::Color, size, ty, stride),
+            C::SecondaryColorPointer {
+                size, ty, stride, ..
+            } => one(ArrayKind::SecondaryColor, size, ty, stride),
+            C::IndexPointer { ty, stride, .. } => one(ArrayKind::Index, 1, ty, stride),
+            C::TexCoordPointer {
+                size, ty, stride, ..
+            } => one(self.client_tex_kind(), size, ty, stride),
+            C::FogCoordPointer { ty, stride, .. } => one(ArrayKind::FogCoord, 1, ty, stride),
+            C::EdgeFlagPointer { stride, .. } => {
+                one(ArrayKind::EdgeFlag, 1, GL_UNSIGNED_BYTE, stride)
+            }
+            C::InterleavedArrays { format, stride, .. } => match interleaved_layout(format) {
+                Some(l) if stride >= 0 => {
+                    let mut kinds = vec![ArrayKind::Vertex];
+                    kinds.extend(l.st.map(|_| self.client_tex_kind()));
+                    kinds.extend(l.sc.map(|_| ArrayKind::Color));
+                    kinds.extend(l.en.then_some(ArrayKind::Normal));
+                    kinds
+                }
+                _ => Vec::new(),
+            },
+            _ => Vec::new(),
+        }
     }
 
     /// Spec 2.8, table 2.5: sets up to three arrays and the vertex array from one interleaved
     /// block; the edge flag, index, secondary colour and fog coordinate arrays are disabled.
-    pub(crate) fn cmd_interleaved_arrays(&mut self, format: u32, stride: i32, ptr: usize) {
-        self.run(|c| c.interleaved_arrays(format, stride, ptr))
+    pub(crate) fn cmd_interleaved_arrays(&mut self, format: u32, stride: i32, offset: u64) {
+        self.run(|c| c.interleaved_arrays(format, stride, offset))
     }
 
-    fn interleaved_arrays(&mut self, format: u32, stride: i32, ptr: usize) -> GlResult {
+    fn interleaved_arrays(&mut self, format: u32, stride: i32, offset: u64) -> GlResult {
         let l = interleaved_layout(format).ok_or(GlError::InvalidEnum)?;
         if stride < 0 {
             return Err(GlError::InvalidValue);
@@ -112,7 +138,7 @@ impl Context {
                 size,
                 ty,
                 stride: str,
-                ptr: ptr.wrapping_add(off),
+                offset: offset.wrapping_add(off as u64),
                 buffer,
             };
         };
@@ -131,6 +157,32 @@ impl Context {
         }
         set(&mut a.vertex, l.sv, GL_FLOAT, l.pv);
         Ok(())
+    }
+}
+
+/// The error of a gl*Pointer call for array `kind` (spec 2.8, table 2.4): a size the array
+/// does not take or a negative stride is INVALID_VALUE, a type it does not take INVALID_ENUM.
+pub fn pointer_error(kind: ArrayKind, size: i32, ty: u32, stride: i32) -> Option<GlError> {
+    const COORDS: &[u32] = &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE];
+    let (sizes, types): (&[i32], &[u32]) = match kind {
+        ArrayKind::Vertex => (&[2, 3, 4], COORDS),
+        ArrayKind::Normal => (&[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+        ArrayKind::Color => (&[3, 4], COLOR_TYPES),
+        ArrayKind::SecondaryColor => (&[3], COLOR_TYPES),
+        ArrayKind::Index => (
+            &[1],
+            &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE],
+        ),
+        ArrayKind::TexCoord(_) => (&[1, 2, 3, 4], COORDS),
+        ArrayKind::FogCoord => (&[1], &[GL_FLOAT, GL_DOUBLE]),
+        ArrayKind::EdgeFlag => (&[1], &[GL_UNSIGNED_BYTE]),
+    };
+    if stride < 0 || !sizes.contains(&size) {
+        Some(GlError::InvalidValue)
+    } else if !types.contains(&ty) {
+        Some(GlError::InvalidEnum)
+    } else {
+        None
     }
 }
 

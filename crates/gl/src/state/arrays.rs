@@ -3,7 +3,7 @@
 //! the GL_CLIENT_VERTEX_ARRAY_BIT client attribute group.
 
 use crate::enums::*;
-use crate::raster::MAX_TEXTURE_UNITS;
+use crate::limits::MAX_TEXTURE_UNITS;
 use crate::types::ArrayKind;
 
 /// Layout of one vertex array as the gl*Pointer command gave it (table 6.6).
@@ -19,8 +19,11 @@ pub struct ArrayPointer {
     pub ty: u32,
     /// GL_*_ARRAY_STRIDE as given (0 means tightly packed; see `effective_stride`).
     pub stride: i32,
-    /// GL_*_ARRAY_POINTER: the client address, or the byte offset into `buffer` when it is not 0.
-    pub ptr: usize,
+    /// GL_*_ARRAY_POINTER as the server knows it: the byte offset into `buffer` when that is not
+    /// 0; for client memory the offset of this array in the block its pointer command named (0,
+    /// or the offset glInterleavedArrays gives it), the block's address being the C ABI's own
+    /// (client state, `capi::client_pointers`): commands carry no host address.
+    pub offset: u64,
     /// GL_*_ARRAY_BUFFER_BINDING: the GL_ARRAY_BUFFER bound when gl*Pointer was called: 0.
     pub buffer: u32,
 }
@@ -32,7 +35,7 @@ impl ArrayPointer {
             size,
             ty,
             stride: 0,
-            ptr: 0,
+            offset: 0,
             buffer: 0,
         }
     }

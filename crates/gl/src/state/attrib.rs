@@ -10,10 +10,11 @@
 //! saves for the textures bound on every unit (`crate::texture::Textures`).
 
 use super::enable::{cap_mut, cap_ref, global_caps};
-use super::{State, MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH};
+use super::State;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
+use crate::limits::{MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH};
 use crate::pixel::PixelStoreModes;
 
 /// One glPushAttrib: the mask and the state at the time of the push.
@@ -55,110 +56,49 @@ fn restore(s: &mut State, saved: State, mask: u32) {
             }
         }
     }
-    let State {
-        current,
-        transform,
-        viewport,
-        lighting,
-        point,
-        line,
-        polygon,
-        polygon_stipple,
-        multisample,
-        scissor,
-        stencil,
-        depth,
-        color_ops,
-        color_buffer,
-        accum,
-        fog,
-        hint,
-        pixel_mode,
-        pixel_transfer,
-        pixel_maps,
-        texture,
-        eval,
-        ..
-    } = saved;
-    if has(GL_CURRENT_BIT) {
-        s.current = current;
+    // Each group the mask names, as a unit: its fields moved out of `saved`.
+    macro_rules! groups {
+        ($($bit:ident => $($field:ident),+;)*) => {
+            let State { $($($field,)+)* .. } = saved;
+            $(if has($bit) {
+                $(s.$field = $field;)+
+            })*
+        };
     }
-    if has(GL_POINT_BIT) {
-        s.point = point;
-    }
-    if has(GL_LINE_BIT) {
-        s.line = line;
-    }
-    if has(GL_POLYGON_BIT) {
-        s.polygon = polygon;
-    }
-    if has(GL_POLYGON_STIPPLE_BIT) {
-        s.polygon_stipple = polygon_stipple;
-    }
-    if has(GL_MULTISAMPLE_BIT) {
-        s.multisample = multisample;
-    }
-    if has(GL_LIGHTING_BIT) {
-        s.lighting = lighting;
-    }
-    if has(GL_FOG_BIT) {
-        s.fog = fog;
-    }
-    if has(GL_HINT_BIT) {
-        s.hint = hint;
-    }
-    if has(GL_PIXEL_MODE_BIT) {
-        s.pixel_mode = pixel_mode;
-        s.pixel_transfer = pixel_transfer;
-        s.pixel_maps = pixel_maps;
-    }
-    if has(GL_EVAL_BIT) {
-        s.eval = eval;
-    }
-    if has(GL_COLOR_BUFFER_BIT) {
-        s.color_ops = color_ops;
-        s.color_buffer = color_buffer;
-    }
-    if has(GL_DEPTH_BUFFER_BIT) {
-        s.depth = depth;
-    }
-    if has(GL_STENCIL_BUFFER_BIT) {
-        s.stencil = stencil;
-    }
-    if has(GL_ACCUM_BUFFER_BIT) {
-        s.accum = accum;
-    }
-    if has(GL_SCISSOR_BIT) {
-        s.scissor = scissor;
-    }
-    if has(GL_VIEWPORT_BIT) {
-        s.viewport = viewport;
-    }
-    if has(GL_TRANSFORM_BIT) {
-        s.transform = transform;
-    }
-    if has(GL_TEXTURE_BIT) {
-        s.texture = texture;
+    groups! {
+        GL_CURRENT_BIT => current;
+        GL_POINT_BIT => point;
+        GL_LINE_BIT => line;
+        GL_POLYGON_BIT => polygon;
+        GL_POLYGON_STIPPLE_BIT => polygon_stipple;
+        GL_MULTISAMPLE_BIT => multisample;
+        GL_LIGHTING_BIT => lighting;
+        GL_FOG_BIT => fog;
+        GL_HINT_BIT => hint;
+        GL_PIXEL_MODE_BIT => pixel_mode, pixel_transfer, pixel_maps;
+        GL_EVAL_BIT => eval;
+        GL_COLOR_BUFFER_BIT => color_ops, color_buffer;
+        GL_DEPTH_BUFFER_BIT => depth;
+        GL_STENCIL_BUFFER_BIT => stencil;
+        GL_ACCUM_BUFFER_BIT => accum;
+        GL_SCISSOR_BIT => scissor;
+        GL_VIEWPORT_BIT => viewport;
+        GL_TRANSFORM_BIT => transform;
+        GL_TEXTURE_BIT => texture;
     }
 }
 
 impl Context {
     pub(crate) fn cmd_push_attrib(&mut self, mask: u32) {
-        let s = &mut self.state;
-        if s.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
+        if self.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
             return self.set_error(GlError::StackOverflow);
         }
-        let stack = std::mem::take(&mut s.attrib_stack);
-        let client = std::mem::take(&mut s.client_attrib_stack);
-        let saved = Box::new(s.clone());
-        s.attrib_stack = stack;
-        s.client_attrib_stack = client;
+        let saved = Box::new(self.state.clone());
         let frame = self.attrib_frame(mask, saved);
-        self.state.attrib_stack.push(frame);
+        self.attrib_stack.push(frame);
     }
 
-    /// What glPushAttrib(mask) saves, given `saved`, a copy of the state without the
-    /// attribute stacks (also the source of glXCopyContext, `Context::copy_state_from`).
+    /// What glPushAttrib(mask) saves, given `saved`, a copy of the state (also the source of glXCopyContext, `Context::copy_state_from`).
     pub(crate) fn attrib_frame(&self, mask: u32, saved: Box<State>) -> AttribFrame {
         let tex_params = (mask & GL_TEXTURE_BIT != 0)
             .then(|| self.textures.save_bound_params(&self.state.texture));
@@ -171,7 +111,7 @@ impl Context {
     }
 
     pub(crate) fn cmd_pop_attrib(&mut self) {
-        let Some(f) = self.state.attrib_stack.pop() else {
+        let Some(f) = self.attrib_stack.pop() else {
             return self.set_error(GlError::StackUnderflow);
         };
         self.apply_attrib_frame(f);
@@ -189,8 +129,8 @@ impl Context {
     }
 
     pub(crate) fn cmd_push_client_attrib(&mut self, mask: u32) {
-        let s = &mut self.state;
-        if s.client_attrib_stack.len() >= MAX_CLIENT_ATTRIB_STACK_DEPTH {
+        let s = &self.state;
+        if self.client_attrib_stack.len() >= MAX_CLIENT_ATTRIB_STACK_DEPTH {
             return self.set_error(GlError::StackOverflow);
         }
         let frame = ClientAttribFrame {
@@ -199,11 +139,11 @@ impl Context {
             unpack: s.unpack,
             arrays: s.arrays.clone(),
         };
-        s.client_attrib_stack.push(frame);
+        self.client_attrib_stack.push(frame);
     }
 
     pub(crate) fn cmd_pop_client_attrib(&mut self) {
-        let Some(f) = self.state.client_attrib_stack.pop() else {
+        let Some(f) = self.client_attrib_stack.pop() else {
             return self.set_error(GlError::StackUnderflow);
         };
         let s = &mut self.state;

@@ -6,10 +6,10 @@
 
 use super::convert::{clamp1, clamp1d, clamp4, color_of, enum_of, scalar_of};
 use super::transform::Mat4;
-use super::viewport::MAX_VIEWPORT_DIMS;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
+use crate::limits::MAX_VIEWPORT_DIMS;
 use crate::types::*;
 
 /// Comparison functions of glAlphaFunc, glDepthFunc, glStencilFunc (spec 4.1.4-4.1.6).
@@ -58,6 +58,11 @@ fn is_blend_factor(f: u32, src: bool) -> bool {
 }
 
 impl Context {
+    /// A scalar-form parameter call naming a multi-valued pname (`Command::ScalarFormError`,
+    /// spec 2.14.2): INVALID_ENUM. `material` only decides the Begin/End rule (the table).
+    pub(crate) fn cmd_scalar_form_error(&mut self, _material: bool) {
+        self.set_error(GlError::InvalidEnum);
+    }
     /// Runs a fallible setter and records its error (spec 2.5).
     pub(crate) fn run(&mut self, f: impl FnOnce(&mut Self) -> GlResult) {
         if let Err(e) = f(self) {
@@ -147,7 +152,7 @@ impl Context {
     /// Spec 2.12: the plane is transformed by the inverse of the current modelview matrix.
     pub(crate) fn cmd_clip_plane(&mut self, plane: u32, eq: [f64; 4]) {
         let i = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
-        if i >= super::transform::MAX_CLIP_PLANES {
+        if i >= crate::limits::MAX_CLIP_PLANES {
             return self.set_error(GlError::InvalidEnum);
         }
         let inv = self.state.modelview().inverse_or_identity();
@@ -190,8 +195,8 @@ impl Context {
     }
     /// Spec 3.5.2: the pattern is unpacked like a 32x32 bitmap under the unpack modes.
     /// `pattern` holds the client memory the C ABI copied (unpack_image_size bytes).
-    pub(crate) fn cmd_polygon_stipple(&mut self, pattern: Vec<u8>) {
-        match super::stipple::unpack(&self.state.unpack, &pattern) {
+    pub(crate) fn cmd_polygon_stipple(&mut self, pattern: Pixels) {
+        match super::stipple::unpack(&pattern.unpack, &pattern.bytes) {
             Some(rows) => self.state.polygon_stipple.rows = rows,
             None => self.set_error(GlError::InvalidOperation),
         }
@@ -457,7 +462,7 @@ impl Context {
         self.state.pixel_mode.zoom_x = x;
         self.state.pixel_mode.zoom_y = y;
     }
-    pub(crate) fn cmd_pixel_map(&mut self, map: u32, values: Vec<f32>) {
+    pub(crate) fn cmd_pixel_map(&mut self, map: u32, values: Shared<f32>) {
         self.run(|c| c.state.pixel_maps.set(map, &values))
     }
 }

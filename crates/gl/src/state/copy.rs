@@ -17,9 +17,7 @@ impl Context {
     /// undefined bits are ignored) from `src` into this context, as glPushAttrib(mask) on
     /// `src` followed by glPopAttrib on `self` would.
     pub fn copy_state_from(&mut self, src: &Context, mask: u32) {
-        let mut saved = Box::new(src.state.clone());
-        saved.attrib_stack.clear();
-        saved.client_attrib_stack.clear();
+        let saved = Box::new(src.state.clone());
         let frame = src.attrib_frame(mask, saved);
         self.apply_attrib_frame(frame);
         self.render_state_dirty = true;

@@ -2,7 +2,7 @@
 //! GL_CURRENT_BIT attribute group. The vertex stage writes these (glColor, glNormal, ...,
 //! glRasterPos); the state module reads them back for glGet and glPushAttrib.
 
-use crate::raster::MAX_TEXTURE_UNITS;
+use crate::limits::MAX_TEXTURE_UNITS;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct CurrentState {

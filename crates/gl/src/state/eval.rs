@@ -3,9 +3,6 @@
 
 use crate::enums::*;
 
-/// GL_MAX_EVAL_ORDER (table 6.28, at least 8).
-pub const MAX_EVAL_ORDER: i32 = 30;
-
 /// The nine map targets of each dimension, in enum order (GL_MAP1_COLOR_4 = 0x0D90 ...
 /// GL_MAP1_VERTEX_4 = 0x0D98; GL_MAP2_* = 0x0DB0 ...).
 pub const MAP1_TARGETS: [u32; 9] = [

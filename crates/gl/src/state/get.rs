@@ -5,19 +5,13 @@
 //! lists, selection, buffer objects) is answered from their accessors.
 
 use super::enable::{cap_ref, client_cap};
-use super::eval::MAX_EVAL_ORDER;
-use super::lighting::MAX_LIGHTS;
-use super::limits::*;
-use super::raster::*;
 use super::transform::*;
 use super::value::{fs, is, ns, one, V};
-use super::viewport::MAX_VIEWPORT_DIMS;
-use super::{MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH};
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::FramebufferConfig;
-use crate::raster::MAX_TEXTURE_UNITS;
+use crate::limits::*;
 use crate::types::{ArrayKind, Reply};
 
 fn mat(m: &Mat4) -> Vec<V> {
@@ -243,9 +237,9 @@ impl Context {
             GL_SUBPIXEL_BITS => i(SUBPIXEL_BITS as i64),
             GL_MAX_3D_TEXTURE_SIZE => i(MAX_3D_TEXTURE_SIZE as i64),
             GL_MAX_TEXTURE_SIZE => i(MAX_TEXTURE_SIZE as i64),
-            GL_MAX_TEXTURE_LOD_BIAS => f(super::texture_unit::MAX_TEXTURE_LOD_BIAS),
+            GL_MAX_TEXTURE_LOD_BIAS => f(crate::limits::MAX_TEXTURE_LOD_BIAS),
             GL_MAX_CUBE_MAP_TEXTURE_SIZE => i(MAX_CUBE_MAP_TEXTURE_SIZE as i64),
-            GL_MAX_PIXEL_MAP_TABLE => i(crate::pixel::transfer::MAX_PIXEL_MAP_TABLE as i64),
+            GL_MAX_PIXEL_MAP_TABLE => i(crate::limits::MAX_PIXEL_MAP_TABLE as i64),
             GL_MAX_NAME_STACK_DEPTH => i(MAX_NAME_STACK_DEPTH as i64),
             GL_MAX_LIST_NESTING => i(MAX_LIST_NESTING as i64),
             GL_MAX_EVAL_ORDER => i(MAX_EVAL_ORDER as i64),
@@ -277,8 +271,8 @@ impl Context {
                 i(self.fb_config().accum_bits as i64)
             }
             // Table 6.32: miscellaneous.
-            GL_ATTRIB_STACK_DEPTH => i(s.attrib_stack.len() as i64),
-            GL_CLIENT_ATTRIB_STACK_DEPTH => i(s.client_attrib_stack.len() as i64),
+            GL_ATTRIB_STACK_DEPTH => i(self.attrib_stack.len() as i64),
+            GL_CLIENT_ATTRIB_STACK_DEPTH => i(self.client_attrib_stack.len() as i64),
             p => {
                 if let Some(v) = self.other_owner_value(p) {
                     return Some(v);
@@ -323,37 +317,22 @@ impl Context {
         }
     }
 
+    /// The values of `pname` converted by `to` (spec 6.1.2) into the reply `reply`.
+    fn get_as<T>(&mut self, pname: u32, to: fn(V) -> T, reply: fn(Vec<T>) -> Reply) -> Reply {
+        reply(self.get_or_error(pname).into_iter().map(to).collect())
+    }
+
     pub(crate) fn cmd_get_booleanv(&mut self, pname: u32) -> Reply {
-        Reply::Bools(
-            self.get_or_error(pname)
-                .into_iter()
-                .map(V::to_bool)
-                .collect(),
-        )
+        self.get_as(pname, V::to_bool, Reply::Bools)
     }
     pub(crate) fn cmd_get_integerv(&mut self, pname: u32) -> Reply {
-        Reply::Ints(
-            self.get_or_error(pname)
-                .into_iter()
-                .map(V::to_int)
-                .collect(),
-        )
+        self.get_as(pname, V::to_int, Reply::Ints)
     }
     pub(crate) fn cmd_get_floatv(&mut self, pname: u32) -> Reply {
-        Reply::Floats(
-            self.get_or_error(pname)
-                .into_iter()
-                .map(V::to_float)
-                .collect(),
-        )
+        self.get_as(pname, V::to_float, Reply::Floats)
     }
     pub(crate) fn cmd_get_doublev(&mut self, pname: u32) -> Reply {
-        Reply::Doubles(
-            self.get_or_error(pname)
-                .into_iter()
-                .map(V::to_double)
-                .collect(),
-        )
+        self.get_as(pname, V::to_double, Reply::Doubles)
     }
 
     /// Spec 2.5: returns the recorded error (GL_NO_ERROR if none) and clears it.

@@ -7,12 +7,12 @@
 //! `Reply::Floats`. GetPointerv answers the vertex array pointers; the selection and feedback
 //! buffer pointers never reach the server, so the C ABI answers those itself.
 
-use super::lighting::MAX_LIGHTS;
 use super::texenv_cmds::coord_of;
 use super::value::V;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
+use crate::limits::MAX_LIGHTS;
 use crate::types::{ArrayKind, Reply};
 
 /// Whether the enumerated-query `pname` returns colour components.
@@ -180,6 +180,6 @@ impl Context {
                 return Reply::Pointer(0);
             }
         };
-        Reply::Pointer(self.state.arrays.get(k).ptr)
+        Reply::Pointer(self.state.arrays.get(k).offset)
     }
 }

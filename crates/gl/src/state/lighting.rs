@@ -2,9 +2,7 @@
 //! material and the shade model — the GL_LIGHTING_BIT attribute group.
 
 use crate::enums::*;
-
-/// GL_MAX_LIGHTS (table 6.28, at least 8).
-pub const MAX_LIGHTS: usize = 8;
+use crate::limits::MAX_LIGHTS;
 
 /// One light source (table 6.12). Position and spot direction are stored in eye coordinates:
 /// glLight transforms them by the modelview matrix current at the call (spec 2.14.1).

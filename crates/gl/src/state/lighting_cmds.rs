@@ -3,10 +3,11 @@
 //! matrix current when glLight is called; integer colours are normalised (table 2.9).
 
 use super::convert::{color_of, enum_of, scalar_of};
-use super::lighting::{Material, MAX_LIGHTS};
+use super::lighting::Material;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
+use crate::limits::MAX_LIGHTS;
 use crate::primitive::transform::mat_mul;
 use crate::types::Params;
 

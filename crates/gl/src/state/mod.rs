@@ -15,8 +15,8 @@ mod enable;
 pub mod extensions;
 mod get;
 pub mod get_enum;
+mod initial;
 mod lighting_cmds;
-pub mod limits;
 mod stipple;
 mod texenv_cmds;
 pub mod value;
@@ -44,7 +44,6 @@ pub use fragment::{ColorOpsState, DepthState, ScissorState, StencilState};
 pub use framebuffer_ctl::{AccumState, ColorBufferCtl};
 pub use hint::HintState;
 pub use lighting::{Light, LightingState, Material};
-pub use lighting_cmds::set_material;
 pub use pixel::PixelModeState;
 pub use raster::{LineState, MultisampleState, PointState, PolygonState, PolygonStipple};
 pub use texture_unit::{TexEnv, TexGen, TextureState, TextureUnit};
@@ -52,11 +51,6 @@ pub use transform::{Mat4, Matrices, MatrixStack, TransformState};
 pub use viewport::ViewportState;
 
 use crate::enums::*;
-
-/// GL_MAX_ATTRIB_STACK_DEPTH (table 6.28, at least 16).
-pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
-/// GL_MAX_CLIENT_ATTRIB_STACK_DEPTH (table 6.28, at least 16).
-pub const MAX_CLIENT_ATTRIB_STACK_DEPTH: usize = 16;
 
 /// The whole GL state of a context (except display lists, texture/buffer/query objects and
 /// the selection/feedback machinery, which their owners keep).
@@ -116,10 +110,6 @@ pub struct State {
     pub eval: EvalState,
     /// Evaluator control points (table 6.26), in no attribute group.
     pub eval_maps: EvalMaps,
-    /// The server attribute stack (table 6.32), GL_ATTRIB_STACK_DEPTH entries.
-    pub attrib_stack: Vec<attrib::AttribFrame>,
-    /// The client attribute stack, GL_CLIENT_ATTRIB_STACK_DEPTH entries.
-    pub client_attrib_stack: Vec<attrib::ClientAttribFrame>,
 }
 
 impl State {

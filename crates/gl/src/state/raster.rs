@@ -3,15 +3,7 @@
 //! GL_POLYGON_BIT, GL_POLYGON_STIPPLE_BIT, GL_MULTISAMPLE_BIT.
 
 use crate::enums::*;
-
-/// GL_ALIASED_POINT_SIZE_RANGE and GL_SMOOTH_POINT_SIZE_RANGE (table 6.28).
-pub const POINT_SIZE_RANGE: [f32; 2] = [1.0, 255.0];
-/// GL_SMOOTH_POINT_SIZE_GRANULARITY (as Mesa).
-pub const POINT_SIZE_GRANULARITY: f32 = 0.1;
-/// GL_ALIASED_LINE_WIDTH_RANGE and GL_SMOOTH_LINE_WIDTH_RANGE (table 6.29).
-pub const LINE_WIDTH_RANGE: [f32; 2] = [1.0, 255.0];
-/// GL_SMOOTH_LINE_WIDTH_GRANULARITY (as Mesa).
-pub const LINE_WIDTH_GRANULARITY: f32 = 0.1;
+use crate::limits::POINT_SIZE_RANGE;
 
 /// GL_POINT_BIT (table 6.13, spec 3.3).
 #[derive(Clone, Debug, PartialEq)]

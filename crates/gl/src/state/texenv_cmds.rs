@@ -6,7 +6,7 @@ use super::convert::{clamp4, color_of, enum_of, scalar_of};
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
-use crate::raster::MAX_TEXTURE_UNITS;
+use crate::limits::MAX_TEXTURE_UNITS;
 use crate::types::Params;
 
 /// The unit index of a GL_TEXTUREi enum, or INVALID_ENUM.

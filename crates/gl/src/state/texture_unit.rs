@@ -4,11 +4,9 @@
 //! The per-object parameters and images belong to `crate::texture::Textures`; the texture
 //! matrix stacks are in `transform::Matrices` (they are not pushed by GL_TEXTURE_BIT).
 
+use super::initial::with_initial_values;
 use crate::enums::*;
-use crate::raster::MAX_TEXTURE_UNITS;
-
-/// GL_MAX_TEXTURE_LOD_BIAS (1.4).
-pub const MAX_TEXTURE_LOD_BIAS: f32 = 16.0;
+use crate::limits::MAX_TEXTURE_UNITS;
 
 /// Texture environment of one unit (table 6.18, spec 3.8.13).
 #[derive(Clone, Debug, PartialEq)]
@@ -83,44 +81,29 @@ impl TexGen {
     }
 }
 
-/// One texture unit (table 6.15, 6.18).
-#[derive(Clone, Debug, PartialEq)]
-pub struct TextureUnit {
-    /// GL_TEXTURE_1D enable: false.
-    pub enabled_1d: bool,
-    /// GL_TEXTURE_2D enable: false.
-    pub enabled_2d: bool,
-    /// GL_TEXTURE_3D enable: false.
-    pub enabled_3d: bool,
-    /// GL_TEXTURE_CUBE_MAP enable: false.
-    pub enabled_cube: bool,
-    /// GL_TEXTURE_BINDING_1D: 0.
-    pub binding_1d: u32,
-    /// GL_TEXTURE_BINDING_2D: 0.
-    pub binding_2d: u32,
-    /// GL_TEXTURE_BINDING_3D: 0.
-    pub binding_3d: u32,
-    /// GL_TEXTURE_BINDING_CUBE_MAP: 0.
-    pub binding_cube: u32,
-    pub env: TexEnv,
-    /// Generation for s, t, r, q.
-    pub gen: [TexGen; 4],
-}
-
-impl Default for TextureUnit {
-    fn default() -> Self {
-        TextureUnit {
-            enabled_1d: false,
-            enabled_2d: false,
-            enabled_3d: false,
-            enabled_cube: false,
-            binding_1d: 0,
-            binding_2d: 0,
-            binding_3d: 0,
-            binding_cube: 0,
-            env: TexEnv::default(),
-            gen: std::array::from_fn(TexGen::initial),
-        }
+with_initial_values! {
+    /// One texture unit (table 6.15, 6.18).
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct TextureUnit {
+        /// GL_TEXTURE_1D enable: false.
+        pub enabled_1d: bool = false,
+        /// GL_TEXTURE_2D enable: false.
+        pub enabled_2d: bool = false,
+        /// GL_TEXTURE_3D enable: false.
+        pub enabled_3d: bool = false,
+        /// GL_TEXTURE_CUBE_MAP enable: false.
+        pub enabled_cube: bool = false,
+        /// GL_TEXTURE_BINDING_1D: 0.
+        pub binding_1d: u32 = 0,
+        /// GL_TEXTURE_BINDING_2D: 0.
+        pub binding_2d: u32 = 0,
+        /// GL_TEXTURE_BINDING_3D: 0.
+        pub binding_3d: u32 = 0,
+        /// GL_TEXTURE_BINDING_CUBE_MAP: 0.
+        pub binding_cube: u32 = 0,
+        pub env: TexEnv = TexEnv::default(),
+        /// Generation for s, t, r, q.
+        pub gen: [TexGen; 4] = std::array::from_fn(TexGen::initial),
     }
 }
 

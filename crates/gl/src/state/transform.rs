@@ -5,16 +5,52 @@
 //! The matrix stacks are not part of any attribute group (glPushAttrib(GL_TRANSFORM_BIT)
 //! saves only `TransformState`), so they live in their own struct, `Matrices`.
 
-use crate::raster::MAX_TEXTURE_UNITS;
+use crate::limits::{
+    MAX_CLIP_PLANES, MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
+    MAX_TEXTURE_STACK_DEPTH, MAX_TEXTURE_UNITS,
+};
 
-/// GL_MAX_MODELVIEW_STACK_DEPTH (table 6.29, at least 32).
-pub const MAX_MODELVIEW_STACK_DEPTH: usize = 32;
-/// GL_MAX_PROJECTION_STACK_DEPTH (at least 2; Mesa uses 32).
-pub const MAX_PROJECTION_STACK_DEPTH: usize = 32;
-/// GL_MAX_TEXTURE_STACK_DEPTH (at least 2; Mesa uses 10).
-pub const MAX_TEXTURE_STACK_DEPTH: usize = 10;
-/// GL_MAX_CLIP_PLANES (at least 6).
-pub const MAX_CLIP_PLANES: usize = 6;
+/// m (column-major) times the column vector v, element r summed as
+/// m_r0 v_0 + m_r1 v_1 + m_r2 v_2 + m_r3 v_3: the one matrix product of the library (vertex
+/// transformation, `Mat4::transform` and, column by column, `Mat4::mul`).
+#[inline(always)]
+pub(crate) fn mat_mul(m: &[f32; 16], v: &[f32; 4]) -> [f32; 4] {
+    [
+        m[0] * v[0] + m[4] * v[1] + m[8] * v[2] + m[12] * v[3],
+        m[1] * v[0] + m[5] * v[1] + m[9] * v[2] + m[13] * v[3],
+        m[2] * v[0] + m[6] * v[1] + m[10] * v[2] + m[14] * v[3],
+        m[3] * v[0] + m[7] * v[1] + m[11] * v[2] + m[15] * v[3],
+    ]
+}
+
+/// The cofactor of element (row `r`, column `c`) of the column-major 4x4 matrix `m`: the
+/// determinant of the 3x3 minor without that row and column, expanded along the minor's first
+/// row, times (-1)^(r + c), as six signed products summed from the first (the order of the
+/// classic unrolled cofactor inverse, so its bits too: negating a factor, a product or a
+/// subtrahend is exact).
+fn cofactor(m: &[f64; 16], r: usize, c: usize) -> f64 {
+    let others = |x: usize| {
+        let mut o = [0; 3];
+        for (k, v) in o.iter_mut().enumerate() {
+            *v = k + (k >= x) as usize;
+        }
+        o
+    };
+    let ([r1, r2, r3], [ca, cb, cc]) = (others(r), others(c));
+    let at = |row: usize, col: usize| m[col * 4 + row];
+    let mut terms = [0f64; 6];
+    let firsts = [(ca, cb, cc), (cb, ca, cc), (cc, ca, cb)];
+    for (k, (f, p, q)) in firsts.into_iter().enumerate() {
+        let sign = if (r + c + k).is_multiple_of(2) {
+            1.0
+        } else {
+            -1.0
+        };
+        terms[2 * k] = sign * at(r1, f) * at(r2, p) * at(r3, q);
+        terms[2 * k + 1] = -sign * at(r1, f) * at(r3, p) * at(r2, q);
+    }
+    terms[1..].iter().fold(terms[0], |s, t| s + t)
+}
 
 /// A 4x4 matrix stored column-major, as glLoadMatrix takes it: element (row r, column c) is
 /// `self.0[c * 4 + r]` (spec 2.11.2).
@@ -37,17 +73,17 @@ impl Mat4 {
         self.0[c * 4 + r]
     }
 
-    /// The matrix product `self * rhs` (what glMultMatrix computes: C = C * M).
+    /// The matrix product `self * rhs` (what glMultMatrix computes: C = C * M): each column
+    /// is `self` times that column of `rhs` (`mat_mul`), so every element is
+    /// a_r0 b_0c + a_r1 b_1c + a_r2 b_2c + a_r3 b_3c in that order, as Mesa's `matmul4` sums
+    /// it; the modelview-projection product that vertices are transformed by is this one.
     pub fn mul(&self, rhs: &Mat4) -> Mat4 {
         let mut out = [0.0f32; 16];
-        for c in 0..4 {
-            for r in 0..4 {
-                let mut s = 0.0f32;
-                for k in 0..4 {
-                    s += self.0[k * 4 + r] * rhs.0[c * 4 + k];
-                }
-                out[c * 4 + r] = s;
-            }
+        for (o, col) in out.chunks_exact_mut(4).zip(rhs.0.chunks_exact(4)) {
+            let Ok(col) = <&[f32; 4]>::try_from(col) else {
+                unreachable!("chunks of 4");
+            };
+            o.copy_from_slice(&mat_mul(&self.0, col));
         }
         Mat4(out)
     }
@@ -64,12 +100,7 @@ impl Mat4 {
 
     /// `self * v` for a column vector v.
     pub fn transform(&self, v: [f32; 4]) -> [f32; 4] {
-        let m = &self.0;
-        let mut out = [0.0f32; 4];
-        for (r, o) in out.iter_mut().enumerate() {
-            *o = m[r] * v[0] + m[4 + r] * v[1] + m[8 + r] * v[2] + m[12 + r] * v[3];
-        }
-        out
+        mat_mul(&self.0, &v)
     }
 
     /// `v * self` for a row vector v (how planes are transformed: spec 2.11.1 / 2.12, the
@@ -83,74 +114,12 @@ impl Mat4 {
         out
     }
 
-    /// The inverse (computed in f64 by cofactors), or None if the matrix is singular.
+    /// The inverse (computed in f64 by cofactors: the adjugate over the determinant), or
+    /// None if the matrix is singular.
     pub fn inverse(&self) -> Option<Mat4> {
         let m: [f64; 16] = self.0.map(|x| x as f64);
-        let mut inv = [0.0f64; 16];
-        inv[0] = m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15]
-            + m[9] * m[7] * m[14]
-            + m[13] * m[6] * m[11]
-            - m[13] * m[7] * m[10];
-        inv[4] = -m[4] * m[10] * m[15] + m[4] * m[11] * m[14] + m[8] * m[6] * m[15]
-            - m[8] * m[7] * m[14]
-            - m[12] * m[6] * m[11]
-            + m[12] * m[7] * m[10];
-        inv[8] = m[4] * m[9] * m[15] - m[4] * m[11] * m[13] - m[8] * m[5] * m[15]
-            + m[8] * m[7] * m[13]
-            + m[12] * m[5] * m[11]
-            - m[12] * m[7] * m[9];
-        inv[12] = -m[4] * m[9] * m[14] + m[4] * m[10] * m[13] + m[8] * m[5] * m[14]
-            - m[8] * m[6] * m[13]
-            - m[12] * m[5] * m[10]
-            + m[12] * m[6] * m[9];
-        inv[1] = -m[1] * m[10] * m[15] + m[1] * m[11] * m[14] + m[9] * m[2] * m[15]
-            - m[9] * m[3] * m[14]
-            - m[13] * m[2] * m[11]
-            + m[13] * m[3] * m[10];
-        inv[5] = m[0] * m[10] * m[15] - m[0] * m[11] * m[14] - m[8] * m[2] * m[15]
-            + m[8] * m[3] * m[14]
-            + m[12] * m[2] * m[11]
-            - m[12] * m[3] * m[10];
-        inv[9] = -m[0] * m[9] * m[15] + m[0] * m[11] * m[13] + m[8] * m[1] * m[15]
-            - m[8] * m[3] * m[13]
-            - m[12] * m[1] * m[11]
-            + m[12] * m[3] * m[9];
-        inv[13] = m[0] * m[9] * m[14] - m[0] * m[10] * m[13] - m[8] * m[1] * m[14]
-            + m[8] * m[2] * m[13]
-            + m[12] * m[1] * m[10]
-            - m[12] * m[2] * m[9];
-        inv[2] = m[1] * m[6] * m[15] - m[1] * m[7] * m[14] - m[5] * m[2] * m[15]
-            + m[5] * m[3] * m[14]
-            + m[13] * m[2] * m[7]
-            - m[13] * m[3] * m[6];
-        inv[6] = -m[0] * m[6] * m[15] + m[0] * m[7] * m[14] + m[4] * m[2] * m[15]
-            - m[4] * m[3] * m[14]
-            - m[12] * m[2] * m[7]
-            + m[12] * m[3] * m[6];
-        inv[10] = m[0] * m[5] * m[15] - m[0] * m[7] * m[13] - m[4] * m[1] * m[15]
-            + m[4] * m[3] * m[13]
-            + m[12] * m[1] * m[7]
-            - m[12] * m[3] * m[5];
-        inv[14] = -m[0] * m[5] * m[14] + m[0] * m[6] * m[13] + m[4] * m[1] * m[14]
-            - m[4] * m[2] * m[13]
-            - m[12] * m[1] * m[6]
-            + m[12] * m[2] * m[5];
-        inv[3] = -m[1] * m[6] * m[11] + m[1] * m[7] * m[10] + m[5] * m[2] * m[11]
-            - m[5] * m[3] * m[10]
-            - m[9] * m[2] * m[7]
-            + m[9] * m[3] * m[6];
-        inv[7] = m[0] * m[6] * m[11] - m[0] * m[7] * m[10] - m[4] * m[2] * m[11]
-            + m[4] * m[3] * m[10]
-            + m[8] * m[2] * m[7]
-            - m[8] * m[3] * m[6];
-        inv[11] = -m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11]
-            - m[4] * m[3] * m[9]
-            - m[8] * m[1] * m[7]
-            + m[8] * m[3] * m[5];
-        inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10]
-            + m[4] * m[2] * m[9]
-            + m[8] * m[1] * m[6]
-            - m[8] * m[2] * m[5];
+        // Element (row r, column c) of the adjugate is the cofactor of element (c, r).
+        let inv: [f64; 16] = std::array::from_fn(|k| cofactor(&m, k / 4, k % 4));
         let det = m[0] * inv[0] + m[1] * inv[4] + m[2] * inv[8] + m[3] * inv[12];
         if det == 0.0 || !det.is_finite() {
             return None;
@@ -386,6 +355,32 @@ mod tests {
         let inv = m.inverse().expect("invertible");
         assert!(close(&m.mul(&inv), &Mat4::IDENTITY));
         assert!(Mat4([0.0; 16]).inverse().is_none());
+    }
+
+    /// Each element is the four products summed in order, with no +0.0 to start from: all
+    /// products -0.0 give -0.0 (the modelview-projection product has always been this sum).
+    #[test]
+    fn product_sums_the_four_products_in_order() {
+        let a = Mat4::scale(-1.0, 1.0, 1.0);
+        let mut b = Mat4::IDENTITY;
+        b.0[0] = -1.0;
+        b.0[1] = -0.0;
+        b.0[2] = -0.0;
+        b.0[3] = -0.0;
+        // Row 1, column 0: 0 * -1 + 1 * -0 + 0 * -0 + 0 * -0.
+        let p = a.mul(&b);
+        assert!(p.at(1, 0) == 0.0 && p.at(1, 0).is_sign_negative());
+        // Row 0, column 1: -1 * 0 + 0 * 1 + 0 * 0 + 0 * 0 = -0 + 0 = +0.
+        assert!(p.at(0, 1) == 0.0 && p.at(0, 1).is_sign_positive());
+        let m = Mat4::rotate(30.0, 1.0, 2.0, 3.0);
+        let v = [0.5, -2.0, 3.0, 1.0];
+        let col = m.mul(&Mat4(
+            [v, [0.0; 4], [0.0; 4], [0.0; 4]]
+                .concat()
+                .try_into()
+                .unwrap(),
+        ));
+        assert_eq!(col.0[..4], m.transform(v));
     }
 
     #[test]

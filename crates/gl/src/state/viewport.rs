@@ -1,8 +1,5 @@
 //! Viewport and depth range (spec 2.11.1; table 6.9): the GL_VIEWPORT_BIT attribute group.
 
-/// GL_MAX_VIEWPORT_DIMS (table 6.28): viewport width and height are clamped to this.
-pub const MAX_VIEWPORT_DIMS: [i32; 2] = [16384, 16384];
-
 #[derive(Clone, Debug, PartialEq)]
 pub struct ViewportState {
     /// GL_VIEWPORT x, y, width, height: 0,0 and the window size at first make-current.

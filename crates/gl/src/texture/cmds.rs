@@ -1,19 +1,19 @@
 //! The `texture` commands (spec 3.8.1-3.8.12, 6.1.4): image specification, parameters,
 //! objects, queries, with the errors of their man pages.
 
-use super::depth_stencil;
 use super::format::{BaseFormat, Dims, ImageTarget, Kind};
 use super::image::TexImage;
 use super::TexRef;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::{GlError, GlResult};
+use crate::locks::{lock, read, write};
+use crate::pixel::depth_stencil;
 use crate::pixel::format::{GroupKind, PixelDesc, PixelFormat};
 use crate::pixel::pack::pack;
 use crate::pixel::pipeline::transfer;
-use crate::pixel::store::Layout;
+use crate::pixel::store::{unpack_modes, Layout};
 use crate::pixel::Groups;
-use crate::share::{lock, read, write};
 use crate::types::*;
 
 /// Checks one dimension of a texture image: 0, or a positive size plus 2*border. Spec 3.8.1
@@ -208,22 +208,19 @@ impl Context {
     /// stencil map). None when the data is short or memory runs out.
     fn client_texels(
         &self,
+        modes: &PixelStoreModes,
         ct: ClientTexels,
         size: [i32; 3],
         three_d: bool,
         data: Option<&[u8]>,
     ) -> Option<Texels> {
         if !ct.packed_depth_stencil {
-            return Some((self.unpack_transfer(ct.desc, size, three_d, data)?, None));
+            return Some((
+                self.unpack_transfer(modes, ct.desc, size, three_d, data)?,
+                None,
+            ));
         }
-        let lay = Layout::new(
-            &self.state.unpack,
-            ct.desc,
-            size[0],
-            size[1],
-            size[2],
-            three_d,
-        )?;
+        let lay = Layout::new(modes, ct.desc, size[0], size[1], size[2], three_d)?;
         let (depth, stencil) = depth_stencil::unpack(&lay, data.unwrap_or(&[]))?;
         let (t, maps) = (&self.state.pixel_transfer, &self.state.pixel_maps);
         let depth = transfer(t, maps, GroupKind::Depth, Groups::Depth(depth));
@@ -303,23 +300,24 @@ impl Context {
                 ImageSource::Client { data, .. } => {
                     let ct = desc.expect("client images have a desc");
                     let three_d = dims == Dims::Three;
-                    match data {
+                    let modes = unpack_modes(&data);
+                    match data.as_ref().map(|p| &*p.bytes) {
                         Some(bytes)
                             if store_rgba8_direct(
-                                &self.state.unpack,
+                                &modes,
                                 &self.state.pixel_transfer,
                                 &mut img,
                                 [0; 3],
                                 size,
                                 three_d,
                                 ct.desc,
-                                &bytes,
+                                bytes,
                             ) =>
                         {
                             None
                         }
                         Some(bytes) => Some(
-                            self.client_texels(ct, size, three_d, Some(&bytes))
+                            self.client_texels(&modes, ct, size, three_d, Some(bytes))
                                 .ok_or(GlError::OutOfMemory)?,
                         ),
                         None => None,
@@ -421,12 +419,17 @@ impl Context {
         self.forget_render_state();
         if let (
             ImageSource::Client {
-                data: Some(bytes), ..
+                data:
+                    Some(Pixels {
+                        unpack: modes,
+                        bytes,
+                    }),
+                ..
             },
             Some(ClientTexels { desc, .. }),
         ) = (&source, desc)
         {
-            let (modes, transfer_modes) = (self.state.unpack, self.state.pixel_transfer);
+            let (modes, transfer_modes) = (*modes, self.state.pixel_transfer);
             let done = write(&self.target_object(it))
                 .image_mut(it.face, level as usize)
                 .is_some_and(|img| {
@@ -449,10 +452,11 @@ impl Context {
         let texels = match source {
             ImageSource::Client { data, .. } => self
                 .client_texels(
+                    &unpack_modes(&data),
                     desc.expect("client images have a desc"),
                     size,
                     three_d,
-                    data.as_deref(),
+                    data.as_ref().map(|p| &*p.bytes),
                 )
                 .ok_or(GlError::OutOfMemory)?,
             ImageSource::Copy { x, y } => self.copy_texels(base, stencil, x, y, dim[0], dim[1])?,
@@ -487,7 +491,7 @@ impl Context {
         border: i32,
         format: u32,
         ty: u32,
-        data: Option<Vec<u8>>,
+        data: Option<Pixels>,
     ) {
         let src = ImageSource::Client { format, ty, data };
         let r = self.tex_image(target, level, internalformat, [w, h, d], border, src);
@@ -507,7 +511,7 @@ impl Context {
         d: i32,
         format: u32,
         ty: u32,
-        data: Option<Vec<u8>>,
+        data: Option<Pixels>,
     ) {
         let src = ImageSource::Client { format, ty, data };
         let r = self.tex_sub_image(target, level, [x, y, z], [w, h, d], src);
@@ -572,7 +576,7 @@ impl Context {
         h: i32,
         d: i32,
         border: i32,
-        data: Vec<u8>,
+        data: Bytes,
     ) {
         let _ = (internalformat, w, h, d, border, data);
         let r = self
@@ -593,7 +597,7 @@ impl Context {
         h: i32,
         d: i32,
         format: u32,
-        data: Vec<u8>,
+        data: Bytes,
     ) {
         let _ = (x, y, z, w, h, d, format, data);
         let r = self
@@ -689,8 +693,12 @@ impl Context {
         Reply::Bool(true)
     }
 
-    pub(crate) fn cmd_prioritize_textures(&mut self, textures: Vec<u32>, priorities: Vec<f32>) {
-        for (name, p) in textures.iter().zip(priorities) {
+    pub(crate) fn cmd_prioritize_textures(
+        &mut self,
+        textures: Shared<u32>,
+        priorities: Shared<f32>,
+    ) {
+        for (name, &p) in textures.iter().zip(priorities.iter()) {
             if let Some(o) = self.textures.named(*name) {
                 write(&o).params.priority = p.clamp(0.0, 1.0);
                 super::bump_generation();
@@ -878,8 +886,25 @@ enum ImageSource {
     Client {
         format: u32,
         ty: u32,
-        data: Option<Vec<u8>>,
+        data: Option<Pixels>,
     },
     /// The framebuffer rectangle at (x, y) (CopyTexImage, CopyTexSubImage).
     Copy { x: i32, y: i32 },
+}
+
+impl crate::context::Context {
+    /// The texture object bound to `kind` on texture unit `unit` (the default object when 0
+    /// is bound) — what a sampler reads.
+    pub(crate) fn bound_texture(&self, unit: usize, kind: Kind) -> TexRef {
+        let name = self
+            .state
+            .texture
+            .units
+            .get(unit)
+            .and_then(|u| u.binding(kind.target()))
+            .unwrap_or(0);
+        self.textures
+            .resolve(unit, kind, name)
+            .unwrap_or_else(|| self.textures.defaults[kind as usize].clone())
+    }
 }

@@ -76,7 +76,9 @@ impl BaseFormat {
             GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24
             | GL_DEPTH_COMPONENT32 => BaseFormat::Depth,
             // Depth-stencil images: depth texels plus stencil indices (`depth_stencil`).
-            GL_DEPTH_STENCIL | super::depth_stencil::GL_DEPTH24_STENCIL8 => BaseFormat::Depth,
+            GL_DEPTH_STENCIL | crate::pixel::depth_stencil::GL_DEPTH24_STENCIL8 => {
+                BaseFormat::Depth
+            }
             _ => return None,
         })
     }
@@ -166,7 +168,7 @@ impl Kind {
 
     /// GL_MAX_TEXTURE_SIZE / GL_MAX_3D_TEXTURE_SIZE / GL_MAX_CUBE_MAP_TEXTURE_SIZE.
     pub fn max_size(self) -> i32 {
-        use crate::state::limits::*;
+        use crate::limits::*;
         match self {
             Kind::T1D | Kind::T2D => MAX_TEXTURE_SIZE,
             Kind::T3D => MAX_3D_TEXTURE_SIZE,

@@ -1,7 +1,7 @@
 //! One texture image (one level of one face): its size as specified (border included, as
 //! GL_TEXTURE_WIDTH reports it), internal format and texels (spec 3.8.1). Colour texels are
 //! RGBA8 with the internal components in the slots of table 6.1; depth texels are f32, and
-//! depth-stencil images (`depth_stencil`) keep a stencil index per texel beside them.
+//! depth-stencil images (`pixel::depth_stencil`) keep a stencil index per texel beside them.
 
 use super::format::BaseFormat;
 use crate::error::{GlError, GlResult};
@@ -61,7 +61,7 @@ impl TexImage {
             Texels::Rgba8(v)
         };
         let mut stencil = Vec::new();
-        if !proxy && super::depth_stencil::has_stencil(internal_format) {
+        if !proxy && crate::pixel::depth_stencil::has_stencil(internal_format) {
             stencil
                 .try_reserve_exact(n)
                 .map_err(|_| GlError::OutOfMemory)?;

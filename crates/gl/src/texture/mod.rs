@@ -11,7 +11,6 @@
 
 mod cmds;
 pub mod complete;
-pub mod depth_stencil;
 pub mod env;
 pub mod fast;
 pub mod format;
@@ -23,7 +22,7 @@ pub mod sample;
 mod sample_tests;
 pub mod stage;
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;
 
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -33,8 +32,8 @@ pub use format::{BaseFormat, Dims, ImageTarget, Kind};
 pub use image::{TexImage, Texels};
 pub use params::TexParams;
 
+use crate::locks::{lock, read, write};
 use crate::objects::Names;
-use crate::share::{lock, read, write};
 
 /// Counts changes to any texture object of any context (images, parameters). A context's
 /// render-state snapshot records the count it was built at and is rebuilt when it moved: a
@@ -232,22 +231,5 @@ impl Textures {
                 bump_generation();
             }
         }
-    }
-}
-
-impl crate::context::Context {
-    /// The texture object bound to `kind` on texture unit `unit` (the default object when 0
-    /// is bound) — what a sampler reads.
-    pub(crate) fn bound_texture(&self, unit: usize, kind: Kind) -> TexRef {
-        let name = self
-            .state
-            .texture
-            .units
-            .get(unit)
-            .and_then(|u| u.binding(kind.target()))
-            .unwrap_or(0);
-        self.textures
-            .resolve(unit, kind, name)
-            .unwrap_or_else(|| self.textures.defaults[kind as usize].clone())
     }
 }

@@ -14,8 +14,9 @@
 use super::format::BaseFormat;
 use super::image::{TexImage, Texels};
 use super::params::TexParams;
+use crate::compare::compare;
 use crate::enums::*;
-use crate::fragment::compare::compare;
+use crate::limits::MAX_TEXTURE_LOD_BIAS;
 use std::sync::Arc;
 
 /// One mipmap level as the sampler reads it.
@@ -386,7 +387,7 @@ impl Sampler {
         } else {
             img_base
         };
-        let limit = crate::state::texture_unit::MAX_TEXTURE_LOD_BIAS;
+        let limit = MAX_TEXTURE_LOD_BIAS;
         Some(Sampler {
             dims,
             cube,

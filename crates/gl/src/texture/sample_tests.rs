@@ -596,6 +596,7 @@ mod pipeline {
     use crate::command::Command as C;
     use crate::enums::*;
     use crate::framebuffer::{ColorBuffer, Framebuffer, FramebufferConfig, SharedFramebuffer};
+    use crate::texture::tests::rgba8_texel_at;
     use crate::types::Params;
     use crate::Context;
 
@@ -674,19 +675,7 @@ mod pipeline {
         });
         quad(&mut c);
         // Changed before the binned quad is drawn: the draw keeps the old texels.
-        c.execute(C::TexSubImage {
-            target: GL_TEXTURE_2D,
-            level: 0,
-            x: 0,
-            y: 0,
-            z: 0,
-            w: 1,
-            h: 1,
-            d: 1,
-            format: GL_RGBA,
-            ty: GL_UNSIGNED_BYTE,
-            data: Some(vec![0, 0, 0, 0]),
-        });
+        c.execute(rgba8_texel_at(0, 0, [0, 0, 0, 0]));
         c.execute(C::Finish);
         assert_eq!(pixel(&fb, 4, 4), [255, 0, 0, 255]);
         assert_eq!(pixel(&fb, 28, 4), [0, 128, 0, 255]);

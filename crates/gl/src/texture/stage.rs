@@ -13,8 +13,9 @@ use super::env;
 use super::fast::FastTex;
 use super::format::Kind;
 use super::sample::Sampler;
-use crate::raster::{TextureStage, MAX_TEXTURE_UNITS};
-use crate::share::read;
+use crate::limits::MAX_TEXTURE_UNITS;
+use crate::locks::read;
+use crate::render_state::TextureStage;
 use crate::state::texture_unit::TexEnv;
 use std::sync::Arc;
 

@@ -7,6 +7,38 @@ use crate::enums::*;
 use crate::error::GlError;
 use crate::types::{Params, Reply};
 
+/// glTexSubImage2D of one GL_UNSIGNED_BYTE texel of `format` at (x, y) of `level`.
+pub(crate) fn texel_sub_image(
+    target: u32,
+    level: i32,
+    (x, y): (i32, i32),
+    format: u32,
+    data: Option<Vec<u8>>,
+) -> C {
+    C::TexSubImage {
+        target,
+        level,
+        x,
+        y,
+        z: 0,
+        w: 1,
+        h: 1,
+        d: 1,
+        format,
+        ty: GL_UNSIGNED_BYTE,
+        // One texel: the initial unpack modes lay it out as any would.
+        data: data.map(|bytes| crate::types::Pixels {
+            unpack: Default::default(),
+            bytes: bytes.into(),
+        }),
+    }
+}
+
+/// glTexSubImage2D of the one RGBA8 texel `texel` at (x, y) of level 0 of GL_TEXTURE_2D.
+pub(crate) fn rgba8_texel_at(x: i32, y: i32, texel: [u8; 4]) -> C {
+    texel_sub_image(GL_TEXTURE_2D, 0, (x, y), GL_RGBA, Some(texel.to_vec()))
+}
+
 fn err(ctx: &mut Context) -> Option<GlError> {
     ctx.error.take()
 }
@@ -25,6 +57,7 @@ fn tex_image(
     ty: u32,
     data: Option<Vec<u8>>,
 ) {
+    let data = data.map(|d| ctx.client_pixels(d));
     ctx.execute(C::TexImage {
         target,
         level,
@@ -142,8 +175,8 @@ fn objects_bind_delete() {
         "2 is not a texture yet"
     );
     ctx.execute(C::PrioritizeTextures {
-        textures: vec![1, 9],
-        priorities: vec![2.0, 0.5],
+        textures: vec![1, 9].into(),
+        priorities: vec![2.0, 0.5].into(),
     });
     let p = ctx.execute(C::GetTexParameter {
         target: GL_TEXTURE_2D,
@@ -469,19 +502,13 @@ fn proxies_check_size_without_errors() {
     );
     // The real 2D texture is untouched by proxies.
     assert_eq!(level_param(&mut ctx, GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 0);
-    ctx.execute(C::TexSubImage {
-        target: GL_PROXY_TEXTURE_2D,
-        level: 0,
-        x: 0,
-        y: 0,
-        z: 0,
-        w: 1,
-        h: 1,
-        d: 1,
-        format: GL_RGBA,
-        ty: GL_UNSIGNED_BYTE,
-        data: None,
-    });
+    ctx.execute(texel_sub_image(
+        GL_PROXY_TEXTURE_2D,
+        0,
+        (0, 0),
+        GL_RGBA,
+        None,
+    ));
     assert_eq!(err(&mut ctx), Some(GlError::InvalidEnum));
 }
 
@@ -513,7 +540,8 @@ fn sub_image_unpack_state_and_transfer() {
         });
         ctx.error.take()
     };
-    assert_eq!(sub(&mut ctx, 1, 1, 2, 1, Some(vec![9, 200, 100])), None);
+    let data = Some(ctx.client_pixels(vec![9, 200, 100]));
+    assert_eq!(sub(&mut ctx, 1, 1, 2, 1, data), None);
     ctx.state.unpack = Default::default();
     ctx.state.pixel_transfer = Default::default();
     let img = get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_RGB, 4 * 2 * 3);
@@ -531,19 +559,7 @@ fn sub_image_unpack_state_and_transfer() {
         sub(&mut ctx, 0, 0, -1, 1, None),
         Some(GlError::InvalidValue)
     );
-    ctx.execute(C::TexSubImage {
-        target: GL_TEXTURE_2D,
-        level: 3,
-        x: 0,
-        y: 0,
-        z: 0,
-        w: 1,
-        h: 1,
-        d: 1,
-        format: GL_RGB,
-        ty: GL_UNSIGNED_BYTE,
-        data: None,
-    });
+    ctx.execute(texel_sub_image(GL_TEXTURE_2D, 3, (0, 0), GL_RGB, None));
     assert_eq!(
         err(&mut ctx),
         Some(GlError::InvalidOperation),
@@ -731,7 +747,7 @@ fn compressed_images_are_unsupported() {
         h: 4,
         d: 1,
         border: 0,
-        data: vec![0; 8],
+        data: vec![0; 8].into(),
     });
     assert_eq!(err(&mut ctx), Some(GlError::InvalidEnum));
     ctx.execute(C::GetCompressedTexImage {
@@ -787,19 +803,7 @@ fn rgba8_fast_path_matches_the_general_path() {
         "row 1, pixel 1 of the client image"
     );
     // Sub-images take the same path.
-    ctx.execute(C::TexSubImage {
-        target: GL_TEXTURE_2D,
-        level: 0,
-        x: 2,
-        y: 1,
-        z: 0,
-        w: 1,
-        h: 1,
-        d: 1,
-        format: GL_RGBA,
-        ty: GL_UNSIGNED_BYTE,
-        data: Some(vec![1, 2, 3, 4]),
-    });
+    ctx.execute(rgba8_texel_at(2, 1, [1, 2, 3, 4]));
     let after = get_image(&mut ctx, GL_TEXTURE_2D, 0, GL_RGBA, 32);
     assert_eq!(&after[24..28], &[1, 2, 3, 4]);
     assert_eq!(&after[..24], &fast[..24]);
@@ -889,7 +893,7 @@ fn generic_compressed_formats_report_their_base_format() {
 
 #[test]
 fn stencil_size_query_counts_depth_stencil_images_only() {
-    use super::depth_stencil::{GL_DEPTH24_STENCIL8, GL_UNSIGNED_INT_24_8};
+    use crate::pixel::depth_stencil::{GL_DEPTH24_STENCIL8, GL_UNSIGNED_INT_24_8};
     let mut ctx = Context::new();
     let stencil_size = super::format::GL_TEXTURE_STENCIL_SIZE;
     tex2d(&mut ctx, GL_RGBA8, 1, 1, GL_RGBA, vec![0; 4]);
@@ -926,7 +930,7 @@ fn stencil_size_query_counts_depth_stencil_images_only() {
 
 #[test]
 fn depth_stencil_formats_and_their_errors() {
-    use super::depth_stencil::{GL_DEPTH24_STENCIL8, GL_UNSIGNED_INT_24_8};
+    use crate::pixel::depth_stencil::{GL_DEPTH24_STENCIL8, GL_UNSIGNED_INT_24_8};
     let mut ctx = Context::new();
     let mut t = |target, ifmt, format, ty| {
         let (h, d) = if target == GL_TEXTURE_3D {
@@ -982,7 +986,7 @@ fn depth_stencil_formats_and_their_errors() {
 
 #[test]
 fn depth_stencil_texels_round_trip() {
-    use super::depth_stencil::{GL_DEPTH24_STENCIL8, GL_UNSIGNED_INT_24_8};
+    use crate::pixel::depth_stencil::{GL_DEPTH24_STENCIL8, GL_UNSIGNED_INT_24_8};
     let mut ctx = Context::new();
     let raw = [0x400000BBu32, 0x7F000001, 0xC0000080, 0xFFFFFFFF];
     let bytes: Vec<u8> = raw.iter().flat_map(|v| v.to_ne_bytes()).collect();
@@ -1044,7 +1048,7 @@ fn depth_stencil_texels_round_trip() {
             d: 1,
             format,
             ty,
-            data: Some(data),
+            data: Some(ctx.client_pixels(data)),
         });
         assert_eq!(err(ctx), None);
     };

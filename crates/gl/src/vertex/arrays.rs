@@ -3,14 +3,15 @@
 //! blocks starting at element `first`) or from a buffer object's data (spec 2.9). Colours
 //! and normals of integer types are normalized as table 2.9 says; other arrays are not.
 
-use super::batch::{ALL, COLOR, EDGE, FOG, NORMAL, SECONDARY, TEX0};
-use super::{VertexAttribs, BATCH_CAP};
+use super::BATCH_CAP;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
+use crate::limits::MAX_TEXTURE_UNITS;
+use crate::locks::read;
 use crate::objects::Buffers;
-use crate::raster::MAX_TEXTURE_UNITS;
-use crate::share::read;
+use crate::primitive::batch::{ALL, COLOR, EDGE, FOG, NORMAL, SECONDARY, TEX0};
+use crate::primitive::VertexAttribs;
 use crate::state::arrays::type_size;
 use crate::state::{ArrayPointer, ArrayState};
 use crate::types::{ArrayKind, ClientArrays};
@@ -327,20 +328,30 @@ impl Fetcher<'_> {
     }
 }
 
-/// The source of one enabled array: a buffer object's data or the copied client block.
+/// The source of one enabled array: the block the command holds for it (client memory, or
+/// any array of a display list's compiled draw), else the buffer object its pointer named.
+/// Disabled arrays, and with a `complete` command every array without a block, have none.
 fn array_source<'a>(
     buffers: &'a Buffers,
     kind: ArrayKind,
     p: &ArrayPointer,
     arrays: &'a ClientArrays,
 ) -> Option<Source<'a>> {
-    if !p.enabled {
+    let block = arrays.block(kind);
+    if arrays.complete {
+        block?;
+    } else if !p.enabled {
         return None;
     }
+    let (size, ty, stride) = match block {
+        Some(b) => (b.size, b.ty, b.stride as i32),
+        None if p.buffer != 0 => (p.size, p.ty, p.stride),
+        None => return None,
+    };
     let (size, ty) = if kind == ArrayKind::EdgeFlag {
         (1, GL_UNSIGNED_BYTE)
     } else {
-        (p.size.clamp(1, 4) as usize, p.ty)
+        (size.clamp(1, 4) as usize, ty)
     };
     if type_size(ty) == 0 {
         return None;
@@ -349,16 +360,17 @@ fn array_source<'a>(
         kind,
         ArrayKind::Color | ArrayKind::SecondaryColor | ArrayKind::Normal
     );
-    let stride = if p.stride == 0 {
+    let stride = if stride == 0 {
         size * type_size(ty)
     } else {
-        p.stride.max(0) as usize
+        stride.max(0) as usize
     };
-    let (bytes, offset, first_elem) = if p.buffer != 0 {
-        let buf = buffers.objects.get(&p.buffer)?;
-        (buf.data.as_slice(), p.ptr, 0)
-    } else {
-        (arrays.block(kind)?, 0, arrays.first.max(0) as u32)
+    let (bytes, offset, first_elem) = match block {
+        Some(b) => (&*b.bytes, 0, arrays.first.max(0) as u32),
+        None => {
+            let buf = buffers.objects.get(&p.buffer)?;
+            (buf.data.as_slice(), usize::try_from(p.offset).ok()?, 0)
+        }
     };
     Some(Source {
         bytes,
@@ -446,10 +458,20 @@ impl Context {
         }
     }
 
+    /// Whether a draw has a vertex array: the state's enable, or for a compiled draw
+    /// (`ClientArrays::complete`) the block it holds.
+    fn has_vertex_array(&self, arrays: &ClientArrays) -> bool {
+        if arrays.complete {
+            arrays.block(ArrayKind::Vertex).is_some()
+        } else {
+            self.state.arrays.vertex.enabled
+        }
+    }
+
     /// DrawArrays of the elements `range`: as `draw_array_range`, decoding each enabled
     /// array a batch at a time in one loop when every array holds the whole range.
     pub(crate) fn draw_array_span(&mut self, mode: u32, range: Range<u32>, arrays: &ClientArrays) {
-        if !self.state.arrays.vertex.enabled {
+        if !self.has_vertex_array(arrays) {
             return;
         }
         if !self.with_array_fetcher(arrays, |f| f.covers(range.start, range.end)) {
@@ -496,7 +518,7 @@ impl Context {
         mut idx: impl Iterator<Item = u32>,
         arrays: &ClientArrays,
     ) {
-        if !self.state.arrays.vertex.enabled {
+        if !self.has_vertex_array(arrays) {
             return;
         }
         let mut a = self.current_attribs();
@@ -565,7 +587,7 @@ impl Context {
 
     /// `draw_elements_indexed` of one piece.
     fn draw_elements_piece(&mut self, mode: u32, idx: &[u32], arrays: &ClientArrays) {
-        if !self.state.arrays.vertex.enabled || idx.is_empty() {
+        if !self.has_vertex_array(arrays) || idx.is_empty() {
             return;
         }
         let (lo, hi) = idx
@@ -615,28 +637,39 @@ impl Context {
         self.vertex.index_scratch = local;
     }
 
-    /// The indices of a DrawElements call read from the bound element array buffer.
+    /// The indices of a DrawElements call read from the bound element array buffer (an
+    /// invalid type is INVALID_ENUM, exhausted memory OUT_OF_MEMORY).
     pub(crate) fn element_buffer_indices(
         &mut self,
         ty: u32,
-        offset: usize,
+        offset: u64,
         count: usize,
     ) -> Option<Vec<u32>> {
+        let r = self.read_buffer_indices(ty, offset, count);
+        r.map_err(|e| self.set_error(e)).ok()
+    }
+
+    /// `count` indices of type `ty` at `offset` in the bound element array buffer (fewer when
+    /// the buffer ends first), or the error reading them raises.
+    pub(crate) fn read_buffer_indices(
+        &self,
+        ty: u32,
+        offset: u64,
+        count: usize,
+    ) -> Result<Vec<u32>, GlError> {
+        let offset = usize::try_from(offset).unwrap_or(usize::MAX);
         let size = match ty {
             GL_UNSIGNED_BYTE => 1,
             GL_UNSIGNED_SHORT => 2,
             GL_UNSIGNED_INT => 4,
-            _ => {
-                self.set_error(GlError::InvalidEnum);
-                return None;
-            }
+            _ => return Err(GlError::InvalidEnum),
         };
         let buf = self.state.arrays.element_array_buffer;
-        let out = self.with_buffer_data(buf, |data| {
+        self.with_buffer_data(buf, |data| {
             let data = data.unwrap_or(&[]);
             let n = count.min(data.len().saturating_sub(offset) / size);
             let mut out = Vec::new();
-            out.try_reserve(n).ok()?;
+            out.try_reserve(n).map_err(|_| GlError::OutOfMemory)?;
             for k in 0..n {
                 let b = &data[offset + k * size..];
                 out.push(match size {
@@ -645,11 +678,7 @@ impl Context {
                     _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
                 });
             }
-            Some(out)
-        });
-        if out.is_none() {
-            self.set_error(GlError::OutOfMemory);
-        }
-        out
+            Ok(out)
+        })
     }
 }

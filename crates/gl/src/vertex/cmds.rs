@@ -1,11 +1,11 @@
 //! The `vertex` commands: entry points called by `Context::dispatch` (spec 2.6-2.10, 2.13,
 //! 5.2, 5.3).
 
-use super::batch::{COLOR, EDGE, FOG, NORMAL, SECONDARY, TEX0};
 use super::setup_state::tex_unit;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
+use crate::primitive::batch::{COLOR, EDGE, FOG, NORMAL, SECONDARY, TEX0};
 use crate::primitive::feedback::valid_kind;
 use crate::primitive::select::MAX_NAME_STACK_DEPTH;
 use crate::types::*;
@@ -120,7 +120,7 @@ impl Context {
             self.set_error(GlError::InvalidEnum);
             return;
         }
-        if self.sources_mapped_buffer(false) {
+        if !arrays.complete && self.sources_mapped_buffer(false) {
             self.set_error(GlError::InvalidOperation);
             return;
         }
@@ -145,7 +145,8 @@ impl Context {
             self.set_error(GlError::InvalidEnum);
             return;
         }
-        if self.sources_mapped_buffer(matches!(indices, Indices::Buffer { .. })) {
+        if !arrays.complete && self.sources_mapped_buffer(matches!(indices, Indices::Buffer { .. }))
+        {
             self.set_error(GlError::InvalidOperation);
             return;
         }
@@ -167,7 +168,7 @@ impl Context {
             self.set_error(GlError::InvalidValue);
             return;
         }
-        if self.sources_mapped_buffer(false) {
+        if !arrays.complete && self.sources_mapped_buffer(false) {
             self.set_error(GlError::InvalidOperation);
             return;
         }

@@ -2,10 +2,11 @@
 //! whole batch at glEnd) to the primitive pipeline, keeping the vertices that primitives
 //! still being assembled need (strips, fans, loops).
 
-use super::{VertexAttribs, BATCH_CAP};
+use super::BATCH_CAP;
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
+use crate::primitive::VertexAttribs;
 use crate::primitive::{Carry, Target};
 
 impl Context {
@@ -49,7 +50,7 @@ impl Context {
     pub(crate) fn emit_vertex_with(&mut self, v: [f32; 4], a: &VertexAttribs) {
         let b = &mut self.vertex.batch;
         let ok = b.push(v, a);
-        b.stale = super::batch::ALL;
+        b.stale = crate::primitive::batch::ALL;
         if !ok {
             self.set_error(GlError::OutOfMemory);
             return;

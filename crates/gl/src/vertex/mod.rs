@@ -4,14 +4,13 @@
 //! Owner: vertex.
 
 mod arrays;
-mod batch;
 mod cmds;
 mod direct;
 mod flush;
 mod quad_run;
-pub(crate) use quad_run::keeps_quads_open;
 mod rasterpos;
 mod reuse;
+pub(crate) use reuse::{Distinct, MAX_VERTICES as DISTINCT_MAX_VERTICES};
 mod setup_state;
 
 #[cfg(test)]
@@ -21,13 +20,10 @@ mod reuse_tests;
 #[cfg(test)]
 mod tests;
 
-pub use batch::Batch;
-pub(crate) use batch::VertexAttribs;
-
 use crate::enums::*;
 use crate::primitive::feedback::Feedback;
 use crate::primitive::select::Select;
-use crate::primitive::{Carry, Pipe, Setup};
+use crate::primitive::{Batch, Carry, Pipe, Setup};
 
 /// Vertices per batch before a partial flush; a multiple of 2, 3 and 4 so that independent
 /// primitives never straddle a flush.
@@ -41,6 +37,26 @@ pub(crate) fn keeps_setup(cmd: &crate::command::Command) -> bool {
     matches!(
         cmd,
         C::Begin { .. } | C::DrawArrays { .. } | C::DrawElements { .. } | C::Rect { .. }
+    )
+}
+
+/// The commands after which an open GL_QUADS run stays open: the next glBegin(GL_QUADS)
+/// and the commands that only set current vertex attributes (Mesa's immediate mode does not
+/// flush on them either). `quad_run` keeps the run open.
+pub(crate) fn keeps_quads_open(cmd: &crate::command::Command) -> bool {
+    use crate::command::Command as C;
+    matches!(
+        cmd,
+        C::Begin { mode: GL_QUADS }
+            | C::Vertex { .. }
+            | C::Color { .. }
+            | C::SecondaryColor { .. }
+            | C::Normal { .. }
+            | C::TexCoord { .. }
+            | C::MultiTexCoord { .. }
+            | C::FogCoord { .. }
+            | C::EdgeFlag { .. }
+            | C::Index { .. }
     )
 }
 

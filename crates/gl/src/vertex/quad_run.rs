@@ -12,29 +12,8 @@
 //! draws it first. Nothing can observe the delay: every command that could see the quads'
 //! pixels or depend on their order draws them first.
 
-use crate::command::Command;
 use crate::context::Context;
 use crate::enums::*;
-
-/// The commands after which an open GL_QUADS run stays open: the next glBegin(GL_QUADS)
-/// and the commands that only set current vertex attributes (Mesa's immediate mode does not
-/// flush on them either).
-pub(crate) fn keeps_quads_open(cmd: &Command) -> bool {
-    use Command as C;
-    matches!(
-        cmd,
-        C::Begin { mode: GL_QUADS }
-            | C::Vertex { .. }
-            | C::Color { .. }
-            | C::SecondaryColor { .. }
-            | C::Normal { .. }
-            | C::TexCoord { .. }
-            | C::MultiTexCoord { .. }
-            | C::FogCoord { .. }
-            | C::EdgeFlag { .. }
-            | C::Index { .. }
-    )
-}
 
 impl Context {
     /// glEnd of a GL_QUADS pair: true when the pair was kept open to merge with the next one
@@ -61,7 +40,7 @@ impl Context {
             return false;
         }
         self.vertex.begin_mode = Some(GL_QUADS);
-        self.vertex.batch.stale = super::batch::ALL;
+        self.vertex.batch.stale = crate::primitive::batch::ALL;
         true
     }
 

@@ -4,8 +4,8 @@
 
 use crate::context::Context;
 use crate::enums::*;
+use crate::limits::MAX_TEXTURE_UNITS;
 use crate::primitive::transform::{clamp01, clip_code, mat_mul, to_window};
-use crate::raster::MAX_TEXTURE_UNITS;
 
 impl Context {
     pub(crate) fn raster_pos(&mut self, v: [f32; 4]) {

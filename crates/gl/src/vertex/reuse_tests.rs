@@ -217,7 +217,7 @@ fn a_triangle_grid_is_drawn_through_its_distinct_vertices() {
 fn batches_without_repeats_or_with_lit_vertices_are_drawn_as_they_are() {
     let mut r = super::reuse::Reuse::default();
     let mut b = super::Batch::default();
-    let a = super::VertexAttribs::default();
+    let a = crate::primitive::VertexAttribs::default();
     for i in 0..60 {
         assert!(b.push([i as f32, 0.0, 0.0, 1.0], &a));
     }
@@ -267,4 +267,71 @@ fn batches_without_repeats_or_with_lit_vertices_are_drawn_as_they_are() {
     let t = &probes[0].triangles;
     assert_eq!(t.len(), 20);
     assert_ne!(t[0][0].color, t[19][0].color, "the material change shows");
+}
+
+/// `Distinct` (shared by immediate mode and `lists::dedup`) numbers a batch's vertices by
+/// the first vertex with the same bits in the position and every column, in the order of
+/// first use: -0.0 and 0.0, and NaNs with different payloads, are different vertices; two
+/// vertices at one position with different attributes are too. Batches where more than
+/// three vertices in four are distinct are refused.
+#[test]
+fn distinct_vertices_are_bitwise_equal_ones_in_first_use_order() {
+    let values = [0.0, -0.0, 1.0, f32::NAN, f32::from_bits(0x7fc0_0001)];
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut next = |n: usize| {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % n as u64) as usize
+    };
+    let mut d = super::Distinct::default();
+    let mut idx = Vec::new();
+    for case in 0..200 {
+        let n = 12 + next(300);
+        let mut b = super::Batch::default();
+        let mut vs = Vec::new();
+        for _ in 0..n {
+            let mut a = crate::primitive::VertexAttribs::default();
+            // Few distinct values, so that most vertices repeat one before them.
+            let obj = [values[next(2)], values[next(5)], 0.0, 1.0];
+            if case % 2 == 0 {
+                a.normal = [values[next(5)], 0.0, 1.0];
+            }
+            if case % 3 == 0 {
+                a.color[0] = values[next(3)];
+                a.tex[1][2] = values[next(2)];
+                a.edge = next(2) == 0;
+            }
+            assert!(b.push(obj, &a));
+            vs.push((obj, a));
+        }
+        let bits = |(o, a): &([f32; 4], crate::primitive::VertexAttribs)| {
+            let mut w: Vec<u32> = o.iter().map(|x| x.to_bits()).collect();
+            w.extend(a.color.iter().chain(&a.normal).map(|x| x.to_bits()));
+            w.extend(a.tex.iter().flatten().map(|x| x.to_bits()));
+            w.push(a.edge as u32);
+            w
+        };
+        let mut first: Vec<usize> = Vec::new();
+        let want: Vec<u32> = vs
+            .iter()
+            .enumerate()
+            .map(
+                |(i, v)| match first.iter().position(|&f| bits(&vs[f]) == bits(v)) {
+                    Some(k) => k as u32,
+                    None => {
+                        first.push(i);
+                        first.len() as u32 - 1
+                    }
+                },
+            )
+            .collect();
+        let found = d.find(&b, &mut idx);
+        assert_eq!(found, first.len() * 4 <= n * 3, "case {case}");
+        if found {
+            assert_eq!(idx, want, "case {case}");
+            let f: Vec<usize> = d.first.iter().map(|&f| f as usize).collect();
+            assert_eq!(f, first, "case {case}");
+        }
+    }
 }

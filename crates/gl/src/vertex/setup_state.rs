@@ -2,14 +2,14 @@
 //! (matrices, viewport, clip planes, polygon and point state) and the current values a
 //! vertex carries (spec 2.7, table 6.5).
 
-use super::VertexAttribs;
 use crate::context::Context;
 use crate::enums::*;
+use crate::limits::MAX_TEXTURE_UNITS;
 use crate::primitive::lighting::{Lighting, NormalXform};
-use crate::primitive::setup::{mat_mul4, Offset, PointParams, IDENTITY};
+use crate::primitive::setup::{Offset, PointParams, IDENTITY};
 use crate::primitive::texgen::TexGenUnit;
 use crate::primitive::Setup;
-use crate::raster::MAX_TEXTURE_UNITS;
+use crate::primitive::VertexAttribs;
 use crate::state::State;
 
 impl Context {
@@ -44,7 +44,7 @@ impl Context {
         Setup {
             modelview: st.modelview().0,
             projection: st.projection().0,
-            mvp: mat_mul4(&st.projection().0, &st.modelview().0),
+            mvp: st.projection().mul(st.modelview()).0,
             tex_matrix,
             planes,
             viewport: vp.map(|x| x as f32),
@@ -112,7 +112,7 @@ impl Context {
         c.tex_coords = a.tex;
         c.fog_coord = a.fog;
         c.edge_flag = a.edge;
-        self.vertex.batch.stale = super::batch::ALL;
+        self.vertex.batch.stale = crate::primitive::batch::ALL;
         self.state.track_color_material();
     }
 }

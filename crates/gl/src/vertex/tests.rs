@@ -33,15 +33,15 @@ fn draw_arrays_decodes_types_and_normalizes_colours() {
         .iter()
         .flat_map(|x| x.to_ne_bytes())
         .collect();
-    let arrays = ClientArrays {
-        first: 2,
-        count: 3,
-        blocks: vec![
+    let arrays = c.client_array_data(
+        2,
+        3,
+        vec![
             (ArrayKind::Vertex, verts),
             (ArrayKind::Color, colors),
             (ArrayKind::TexCoord(1), tex),
         ],
-    };
+    );
     c.execute(C::Color {
         c: [0.5, 0.5, 0.5, 0.5],
     });
@@ -72,18 +72,18 @@ fn signed_colour_normalization_and_errors() {
     a.color.enabled = true;
     a.color.size = 4;
     a.color.ty = GL_BYTE;
-    let arrays = ClientArrays {
-        first: 0,
-        count: 1,
-        blocks: vec![
+    let arrays = c.client_array_data(
+        0,
+        1,
+        vec![
             (ArrayKind::Vertex, f32_bytes(&[0.0, 0.0, 0.0])),
             (ArrayKind::Color, vec![127u8, 0x80, 0, 127]),
         ],
-    };
+    );
     c.execute(C::DrawElements {
         mode: GL_POINTS,
         count: 1,
-        indices: Indices::Client(vec![0]),
+        indices: Indices::Client(vec![0].into()),
         arrays: arrays.clone(),
     });
     let col = probe(&c).points[0].color;
@@ -123,27 +123,27 @@ fn array_element_sets_current_values_and_appends_vertices() {
     a.normal.enabled = true;
     a.normal.ty = GL_SHORT;
     a.edge_flag.enabled = true;
-    let arrays = |i: i32| ClientArrays {
-        first: i,
-        count: 1,
-        blocks: vec![
-            (ArrayKind::Vertex, f32_bytes(&[i as f32 * 0.1, 0.0])),
-            (
-                ArrayKind::Normal,
-                [0i16, 32767, 0]
-                    .iter()
-                    .flat_map(|x| x.to_ne_bytes())
-                    .collect(),
-            ),
-            (ArrayKind::EdgeFlag, vec![0]),
-        ],
+    let arrays = |c: &crate::Context, i: i32| {
+        c.client_array_data(
+            i,
+            1,
+            vec![
+                (ArrayKind::Vertex, f32_bytes(&[i as f32 * 0.1, 0.0])),
+                (
+                    ArrayKind::Normal,
+                    [0i16, 32767, 0]
+                        .iter()
+                        .flat_map(|x| x.to_ne_bytes())
+                        .collect(),
+                ),
+                (ArrayKind::EdgeFlag, vec![0]),
+            ],
+        )
     };
     c.execute(C::Begin { mode: GL_POINTS });
     for i in 0..3 {
-        c.execute(C::ArrayElement {
-            i,
-            arrays: arrays(i),
-        });
+        let arrays = arrays(&c, i);
+        c.execute(C::ArrayElement { i, arrays });
     }
     c.execute(C::End);
     let p = &probe(&c).points;
@@ -357,7 +357,7 @@ fn arrays_and_indices_from_buffer_objects() {
     data.extend(f32_bytes(&[0.0, 0.0, 0.5, 0.0, 0.0, 0.5]));
     c.execute(C::BufferData {
         target: GL_ARRAY_BUFFER,
-        size: data.len() as isize,
+        size: data.len() as i64,
         data: Some(data),
         usage: GL_STATIC_DRAW,
     });
@@ -376,7 +376,7 @@ fn arrays_and_indices_from_buffer_objects() {
     a.vertex.enabled = true;
     a.vertex.size = 2;
     a.vertex.buffer = 7;
-    a.vertex.ptr = 8;
+    a.vertex.offset = 8;
     a.element_array_buffer = 8;
     c.execute(C::DrawElements {
         mode: GL_POINTS,
@@ -413,14 +413,14 @@ fn grid_ctx(pts: &[[f32; 2]]) -> (crate::Context, ClientArrays) {
     let rgba: Vec<f32> = (0..pts.len())
         .flat_map(|i| [i as f32 / 10.0, 0.0, 0.0, 1.0])
         .collect();
-    let arrays = ClientArrays {
-        first: 0,
-        count: pts.len() as i32,
-        blocks: vec![
+    let arrays = c.client_array_data(
+        0,
+        pts.len() as i32,
+        vec![
             (ArrayKind::Vertex, f32_bytes(&xy)),
             (ArrayKind::Color, f32_bytes(&rgba)),
         ],
-    };
+    );
     (c, arrays)
 }
 
@@ -441,7 +441,7 @@ fn draw_elements_matches_the_same_vertices_drawn_in_order() {
             c.execute(C::DrawElements {
                 mode,
                 count: idx.len() as i32,
-                indices: Indices::Client(idx.clone()),
+                indices: Indices::Client(idx.clone().into()),
                 arrays: arrays.clone(),
             });
             let got = probe(&c).clone();
@@ -499,7 +499,7 @@ fn draw_elements_with_sparse_indices() {
     c.execute(C::DrawElements {
         mode: GL_TRIANGLES,
         count: 3,
-        indices: Indices::Client(vec![0, 4000, 4999]),
+        indices: Indices::Client(vec![0, 4000, 4999].into()),
         arrays,
     });
     let t = &probe(&c).triangles;
@@ -581,7 +581,13 @@ fn draw_arrays_matches_array_element() {
         a.state.arrays.normal.ty = GL_BYTE;
         let normals: Vec<u8> = (0..n).flat_map(|i| [i as u8, 0, 127]).collect();
         let mut arrays = arrays;
-        arrays.blocks.push((ArrayKind::Normal, normals));
+        let normal = a.client_array_data(0, n as i32, vec![(ArrayKind::Normal, normals)]);
+        arrays.blocks = arrays
+            .blocks
+            .iter()
+            .chain(normal.blocks.iter())
+            .cloned()
+            .collect();
         let (mut b, _) = grid_ctx(&pts);
         b.state.arrays = a.state.arrays.clone();
         a.execute(C::DrawArrays {
@@ -648,19 +654,21 @@ fn long_draw_elements_in_pieces_draw_what_the_vertices_in_order_draw() {
     }
     assert!(idx.len() > 6144);
     let color = |i: u32| [(i % 7) as f32 / 7.0, (i % 11) as f32 / 11.0, 0.5, 1.0];
-    let arrays_of = |p: &[[f32; 2]], c: &[[f32; 4]]| ClientArrays {
-        first: 0,
-        count: p.len() as i32,
-        blocks: vec![
-            (
-                ArrayKind::Vertex,
-                f32_bytes(&p.iter().flatten().copied().collect::<Vec<_>>()),
-            ),
-            (
-                ArrayKind::Color,
-                f32_bytes(&c.iter().flatten().copied().collect::<Vec<_>>()),
-            ),
-        ],
+    let arrays_of = |ctx: &crate::Context, p: &[[f32; 2]], c: &[[f32; 4]]| {
+        ctx.client_array_data(
+            0,
+            p.len() as i32,
+            vec![
+                (
+                    ArrayKind::Vertex,
+                    f32_bytes(&p.iter().flatten().copied().collect::<Vec<_>>()),
+                ),
+                (
+                    ArrayKind::Color,
+                    f32_bytes(&c.iter().flatten().copied().collect::<Vec<_>>()),
+                ),
+            ],
+        )
     };
     let setup = || {
         let mut c = ctx();
@@ -673,20 +681,22 @@ fn long_draw_elements_in_pieces_draw_what_the_vertices_in_order_draw() {
     let cols: Vec<[f32; 4]> = (0..pts.len() as u32).map(color).collect();
     for mode in [GL_POINTS, GL_LINES, GL_TRIANGLES] {
         let mut c = setup();
+        let arrays = arrays_of(&c, &pts, &cols);
         c.execute(C::DrawElements {
             mode,
             count: idx.len() as i32,
-            indices: Indices::Client(idx.clone()),
-            arrays: arrays_of(&pts, &cols),
+            indices: Indices::Client(idx.clone().into()),
+            arrays,
         });
         let dp: Vec<[f32; 2]> = idx.iter().map(|&i| pts[i as usize]).collect();
         let dc: Vec<[f32; 4]> = idx.iter().map(|&i| color(i)).collect();
         let mut d = setup();
+        let arrays = arrays_of(&d, &dp, &dc);
         d.execute(C::DrawArrays {
             mode,
             first: 0,
             count: dp.len() as i32,
-            arrays: arrays_of(&dp, &dc),
+            arrays,
         });
         let (got, want) = (probe(&c), probe(&d));
         assert_eq!(got.points, want.points, "mode {mode:#x}");

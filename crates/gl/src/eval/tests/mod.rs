@@ -50,7 +50,7 @@ pub(super) fn map1(c: &mut Context, target: u32, u: [f64; 2], points: &[f64]) {
         u1: u[0],
         u2: u[1],
         order: (points.len() / k) as i32,
-        points: points.to_vec(),
+        points: points.into(),
     });
     assert_eq!(c.error.take(), None);
 }
@@ -65,7 +65,7 @@ pub(super) fn map2(c: &mut Context, target: u32, dom: [f64; 4], order: [i32; 2],
         v1: dom[2],
         v2: dom[3],
         vorder: order[1],
-        points: points.to_vec(),
+        points: points.into(),
     });
     assert_eq!(c.error.take(), None);
 }

@@ -119,7 +119,7 @@ fn the_texture_map_with_most_coordinates_wins() {
         v1: 0.0,
         v2: 1.0,
         vorder: 1,
-        points: vec![0.9],
+        points: vec![0.9].into(),
     });
     assert_eq!(
         c.error.take(),

@@ -10,7 +10,7 @@ fn change_everything(c: &mut Context) {
         C::LineWidth { width: 3.0 },
         C::CullFace { mode: GL_FRONT },
         C::PolygonStipple {
-            pattern: vec![0x0F; 128],
+            pattern: c.client_pixels(vec![0x0F; 128]),
         },
         C::SampleCoverage {
             value: 0.5,
@@ -69,7 +69,7 @@ fn change_everything(c: &mut Context) {
             size: 3,
             ty: GL_FLOAT,
             stride: 12,
-            ptr: 64,
+            offset: 64,
         },
     ] {
         run(c, cmd);
@@ -226,7 +226,7 @@ fn client_attrib_groups() {
             size: 4,
             ty: GL_UNSIGNED_BYTE,
             stride: 0,
-            ptr: 8,
+            offset: 8,
         },
     );
     run(

@@ -7,6 +7,17 @@ const E: u32 = GL_INVALID_ENUM;
 const V: u32 = GL_INVALID_VALUE;
 const O: u32 = GL_INVALID_OPERATION;
 
+/// glMap1 of GL_MAP1_VERTEX_3 over [u1, u2] with `n` control values.
+fn map1_vertex3(u1: f64, u2: f64, order: i32, n: usize) -> C {
+    C::Map1 {
+        target: GL_MAP1_VERTEX_3,
+        u1,
+        u2,
+        order,
+        points: vec![0.0; n].into(),
+    }
+}
+
 #[test]
 fn invalid_enums() {
     let mut c = ctx();
@@ -163,29 +174,29 @@ fn invalid_enums() {
         },
         C::PixelMap {
             map: GL_PIXEL_MAP_A_TO_A + 1,
-            values: vec![0.0],
+            values: vec![0.0].into(),
         },
         C::VertexPointer {
             size: 3,
             ty: GL_UNSIGNED_BYTE,
             stride: 0,
-            ptr: 0,
+            offset: 0,
         },
         C::ColorPointer {
             size: 4,
             ty: GL_BITMAP,
             stride: 0,
-            ptr: 0,
+            offset: 0,
         },
         C::NormalPointer {
             ty: GL_UNSIGNED_BYTE,
             stride: 0,
-            ptr: 0,
+            offset: 0,
         },
         C::InterleavedArrays {
             format: GL_RGBA,
             stride: 0,
-            ptr: 0,
+            offset: 0,
         },
         C::GetString {
             name: GL_TEXTURE_2D,
@@ -220,7 +231,7 @@ fn invalid_enums() {
             u1: 0.0,
             u2: 1.0,
             order: 1,
-            points: vec![0.0; 3],
+            points: vec![0.0; 3].into(),
         },
         C::GetMap {
             target: GL_MAP1_VERTEX_3,
@@ -363,80 +374,59 @@ fn invalid_values() {
         },
         C::PixelMap {
             map: GL_PIXEL_MAP_I_TO_R,
-            values: vec![0.0; 3],
+            values: vec![0.0; 3].into(),
         },
         C::PixelMap {
             map: GL_PIXEL_MAP_R_TO_R,
-            values: vec![],
+            values: vec![].into(),
         },
         C::PixelMap {
             map: GL_PIXEL_MAP_R_TO_R,
-            values: vec![0.0; 257],
+            values: vec![0.0; 257].into(),
         },
         C::VertexPointer {
             size: 1,
             ty: GL_FLOAT,
             stride: 0,
-            ptr: 0,
+            offset: 0,
         },
         C::VertexPointer {
             size: 3,
             ty: GL_FLOAT,
             stride: -4,
-            ptr: 0,
+            offset: 0,
         },
         C::ColorPointer {
             size: 2,
             ty: GL_FLOAT,
             stride: 0,
-            ptr: 0,
+            offset: 0,
         },
         C::SecondaryColorPointer {
             size: 4,
             ty: GL_FLOAT,
             stride: 0,
-            ptr: 0,
+            offset: 0,
         },
         C::TexCoordPointer {
             size: 5,
             ty: GL_FLOAT,
             stride: 0,
-            ptr: 0,
+            offset: 0,
         },
-        C::EdgeFlagPointer { stride: -1, ptr: 0 },
+        C::EdgeFlagPointer {
+            stride: -1,
+            offset: 0,
+        },
         C::InterleavedArrays {
             format: GL_V3F,
             stride: -1,
-            ptr: 0,
+            offset: 0,
         },
-        C::Map1 {
-            target: GL_MAP1_VERTEX_3,
-            u1: 1.0,
-            u2: 1.0,
-            order: 1,
-            points: vec![0.0; 3],
-        },
-        C::Map1 {
-            target: GL_MAP1_VERTEX_3,
-            u1: 0.0,
-            u2: 1.0,
-            order: 0,
-            points: vec![],
-        },
-        C::Map1 {
-            target: GL_MAP1_VERTEX_3,
-            u1: 0.0,
-            u2: 1.0,
-            order: 31,
-            points: vec![0.0; 93],
-        },
-        C::Map1 {
-            target: GL_MAP1_VERTEX_3,
-            u1: 0.0,
-            u2: 1.0,
-            order: 2,
-            points: vec![],
-        },
+        map1_vertex3(1.0, 1.0, 1, 3),
+        map1_vertex3(0.0, 1.0, 0, 0),
+        map1_vertex3(0.0, 1.0, 31, 93),
+        map1_vertex3(0.0, 1.0, 2, 0),
         C::Map2 {
             target: GL_MAP2_VERTEX_3,
             u1: 0.0,
@@ -445,7 +435,7 @@ fn invalid_values() {
             v1: 2.0,
             v2: 2.0,
             vorder: 2,
-            points: vec![0.0; 12],
+            points: vec![0.0; 12].into(),
         },
         C::MapGrid1 {
             n: 0,
@@ -493,7 +483,7 @@ fn invalid_operations() {
         u1: 0.0,
         u2: 1.0,
         order: 1,
-        points: vec![2.0],
+        points: vec![2.0].into(),
     };
     expect_error(&mut c, map, O);
 }
@@ -605,7 +595,7 @@ fn state_commands_between_begin_and_end() {
             u1: 0.0,
             u2: 1.0,
             order: 1,
-            points: vec![0.0],
+            points: vec![0.0].into(),
         },
         C::GetIntegerv { pname: GL_BLEND },
         C::GetError,

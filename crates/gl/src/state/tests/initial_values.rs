@@ -400,49 +400,110 @@ fn pixel_operations_and_framebuffer_control_tables_6_19_and_6_20() {
     no_error(&mut c);
 }
 
+/// The single values of tables 6.21-6.23 (pixels) and 6.28-6.32 (implementation dependent),
+/// each through the glGet of its type.
+#[test]
+fn single_values_tables_6_21_to_6_23_and_6_28_to_6_32() {
+    enum Want {
+        I(i32),
+        F(f32),
+    }
+    use Want::{F, I};
+    let mut c = ctx();
+    for (pname, want) in [
+        // Tables 6.21-6.23.
+        (GL_UNPACK_SWAP_BYTES, I(0)),
+        (GL_UNPACK_LSB_FIRST, I(0)),
+        (GL_UNPACK_IMAGE_HEIGHT, I(0)),
+        (GL_UNPACK_SKIP_IMAGES, I(0)),
+        (GL_UNPACK_ROW_LENGTH, I(0)),
+        (GL_UNPACK_SKIP_ROWS, I(0)),
+        (GL_UNPACK_SKIP_PIXELS, I(0)),
+        (GL_UNPACK_ALIGNMENT, I(4)),
+        (GL_PACK_SWAP_BYTES, I(0)),
+        (GL_PACK_LSB_FIRST, I(0)),
+        (GL_PACK_IMAGE_HEIGHT, I(0)),
+        (GL_PACK_SKIP_IMAGES, I(0)),
+        (GL_PACK_ROW_LENGTH, I(0)),
+        (GL_PACK_SKIP_ROWS, I(0)),
+        (GL_PACK_SKIP_PIXELS, I(0)),
+        (GL_PACK_ALIGNMENT, I(4)),
+        (GL_MAP_COLOR, I(0)),
+        (GL_MAP_STENCIL, I(0)),
+        (GL_INDEX_SHIFT, I(0)),
+        (GL_INDEX_OFFSET, I(0)),
+        (GL_RED_SCALE, F(1.0)),
+        (GL_GREEN_SCALE, F(1.0)),
+        (GL_BLUE_SCALE, F(1.0)),
+        (GL_ALPHA_SCALE, F(1.0)),
+        (GL_DEPTH_SCALE, F(1.0)),
+        (GL_RED_BIAS, F(0.0)),
+        (GL_GREEN_BIAS, F(0.0)),
+        (GL_BLUE_BIAS, F(0.0)),
+        (GL_ALPHA_BIAS, F(0.0)),
+        (GL_DEPTH_BIAS, F(0.0)),
+        (GL_ZOOM_X, F(1.0)),
+        (GL_ZOOM_Y, F(1.0)),
+        // Tables 6.28-6.32.
+        (GL_MAX_LIGHTS, I(8)),
+        (GL_MAX_CLIP_PLANES, I(6)),
+        (GL_MAX_MODELVIEW_STACK_DEPTH, I(32)),
+        (GL_MAX_PROJECTION_STACK_DEPTH, I(32)),
+        (GL_MAX_TEXTURE_STACK_DEPTH, I(10)),
+        (GL_SUBPIXEL_BITS, I(8)),
+        (GL_MAX_3D_TEXTURE_SIZE, I(256)),
+        (GL_MAX_TEXTURE_SIZE, I(2048)),
+        (GL_MAX_CUBE_MAP_TEXTURE_SIZE, I(2048)),
+        (GL_MAX_PIXEL_MAP_TABLE, I(256)),
+        (GL_MAX_NAME_STACK_DEPTH, I(64)),
+        (GL_MAX_LIST_NESTING, I(64)),
+        (GL_MAX_EVAL_ORDER, I(30)),
+        (GL_MAX_ATTRIB_STACK_DEPTH, I(16)),
+        (GL_MAX_CLIENT_ATTRIB_STACK_DEPTH, I(16)),
+        (GL_AUX_BUFFERS, I(0)),
+        (GL_RGBA_MODE, I(1)),
+        (GL_INDEX_MODE, I(0)),
+        (GL_DOUBLEBUFFER, I(1)),
+        (GL_STEREO, I(0)),
+        (GL_MAX_TEXTURE_UNITS, I(4)),
+        (GL_SAMPLE_BUFFERS, I(0)),
+        (GL_SAMPLES, I(0)),
+        (GL_NUM_COMPRESSED_TEXTURE_FORMATS, I(0)),
+        (GL_RED_BITS, I(8)),
+        (GL_GREEN_BITS, I(8)),
+        (GL_BLUE_BITS, I(8)),
+        (GL_ALPHA_BITS, I(8)),
+        (GL_INDEX_BITS, I(0)),
+        (GL_DEPTH_BITS, I(24)),
+        (GL_STENCIL_BITS, I(8)),
+        (GL_ACCUM_RED_BITS, I(16)),
+        (GL_ACCUM_GREEN_BITS, I(16)),
+        (GL_ACCUM_BLUE_BITS, I(16)),
+        (GL_ACCUM_ALPHA_BITS, I(16)),
+        (GL_ATTRIB_STACK_DEPTH, I(0)),
+        (GL_CLIENT_ATTRIB_STACK_DEPTH, I(0)),
+        (GL_LIST_BASE, I(0)),
+        (GL_LIST_INDEX, I(0)),
+        (GL_LIST_MODE, I(0)),
+        (GL_NAME_STACK_DEPTH, I(0)),
+        (GL_RENDER_MODE, I(GL_RENDER as i32)),
+        (GL_SELECTION_BUFFER_SIZE, I(0)),
+        (GL_FEEDBACK_BUFFER_SIZE, I(0)),
+        (GL_FEEDBACK_BUFFER_TYPE, I(GL_2D as i32)),
+        (GL_MAX_ELEMENTS_INDICES, I(3000)),
+        (GL_MAX_ELEMENTS_VERTICES, I(3000)),
+    ] {
+        match want {
+            I(v) => assert_eq!(ints(&mut c, pname), [v], "pname {pname:#x}"),
+            F(v) => assert_eq!(floats(&mut c, pname), [v], "pname {pname:#x}"),
+        }
+    }
+    no_error(&mut c);
+}
+
 #[test]
 fn pixels_tables_6_21_to_6_23() {
     let mut c = ctx();
-    for (pname, v) in [
-        (GL_UNPACK_SWAP_BYTES, 0),
-        (GL_UNPACK_LSB_FIRST, 0),
-        (GL_UNPACK_IMAGE_HEIGHT, 0),
-        (GL_UNPACK_SKIP_IMAGES, 0),
-        (GL_UNPACK_ROW_LENGTH, 0),
-        (GL_UNPACK_SKIP_ROWS, 0),
-        (GL_UNPACK_SKIP_PIXELS, 0),
-        (GL_UNPACK_ALIGNMENT, 4),
-        (GL_PACK_SWAP_BYTES, 0),
-        (GL_PACK_LSB_FIRST, 0),
-        (GL_PACK_IMAGE_HEIGHT, 0),
-        (GL_PACK_SKIP_IMAGES, 0),
-        (GL_PACK_ROW_LENGTH, 0),
-        (GL_PACK_SKIP_ROWS, 0),
-        (GL_PACK_SKIP_PIXELS, 0),
-        (GL_PACK_ALIGNMENT, 4),
-        (GL_MAP_COLOR, 0),
-        (GL_MAP_STENCIL, 0),
-        (GL_INDEX_SHIFT, 0),
-        (GL_INDEX_OFFSET, 0),
-    ] {
-        assert_eq!(ints(&mut c, pname), [v], "pname {pname:#x}");
-    }
-    for (pname, v) in [
-        (GL_RED_SCALE, 1.0),
-        (GL_GREEN_SCALE, 1.0),
-        (GL_BLUE_SCALE, 1.0),
-        (GL_ALPHA_SCALE, 1.0),
-        (GL_DEPTH_SCALE, 1.0),
-        (GL_RED_BIAS, 0.0),
-        (GL_GREEN_BIAS, 0.0),
-        (GL_BLUE_BIAS, 0.0),
-        (GL_ALPHA_BIAS, 0.0),
-        (GL_DEPTH_BIAS, 0.0),
-        (GL_ZOOM_X, 1.0),
-        (GL_ZOOM_Y, 1.0),
-    ] {
-        assert_eq!(floats(&mut c, pname), [v], "pname {pname:#x}");
-    }
     for k in 0..10 {
         assert_eq!(ints(&mut c, GL_PIXEL_MAP_I_TO_I_SIZE + k), [1]);
         let r = run(
@@ -505,57 +566,6 @@ fn evaluators_and_hints_tables_6_26_and_6_27() {
 #[test]
 fn implementation_dependent_tables_6_28_to_6_32() {
     let mut c = ctx();
-    for (pname, v) in [
-        (GL_MAX_LIGHTS, 8),
-        (GL_MAX_CLIP_PLANES, 6),
-        (GL_MAX_MODELVIEW_STACK_DEPTH, 32),
-        (GL_MAX_PROJECTION_STACK_DEPTH, 32),
-        (GL_MAX_TEXTURE_STACK_DEPTH, 10),
-        (GL_SUBPIXEL_BITS, 8),
-        (GL_MAX_3D_TEXTURE_SIZE, 256),
-        (GL_MAX_TEXTURE_SIZE, 2048),
-        (GL_MAX_CUBE_MAP_TEXTURE_SIZE, 2048),
-        (GL_MAX_PIXEL_MAP_TABLE, 256),
-        (GL_MAX_NAME_STACK_DEPTH, 64),
-        (GL_MAX_LIST_NESTING, 64),
-        (GL_MAX_EVAL_ORDER, 30),
-        (GL_MAX_ATTRIB_STACK_DEPTH, 16),
-        (GL_MAX_CLIENT_ATTRIB_STACK_DEPTH, 16),
-        (GL_AUX_BUFFERS, 0),
-        (GL_RGBA_MODE, 1),
-        (GL_INDEX_MODE, 0),
-        (GL_DOUBLEBUFFER, 1),
-        (GL_STEREO, 0),
-        (GL_MAX_TEXTURE_UNITS, 4),
-        (GL_SAMPLE_BUFFERS, 0),
-        (GL_SAMPLES, 0),
-        (GL_NUM_COMPRESSED_TEXTURE_FORMATS, 0),
-        (GL_RED_BITS, 8),
-        (GL_GREEN_BITS, 8),
-        (GL_BLUE_BITS, 8),
-        (GL_ALPHA_BITS, 8),
-        (GL_INDEX_BITS, 0),
-        (GL_DEPTH_BITS, 24),
-        (GL_STENCIL_BITS, 8),
-        (GL_ACCUM_RED_BITS, 16),
-        (GL_ACCUM_GREEN_BITS, 16),
-        (GL_ACCUM_BLUE_BITS, 16),
-        (GL_ACCUM_ALPHA_BITS, 16),
-        (GL_ATTRIB_STACK_DEPTH, 0),
-        (GL_CLIENT_ATTRIB_STACK_DEPTH, 0),
-        (GL_LIST_BASE, 0),
-        (GL_LIST_INDEX, 0),
-        (GL_LIST_MODE, 0),
-        (GL_NAME_STACK_DEPTH, 0),
-        (GL_RENDER_MODE, GL_RENDER as i32),
-        (GL_SELECTION_BUFFER_SIZE, 0),
-        (GL_FEEDBACK_BUFFER_SIZE, 0),
-        (GL_FEEDBACK_BUFFER_TYPE, GL_2D as i32),
-        (GL_MAX_ELEMENTS_INDICES, 3000),
-        (GL_MAX_ELEMENTS_VERTICES, 3000),
-    ] {
-        assert_eq!(ints(&mut c, pname), [v], "pname {pname:#x}");
-    }
     assert_eq!(ints(&mut c, GL_MAX_VIEWPORT_DIMS), [16384, 16384]);
     assert_eq!(
         ints(&mut c, GL_COMPRESSED_TEXTURE_FORMATS),

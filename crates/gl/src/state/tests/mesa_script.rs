@@ -174,11 +174,11 @@ fn steps() -> Vec<Vec<Command>> {
         }),
         one(C::PixelMap {
             map: GL_PIXEL_MAP_I_TO_R,
-            values: vec![0.0, 0.5, 1.0],
+            values: vec![0.0, 0.5, 1.0].into(),
         }),
         one(C::PixelMap {
             map: GL_PIXEL_MAP_R_TO_R,
-            values: vec![0.0, 0.5, 1.0],
+            values: vec![0.0, 0.5, 1.0].into(),
         }),
         one(C::PixelTransfer {
             pname: GL_INDEX_SHIFT,
@@ -307,7 +307,7 @@ fn steps() -> Vec<Vec<Command>> {
             u1: 0.0,
             u2: 1.0,
             order: 2,
-            points: vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
+            points: vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0].into(),
         }),
         // Stride 2 < 3 values per point: the C ABI sends no points.
         one(C::Map1 {
@@ -315,7 +315,7 @@ fn steps() -> Vec<Vec<Command>> {
             u1: 0.0,
             u2: 1.0,
             order: 2,
-            points: vec![],
+            points: vec![].into(),
         }),
         one(C::MapGrid1 {
             n: 0,
@@ -349,18 +349,18 @@ fn steps() -> Vec<Vec<Command>> {
             size: 2,
             ty: GL_SHORT,
             stride: 4,
-            ptr: 0,
+            offset: 0,
         }),
         one(C::TexCoordPointer {
             size: 2,
             ty: GL_UNSIGNED_BYTE,
             stride: 4,
-            ptr: 0,
+            offset: 0,
         }),
         one(C::InterleavedArrays {
             format: GL_T2F_N3F_V3F,
             stride: 0,
-            ptr: 0,
+            offset: 0,
         }),
         one(C::ClientActiveTexture {
             texture: GL_TEXTURE0,
@@ -369,7 +369,7 @@ fn steps() -> Vec<Vec<Command>> {
             size: 2,
             ty: GL_FLOAT,
             stride: 0,
-            ptr: 0,
+            offset: 0,
         }),
         one(C::EnableClientState {
             array: GL_FOG_COORD_ARRAY,
@@ -377,7 +377,7 @@ fn steps() -> Vec<Vec<Command>> {
         one(C::FogCoordPointer {
             ty: GL_DOUBLE,
             stride: 16,
-            ptr: 0,
+            offset: 0,
         }),
         one(C::DrawBuffer {
             buf: GL_FRONT_AND_BACK,

@@ -43,6 +43,11 @@ pub(super) fn run(c: &mut Context, cmd: Command) -> Reply {
     c.execute(cmd)
 }
 
+/// glGetMap of `query` for evaluator `target`.
+pub(super) fn get_map(c: &mut Context, target: u32, query: u32) -> Reply {
+    run(c, Command::GetMap { target, query })
+}
+
 pub(super) fn error(c: &mut Context) -> u32 {
     match c.execute(Command::GetError) {
         Reply::Uint(e) => e,

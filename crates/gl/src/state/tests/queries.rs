@@ -473,7 +473,7 @@ fn setters_round_trip() {
         &mut c,
         C::PixelMap {
             map: GL_PIXEL_MAP_I_TO_G,
-            values: vec![0.0, 0.5, 1.0, 0.25],
+            values: vec![0.0, 0.5, 1.0, 0.25].into(),
         },
     );
     assert_eq!(ints(&mut c, GL_PIXEL_MAP_I_TO_G_SIZE), [4]);
@@ -486,24 +486,12 @@ fn setters_round_trip() {
             u1: 0.0,
             u2: 2.0,
             order: 2,
-            points: vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
+            points: vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0].into(),
         },
     );
-    let r = run(
-        &mut c,
-        C::GetMap {
-            target: GL_MAP1_VERTEX_3,
-            query: GL_COEFF,
-        },
-    );
+    let r = get_map(&mut c, GL_MAP1_VERTEX_3, GL_COEFF);
     assert_eq!(r, Reply::Doubles(vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0]));
-    let r = run(
-        &mut c,
-        C::GetMap {
-            target: GL_MAP1_VERTEX_3,
-            query: GL_DOMAIN,
-        },
-    );
+    let r = get_map(&mut c, GL_MAP1_VERTEX_3, GL_DOMAIN);
     assert_eq!(r, Reply::Doubles(vec![0.0, 2.0]));
     run(
         &mut c,
@@ -531,12 +519,8 @@ fn setters_round_trip() {
 fn polygon_stipple_round_trip_honours_pixel_store() {
     let mut c = ctx();
     let pattern: Vec<u8> = (0..128u32).map(|i| (i * 37 % 251) as u8).collect();
-    run(
-        &mut c,
-        C::PolygonStipple {
-            pattern: pattern.clone(),
-        },
-    );
+    let stipple = c.client_pixels(pattern.clone());
+    run(&mut c, C::PolygonStipple { pattern: stipple });
     let r = run(&mut c, C::GetPolygonStipple { dest: vec![0; 128] });
     assert_eq!(r, Reply::Bytes(pattern.clone()));
     // LSB_FIRST on pack reverses the bits of every byte.
@@ -593,7 +577,7 @@ fn arrays_and_client_arrays() {
         C::InterleavedArrays {
             format: GL_T2F_C4UB_V3F,
             stride: 0,
-            ptr: 1000,
+            offset: 0,
         },
     );
     assert!(enabled(&mut c, GL_TEXTURE_COORD_ARRAY));
@@ -609,7 +593,7 @@ fn arrays_and_client_arrays() {
                 pname: GL_COLOR_ARRAY_POINTER
             }
         ),
-        Reply::Pointer(1008)
+        Reply::Pointer(8)
     );
     assert_eq!(
         run(
@@ -618,7 +602,7 @@ fn arrays_and_client_arrays() {
                 pname: GL_VERTEX_ARRAY_POINTER
             }
         ),
-        Reply::Pointer(1012)
+        Reply::Pointer(12)
     );
     let info = c.client_arrays();
     assert_eq!(info.len(), 3);
@@ -626,7 +610,7 @@ fn arrays_and_client_arrays() {
         .iter()
         .find(|a| a.kind == crate::types::ArrayKind::TexCoord(1))
         .unwrap();
-    assert_eq!((tex.ptr, tex.stride, tex.element_size), (1000, 24, 8));
+    assert_eq!((tex.offset, tex.stride, tex.element_size), (0, 24, 8));
     // An array recorded while a buffer is bound is not a client array.
     c.state.arrays.array_buffer = 7;
     run(
@@ -634,7 +618,7 @@ fn arrays_and_client_arrays() {
         C::NormalPointer {
             ty: GL_SHORT,
             stride: 0,
-            ptr: 16,
+            offset: 16,
         },
     );
     run(
@@ -651,7 +635,7 @@ fn arrays_and_client_arrays() {
         C::NormalPointer {
             ty: GL_SHORT,
             stride: 0,
-            ptr: 16,
+            offset: 16,
         },
     );
     let n = c
@@ -822,74 +806,77 @@ fn interleaved_arrays_table_2_5() {
             60,
         ),
     ];
-    let base = 4096usize;
-    for (format, tex, color, normal, (vsize, voff), stride) in rows {
-        for given in [0, 100] {
-            let mut c = ctx();
-            for array in [
-                GL_EDGE_FLAG_ARRAY,
-                GL_INDEX_ARRAY,
-                GL_FOG_COORD_ARRAY,
-                GL_SECONDARY_COLOR_ARRAY,
-                GL_NORMAL_ARRAY,
-                GL_COLOR_ARRAY,
-                GL_TEXTURE_COORD_ARRAY,
-            ] {
-                run(&mut c, C::EnableClientState { array });
-            }
-            run(
-                &mut c,
-                C::InterleavedArrays {
-                    format,
-                    stride: given,
-                    ptr: base,
-                },
-            );
-            no_error(&mut c);
-            let want_stride = if given == 0 { stride } else { given };
-            let ptr = |c: &mut Context, pname| match run(c, C::GetPointerv { pname }) {
-                Reply::Pointer(p) => p,
-                r => panic!("{r:?}"),
-            };
-            for array in [
-                GL_EDGE_FLAG_ARRAY,
-                GL_INDEX_ARRAY,
-                GL_FOG_COORD_ARRAY,
-                GL_SECONDARY_COLOR_ARRAY,
-            ] {
-                assert!(!enabled(&mut c, array), "{format:#x}");
-            }
-            assert!(enabled(&mut c, GL_VERTEX_ARRAY));
-            assert_eq!(ints(&mut c, GL_VERTEX_ARRAY_SIZE), [vsize]);
-            assert_eq!(ints(&mut c, GL_VERTEX_ARRAY_STRIDE), [want_stride]);
-            assert_eq!(
-                ptr(&mut c, GL_VERTEX_ARRAY_POINTER),
-                base + voff,
-                "{format:#x}"
-            );
-            assert_eq!(enabled(&mut c, GL_TEXTURE_COORD_ARRAY), tex.is_some());
-            if let Some(st) = tex {
-                assert_eq!(ints(&mut c, GL_TEXTURE_COORD_ARRAY_SIZE), [st]);
-                assert_eq!(ptr(&mut c, GL_TEXTURE_COORD_ARRAY_POINTER), base);
-            }
-            assert_eq!(enabled(&mut c, GL_COLOR_ARRAY), color.is_some());
-            if let Some((sc, ty, off)) = color {
-                assert_eq!(ints(&mut c, GL_COLOR_ARRAY_SIZE), [sc]);
-                assert_eq!(ints(&mut c, GL_COLOR_ARRAY_TYPE), [ty as i32]);
-                assert_eq!(ints(&mut c, GL_COLOR_ARRAY_STRIDE), [want_stride]);
+    // Client memory (pointers are offsets in the client block, from 0) and a bound buffer.
+    for (buffer, base) in [(0, 0u64), (7, 4096u64)] {
+        for (format, tex, color, normal, (vsize, voff), stride) in rows {
+            for given in [0, 100] {
+                let mut c = ctx();
+                c.state.arrays.array_buffer = buffer;
+                for array in [
+                    GL_EDGE_FLAG_ARRAY,
+                    GL_INDEX_ARRAY,
+                    GL_FOG_COORD_ARRAY,
+                    GL_SECONDARY_COLOR_ARRAY,
+                    GL_NORMAL_ARRAY,
+                    GL_COLOR_ARRAY,
+                    GL_TEXTURE_COORD_ARRAY,
+                ] {
+                    run(&mut c, C::EnableClientState { array });
+                }
+                run(
+                    &mut c,
+                    C::InterleavedArrays {
+                        format,
+                        stride: given,
+                        offset: base,
+                    },
+                );
+                no_error(&mut c);
+                let want_stride = if given == 0 { stride } else { given };
+                let ptr = |c: &mut Context, pname| match run(c, C::GetPointerv { pname }) {
+                    Reply::Pointer(p) => p,
+                    r => panic!("{r:?}"),
+                };
+                for array in [
+                    GL_EDGE_FLAG_ARRAY,
+                    GL_INDEX_ARRAY,
+                    GL_FOG_COORD_ARRAY,
+                    GL_SECONDARY_COLOR_ARRAY,
+                ] {
+                    assert!(!enabled(&mut c, array), "{format:#x}");
+                }
+                assert!(enabled(&mut c, GL_VERTEX_ARRAY));
+                assert_eq!(ints(&mut c, GL_VERTEX_ARRAY_SIZE), [vsize]);
+                assert_eq!(ints(&mut c, GL_VERTEX_ARRAY_STRIDE), [want_stride]);
                 assert_eq!(
-                    ptr(&mut c, GL_COLOR_ARRAY_POINTER),
-                    base + off,
+                    ptr(&mut c, GL_VERTEX_ARRAY_POINTER),
+                    base + voff as u64,
                     "{format:#x}"
                 );
-            }
-            assert_eq!(enabled(&mut c, GL_NORMAL_ARRAY), normal.is_some());
-            if let Some(off) = normal {
-                assert_eq!(
-                    ptr(&mut c, GL_NORMAL_ARRAY_POINTER),
-                    base + off,
-                    "{format:#x}"
-                );
+                assert_eq!(enabled(&mut c, GL_TEXTURE_COORD_ARRAY), tex.is_some());
+                if let Some(st) = tex {
+                    assert_eq!(ints(&mut c, GL_TEXTURE_COORD_ARRAY_SIZE), [st]);
+                    assert_eq!(ptr(&mut c, GL_TEXTURE_COORD_ARRAY_POINTER), base);
+                }
+                assert_eq!(enabled(&mut c, GL_COLOR_ARRAY), color.is_some());
+                if let Some((sc, ty, off)) = color {
+                    assert_eq!(ints(&mut c, GL_COLOR_ARRAY_SIZE), [sc]);
+                    assert_eq!(ints(&mut c, GL_COLOR_ARRAY_TYPE), [ty as i32]);
+                    assert_eq!(ints(&mut c, GL_COLOR_ARRAY_STRIDE), [want_stride]);
+                    assert_eq!(
+                        ptr(&mut c, GL_COLOR_ARRAY_POINTER),
+                        base + off as u64,
+                        "{format:#x}"
+                    );
+                }
+                assert_eq!(enabled(&mut c, GL_NORMAL_ARRAY), normal.is_some());
+                if let Some(off) = normal {
+                    assert_eq!(
+                        ptr(&mut c, GL_NORMAL_ARRAY_POINTER),
+                        base + off as u64,
+                        "{format:#x}"
+                    );
+                }
             }
         }
     }
@@ -915,25 +902,13 @@ fn map2_points_are_stored_u_major_like_mesa() {
             v1: 0.0,
             v2: 1.0,
             vorder: 3,
-            points,
+            points: points.into(),
         },
     );
-    let r = run(
-        &mut c,
-        C::GetMap {
-            target: GL_MAP2_INDEX,
-            query: GL_COEFF,
-        },
-    );
+    let r = get_map(&mut c, GL_MAP2_INDEX, GL_COEFF);
     // What Mesa's glGetMapfv returns for the same glMap2f call.
     assert_eq!(r, Reply::Doubles(vec![0.0, 1.0, 2.0, 10.0, 11.0, 12.0]));
-    let r = run(
-        &mut c,
-        C::GetMap {
-            target: GL_MAP2_INDEX,
-            query: GL_ORDER,
-        },
-    );
+    let r = get_map(&mut c, GL_MAP2_INDEX, GL_ORDER);
     assert_eq!(r, Reply::Doubles(vec![2.0, 3.0]));
     no_error(&mut c);
 }

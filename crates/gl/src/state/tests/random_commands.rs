@@ -2,6 +2,7 @@
 //! an error leaves the state unchanged (spec 2.5).
 
 use super::*;
+use crate::types::{PixelStoreModes, Pixels};
 use proptest::prelude::*;
 
 /// Enums near the ones state commands accept, plus arbitrary values.
@@ -34,6 +35,31 @@ fn any_params() -> impl Strategy<Value = Params> {
         prop::array::uniform4(any::<i32>()).prop_map(Params::I),
         prop::array::uniform4(any_enum()).prop_map(|v| Params::I(v.map(|x| x as i32))),
     ]
+}
+
+/// Valid unpack modes (what glPixelStore can set) that client pixel data is copied under.
+fn any_unpack() -> impl Strategy<Value = PixelStoreModes> {
+    (
+        any::<bool>(),
+        any::<bool>(),
+        0i32..40,
+        0i32..5,
+        0i32..5,
+        prop::sample::select(vec![1, 2, 4, 8]),
+    )
+        .prop_map(
+            |(swap_bytes, lsb_first, row_length, skip_rows, skip_pixels, alignment)| {
+                PixelStoreModes {
+                    swap_bytes,
+                    lsb_first,
+                    row_length,
+                    skip_rows,
+                    skip_pixels,
+                    alignment,
+                    ..Default::default()
+                }
+            },
+        )
 }
 
 fn any_command() -> impl Strategy<Value = Command> {
@@ -95,21 +121,25 @@ fn any_command() -> impl Strategy<Value = Command> {
         Just(C::PopClientAttrib),
         (any_enum(), any_f32()).prop_map(|(pname, param)| C::PixelStore { pname, param }),
         (any_enum(), any_f32()).prop_map(|(pname, param)| C::PixelTransfer { pname, param }),
-        (any_enum(), prop::collection::vec(any_f32(), 0..20))
-            .prop_map(|(map, values)| C::PixelMap { map, values }),
-        (any::<i32>(), any_enum(), any::<i32>(), any::<usize>()).prop_map(
-            |(size, ty, stride, ptr)| C::VertexPointer {
+        (any_enum(), prop::collection::vec(any_f32(), 0..20)).prop_map(|(map, values)| {
+            C::PixelMap {
+                map,
+                values: values.into(),
+            }
+        }),
+        (any::<i32>(), any_enum(), any::<i32>(), any::<u64>()).prop_map(
+            |(size, ty, stride, offset)| C::VertexPointer {
                 size,
                 ty,
                 stride,
-                ptr
+                offset
             }
         ),
-        (any_enum(), any::<i32>(), any::<usize>()).prop_map(|(format, stride, ptr)| {
+        (any_enum(), any::<i32>(), any::<u64>()).prop_map(|(format, stride, offset)| {
             C::InterleavedArrays {
                 format,
                 stride,
-                ptr,
+                offset,
             }
         }),
         (
@@ -122,10 +152,16 @@ fn any_command() -> impl Strategy<Value = Command> {
                 u1: 0.0,
                 u2: 1.0,
                 order,
-                points
+                points: points.into()
             }),
-        prop::collection::vec(any::<u8>(), 0..200)
-            .prop_map(|pattern| C::PolygonStipple { pattern }),
+        (prop::collection::vec(any::<u8>(), 0..200), any_unpack()).prop_map(|(bytes, unpack)| {
+            C::PolygonStipple {
+                pattern: Pixels {
+                    unpack,
+                    bytes: bytes.into(),
+                },
+            }
+        }),
         (any_enum(), prop::array::uniform4(-3.0f64..3.0))
             .prop_map(|(plane, eq)| C::ClipPlane { plane, eq }),
         prop::array::uniform6(-3.0f64..3.0).prop_map(|[l, r, b, t, n, f]| C::Frustum {
@@ -163,17 +199,21 @@ fn any_command() -> impl Strategy<Value = Command> {
             size,
             ty,
             stride,
-            ptr: 64
+            offset: 64
         }),
         (any::<i32>(), any_enum(), any::<i32>()).prop_map(|(size, ty, stride)| {
             C::TexCoordPointer {
                 size,
                 ty,
                 stride,
-                ptr: 8,
+                offset: 8,
             }
         }),
-        (any_enum(), any::<i32>()).prop_map(|(ty, stride)| C::NormalPointer { ty, stride, ptr: 4 }),
+        (any_enum(), any::<i32>()).prop_map(|(ty, stride)| C::NormalPointer {
+            ty,
+            stride,
+            offset: 4
+        }),
         (
             any_enum(),
             -2i32..40,
@@ -188,7 +228,7 @@ fn any_command() -> impl Strategy<Value = Command> {
                 v1: 0.0,
                 v2: 1.0,
                 vorder,
-                points,
+                points: points.into(),
             }),
         (any::<i32>(), any::<i32>()).prop_map(|(un, vn)| C::MapGrid2 {
             un,
@@ -214,11 +254,8 @@ fn any_command() -> impl Strategy<Value = Command> {
 
 /// A comparable snapshot of everything the state module owns (attribute stacks by depth).
 fn snapshot(c: &Context) -> String {
-    let mut s = c.state.clone();
-    let depths = (s.attrib_stack.len(), s.client_attrib_stack.len());
-    s.attrib_stack.clear();
-    s.client_attrib_stack.clear();
-    format!("{s:?}{depths:?}")
+    let depths = (c.attrib_stack.len(), c.client_attrib_stack.len());
+    format!("{:?}{depths:?}", c.state)
 }
 
 proptest! {

@@ -1,0 +1,50 @@
+//! Every glX function but glXGetProcAddress[ARB] (which `procaddr` lists), by name, for
+//! glXGetProcAddress (GLX 1.4 section 3.3.12).
+
+use super::*;
+use crate::generated::proc_table::Proc;
+use crate::procaddr::named_procs;
+
+pub static GLX_PROCS: &[(&str, Proc)] = &named_procs![
+    glXChooseFBConfig,
+    glXChooseVisual,
+    glXCopyContext,
+    glXCreateContext,
+    glXCreateContextAttribsARB,
+    glXCreateGLXPixmap,
+    glXCreateNewContext,
+    glXCreatePixmap,
+    glXCreateWindow,
+    glXDestroyContext,
+    glXDestroyGLXPixmap,
+    glXDestroyPixmap,
+    glXDestroyWindow,
+    glXGetClientString,
+    glXGetConfig,
+    glXGetCurrentContext,
+    glXGetCurrentDisplay,
+    glXGetCurrentDrawable,
+    glXGetCurrentReadDrawable,
+    glXGetCurrentReadDrawableSGI,
+    glXGetFBConfigAttrib,
+    glXGetFBConfigs,
+    glXGetVisualFromFBConfig,
+    glXIsDirect,
+    glXMakeContextCurrent,
+    glXMakeCurrent,
+    glXMakeCurrentReadSGI,
+    glXQueryContext,
+    glXQueryDrawable,
+    glXQueryExtension,
+    glXQueryExtensionsString,
+    glXQueryServerString,
+    glXQueryVersion,
+    glXSwapBuffers,
+    glXWaitGL,
+    glXUseXFont,
+    glXCreatePbuffer,
+    glXDestroyPbuffer,
+    glXSelectEvent,
+    glXGetSelectedEvent,
+    glXWaitX,
+];

@@ -1,0 +1,80 @@
+//! The window-system trait: how a context reaches what it presents to (a GLX window, pixmap
+//! or pbuffer) without the C ABI's context type knowing any window system's types.
+//!
+//! Why a trait object owned by the context, and why here: the context type
+//! ([`CapiContext`]) belongs to the C ABI, so the interface it calls through belongs to the C
+//! ABI too, and the window system (softgl-glx) depends on nothing of the C ABI: its
+//! `glx::binding::Binding` works on a `gl::Context` alone, and the C ABI's GLX module
+//! implements this trait for it by forwarding. The context holds `Option<Box<dyn Surface>>`:
+//! None for OSMesa contexts and GLX contexts not current, so the GL commands' path is the
+//! same None check as before, and the virtual calls happen only where GLX already did window
+//! work — at make-current, before glViewport, after glFlush / glFinish, and at
+//! glXSwapBuffers — never per vertex or per command.
+//!
+//! The calls (GLX 1.4 sections 3.3.7, 3.3.9, 3.3.10; Mesa's Xlib driver does the same):
+//! - [`Surface::bind`]: at make-current, bind the GL context to the drawables' framebuffers,
+//!   after querying the drawables' sizes;
+//! - [`Surface::follow_size`]: before glViewport, query the drawable's size and resize its
+//!   framebuffer when the window was resized (how a resize is noticed without X events);
+//! - [`Surface::present`]: after glFlush / glFinish (or glXWaitGL, or release) with commands
+//!   run since the last present, show the front buffer when it is drawn to;
+//! - [`Surface::swap`]: glXSwapBuffers on the context's draw drawable.
+
+use std::any::Any;
+
+use crate::current::CapiContext;
+
+/// A context's window-system binding (see the module docs). `Any`: the window system's own
+/// entry points (glXGetCurrentDrawable, ...) read their binding back by downcasting.
+pub trait Surface: Any + Send {
+    /// At make-current: (re)binds `gl` to the drawables, after syncing their sizes.
+    fn bind(&mut self, gl: &mut gl::Context);
+    /// Before glViewport: follows the drawable's size, rebinding `gl` when it changed.
+    fn follow_size(&mut self, gl: &mut gl::Context);
+    /// After glFlush / glFinish with rendering since the last present: presents the front
+    /// buffer when it is drawn to.
+    fn present(&mut self, gl: &mut gl::Context);
+    /// Swaps the draw drawable's buffers (with an implicit glFlush) and presents.
+    fn swap(&mut self, gl: &mut gl::Context);
+}
+
+impl CapiContext {
+    /// Makes `surface` what the context presents to, and binds the GL context to it.
+    pub fn set_surface(&mut self, surface: Box<dyn Surface>) {
+        self.surface.insert(surface).bind(&mut self.gl);
+    }
+
+    /// The context's surface, as the window system's type `T` (None: another or none).
+    pub fn surface_as<T: Surface>(&self) -> Option<&T> {
+        let s: &dyn Any = self.surface.as_deref()?;
+        s.downcast_ref()
+    }
+
+    /// After glFlush / glFinish (and before the context is released): presents through the
+    /// surface when commands ran since the last present.
+    pub fn present(&mut self) {
+        if let Some(s) = &mut self.surface {
+            if std::mem::take(&mut self.rendered) {
+                s.present(&mut self.gl);
+            }
+        }
+    }
+
+    /// Before the context stops being current on this thread: its rendering is finished (so
+    /// that another context drawing to or reading from the same drawable sees it: piglit's
+    /// glx-multi-context-single-window) and a front buffer is presented.
+    pub fn release_surface(&mut self) {
+        self.present();
+        self.gl.finish();
+    }
+
+    /// glXSwapBuffers on the context's draw drawable (just the implicit glFlush's finish
+    /// without a surface).
+    pub fn swap(&mut self) {
+        self.rendered = false;
+        match &mut self.surface {
+            Some(s) => s.swap(&mut self.gl),
+            None => self.gl.finish(),
+        }
+    }
+}
