@@ -23,7 +23,7 @@
 #![allow(clippy::needless_range_loop)] // lane loops index several arrays alike
 
 use super::setup::{FixedPlane, TriSetup};
-use super::tile_tri::{TilePlane, TileTri};
+use super::tile_tri::{BlockFn, TilePlane, TileTri};
 use super::{BinEntry, RenderState};
 use crate::enums::*;
 use crate::fragment::to_u8;
@@ -462,29 +462,30 @@ fn narrow<const BW: usize, const R: usize, const DF: u32, const DW: bool, const 
 /// A wide part by exact row spans (stepped from row to row), in blocks of LANES x 1.
 #[inline(always)]
 fn wide<const DF: u32, const DW: bool, const SHADE: u8>(p: &Planes, tt: &TileTri, b: &mut Bufs) {
-    let xmax = b.x0 + (TILE_SIZE - LANES) as i32;
     let co = if SHADE == 1 {
         color_offsets::<LANES>(&p.fixed)
     } else {
         [[0; LANES]; 4]
     };
-    let mut spans = tt.spans();
-    for py in tt.y0..tt.y1 {
-        let (s0, s1) = spans.next_row();
-        let mut px = s0;
-        while px < s1 {
-            let n = (s1 - px).min(LANES as i32);
-            // The block starts at px unless that would run past the tile's row; lanes
-            // outside [lo, hi) are masked off.
-            let start = px.min(xmax);
-            let (lo, hi) = (px - start, px - start + n);
-            let mut m = [0u32; LANES];
-            for j in 0..LANES {
-                m[j] = in_mask(j as i32, lo, hi);
-            }
-            block::<LANES, 1, DF, DW, SHADE>(p, &co, start, py, &m, b);
-            px += n;
+    let x0 = b.x0;
+    tt.for_each_block::<LANES, _, _>(x0, b, &Wide::<DF, DW, SHADE> { p: *p, co });
+}
+
+/// What `wide`'s blocks read: the planes and the affine colour's lane offsets.
+struct Wide<const DF: u32, const DW: bool, const SHADE: u8> {
+    p: Planes,
+    co: [[i32; LANES]; 4],
+}
+
+impl<const DF: u32, const DW: bool, const SHADE: u8> BlockFn<Wide<DF, DW, SHADE>> for Bufs<'_> {
+    /// A block of LANES x 1 with the lanes outside [lo, hi) masked off.
+    #[inline(always)]
+    fn block(&mut self, w: &Wide<DF, DW, SHADE>, start: i32, py: i32, lo: i32, hi: i32) {
+        let mut m = [0u32; LANES];
+        for j in 0..LANES {
+            m[j] = in_mask(j as i32, lo, hi);
         }
+        block::<LANES, 1, DF, DW, SHADE>(&w.p, &w.co, start, py, &m, self);
     }
 }
 

@@ -34,7 +34,7 @@
 use super::kernel::LANES;
 use super::kernel_tex::lanes::{self, any, inv_w, lanes, mul, Lanes, Mask, Shade};
 use super::setup::{FixedPlane, TriSetup};
-use super::tile_tri::{TilePlane, TileTri};
+use super::tile_tri::{BlockFn, TilePlane, TileTri};
 use super::{BinEntry, RenderState, StencilState};
 use crate::enums::*;
 use crate::fragment::{self, blend, fog, logic, stencil, to_u8, unorm8_f32};
@@ -199,7 +199,6 @@ impl simd::Kernel for Run<'_> {
             passed: [0; LANES],
         };
         let tile_rect = (t.x0, t.y0, t.w, t.h);
-        let xmax = c.x0 + (TILE_SIZE - LANES) as i32;
         for e in self.items {
             let Some(tri) = &self.tris[e.item as usize] else {
                 continue;
@@ -208,19 +207,8 @@ impl simd::Kernel for Run<'_> {
                 continue;
             };
             let p = planes(st, tri, c.x0, c.y0);
-            let mut spans = tt.spans();
-            for py in tt.y0..tt.y1 {
-                let (s0, s1) = spans.next_row();
-                let mut px = s0;
-                while px < s1 {
-                    let n = (s1 - px).min(LANES as i32);
-                    // The block starts at px unless that would run past the tile's row;
-                    // lanes outside [lo, hi) are masked off.
-                    let start = px.min(xmax);
-                    block(&mut c, &p, start, py, px - start, px - start + n);
-                    px += n;
-                }
-            }
+            let x0 = c.x0;
+            tt.for_each_block::<LANES, _, _>(x0, &mut c, &p);
         }
         t.color = c.color;
         t.depth = c.depth;
@@ -280,6 +268,13 @@ fn cmp_lanes<T: PartialOrd + Copy, const N: usize>(func: u32, a: &[T; N], b: &[T
         GL_NOTEQUAL => by!(!=),
         GL_GEQUAL => by!(>=),
         _ => [!0; N],
+    }
+}
+
+impl BlockFn<Planes> for Ctx<'_> {
+    #[inline(always)]
+    fn block(&mut self, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
+        block(self, p, start, py, lo, hi)
     }
 }
 

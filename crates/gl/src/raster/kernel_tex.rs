@@ -20,7 +20,7 @@
 
 use super::kernel::{self, FastKey, LANES};
 use super::setup::TriSetup;
-use super::tile_tri::{self, TilePlane, TileTri};
+use super::tile_tri::{self, BlockFn, TilePlane, TileTri};
 use super::{BinEntry, RenderState};
 use crate::fragment::to_u8;
 use crate::framebuffer::{Tile, TILE_SIZE};
@@ -146,24 +146,19 @@ impl simd::Kernel for Run<'_> {
                 shade: Shade::new(tri, c.x0, c.y0),
                 tex: [0, 1, 3].map(|i| tp(&extra.tex[unit][i])),
             };
-            let xmax = c.x0 + (TILE_SIZE - LANES) as i32;
-            let mut spans = tt.spans();
-            for py in tt.y0..tt.y1 {
-                let (s0, s1) = spans.next_row();
-                let mut px = s0;
-                while px < s1 {
-                    let n = (s1 - px).min(LANES as i32);
-                    // The block starts at px unless that would run past the tile's row;
-                    // lanes outside [lo, hi) are masked off.
-                    let start = px.min(xmax);
-                    block(&mut c, &p, start, py, px - start, px - start + n);
-                    px += n;
-                }
-            }
+            let x0 = c.x0;
+            tt.for_each_block::<LANES, _, _>(x0, &mut c, &p);
         }
         self.tile.color[buf] = c.color;
         self.tile.depth = c.depth;
         c.passed + c.passed_lanes.iter().map(|&n| n as u64).sum::<u64>()
+    }
+}
+
+impl BlockFn<Planes> for Ctx<'_> {
+    #[inline(always)]
+    fn block(&mut self, p: &Planes, start: i32, py: i32, lo: i32, hi: i32) {
+        block(self, p, start, py, lo, hi)
     }
 }
 

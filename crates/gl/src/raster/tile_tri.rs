@@ -40,6 +40,19 @@ impl TilePlane {
     }
 }
 
+/// What a block kernel draws one block of a span with (`TileTri::for_each_block`): `self` is
+/// what the kernel writes (its buffers), `S` what it only reads (the triangle's planes). A
+/// trait whose implementations mark `block` `#[inline(always)]`, not a closure: a closure
+/// cannot be marked so, and one left out of line is compiled without the target features of
+/// the SIMD level the kernel runs at (2-2.6 times the instructions, callgrind, blend and
+/// stencil). The two are separate arguments of `for_each_block` rather than fields of one
+/// value, so that the compiler knows for the whole loop that writes to the buffers leave the
+/// planes alone and keeps their values in registers (as fields behind one reference, the
+/// flat and smooth fills took 25-30% more instructions).
+pub trait BlockFn<S> {
+    fn block(&mut self, shared: &S, start: i32, py: i32, lo: i32, hi: i32);
+}
+
 /// The part of a triangle inside a tile: clipped rectangle and the edges still to test.
 pub struct TileTri {
     pub x0: i32,
@@ -113,6 +126,33 @@ impl TileTri {
             s1 = b;
         }
         (s0 as i32, s1.max(s0) as i32)
+    }
+
+    /// The span loop every block kernel shares: the covered pixels of each row, in blocks of
+    /// `W` pixels, as `f.block(shared, start, py, lo, hi)`: the block of row `py` starting at window
+    /// column `start` with its pixels [lo, hi) covered. A block starts at the span's next
+    /// pixel unless that would run past the tile's row (`tile_x0` + TILE_SIZE); it then starts
+    /// W pixels before the row's end and the lanes before `lo` are masked off, so that
+    /// kernels load and store whole blocks inside the tile.
+    #[inline(always)]
+    pub fn for_each_block<const W: usize, S, F: BlockFn<S>>(
+        &self,
+        tile_x0: i32,
+        f: &mut F,
+        shared: &S,
+    ) {
+        let xmax = tile_x0 + (crate::framebuffer::TILE_SIZE - W) as i32;
+        let mut spans = self.spans();
+        for py in self.y0..self.y1 {
+            let (s0, s1) = spans.next_row();
+            let mut px = s0;
+            while px < s1 {
+                let n = (s1 - px).min(W as i32);
+                let start = px.min(xmax);
+                f.block(shared, start, py, px - start, px - start + n);
+                px += n;
+            }
+        }
     }
 
     /// The spans of rows y0, y0 + 1, .. (the same values as `span`, stepped).
