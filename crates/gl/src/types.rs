@@ -139,7 +139,8 @@ pub enum Indices {
 }
 
 /// What a command returns to its caller. Commands that return nothing give `Reply::None`.
-#[derive(Clone, Debug, PartialEq)]
+/// Serde: the wire's replies to requests (`crates/wire`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Reply {
     None,
     Bool(bool),

@@ -1,0 +1,181 @@
+//! The client's side of a connection: handshake, then contexts, batches, requests and frames.
+//! Blocking, one connection per `Connection`; it is `Send`, so a thread-safe wrapper (the C
+//! libraries' remote mode) can keep it behind a mutex. Replies are matched to requests by
+//! sequence number; an `Error` from the server ends the connection as a `WireError::Remote`.
+
+use std::collections::HashMap;
+use std::io::{BufReader, Write};
+
+use gl::{Command, Reply};
+
+use crate::addr::{Address, Stream};
+use crate::error::{Result, WireError};
+use crate::framing::{encode, read_server_message};
+use crate::handshake::{client_handshake, ClientHello};
+use crate::message::{
+    ClientMessage, ContextConfig, FrameBuffer, ServerMessage, MAX_BATCH_COMMANDS,
+};
+use crate::tiles::{apply, Image};
+
+/// A frame as `read_frame` returns it: the full image and how many tiles came.
+#[derive(Debug)]
+pub struct FrameRead<'a> {
+    pub image: &'a Image,
+    pub tiles: usize,
+}
+
+pub struct Connection {
+    reader: BufReader<Stream>,
+    writer: Stream,
+    features: u64,
+    next_seq: u32,
+    /// The last frame of each context, which the next frame's tiles update.
+    frames: HashMap<u32, Image>,
+}
+
+impl Connection {
+    /// Connects to `addr` ("unix:PATH" or "tcp:HOST:PORT") and does the handshake.
+    pub fn connect(addr: &str) -> Result<Connection> {
+        Self::connect_with(addr, &ClientHello::new(0))
+    }
+
+    /// [`Connection::connect`] with a hello of the caller's.
+    pub fn connect_with(addr: &str, hello: &ClientHello) -> Result<Connection> {
+        let mut stream = Stream::connect(&Address::parse(addr)?)?;
+        let features = client_handshake(&mut stream, hello)?;
+        Ok(Connection {
+            reader: BufReader::new(stream.try_clone()?),
+            writer: stream,
+            features,
+            next_seq: 0,
+            frames: HashMap::new(),
+        })
+    }
+
+    /// The features the server accepted.
+    pub fn features(&self) -> u64 {
+        self.features
+    }
+
+    fn send(&mut self, msg: &ClientMessage) -> Result<()> {
+        self.writer.write_all(&encode(msg)?)?;
+        Ok(())
+    }
+
+    fn seq(&mut self) -> u32 {
+        self.next_seq = self.next_seq.wrapping_add(1);
+        self.next_seq
+    }
+
+    /// The next message, which must answer `seq`.
+    fn answer(&mut self, seq: u32) -> Result<ServerMessage> {
+        let msg = read_server_message(&mut self.reader)?.ok_or_else(|| {
+            WireError::Io(std::io::Error::new(
+                std::io::ErrorKind::UnexpectedEof,
+                "the server closed the connection",
+            ))
+        })?;
+        match msg {
+            ServerMessage::Error { code, message } => Err(WireError::Remote(code, message)),
+            ServerMessage::Reply { seq: s, .. } | ServerMessage::Frame { seq: s, .. }
+                if s != seq =>
+            {
+                Err(WireError::Protocol(format!(
+                    "answer to {s} while waiting for {seq}"
+                )))
+            }
+            m => Ok(m),
+        }
+    }
+
+    pub fn create_context(
+        &mut self,
+        id: u32,
+        width: u32,
+        height: u32,
+        config: ContextConfig,
+        share: Option<u32>,
+    ) -> Result<()> {
+        self.send(&ClientMessage::CreateContext {
+            id,
+            width,
+            height,
+            config,
+            share,
+        })
+    }
+
+    pub fn destroy_context(&mut self, id: u32) -> Result<()> {
+        self.frames.remove(&id);
+        self.send(&ClientMessage::DestroyContext { id })
+    }
+
+    pub fn make_current(&mut self, id: u32, width: u32, height: u32) -> Result<()> {
+        self.send(&ClientMessage::MakeCurrent { id, width, height })
+    }
+
+    /// Sends commands without waiting (split into batches of at most MAX_BATCH_COMMANDS).
+    pub fn batch(&mut self, ctx: u32, mut commands: Vec<Command>) -> Result<()> {
+        while commands.len() > MAX_BATCH_COMMANDS {
+            let rest = commands.split_off(MAX_BATCH_COMMANDS);
+            self.send(&ClientMessage::Batch { ctx, commands })?;
+            commands = rest;
+        }
+        if commands.is_empty() {
+            return Ok(());
+        }
+        self.send(&ClientMessage::Batch { ctx, commands })
+    }
+
+    /// Executes `command` after everything sent before and returns its reply.
+    pub fn request(&mut self, ctx: u32, command: Command) -> Result<Reply> {
+        let seq = self.seq();
+        self.send(&ClientMessage::Request { ctx, seq, command })?;
+        match self.answer(seq)? {
+            ServerMessage::Reply { reply, .. } => Ok(reply),
+            m => Err(WireError::Protocol(format!("expected a reply, got {m:?}"))),
+        }
+    }
+
+    /// Finishes rendering on the server and brings the frame up to date.
+    pub fn read_frame(&mut self, ctx: u32, buffer: FrameBuffer) -> Result<FrameRead<'_>> {
+        let seq = self.seq();
+        self.send(&ClientMessage::ReadFrame { ctx, seq, buffer })?;
+        match self.answer(seq)? {
+            ServerMessage::Frame {
+                width,
+                height,
+                tiles,
+                ..
+            } => {
+                let img = self.frames.entry(ctx).or_default();
+                apply(img, width, height, &tiles)?;
+                Ok(FrameRead {
+                    image: img,
+                    tiles: tiles.len(),
+                })
+            }
+            m => Err(WireError::Protocol(format!("expected a frame, got {m:?}"))),
+        }
+    }
+
+    /// Says goodbye and closes.
+    pub fn goodbye(mut self) -> Result<()> {
+        self.send(&ClientMessage::Goodbye)?;
+        self.writer.flush()?;
+        Ok(())
+    }
+
+    /// Sends raw bytes (tests of the server's validation).
+    #[doc(hidden)]
+    pub fn send_raw(&mut self, bytes: &[u8]) -> Result<()> {
+        self.writer.write_all(bytes)?;
+        Ok(())
+    }
+
+    /// Reads the next message whatever it is (tests).
+    #[doc(hidden)]
+    pub fn next_message(&mut self) -> Result<Option<ServerMessage>> {
+        read_server_message(&mut self.reader)
+    }
+}

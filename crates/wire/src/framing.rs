@@ -1,0 +1,109 @@
+//! Framing: after the handshake every message is a `u32` little-endian payload length, then
+//! the payload, the postcard encoding of one [`ClientMessage`] or [`ServerMessage`].
+//!
+//! Reading validates before it allocates: a length above [`MAX_MESSAGE`] is an error without
+//! reading further, and the payload buffer grows only as its bytes arrive (a peer that
+//! announces 64 MiB and sends ten bytes costs ten bytes, not 64 MiB), never beyond the
+//! announced length. postcard then decodes from that slice, so a length prefix inside the
+//! payload that claims more than the payload holds fails at the payload's end; the message
+//! must use the payload exactly (trailing bytes are an error).
+
+use std::io::{self, Read, Write};
+
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+
+use crate::error::{Result, WireError};
+use crate::message::{ClientMessage, ServerMessage};
+
+/// Largest payload, in bytes.
+pub const MAX_MESSAGE: u32 = 64 << 20;
+
+/// Bytes read at a time while a payload arrives.
+const READ_CHUNK: usize = 64 << 10;
+
+/// Encodes `msg` as one frame (length and payload); a payload above [`MAX_MESSAGE`] is an
+/// error (the caller splits batches; a frame too big to send is a server error).
+pub fn encode<T: Serialize>(msg: &T) -> Result<Vec<u8>> {
+    let mut out = vec![0u8; 4];
+    out = postcard::to_extend(msg, out)?;
+    let len = out.len() - 4;
+    if len > MAX_MESSAGE as usize {
+        return Err(WireError::TooLarge(len as u64));
+    }
+    out[..4].copy_from_slice(&(len as u32).to_le_bytes());
+    Ok(out)
+}
+
+/// Writes one frame and flushes.
+pub fn write_message<T: Serialize>(w: &mut impl Write, msg: &T) -> Result<()> {
+    w.write_all(&encode(msg)?)?;
+    w.flush()?;
+    Ok(())
+}
+
+/// Reads one frame's payload: `Ok(None)` at a clean end of stream (no byte of a new frame),
+/// an error for an oversized length or a stream that ends inside the frame.
+pub fn read_payload(r: &mut impl Read) -> Result<Option<Vec<u8>>> {
+    let mut len = [0u8; 4];
+    let mut got = 0;
+    while got < 4 {
+        match r.read(&mut len[got..]) {
+            Ok(0) if got == 0 => return Ok(None),
+            Ok(0) => return Err(io::Error::from(io::ErrorKind::UnexpectedEof).into()),
+            Ok(n) => got += n,
+            Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e.into()),
+        }
+    }
+    let len = u32::from_le_bytes(len);
+    if len > MAX_MESSAGE {
+        return Err(WireError::TooLarge(len as u64));
+    }
+    let len = len as usize;
+    let mut payload = Vec::with_capacity(len.min(READ_CHUNK));
+    while payload.len() < len {
+        let start = payload.len();
+        let want = (len - start).min(READ_CHUNK);
+        payload.reserve_exact(want);
+        payload.resize(start + want, 0);
+        let n = loop {
+            match r.read(&mut payload[start..]) {
+                Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
+                other => break other?,
+            }
+        };
+        payload.truncate(start + n);
+        if n == 0 {
+            return Err(io::Error::from(io::ErrorKind::UnexpectedEof).into());
+        }
+    }
+    Ok(Some(payload))
+}
+
+/// Decodes one message from exactly `payload`.
+pub fn decode<T: DeserializeOwned>(payload: &[u8]) -> Result<T> {
+    let (msg, rest) = postcard::take_from_bytes(payload)?;
+    if !rest.is_empty() {
+        return Err(WireError::TrailingBytes(rest.len()));
+    }
+    Ok(msg)
+}
+
+/// Reads one message; `Ok(None)` at a clean end of stream between messages.
+pub fn read_message<T: DeserializeOwned>(r: &mut impl Read) -> Result<Option<T>> {
+    match read_payload(r)? {
+        None => Ok(None),
+        Some(p) => decode(&p).map(Some),
+    }
+}
+
+/// [`read_message`] for the server's side.
+pub fn read_client_message(r: &mut impl Read) -> Result<Option<ClientMessage>> {
+    read_message(r)
+}
+
+/// [`read_message`] for the client's side.
+pub fn read_server_message(r: &mut impl Read) -> Result<Option<ServerMessage>> {
+    read_message(r)
+}

@@ -1,0 +1,161 @@
+//! One client's contexts: each a `gl::Context` bound to its own framebuffer, with the last
+//! frame sent for it. Ids are the client's; share groups join only contexts of this client, so
+//! clients never see each other's lists, textures or buffer objects. A message that breaks a
+//! rule (unknown id, bad size) is a protocol error; a failing GL command is not (its error
+//! waits in the context for glGetError).
+
+use std::collections::HashMap;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use gl::framebuffer::ColorBuffer;
+use gl::{Command, Context, Framebuffer, GlError, Reply, SharedFramebuffer};
+
+use crate::message::{
+    check_size, error_code, ClientMessage, ContextConfig, FrameBuffer, ServerMessage,
+};
+use crate::tiles::{changed_tiles, Image};
+
+/// A protocol error: code and message for `ServerMessage::Error`.
+pub(crate) type Refusal = (u32, String);
+
+struct RemoteContext {
+    gl: Context,
+    fb: SharedFramebuffer,
+    config: ContextConfig,
+    last_frame: Option<Image>,
+}
+
+#[derive(Default)]
+pub(crate) struct Contexts {
+    map: HashMap<u32, RemoteContext>,
+}
+
+fn bad(msg: String) -> Refusal {
+    (error_code::BAD_ARGUMENT, msg)
+}
+
+/// Runs one command as the C libraries do: a panic inside the GL is contained, recorded as
+/// GL_OUT_OF_MEMORY, and the context stays usable.
+fn execute(ctx: &mut Context, cmd: Command) -> Reply {
+    match catch_unwind(AssertUnwindSafe(|| ctx.execute(cmd))) {
+        Ok(r) => r,
+        Err(_) => {
+            ctx.discard_partial_primitive();
+            ctx.set_error(GlError::OutOfMemory);
+            Reply::None
+        }
+    }
+}
+
+impl Contexts {
+    fn get(&mut self, id: u32) -> Result<&mut RemoteContext, Refusal> {
+        self.map
+            .get_mut(&id)
+            .ok_or_else(|| (error_code::UNKNOWN_CONTEXT, format!("no context {id}")))
+    }
+
+    /// Handles one message (not Goodbye): the answer to send, if any.
+    pub(crate) fn handle(&mut self, msg: ClientMessage) -> Result<Option<ServerMessage>, Refusal> {
+        match msg {
+            ClientMessage::CreateContext {
+                id,
+                width,
+                height,
+                config,
+                share,
+            } => {
+                if self.map.contains_key(&id) {
+                    return Err((error_code::CONTEXT_EXISTS, format!("context {id} exists")));
+                }
+                let fb_config = config.framebuffer(width, height).map_err(bad)?;
+                let mut gl = match share {
+                    None => Context::new(),
+                    Some(s) => Context::with_share_group(self.get(s)?.gl.share_group()),
+                };
+                let fb = Framebuffer::shared(fb_config);
+                gl.make_current(Some(fb.clone()));
+                self.map.insert(
+                    id,
+                    RemoteContext {
+                        gl,
+                        fb,
+                        config,
+                        last_frame: None,
+                    },
+                );
+                Ok(None)
+            }
+            ClientMessage::DestroyContext { id } => {
+                let mut c = self
+                    .map
+                    .remove(&id)
+                    .ok_or_else(|| (error_code::UNKNOWN_CONTEXT, format!("no context {id}")))?;
+                c.gl.finish();
+                Ok(None)
+            }
+            ClientMessage::MakeCurrent { id, width, height } => {
+                check_size(width, height).map_err(bad)?;
+                let c = self.get(id)?;
+                let same = {
+                    let fb = c.fb.lock().unwrap_or_else(|e| e.into_inner());
+                    (fb.width(), fb.height()) == (width, height)
+                };
+                if !same {
+                    let cfg = c.config.framebuffer(width, height).map_err(bad)?;
+                    c.fb = Framebuffer::shared(cfg);
+                    c.gl.make_current(Some(c.fb.clone()));
+                    c.last_frame = None;
+                }
+                Ok(None)
+            }
+            ClientMessage::Batch { ctx, commands } => {
+                let c = self.get(ctx)?;
+                for cmd in commands {
+                    execute(&mut c.gl, cmd);
+                }
+                Ok(None)
+            }
+            ClientMessage::Request { ctx, seq, command } => {
+                let c = self.get(ctx)?;
+                let reply = execute(&mut c.gl, command);
+                Ok(Some(ServerMessage::Reply { seq, reply }))
+            }
+            ClientMessage::ReadFrame { ctx, seq, buffer } => {
+                let c = self.get(ctx)?;
+                if buffer == FrameBuffer::Back && !c.config.double_buffered {
+                    return Err(bad(format!("context {ctx} has no back buffer")));
+                }
+                let img = read_image(c, buffer);
+                let tiles = changed_tiles(c.last_frame.as_ref(), &img);
+                let (width, height) = (img.width, img.height);
+                c.last_frame = Some(img);
+                Ok(Some(ServerMessage::Frame {
+                    seq,
+                    width,
+                    height,
+                    tiles,
+                }))
+            }
+            ClientMessage::Goodbye => Ok(None),
+        }
+    }
+}
+
+/// Finishes rendering and reads the buffer as RGBA8, rows bottom to top.
+fn read_image(c: &mut RemoteContext, buffer: FrameBuffer) -> Image {
+    c.gl.finish();
+    let fb = c.fb.lock().unwrap_or_else(|e| e.into_inner());
+    let (width, height) = (fb.width(), fb.height());
+    let stride = width as usize * 4;
+    let mut pixels = vec![0u8; stride * height as usize];
+    let which = match buffer {
+        FrameBuffer::Front => ColorBuffer::Front,
+        FrameBuffer::Back => ColorBuffer::Back,
+    };
+    fb.read_rgba8(which, 0, 0, width, height, &mut pixels, stride);
+    Image {
+        width,
+        height,
+        pixels,
+    }
+}

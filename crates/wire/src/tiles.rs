@@ -1,0 +1,208 @@
+//! Frames as changed tiles: the server keeps, per context, the last image it sent and sends
+//! only the 64x64 tiles whose pixels differ, each LZ4-compressed (lz4_flex: pure safe Rust,
+//! the LZ4 block format other languages have libraries for, fast enough to compress a frame
+//! in well under its render time). The client keeps the image the tiles apply to.
+
+use crate::error::{Result, WireError};
+use crate::message::{Tile, FRAME_TILE, MAX_SIZE};
+
+/// An RGBA8 image, rows bottom to top (GL window order).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Image {
+    pub width: u32,
+    pub height: u32,
+    /// `width * height * 4` bytes.
+    pub pixels: Vec<u8>,
+}
+
+impl Image {
+    /// The rows top to bottom, as image files store them.
+    pub fn top_down(&self) -> Vec<u8> {
+        let stride = self.width as usize * 4;
+        if stride == 0 {
+            return Vec::new();
+        }
+        self.pixels
+            .chunks_exact(stride)
+            .rev()
+            .flatten()
+            .copied()
+            .collect()
+    }
+
+    /// The pixel at window coordinates (x, y) (y from the bottom).
+    pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
+        let i = (y as usize * self.width as usize + x as usize) * 4;
+        self.pixels[i..i + 4].try_into().unwrap_or([0; 4])
+    }
+}
+
+/// The tile rectangles of a `width` x `height` frame, bottom row of tiles first.
+fn rects(width: u32, height: u32) -> impl Iterator<Item = (u32, u32, u32, u32)> {
+    (0..height.div_ceil(FRAME_TILE)).flat_map(move |ty| {
+        (0..width.div_ceil(FRAME_TILE)).map(move |tx| {
+            let (x, y) = (tx * FRAME_TILE, ty * FRAME_TILE);
+            (
+                x,
+                y,
+                (width - x).min(FRAME_TILE),
+                (height - y).min(FRAME_TILE),
+            )
+        })
+    })
+}
+
+/// The bytes of one tile of `img`, rows bottom to top.
+fn tile_bytes(img: &Image, x: u32, y: u32, w: u32, h: u32) -> Vec<u8> {
+    let stride = img.width as usize * 4;
+    let mut out = Vec::with_capacity((w * h * 4) as usize);
+    for row in y..y + h {
+        let start = row as usize * stride + x as usize * 4;
+        out.extend_from_slice(&img.pixels[start..start + w as usize * 4]);
+    }
+    out
+}
+
+/// The tiles of `new` that differ from `last` (every tile when there is no last image or its
+/// size differs), compressed.
+pub fn changed_tiles(last: Option<&Image>, new: &Image) -> Vec<Tile> {
+    let last = last.filter(|l| l.width == new.width && l.height == new.height);
+    rects(new.width, new.height)
+        .filter_map(|(x, y, w, h)| {
+            let bytes = tile_bytes(new, x, y, w, h);
+            if last.is_some_and(|l| tile_bytes(l, x, y, w, h) == bytes) {
+                return None;
+            }
+            Some(Tile {
+                x,
+                y,
+                w,
+                h,
+                lz4: lz4_flex::block::compress(&bytes),
+            })
+        })
+        .collect()
+}
+
+/// Applies a frame's tiles to `img` (resized, and cleared to zero, when the frame's size
+/// differs). Every tile is checked: inside the frame, at most a tile's size, and
+/// decompressing to exactly `w * h * 4` bytes.
+pub fn apply(img: &mut Image, width: u32, height: u32, tiles: &[Tile]) -> Result<()> {
+    if !(1..=MAX_SIZE).contains(&width) || !(1..=MAX_SIZE).contains(&height) {
+        return Err(WireError::Protocol(format!("frame size {width}x{height}")));
+    }
+    if img.width != width || img.height != height {
+        *img = Image {
+            width,
+            height,
+            pixels: vec![0; width as usize * height as usize * 4],
+        };
+    }
+    let stride = width as usize * 4;
+    for t in tiles {
+        let inside = (1..=FRAME_TILE).contains(&t.w)
+            && (1..=FRAME_TILE).contains(&t.h)
+            && t.x.checked_add(t.w).is_some_and(|e| e <= width)
+            && t.y.checked_add(t.h).is_some_and(|e| e <= height);
+        if !inside {
+            return Err(WireError::Protocol(format!(
+                "tile {}x{} at ({}, {}) outside the {width}x{height} frame",
+                t.w, t.h, t.x, t.y
+            )));
+        }
+        let n = (t.w * t.h * 4) as usize;
+        let bytes = lz4_flex::block::decompress(&t.lz4, n)
+            .map_err(|e| WireError::Protocol(format!("tile at ({}, {}): {e}", t.x, t.y)))?;
+        if bytes.len() != n {
+            return Err(WireError::Protocol(format!(
+                "tile at ({}, {}) holds {} bytes, not {n}",
+                t.x,
+                t.y,
+                bytes.len()
+            )));
+        }
+        for (r, row) in bytes.chunks_exact(t.w as usize * 4).enumerate() {
+            let start = (t.y as usize + r) * stride + t.x as usize * 4;
+            img.pixels[start..start + row.len()].copy_from_slice(row);
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn image(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 4]) -> Image {
+        let mut pixels = Vec::new();
+        for y in 0..h {
+            for x in 0..w {
+                pixels.extend_from_slice(&f(x, y));
+            }
+        }
+        Image {
+            width: w,
+            height: h,
+            pixels,
+        }
+    }
+
+    #[test]
+    fn first_frame_sends_every_tile_and_applies_exactly() {
+        let img = image(130, 70, |x, y| [x as u8, y as u8, (x ^ y) as u8, 255]);
+        let tiles = changed_tiles(None, &img);
+        assert_eq!(tiles.len(), 3 * 2);
+        let mut got = Image::default();
+        apply(&mut got, 130, 70, &tiles).unwrap();
+        assert_eq!(got, img);
+    }
+
+    #[test]
+    fn only_changed_tiles_are_sent() {
+        let a = image(130, 70, |_, _| [1, 2, 3, 4]);
+        let b = image(130, 70, |x, y| {
+            if (x, y) == (100, 65) {
+                [9; 4]
+            } else {
+                [1, 2, 3, 4]
+            }
+        });
+        let tiles = changed_tiles(Some(&a), &b);
+        assert_eq!(tiles.len(), 1);
+        assert_eq!(
+            (tiles[0].x, tiles[0].y, tiles[0].w, tiles[0].h),
+            (64, 64, 64, 6)
+        );
+        let mut got = a.clone();
+        apply(&mut got, 130, 70, &tiles).unwrap();
+        assert_eq!(got, b);
+        assert!(changed_tiles(Some(&b), &b).is_empty());
+    }
+
+    #[test]
+    fn a_resize_sends_everything() {
+        let a = image(64, 64, |_, _| [0; 4]);
+        let b = image(65, 64, |_, _| [0; 4]);
+        assert_eq!(changed_tiles(Some(&a), &b).len(), 2);
+    }
+
+    #[test]
+    fn bad_tiles_are_errors() {
+        let mut img = Image::default();
+        let good = lz4_flex::block::compress(&[7u8; 16]);
+        let tile = |x, y, w, h, lz4: &[u8]| Tile {
+            x,
+            y,
+            w,
+            h,
+            lz4: lz4.to_vec(),
+        };
+        assert!(apply(&mut img, 4, 4, &[tile(0, 0, 2, 2, &good)]).is_ok());
+        assert!(apply(&mut img, 4, 4, &[tile(3, 0, 2, 2, &good)]).is_err());
+        assert!(apply(&mut img, 4, 4, &[tile(u32::MAX, 0, 2, 2, &good)]).is_err());
+        assert!(apply(&mut img, 4, 4, &[tile(0, 0, 1, 2, &good)]).is_err());
+        assert!(apply(&mut img, 4, 4, &[tile(0, 0, 2, 2, &good[..good.len() - 1])]).is_err());
+        assert!(apply(&mut img, 4, 4, &[tile(0, 0, 0, 2, &[])]).is_err());
+        assert!(apply(&mut img, 0, 4, &[]).is_err());
+    }
+}
