@@ -52,6 +52,14 @@ impl Connection {
         })
     }
 
+    /// Gives up on a read or write that waits longer than `t` (None: wait forever, the
+    /// default): the call fails with an I/O error of kind WouldBlock or TimedOut.
+    pub fn set_timeout(&mut self, t: Option<std::time::Duration>) -> Result<()> {
+        self.writer.set_read_timeout(t)?;
+        self.writer.set_write_timeout(t)?;
+        Ok(())
+    }
+
     /// The features the server accepted.
     pub fn features(&self) -> u64 {
         self.features

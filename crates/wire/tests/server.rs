@@ -1,0 +1,359 @@
+//! The render server in process, on a Unix socket in a temporary directory and on loopback
+//! TCP: a client draws and reads its frame back; clients are isolated from each other; a
+//! client that sends garbage or breaks the protocol is dropped alone; idle clients time out;
+//! stopping removes the socket file. Every wait is bounded (client timeouts, a join timeout).
+
+use std::io::{Read, Write};
+use std::os::unix::net::UnixStream;
+use std::sync::mpsc;
+use std::thread::JoinHandle;
+use std::time::Duration;
+
+use gl::enums::*;
+use gl::{Command, Reply};
+use wire::server::{Server, ServerConfig, StopHandle};
+use wire::{error_code, Connection, ContextConfig, FrameBuffer, ServerMessage, WireError};
+
+const LIMIT: Duration = Duration::from_secs(20);
+
+struct Running {
+    addrs: Vec<String>,
+    stop: StopHandle,
+    thread: JoinHandle<()>,
+    _dir: tempfile::TempDir,
+}
+
+fn start(config: ServerConfig) -> Running {
+    let dir = tempfile::tempdir().unwrap();
+    let sock = format!("unix:{}", dir.path().join("s").display());
+    let server = Server::bind(&[sock.as_str(), "tcp:127.0.0.1:0"], config).unwrap();
+    let addrs = server.addresses();
+    assert_eq!(addrs[0], sock);
+    assert!(addrs[1].starts_with("tcp:127.0.0.1:") && !addrs[1].ends_with(":0"));
+    let stop = server.stop_handle();
+    let thread = std::thread::spawn(move || server.run());
+    Running {
+        addrs,
+        stop,
+        thread,
+        _dir: dir,
+    }
+}
+
+impl Running {
+    /// Stops the server and waits (bounded) for it to finish.
+    fn stop(self) {
+        self.stop.stop();
+        let (tx, rx) = mpsc::channel();
+        std::thread::spawn(move || {
+            let _ = self.thread.join();
+            let _ = tx.send(());
+        });
+        rx.recv_timeout(LIMIT).expect("server stops in time");
+    }
+}
+
+fn connect(addr: &str) -> Connection {
+    let mut c = Connection::connect(addr).unwrap();
+    c.set_timeout(Some(LIMIT)).unwrap();
+    c
+}
+
+/// Clear to red, a green triangle over the lower-left half (identity matrices: NDC).
+fn draw_commands() -> Vec<Command> {
+    vec![
+        Command::ClearColor {
+            c: [1.0, 0.0, 0.0, 1.0],
+        },
+        Command::Clear {
+            mask: GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
+        },
+        Command::Color {
+            c: [0.0, 1.0, 0.0, 1.0],
+        },
+        Command::Begin { mode: GL_TRIANGLES },
+        Command::Vertex {
+            v: [-1.0, -1.0, 0.0, 1.0],
+        },
+        Command::Vertex {
+            v: [1.0, -1.0, 0.0, 1.0],
+        },
+        Command::Vertex {
+            v: [-1.0, 1.0, 0.0, 1.0],
+        },
+        Command::End,
+    ]
+}
+
+fn draw_and_read(addr: &str) {
+    let mut c = connect(addr);
+    c.create_context(1, 100, 70, ContextConfig::default(), None)
+        .unwrap();
+    c.batch(1, draw_commands()).unwrap();
+    assert_eq!(c.request(1, Command::GetError).unwrap(), Reply::Uint(0));
+    assert_eq!(
+        c.request(1, Command::GetIntegerv { pname: GL_VIEWPORT })
+            .unwrap(),
+        Reply::Ints(vec![0, 0, 100, 70])
+    );
+    // A GL error stays GL state: it is reported by glGetError, the connection goes on.
+    c.batch(1, vec![Command::Enable { cap: 0xFFFF }]).unwrap();
+    assert_eq!(
+        c.request(1, Command::GetError).unwrap(),
+        Reply::Uint(GL_INVALID_ENUM)
+    );
+
+    let f = c.read_frame(1, FrameBuffer::Front).unwrap();
+    assert_eq!(f.tiles, 2 * 2, "first frame: every tile");
+    let img = f.image;
+    assert_eq!((img.width, img.height), (100, 70));
+    assert_eq!(img.pixel(3, 3), [0, 255, 0, 255], "inside the triangle");
+    assert_eq!(img.pixel(96, 66), [255, 0, 0, 255], "outside it");
+    let mut expected = Vec::new();
+    for y in 0..70 {
+        for x in 0..100 {
+            // Pixel centres strictly below the diagonal x + y = 100 (in pixels, scaled).
+            let (fx, fy) = ((x as f32 + 0.5) / 100.0, (y as f32 + 0.5) / 70.0);
+            if (fx + fy - 1.0).abs() > 0.02 {
+                expected.push(((x, y), fx + fy < 1.0));
+            }
+        }
+    }
+    for ((x, y), green) in expected {
+        let want = if green {
+            [0, 255, 0, 255]
+        } else {
+            [255, 0, 0, 255]
+        };
+        assert_eq!(img.pixel(x, y), want, "pixel ({x}, {y})");
+    }
+
+    // Nothing changed: no tile. One pixel changed: one tile.
+    assert_eq!(c.read_frame(1, FrameBuffer::Front).unwrap().tiles, 0);
+    c.batch(
+        1,
+        vec![
+            Command::Begin { mode: GL_POINTS },
+            Command::Vertex {
+                v: [0.99, 0.99, 0.0, 1.0],
+            },
+            Command::End,
+        ],
+    )
+    .unwrap();
+    let f = c.read_frame(1, FrameBuffer::Front).unwrap();
+    assert_eq!(f.tiles, 1);
+    assert_eq!(f.image.pixel(99, 69), [0, 255, 0, 255]);
+
+    // A resize: a new drawable, every tile again.
+    c.make_current(1, 30, 20).unwrap();
+    c.batch(1, draw_commands()[..2].to_vec()).unwrap();
+    let f = c.read_frame(1, FrameBuffer::Front).unwrap();
+    assert_eq!((f.image.width, f.image.height, f.tiles), (30, 20, 1));
+    assert_eq!(f.image.pixel(29, 19), [255, 0, 0, 255]);
+    c.goodbye().unwrap();
+}
+
+#[test]
+fn draws_and_reads_frames_over_unix_and_tcp() {
+    let s = start(ServerConfig::default());
+    for addr in s.addrs.clone() {
+        draw_and_read(&addr);
+    }
+    let path = s.addrs[0].strip_prefix("unix:").unwrap().to_string();
+    assert!(std::path::Path::new(&path).exists());
+    s.stop();
+    assert!(!std::path::Path::new(&path).exists(), "socket file removed");
+}
+
+fn is_list(c: &mut Connection, ctx: u32, list: u32) -> bool {
+    c.request(ctx, Command::IsList { list }).unwrap() == Reply::Bool(true)
+}
+
+fn is_texture(c: &mut Connection, ctx: u32, texture: u32) -> bool {
+    c.request(ctx, Command::IsTexture { texture }).unwrap() == Reply::Bool(true)
+}
+
+#[test]
+fn clients_are_isolated_and_share_only_within_themselves() {
+    let s = start(ServerConfig::default());
+    let mut a = connect(&s.addrs[0]);
+    let mut b = connect(&s.addrs[1]);
+    // Both use context id 1: ids are per client.
+    for c in [&mut a, &mut b] {
+        c.create_context(1, 8, 8, ContextConfig::default(), None)
+            .unwrap();
+    }
+    a.batch(
+        1,
+        vec![
+            Command::NewList {
+                list: 5,
+                mode: GL_COMPILE,
+            },
+            Command::Clear {
+                mask: GL_COLOR_BUFFER_BIT,
+            },
+            Command::EndList,
+            Command::BindTexture {
+                target: GL_TEXTURE_2D,
+                texture: 9,
+            },
+        ],
+    )
+    .unwrap();
+    assert!(is_list(&mut a, 1, 5) && is_texture(&mut a, 1, 9));
+    assert!(!is_list(&mut b, 1, 5) && !is_texture(&mut b, 1, 9));
+    // A second context of client A sharing with the first sees them; one not sharing doesn't.
+    a.create_context(2, 8, 8, ContextConfig::default(), Some(1))
+        .unwrap();
+    a.create_context(3, 8, 8, ContextConfig::default(), None)
+        .unwrap();
+    assert!(is_list(&mut a, 2, 5) && is_texture(&mut a, 2, 9));
+    assert!(!is_list(&mut a, 3, 5) && !is_texture(&mut a, 3, 9));
+    // Client B cannot share with A's contexts: its id 2 does not exist for it.
+    b.create_context(4, 8, 8, ContextConfig::default(), Some(2))
+        .unwrap();
+    assert!(matches!(
+        b.request(4, Command::GetError),
+        Err(WireError::Remote(error_code::UNKNOWN_CONTEXT, _))
+    ));
+    assert!(is_list(&mut a, 1, 5), "A is unaffected");
+    a.destroy_context(1).unwrap();
+    assert!(
+        is_list(&mut a, 2, 5),
+        "lists live while a sharing context does"
+    );
+    a.goodbye().unwrap();
+    s.stop();
+}
+
+/// After a protocol error the client receives an Error and the end of the stream.
+fn expect_error_then_close(c: &mut Connection, code: u32) {
+    match c.next_message() {
+        Ok(Some(ServerMessage::Error { code: got, message })) => {
+            assert_eq!(got, code, "{message}")
+        }
+        other => panic!("expected an Error, got {other:?}"),
+    }
+    assert!(matches!(c.next_message(), Ok(None) | Err(_)));
+}
+
+#[test]
+fn a_bad_client_is_dropped_alone() {
+    let s = start(ServerConfig::default());
+    let mut good = connect(&s.addrs[0]);
+    good.create_context(1, 8, 8, ContextConfig::default(), None)
+        .unwrap();
+
+    let mut garbage = connect(&s.addrs[0]);
+    garbage
+        .send_raw(&[6, 0, 0, 0, 0xde, 0xad, 0xbe, 0xef, 0xff, 0xff])
+        .unwrap();
+    expect_error_then_close(&mut garbage, error_code::MALFORMED);
+
+    let mut oversized = connect(&s.addrs[1]);
+    oversized.send_raw(&u32::MAX.to_le_bytes()).unwrap();
+    expect_error_then_close(&mut oversized, error_code::MALFORMED);
+
+    let mut unknown = connect(&s.addrs[1]);
+    assert!(matches!(
+        unknown.request(3, Command::GetError),
+        Err(WireError::Remote(error_code::UNKNOWN_CONTEXT, _))
+    ));
+
+    let mut bad_size = connect(&s.addrs[0]);
+    bad_size
+        .create_context(1, 0, 8, ContextConfig::default(), None)
+        .unwrap();
+    expect_error_then_close(&mut bad_size, error_code::BAD_ARGUMENT);
+
+    let mut no_back = connect(&s.addrs[0]);
+    no_back
+        .create_context(1, 8, 8, ContextConfig::default(), None)
+        .unwrap();
+    assert!(matches!(
+        no_back.read_frame(1, FrameBuffer::Back),
+        Err(WireError::Remote(error_code::BAD_ARGUMENT, _))
+    ));
+
+    // Not a softgl client at all: the server answers with a refusing hello and closes.
+    let path = s.addrs[0].strip_prefix("unix:").unwrap();
+    let mut raw = UnixStream::connect(path).unwrap();
+    raw.set_read_timeout(Some(LIMIT)).unwrap();
+    raw.write_all(b"GET / HTTP/1.1\r\nHost: x\r\n\r\n").unwrap();
+    let mut answer = Vec::new();
+    raw.read_to_end(&mut answer).unwrap();
+    let hello = wire::handshake::read_server_hello(&mut answer.as_slice()).unwrap();
+    assert_eq!(hello.status, wire::handshake::status::BAD_HELLO);
+
+    // A client of another version is refused in the handshake.
+    let mut v9 = wire::handshake::ClientHello::new(0);
+    v9.version = 9;
+    assert!(matches!(
+        Connection::connect_with(&s.addrs[1], &v9),
+        Err(WireError::Refused(
+            wire::handshake::status::VERSION_UNSUPPORTED,
+            _
+        ))
+    ));
+
+    // The good client is still served.
+    good.batch(1, draw_commands()).unwrap();
+    let f = good.read_frame(1, FrameBuffer::Front).unwrap();
+    assert_eq!(f.image.pixel(0, 0), [0, 255, 0, 255]);
+    good.goodbye().unwrap();
+    s.stop();
+}
+
+#[test]
+fn idle_clients_time_out() {
+    let s = start(ServerConfig {
+        idle_timeout: Some(Duration::from_millis(200)),
+    });
+    let mut c = connect(&s.addrs[0]);
+    std::thread::sleep(Duration::from_millis(400));
+    expect_error_then_close(&mut c, error_code::TIMEOUT);
+    s.stop();
+}
+
+#[test]
+fn stopping_disconnects_clients() {
+    let s = start(ServerConfig::default());
+    let mut c = connect(&s.addrs[1]);
+    c.create_context(1, 8, 8, ContextConfig::default(), None)
+        .unwrap();
+    assert_eq!(c.request(1, Command::GetError).unwrap(), Reply::Uint(0));
+    s.stop();
+    assert!(c.request(1, Command::GetError).is_err());
+}
+
+#[test]
+fn non_loopback_tcp_is_refused() {
+    let e = Server::bind(&["tcp:0.0.0.0:0"], ServerConfig::default())
+        .err()
+        .expect("refused");
+    let text = e.to_string();
+    assert!(text.contains("loopback") && text.contains("#16"), "{text}");
+}
+
+#[test]
+fn a_live_socket_is_not_replaced_and_a_stale_one_is() {
+    let dir = tempfile::tempdir().unwrap();
+    let addr = format!("unix:{}", dir.path().join("s").display());
+    let first = Server::bind(&[addr.as_str()], ServerConfig::default()).unwrap();
+    assert!(Server::bind(&[addr.as_str()], ServerConfig::default()).is_err());
+    // A socket file nobody listens on (left by a killed server) is replaced.
+    let path = dir.path().join("stale");
+    drop(std::os::unix::net::UnixListener::bind(&path).unwrap());
+    assert!(path.exists());
+    let stale = format!("unix:{}", path.display());
+    assert!(Server::bind(&[stale.as_str()], ServerConfig::default()).is_ok());
+    drop(first);
+}
+
+#[test]
+fn connection_is_send() {
+    fn send<T: Send>() {}
+    send::<Connection>();
+}
