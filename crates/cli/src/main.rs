@@ -1,9 +1,10 @@
 //! The `softgl` command: `softgl demo` renders the classic OpenGL topics through the safe
 //! offscreen API into PNG files; `softgl run PROG` runs an unmodified GL program on softgl's
-//! drop-in libraries.
+//! drop-in libraries; `softgl serve` is the render server of the wire protocol.
 mod demo;
 mod png_out;
 mod run;
+mod serve;
 
 use std::process::ExitCode;
 
@@ -15,6 +16,9 @@ usage:
   softgl run [-v] PROG [ARGS...] run PROG with LD_LIBRARY_PATH set to softgl's build/lib
                                  (next to the softgl binary, or $SOFTGL_LIB); -v says what
                                  it does
+  softgl serve --listen ADDR ... serve GL clients on ADDR (repeatable): unix:PATH, or
+                                 tcp:HOST:PORT on a loopback HOST; [--idle-timeout SECS]
+                                 (default 600, 0 = never); SIGTERM/SIGINT stop it
   softgl --help                  this text
 
 The libraries in build/lib (libGL.so.1, libGLX.so.0, libOpenGL.so.0, libOSMesa.so.8) are made by
@@ -29,6 +33,7 @@ fn main() -> ExitCode {
         }
         Some("demo") => demo::main(&args[1..]),
         Some("run") => run::main(&args[1..]),
+        Some("serve") => serve::main(&args[1..]),
         Some(other) => Err(format!("unknown command '{other}'; try softgl --help")),
     };
     match result {
