@@ -9,6 +9,7 @@
 //!   and replies `gl::Reply`s, encoded by their serde derives.
 //! - [`tiles`]: frames as the LZ4-compressed 64x64 tiles that changed.
 //! - [`connection`]: the client's blocking connection; [`server`]: the render server.
+//! - [`trace`]: trace files (a recorded client stream); [`replay`]: re-rendering one.
 //!
 //! The codec is postcard (1.x), as for the command stream in `crates/gl`: serde-native (the
 //! encoding is derived from the very types the server executes, so the two cannot disagree),
@@ -28,6 +29,7 @@ pub mod handshake;
 pub mod message;
 pub mod server;
 pub mod tiles;
+pub mod trace;
 
 pub use addr::Address;
 pub use connection::Connection;
@@ -38,3 +40,4 @@ pub use message::{
     error_code, ClientMessage, ContextConfig, FrameBuffer, ServerMessage, Tile, MAX_BATCH_COMMANDS,
 };
 pub use tiles::Image;
+pub use trace::{TraceReader, TraceWriter, TRACE_MAGIC};
