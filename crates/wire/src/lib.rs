@@ -27,6 +27,7 @@ pub mod error;
 pub mod framing;
 pub mod handshake;
 pub mod message;
+pub mod replay;
 pub mod server;
 pub mod tiles;
 pub mod trace;
@@ -39,5 +40,6 @@ pub use handshake::{MAGIC, VERSION};
 pub use message::{
     error_code, ClientMessage, ContextConfig, FrameBuffer, ServerMessage, Tile, MAX_BATCH_COMMANDS,
 };
+pub use replay::{Frame, Replay, Stats};
 pub use tiles::Image;
 pub use trace::{TraceReader, TraceWriter, TRACE_MAGIC};

@@ -345,7 +345,7 @@ mod tests {
                 }
                 None => {
                     let (last, good) = items.split_last().expect("an error item");
-                    let e = last.as_ref().err().expect("cut inside a frame is an error");
+                    let e = last.as_ref().expect_err("cut inside a frame is an error");
                     assert!(e.to_string().contains("trace ends inside"), "{e}");
                     assert!(good.iter().all(Result::is_ok));
                     assert_eq!(

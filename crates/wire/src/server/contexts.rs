@@ -2,7 +2,7 @@
 //! frame sent for it. Ids are the client's; share groups join only contexts of this client, so
 //! clients never see each other's lists, textures or buffer objects. A message that breaks a
 //! rule (unknown id, bad size) is a protocol error; a failing GL command is not (its error
-//! waits in the context for glGetError).
+//! waits in the context for glGetError). `replay.rs` runs trace files through the same logic.
 
 use std::collections::HashMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};

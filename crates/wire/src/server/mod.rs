@@ -5,7 +5,7 @@
 //! listeners (removing Unix socket files), shuts the clients' sockets down and joins their
 //! threads. Connects, disconnects and errors are logged on stderr, one line each.
 
-mod contexts;
+pub(crate) mod contexts;
 mod listen;
 mod session;
 
