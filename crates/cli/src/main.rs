@@ -1,8 +1,10 @@
 //! The `softgl` command: `softgl demo` renders the classic OpenGL topics through the safe
 //! offscreen API into PNG files; `softgl run PROG` runs an unmodified GL program on softgl's
-//! drop-in libraries; `softgl serve` is the render server of the wire protocol.
+//! drop-in libraries; `softgl serve` is the render server of the wire protocol; `softgl replay`
+//! re-renders a trace recorded with `SOFTGL_TRACE`.
 mod demo;
 mod png_out;
+mod replay;
 mod run;
 mod serve;
 
@@ -19,6 +21,10 @@ usage:
   softgl serve --listen ADDR ... serve GL clients on ADDR (repeatable): unix:PATH, or
                                  tcp:HOST:PORT on a loopback HOST; [--idle-timeout SECS]
                                  (default 600, 0 = never); SIGTERM/SIGINT stop it
+  softgl replay FILE [--png DIR] [--stats]
+                                 re-render a trace (SOFTGL_TRACE=FILE); --png writes every
+                                 frame as DIR/frame-NNNNN.png, --stats prints per frame the
+                                 commands, bytes and draw calls, then a total line
   softgl --help                  this text
 
 The libraries in build/lib (libGL.so.1, libGLX.so.0, libOpenGL.so.0, libOSMesa.so.8) are made by
@@ -34,6 +40,7 @@ fn main() -> ExitCode {
         Some("demo") => demo::main(&args[1..]),
         Some("run") => run::main(&args[1..]),
         Some("serve") => serve::main(&args[1..]),
+        Some("replay") => replay::main(&args[1..]),
         Some(other) => Err(format!("unknown command '{other}'; try softgl --help")),
     };
     match result {

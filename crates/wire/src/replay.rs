@@ -23,11 +23,12 @@
 
 use std::collections::HashMap;
 use std::io::Read;
+use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use gl::Command;
 
 use crate::error::{Result, WireError};
-use crate::message::{ClientMessage, FrameBuffer, ServerMessage};
+use crate::message::{error_code, ClientMessage, FrameBuffer, ServerMessage};
 use crate::server::contexts::Contexts;
 use crate::tiles::{apply, Image};
 use crate::trace::{TraceReader, TRACE_HEADER_LEN};
@@ -100,6 +101,8 @@ pub struct Replay<R: Read> {
     frames: u64,
     totals: Stats,
     done: bool,
+    /// Where the message that failed starts.
+    failed_at: Option<u64>,
 }
 
 impl<R: Read> Replay<R> {
@@ -117,6 +120,7 @@ impl<R: Read> Replay<R> {
                 ..Stats::default()
             },
             done: false,
+            failed_at: None,
         })
     }
 
@@ -130,17 +134,29 @@ impl<R: Read> Replay<R> {
         self.totals
     }
 
-    /// Trace bytes read so far (after an error: where the failing message starts).
+    /// Trace bytes read so far; after an error, the offset where the failing message starts.
     pub fn offset(&self) -> u64 {
-        self.reader.offset()
+        self.failed_at.unwrap_or(self.reader.offset())
     }
 
     /// Runs messages up to the next `ReadFrame` and returns its frame; `Ok(None)` at the end.
     pub fn next_frame(&mut self) -> Result<Option<Frame>> {
+        let start = self.reader.offset();
+        let r = self.run_to_frame();
+        if r.is_err() {
+            self.done = true;
+            self.failed_at.get_or_insert(start);
+        }
+        r
+    }
+
+    fn run_to_frame(&mut self) -> Result<Option<Frame>> {
         while !self.done {
             let start = self.reader.offset();
-            let next = self.reader.next_message();
-            let Some((msg, size)) = next.inspect_err(|_| self.done = true)? else {
+            let Some((msg, size)) = self.reader.next_message().inspect_err(|_| {
+                self.failed_at = Some(start);
+            })?
+            else {
                 self.done = true;
                 break;
             };
@@ -179,12 +195,17 @@ impl<R: Read> Replay<R> {
                 ClientMessage::ReadFrame { ctx, buffer, .. } => Some((*ctx, *buffer)),
                 _ => None,
             };
-            let answer = self.contexts.handle(msg).map_err(|(code, text)| {
-                self.done = true;
-                WireError::Protocol(format!(
-                    "message at byte {start} refused (server error code {code}): {text}"
-                ))
-            })?;
+            // As in a server session: a panic outside the GL commands (which `handle` contains
+            // itself) is an internal error, not a crash.
+            let contexts = &mut self.contexts;
+            let answer = catch_unwind(AssertUnwindSafe(|| contexts.handle(msg)))
+                .unwrap_or_else(|_| Err((error_code::SERVER, "internal server error".into())))
+                .map_err(|(code, text)| {
+                    self.failed_at = Some(start);
+                    WireError::Protocol(format!(
+                        "message refused (server error code {code}): {text}"
+                    ))
+                })?;
             if let (
                 Some((ctx, buffer)),
                 Some(ServerMessage::Frame {
@@ -196,7 +217,8 @@ impl<R: Read> Replay<R> {
             ) = (frame_of, answer)
             {
                 let image = self.images.entry(ctx).or_default();
-                apply(image, width, height, &tiles).inspect_err(|_| self.done = true)?;
+                apply(image, width, height, &tiles)
+                    .inspect_err(|_| self.failed_at = Some(start))?;
                 let number = self.numbers.entry(ctx).or_default();
                 let frame = Frame {
                     ctx,

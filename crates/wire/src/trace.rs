@@ -180,7 +180,7 @@ impl<R: Read> TraceReader<R> {
             Ok(None) => Ok(None),
             Err(WireError::Io(e)) if e.kind() == io::ErrorKind::UnexpectedEof => {
                 self.failed = true;
-                Err(early_end(&format!("the frame at byte {}", self.offset)))
+                Err(early_end("a frame"))
             }
             Err(e) => {
                 self.failed = true;
