@@ -205,6 +205,11 @@ fn examples_are_what_the_encoder_writes() {
             })
             .unwrap(),
         ),
+        ("trace", {
+            let mut w = wire::TraceWriter::new(Vec::new()).unwrap();
+            w.write(&ClientMessage::Goodbye).unwrap();
+            w.into_inner()
+        }),
     ];
     assert_eq!(ex.len(), cases.len(), "every example is checked");
     for (name, bytes) in cases {
@@ -218,6 +223,8 @@ fn handshake_constants_match() {
     let d = doc();
     assert!(d.contains("`53 4F 46 54 47 4C 57 00`"));
     assert_eq!(&wire::MAGIC, b"SOFTGLW\0");
+    assert!(d.contains("`53 4F 46 54 47 4C 54 00`"));
+    assert_eq!(&wire::TRACE_MAGIC, b"SOFTGLT\0");
     assert!(d.contains(&format!("`MAX_MESSAGE` = {}", wire::MAX_MESSAGE)));
     assert!(d.contains(&format!(
         "a batch at most {} commands",
