@@ -57,6 +57,11 @@ pub struct CapiContext {
     pub depth_bits: u8,
     pub stencil_bits: u8,
     pub accum_bits: u8,
+    /// Reused buffers for client images and arrays, and for indices (`scratch`).
+    pub scratch_bytes: crate::scratch::Scratch<u8>,
+    pub scratch_indices: crate::scratch::Scratch<u32>,
+    /// What the trace says of this context, when tracing (`SOFTGL_TRACE`, `trace`).
+    pub trace: Option<crate::trace::Traced>,
     /// Test hook: every command executed, in order.
     #[cfg(test)]
     pub log: Vec<Command>,
@@ -85,6 +90,9 @@ impl CapiContext {
             depth_bits,
             stencil_bits,
             accum_bits,
+            scratch_bytes: Default::default(),
+            scratch_indices: Default::default(),
+            trace: crate::trace::new_context(),
             #[cfg(test)]
             log: Vec::new(),
             #[cfg(test)]
@@ -115,6 +123,9 @@ impl CapiContext {
                 s.follow_size(&mut self.gl);
             }
         }
+        if let Some(t) = &mut self.trace {
+            crate::trace::command(t, &self.gl, &cmd);
+        }
         let client_attrib = match cmd {
             Command::PushClientAttrib { mask } => Some(Some(mask)),
             Command::PopClientAttrib => Some(None),
@@ -135,48 +146,61 @@ impl CapiContext {
 
     /// The test hooks of `execute` for the direct attribute methods below.
     #[inline(always)]
-    fn attrib_hook(&mut self, _cmd: impl FnOnce() -> Command) {
-        #[cfg(test)]
-        {
-            self.log.push(_cmd());
-            if std::mem::take(&mut self.panic_next) {
-                panic!("test hook: forced panic");
-            }
+    fn attrib_hook(&mut self, cmd: impl FnOnce() -> Command) {
+        if self.trace.is_some() || cfg!(test) {
+            self.attrib_hook_slow(cmd());
         }
         self.rendered = true;
     }
 
+    /// Tracing and the test hooks, out of the immediate-mode hot path (kept small enough that
+    /// `vertex`, `color`, ... inline into the entry points).
+    #[cold]
+    #[inline(never)]
+    fn attrib_hook_slow(&mut self, c: Command) {
+        if let Some(t) = &mut self.trace {
+            crate::trace::command(t, &self.gl, &c);
+        }
+        #[cfg(test)]
+        {
+            self.log.push(c);
+            if std::mem::take(&mut self.panic_next) {
+                panic!("test hook: forced panic");
+            }
+        }
+    }
+
     /// glVertex without building a command (the immediate-mode hot path): as
     /// `execute(Command::Vertex { v })`.
-    #[inline]
+    #[inline(always)]
     pub fn vertex(&mut self, v: [f32; 4]) {
         self.attrib_hook(|| Command::Vertex { v });
         self.gl.vertex(v);
     }
 
     /// As `execute(Command::Color { c })`, see [`CapiContext::vertex`].
-    #[inline]
+    #[inline(always)]
     pub fn color(&mut self, c: [f32; 4]) {
         self.attrib_hook(|| Command::Color { c });
         self.gl.color(c);
     }
 
     /// As `execute(Command::Normal { n })`, see [`CapiContext::vertex`].
-    #[inline]
+    #[inline(always)]
     pub fn normal(&mut self, n: [f32; 3]) {
         self.attrib_hook(|| Command::Normal { n });
         self.gl.normal(n);
     }
 
     /// As `execute(Command::TexCoord { unit, t })`, see [`CapiContext::vertex`].
-    #[inline]
+    #[inline(always)]
     pub fn tex_coord(&mut self, unit: u32, t: [f32; 4]) {
         self.attrib_hook(|| Command::TexCoord { unit, t });
         self.gl.tex_coord(unit, t);
     }
 
     /// As `execute(Command::MultiTexCoord { target, t })`, see [`CapiContext::vertex`].
-    #[inline]
+    #[inline(always)]
     pub fn multi_tex_coord(&mut self, target: u32, t: [f32; 4]) {
         self.attrib_hook(|| Command::MultiTexCoord { target, t });
         self.gl.multi_tex_coord(target, t);
@@ -206,6 +230,14 @@ impl CapiContext {
     /// As [`CapiContext::query_int`], 0 when it fails.
     pub fn get_int(&mut self, pname: u32) -> i32 {
         self.query_int(pname).unwrap_or(0)
+    }
+}
+
+impl Drop for CapiContext {
+    fn drop(&mut self) {
+        if let Some(t) = &self.trace {
+            crate::trace::destroy(t);
+        }
     }
 }
 

@@ -11,8 +11,9 @@ use gl::enums::*;
 use gl::{ClientArrays, Command, GlError, Indices, Reply};
 
 use crate::client_pointers::client_address;
-use crate::convert::{copy_bytes, read_slice};
+use crate::convert::read_slice;
 use crate::current::{with_current, CapiContext};
+use crate::scratch::Scratch;
 
 /// Copies elements [first, first+count) of every enabled client array.
 ///
@@ -46,8 +47,8 @@ unsafe fn copy_arrays(
             .and_then(|x| x.checked_add(addr))
             .ok_or(GlError::OutOfMemory)?;
         // SAFETY: the array holds these elements (caller's contract).
-        let bytes = unsafe { copy_bytes(start as *const u8, len) }?;
-        blocks.push(a.block(bytes.into()));
+        let src = unsafe { std::slice::from_raw_parts(start as *const u8, len) };
+        blocks.push(a.block(cx.scratch_bytes.copy(src)?));
     }
     out.blocks = blocks.into();
     Ok(out)
@@ -64,24 +65,22 @@ fn index_size(ty: u32) -> Option<usize> {
 }
 
 /// Widens packed indices to u32, in one loop per index size.
-fn decode_indices(bytes: &[u8], size: usize) -> Result<Vec<u32>, GlError> {
-    let mut out = Vec::new();
-    out.try_reserve_exact(bytes.len() / size)
-        .map_err(|_| GlError::OutOfMemory)?;
-    match size {
-        1 => out.extend(bytes.iter().map(|&b| b as u32)),
-        2 => out.extend(
-            bytes
-                .chunks_exact(2)
-                .map(|c| u16::from_ne_bytes([c[0], c[1]]) as u32),
-        ),
-        _ => out.extend(
-            bytes
-                .chunks_exact(4)
-                .map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]])),
-        ),
-    }
-    Ok(out)
+fn decode_indices(
+    pool: &mut Scratch<u32>,
+    bytes: &[u8],
+    size: usize,
+) -> Result<gl::Shared<u32>, GlError> {
+    pool.fill(bytes.len() / size, |out| match size {
+        1 => out.iter_mut().zip(bytes).for_each(|(o, &b)| *o = b as u32),
+        2 => out
+            .iter_mut()
+            .zip(bytes.chunks_exact(2))
+            .for_each(|(o, c)| *o = u16::from_ne_bytes([c[0], c[1]]) as u32),
+        _ => out
+            .iter_mut()
+            .zip(bytes.chunks_exact(4))
+            .for_each(|(o, c)| *o = u32::from_ne_bytes([c[0], c[1], c[2], c[3]])),
+    })
 }
 
 /// The client arrays for the elements the indices refer to.
@@ -125,7 +124,7 @@ unsafe fn draw_elements(
                 size: (n * size) as i64,
             });
             if let Reply::Bytes(b) = r {
-                arrays = decode_indices(&b, size).and_then(|idx| {
+                arrays = decode_indices(&mut cx.scratch_indices, &b, size).and_then(|idx| {
                     // SAFETY: caller's contract.
                     unsafe { arrays_for(cx, &idx) }
                 });
@@ -143,9 +142,9 @@ unsafe fn draw_elements(
             // (caller's contract); they are only read, during this call.
             unsafe { std::slice::from_raw_parts(indices as *const u8, n * size) }
         };
-        decode_indices(bytes, size).and_then(|idx| {
+        decode_indices(&mut cx.scratch_indices, bytes, size).and_then(|idx| {
             // SAFETY: caller's contract.
-            unsafe { arrays_for(cx, &idx) }.map(|a| (Indices::Client(idx.into()), a))
+            unsafe { arrays_for(cx, &idx) }.map(|a| (Indices::Client(idx), a))
         })
     };
     match result {

@@ -46,8 +46,9 @@ pub unsafe fn image_in(
         return Ok(None);
     };
     // SAFETY: the image covers n bytes (caller's contract).
-    match unsafe { copy_bytes(p as *const u8, n) } {
-        Ok(v) => Ok(Some(cx.gl.client_pixels(v))),
+    let src = unsafe { std::slice::from_raw_parts(p as *const u8, n) };
+    match cx.scratch_bytes.copy(src) {
+        Ok(bytes) => Ok(Some(cx.gl.client_pixels(bytes))),
         Err(e) => {
             cx.error(e);
             Err(Recorded)

@@ -29,9 +29,11 @@ pub mod osmesa_buffer;
 pub mod pixels;
 pub mod polygon_offset_ext;
 pub mod procaddr;
+pub mod scratch;
 pub mod select;
 pub mod surface;
 pub mod textures;
+pub mod trace;
 
 pub use arrays::*;
 pub use buffers::*;

@@ -157,6 +157,9 @@ impl CapiContext {
         if self.osmesa.is_none() || !std::mem::take(&mut self.rendered) {
             return;
         }
+        if let Some(t) = &mut self.trace {
+            crate::trace::frame(t, &self.gl, wire::FrameBuffer::Front);
+        }
         self.gl.finish();
         let depth_bits = if self.depth_requested {
             self.depth_bits

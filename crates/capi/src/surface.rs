@@ -55,6 +55,11 @@ impl CapiContext {
     pub fn present(&mut self) {
         if let Some(s) = &mut self.surface {
             if std::mem::take(&mut self.rendered) {
+                if let Some(t) = &mut self.trace {
+                    if !double_buffered(&self.gl) {
+                        crate::trace::frame(t, &self.gl, wire::FrameBuffer::Front);
+                    }
+                }
                 s.present(&mut self.gl);
             }
         }
@@ -72,9 +77,27 @@ impl CapiContext {
     /// without a surface).
     pub fn swap(&mut self) {
         self.rendered = false;
+        if let Some(t) = &mut self.trace {
+            let buffer = if double_buffered(&self.gl) {
+                wire::FrameBuffer::Back
+            } else {
+                wire::FrameBuffer::Front
+            };
+            crate::trace::frame(t, &self.gl, buffer);
+        }
         match &mut self.surface {
             Some(s) => s.swap(&mut self.gl),
             None => self.gl.finish(),
         }
     }
+}
+
+/// Whether `gl` draws into a double-buffered framebuffer.
+fn double_buffered(gl: &gl::Context) -> bool {
+    gl.framebuffer().is_some_and(|fb| {
+        fb.lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .config()
+            .double_buffered
+    })
 }
