@@ -3,7 +3,8 @@
 //! replay's last frame (the scene's final glFinish) must equal the image the scene wrote, pixel
 //! for pixel. A scene that writes an image it computed itself (`scene_set_output`, from
 //! glReadPixels results) instead of its colour buffer has no frame to compare with: it is
-//! replayed (the replay must succeed and give a frame) but not compared.
+//! replayed (the replay must succeed and give a frame) but not compared. The second test
+//! traces a GLX program under Xvfb.
 
 use imagetest::harness::{Repo, Target};
 use imagetest::Image;
@@ -86,4 +87,58 @@ fn every_scene_replays_pixel_for_pixel() {
         names.len(),
         failures.join("\n")
     );
+}
+
+/// A GLX program under Xvfb: `tests/x11/gears.c` (glxgears' picture, display lists, freeglut,
+/// double-buffered) traced through softgl's libGL. Its output is the back buffer read before
+/// glutSwapBuffers, then the window: the replay's frame at that swap must equal the left half.
+#[test]
+fn a_glx_program_replays_its_swapped_frame() {
+    use imagetest::xvfb::{need, Xvfb, XVFB};
+    if !need(&[XVFB]) {
+        return;
+    }
+    let repo = Repo::here();
+    let lib = repo.ensure_softgl_lib().unwrap();
+    let exe = imagetest::x11::build(&repo, "gears").unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let pam = tmp.path().join("gears.pam");
+    let trace = tmp.path().join("gears.trace");
+    let x = Xvfb::start().unwrap();
+    let out = Command::new(&exe)
+        .arg(&pam)
+        .env("DISPLAY", x.display())
+        .env("LD_LIBRARY_PATH", &lib)
+        .env("SOFTGL_TRACE", &trace)
+        .output()
+        .unwrap();
+    drop(x);
+    assert!(
+        out.status.success(),
+        "gears exited with {}: {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let live = Image::read_pam(&pam).unwrap();
+    let dir = tmp.path().join("frames");
+    std::fs::create_dir_all(&dir).unwrap();
+    let r = Command::new(env!("CARGO_BIN_EXE_softgl"))
+        .arg("replay")
+        .arg(&trace)
+        .arg("--png")
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let pngs = frames(&dir);
+    let frame = Image::read_png(pngs.last().expect("no frame replayed")).unwrap();
+    assert_eq!(live.width, 2 * frame.width, "output = back | window");
+    assert_eq!(live.height, frame.height);
+    let mut bad = 0;
+    for y in 0..frame.height {
+        for x in 0..frame.width {
+            bad += (live.pixel(x, y) != frame.pixel(x, y)) as usize;
+        }
+    }
+    assert_eq!(bad, 0, "pixels of the replayed swap differ from the live back buffer");
 }
