@@ -60,6 +60,8 @@ pub struct CapiContext {
     /// Reused buffers for client images and arrays, and for indices (`scratch`).
     pub scratch_bytes: crate::scratch::Scratch<u8>,
     pub scratch_indices: crate::scratch::Scratch<u32>,
+    /// The server-side context, in remote mode (`SOFTGL_SERVER`, `remote`; OSMesa only).
+    pub remote: Option<crate::remote::Remote>,
     /// What the trace says of this context, when tracing (`SOFTGL_TRACE`, `trace`).
     pub trace: Option<crate::trace::Traced>,
     /// Test hook: every command executed, in order.
@@ -92,6 +94,7 @@ impl CapiContext {
             accum_bits,
             scratch_bytes: Default::default(),
             scratch_indices: Default::default(),
+            remote: None,
             trace: crate::trace::new_context(),
             #[cfg(test)]
             log: Vec::new(),
@@ -131,8 +134,19 @@ impl CapiContext {
             Command::PopClientAttrib => Some(None),
             _ => None,
         };
+        let remote_reply = match &self.remote {
+            Some(r) if crate::remote::answered_by_server(&cmd) => {
+                Some(crate::remote::request(r, cmd.clone()))
+            }
+            Some(r) => {
+                crate::remote::command(r, &cmd);
+                None
+            }
+            None => None,
+        };
         let depth = self.gl.client_attrib_depth();
         let reply = self.gl.execute(cmd);
+        let reply = remote_reply.unwrap_or(reply);
         if let Some(mask) = client_attrib {
             let after = self.gl.client_attrib_depth();
             self.pointers.track_client_attrib(mask, depth, after);
@@ -147,17 +161,20 @@ impl CapiContext {
     /// The test hooks of `execute` for the direct attribute methods below.
     #[inline(always)]
     fn attrib_hook(&mut self, cmd: impl FnOnce() -> Command) {
-        if self.trace.is_some() || cfg!(test) {
+        if self.trace.is_some() || self.remote.is_some() || cfg!(test) {
             self.attrib_hook_slow(cmd());
         }
         self.rendered = true;
     }
 
-    /// Tracing and the test hooks, out of the immediate-mode hot path (kept small enough that
+    /// Remote mode, tracing and the test hooks, out of the immediate-mode hot path (kept small enough that
     /// `vertex`, `color`, ... inline into the entry points).
     #[cold]
     #[inline(never)]
     fn attrib_hook_slow(&mut self, c: Command) {
+        if let Some(r) = &self.remote {
+            crate::remote::command(r, &c);
+        }
         if let Some(t) = &mut self.trace {
             crate::trace::command(t, &self.gl, &c);
         }
@@ -235,6 +252,9 @@ impl CapiContext {
 
 impl Drop for CapiContext {
     fn drop(&mut self) {
+        if let Some(r) = &self.remote {
+            crate::remote::destroy(r);
+        }
         if let Some(t) = &self.trace {
             crate::trace::destroy(t);
         }

@@ -29,6 +29,7 @@ pub mod osmesa_buffer;
 pub mod pixels;
 pub mod polygon_offset_ext;
 pub mod procaddr;
+pub mod remote;
 pub mod scratch;
 pub mod select;
 pub mod surface;

@@ -85,6 +85,10 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32, share: *mut c_void)
     if let Some(g) = group {
         ctx.gl = gl::Context::with_share_group(g);
     }
+    match crate::remote::new_context() {
+        Ok(r) => ctx.remote = r,
+        Err(crate::remote::Unreachable) => return null_mut(),
+    }
     handle(register(ctx))
 }
 
@@ -231,7 +235,19 @@ fn bind(c: &mut CapiContext, buffer: usize, ty: u32, width: i32, height: i32) {
         fb: fb.clone(),
         depth: Vec::new(),
     });
-    c.gl.make_current(Some(fb));
+    match &mut c.remote {
+        Some(r) => {
+            let config = wire::ContextConfig {
+                alpha_bits: 8,
+                depth_bits: c.depth_bits,
+                stencil_bits: c.stencil_bits,
+                accum_bits: c.accum_bits,
+                double_buffered: false,
+            };
+            crate::remote::bind(r, &mut c.gl, width as u32, height as u32, config);
+        }
+        None => c.gl.make_current(Some(fb)),
+    }
 }
 
 #[no_mangle]

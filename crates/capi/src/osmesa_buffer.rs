@@ -161,6 +161,9 @@ impl CapiContext {
             crate::trace::frame(t, &self.gl, wire::FrameBuffer::Front);
         }
         self.gl.finish();
+        if let (Some(r), Some(b)) = (&self.remote, &self.osmesa) {
+            crate::remote::frame(r, &b.fb);
+        }
         let depth_bits = if self.depth_requested {
             self.depth_bits
         } else {

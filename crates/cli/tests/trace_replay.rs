@@ -140,5 +140,8 @@ fn a_glx_program_replays_its_swapped_frame() {
             bad += (live.pixel(x, y) != frame.pixel(x, y)) as usize;
         }
     }
-    assert_eq!(bad, 0, "pixels of the replayed swap differ from the live back buffer");
+    assert_eq!(
+        bad, 0,
+        "pixels of the replayed swap differ from the live back buffer"
+    );
 }

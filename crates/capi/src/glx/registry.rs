@@ -47,6 +47,7 @@ pub fn create(
     share: usize,
 ) -> Option<usize> {
     let group = context::share_group_of(share).ok()?;
+    crate::remote::glx_note();
     let mut ctx = CapiContext::new(0, config.depth_bits, config.stencil_bits, config.accum_bits);
     if let Some(g) = group {
         ctx.gl = gl::Context::with_share_group(g);

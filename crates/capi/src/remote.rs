@@ -1,0 +1,274 @@
+//! Remote mode (issue #15): with `SOFTGL_SERVER=unix:PATH` or `SOFTGL_SERVER=tcp:HOST:PORT`, an
+//! OSMesa context renders on a `softgl serve` render server (`crates/wire`, `docs/WIRE.md`).
+//!
+//! How: the context keeps a replica of its GL state. Every command runs on the context's own
+//! `gl::Context` as in process, but bound to a 1x1 framebuffer, so that nothing is rasterized
+//! here; and every command is batched to the server, whose context renders into the real
+//! framebuffer. The replica is the same state machine fed the same commands, so glGet*,
+//! glIsEnabled, glGetError, glGenLists, glGenTextures, feedback and selection are answered here,
+//! exactly, with no round trip. Round trips happen only where the answer is rendered pixels
+//! (`answered_by_server`: glReadPixels, glGetTexImage, glGetCompressedTexImage,
+//! glGetQueryObject) and at frames: the flush that copies the rendering into the application's
+//! buffer asks for the frame, which comes back as the tiles that changed (LZ4), written into
+//! the context's full-size framebuffer that `copy_out` reads. One round trip per frame.
+//!
+//! One connection per process, shared by its contexts (commands of contexts sharing objects
+//! stay in order); it is opened at the first remote context. A server that cannot be reached
+//! makes OSMesaCreateContext fail, after one message on stderr; a server that goes away later
+//! ends the program with one message (exit status 1), as there is no rendering to go on with.
+//! Every read has a timeout, so a stuck server cannot hang the program.
+//!
+//! Not yet: GLX contexts render in process (with one note on stderr), OSMesaGetDepthBuffer
+//! gives no depth values, and the application buffer's contents at make-current are not
+//! sent to the server.
+
+use std::sync::{Mutex, MutexGuard, OnceLock};
+use std::time::Duration;
+
+use gl::framebuffer::ColorBuffer;
+use gl::{Command, Framebuffer, FramebufferConfig, Reply, SharedFramebuffer};
+use wire::{Connection, ContextConfig, FrameBuffer};
+
+/// Commands gathered before they are sent as one batch.
+const BATCH: usize = 4096;
+/// How long an answer from the server may take.
+const ANSWER_TIMEOUT: Duration = Duration::from_secs(60);
+
+/// A remote context's link to its server-side context.
+#[derive(Debug)]
+pub struct Remote {
+    id: u32,
+    /// The size the server's framebuffer has (None before CreateContext).
+    bound: Option<(u32, u32)>,
+    /// The 1x1 framebuffer the replica draws into.
+    replica: Option<SharedFramebuffer>,
+}
+
+struct Link {
+    conn: Connection,
+    addr: String,
+    next_id: u32,
+    batch_ctx: u32,
+    batch: Vec<Command>,
+    /// Every live remote context's share group, with its id.
+    groups: Vec<(gl::ShareGroup, u32)>,
+}
+
+static LINK: OnceLock<Option<Mutex<Link>>> = OnceLock::new();
+
+/// The server address asked for, if any.
+fn address() -> Option<String> {
+    std::env::var("SOFTGL_SERVER")
+        .ok()
+        .filter(|a| !a.is_empty())
+}
+
+fn open() -> Option<Mutex<Link>> {
+    let addr = address()?;
+    let conn = Connection::connect(&addr).and_then(|mut c| {
+        c.set_timeout(Some(ANSWER_TIMEOUT))?;
+        Ok(c)
+    });
+    match conn {
+        Ok(conn) => Some(Mutex::new(Link {
+            conn,
+            addr,
+            next_id: 1,
+            batch_ctx: 0,
+            batch: Vec::new(),
+            groups: Vec::new(),
+        })),
+        Err(e) => {
+            eprintln!("softgl: SOFTGL_SERVER={addr}: cannot reach the render server: {e}");
+            None
+        }
+    }
+}
+
+fn link() -> MutexGuard<'static, Link> {
+    match LINK.get().and_then(Option::as_ref) {
+        Some(m) => m.lock().unwrap_or_else(|e| e.into_inner()),
+        // A `Remote` exists only after the link was opened.
+        None => unreachable!("remote context without a link"),
+    }
+}
+
+/// SOFTGL_SERVER names a server that cannot be reached (the message was printed once).
+#[derive(Debug)]
+pub struct Unreachable;
+
+/// A new OSMesa context's remote link: Ok(None) without SOFTGL_SERVER.
+pub fn new_context() -> Result<Option<Remote>, Unreachable> {
+    if address().is_none() {
+        return Ok(None);
+    }
+    if LINK.get_or_init(open).is_none() {
+        return Err(Unreachable);
+    }
+    let mut l = link();
+    let id = l.next_id;
+    l.next_id += 1;
+    Ok(Some(Remote {
+        id,
+        bound: None,
+        replica: None,
+    }))
+}
+
+/// GLX contexts render in process even with SOFTGL_SERVER set: says so once.
+pub fn glx_note() {
+    static SAID: OnceLock<()> = OnceLock::new();
+    if address().is_some() {
+        SAID.get_or_init(|| {
+            eprintln!(
+                "softgl: SOFTGL_SERVER is set, but GLX contexts do not render remotely yet: \
+                 rendering in process"
+            )
+        });
+    }
+}
+
+impl Link {
+    /// The server went away or broke the protocol: there is nothing to render with.
+    fn lost(&self, e: wire::WireError) -> ! {
+        eprintln!(
+            "softgl: the render server at {} went away: {e}; exiting",
+            self.addr
+        );
+        std::process::exit(1)
+    }
+
+    fn flush(&mut self) {
+        if self.batch.is_empty() {
+            return;
+        }
+        let cmds = std::mem::take(&mut self.batch);
+        if let Err(e) = self.conn.batch(self.batch_ctx, cmds) {
+            self.lost(e)
+        }
+    }
+}
+
+/// Binds the context's replica for a `width` x `height` drawable with `config`'s buffers, and
+/// creates or resizes the server's context to match.
+pub fn bind(r: &mut Remote, gl: &mut gl::Context, width: u32, height: u32, config: ContextConfig) {
+    let first = r.bound.is_none();
+    let replica = r.replica.get_or_insert_with(|| {
+        Framebuffer::shared(FramebufferConfig {
+            width: 1,
+            height: 1,
+            depth_bits: config.depth_bits,
+            stencil_bits: config.stencil_bits,
+            accum_bits: config.accum_bits,
+            alpha_bits: config.alpha_bits,
+            double_buffered: config.double_buffered,
+        })
+    });
+    gl.make_current(Some(replica.clone()));
+    if first {
+        // The window size the server's context starts with (spec 2.11.1, 4.1.2), which the
+        // 1x1 replica cannot give; run here only, the server sets it itself.
+        let (w, h) = (width as i32, height as i32);
+        gl.execute(Command::Viewport { x: 0, y: 0, w, h });
+        gl.execute(Command::Scissor { x: 0, y: 0, w, h });
+    }
+    let mut l = link();
+    l.flush();
+    let r2 = match r.bound {
+        None => {
+            let group = gl.share_group();
+            let share = l
+                .groups
+                .iter()
+                .find(|(g, _)| g.same_as(&group))
+                .map(|&(_, id)| id);
+            l.groups.push((group, r.id));
+            l.conn.create_context(r.id, width, height, config, share)
+        }
+        Some(size) if size != (width, height) => l.conn.make_current(r.id, width, height),
+        Some(_) => Ok(()),
+    };
+    if let Err(e) = r2 {
+        l.lost(e)
+    }
+    r.bound = Some((width, height));
+}
+
+/// Whether the server must answer `cmd`: its result is rendered pixels, which the replica
+/// does not have.
+pub fn answered_by_server(cmd: &Command) -> bool {
+    matches!(
+        cmd,
+        Command::ReadPixels { .. }
+            | Command::GetTexImage { .. }
+            | Command::GetCompressedTexImage { .. }
+            | Command::GetQueryObject { .. }
+    )
+}
+
+/// Queues `cmd` for the server.
+pub fn command(r: &Remote, cmd: &Command) {
+    if r.bound.is_none() {
+        return;
+    }
+    let mut l = link();
+    if l.batch_ctx != r.id {
+        l.flush();
+        l.batch_ctx = r.id;
+    }
+    l.batch.push(cmd.clone());
+    if l.batch.len() >= BATCH {
+        l.flush();
+    }
+}
+
+/// Runs `cmd` on the server after everything queued, and returns its answer.
+pub fn request(r: &Remote, cmd: Command) -> Reply {
+    let mut l = link();
+    l.flush();
+    match l.conn.request(r.id, cmd) {
+        Ok(reply) => reply,
+        Err(e) => l.lost(e),
+    }
+}
+
+/// A frame: the server's front buffer, brought into `fb` (the drawable's full-size framebuffer).
+pub fn frame(r: &Remote, fb: &SharedFramebuffer) {
+    if r.bound.is_none() {
+        return;
+    }
+    let mut l = link();
+    l.flush();
+    let res = l.conn.read_frame(r.id, FrameBuffer::Front).map(|frame| {
+        let image = frame.image;
+        let mut f = fb.lock().unwrap_or_else(|e| e.into_inner());
+        if (f.width(), f.height()) == (image.width, image.height) {
+            let stride = image.width as usize * 4;
+            f.write_rgba8(
+                ColorBuffer::Front,
+                0,
+                0,
+                image.width,
+                image.height,
+                &image.pixels,
+                stride,
+            );
+        }
+    });
+    if let Err(e) = res {
+        l.lost(e)
+    }
+}
+
+/// The context is being destroyed.
+pub fn destroy(r: &Remote) {
+    if r.bound.is_none() {
+        return;
+    }
+    let mut l = link();
+    l.groups.retain(|&(_, id)| id != r.id);
+    l.flush();
+    if let Err(e) = l.conn.destroy_context(r.id) {
+        l.lost(e)
+    }
+}
