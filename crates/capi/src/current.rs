@@ -134,7 +134,7 @@ impl CapiContext {
             Command::PopClientAttrib => Some(None),
             _ => None,
         };
-        let remote_reply = match &self.remote {
+        let remote_reply = match &mut self.remote {
             Some(r) if crate::remote::answered_by_server(&cmd) => {
                 Some(crate::remote::request(r, cmd.clone()))
             }
@@ -172,7 +172,7 @@ impl CapiContext {
     #[cold]
     #[inline(never)]
     fn attrib_hook_slow(&mut self, c: Command) {
-        if let Some(r) = &self.remote {
+        if let Some(r) = &mut self.remote {
             crate::remote::command(r, &c);
         }
         if let Some(t) = &mut self.trace {
@@ -252,7 +252,7 @@ impl CapiContext {
 
 impl Drop for CapiContext {
     fn drop(&mut self) {
-        if let Some(r) = &self.remote {
+        if let Some(r) = &mut self.remote {
             crate::remote::destroy(r);
         }
         if let Some(t) = &self.trace {

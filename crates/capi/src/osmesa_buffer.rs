@@ -161,7 +161,7 @@ impl CapiContext {
             crate::trace::frame(t, &self.gl, wire::FrameBuffer::Front);
         }
         self.gl.finish();
-        if let (Some(r), Some(b)) = (&self.remote, &self.osmesa) {
+        if let (Some(r), Some(b)) = (&mut self.remote, &self.osmesa) {
             crate::remote::frame(r, &b.fb);
         }
         let depth_bits = if self.depth_requested {

@@ -29,8 +29,8 @@ use gl::framebuffer::ColorBuffer;
 use gl::{Command, Framebuffer, FramebufferConfig, Reply, SharedFramebuffer};
 use wire::{Connection, ContextConfig, FrameBuffer};
 
-/// Commands gathered before they are sent as one batch.
-const BATCH: usize = 4096;
+/// Bytes of commands gathered before they are sent as one batch.
+const BATCH_BYTES: usize = 64 << 10;
 /// How long an answer from the server may take.
 const ANSWER_TIMEOUT: Duration = Duration::from_secs(60);
 
@@ -42,14 +42,17 @@ pub struct Remote {
     bound: Option<(u32, u32)>,
     /// The 1x1 framebuffer the replica draws into.
     replica: Option<SharedFramebuffer>,
+    /// The commands not sent yet, encoded. Per context, so that queueing a command takes no
+    /// lock; a context's batch is sent before anything else of it goes to the server and at
+    /// glFlush / glFinish, which is where the spec orders the commands of contexts sharing
+    /// objects (appendix D.3).
+    batch: wire::BatchEncoder,
 }
 
 struct Link {
     conn: Connection,
     addr: String,
     next_id: u32,
-    batch_ctx: u32,
-    batch: Vec<Command>,
     /// Every live remote context's share group, with its id.
     groups: Vec<(gl::ShareGroup, u32)>,
 }
@@ -74,8 +77,6 @@ fn open() -> Option<Mutex<Link>> {
             conn,
             addr,
             next_id: 1,
-            batch_ctx: 0,
-            batch: Vec::new(),
             groups: Vec::new(),
         })),
         Err(e) => {
@@ -112,6 +113,7 @@ pub fn new_context() -> Result<Option<Remote>, Unreachable> {
         id,
         bound: None,
         replica: None,
+        batch: wire::BatchEncoder::default(),
     }))
 }
 
@@ -138,12 +140,13 @@ impl Link {
         std::process::exit(1)
     }
 
-    fn flush(&mut self) {
-        if self.batch.is_empty() {
+    /// Sends `r`'s queued commands.
+    fn flush(&mut self, r: &mut Remote) {
+        if r.batch.is_empty() {
             return;
         }
-        let cmds = std::mem::take(&mut self.batch);
-        if let Err(e) = self.conn.batch(self.batch_ctx, cmds) {
+        let sent = r.batch.frame(r.id).and_then(|f| self.conn.send_frame(&f));
+        if let Err(e) = sent {
             self.lost(e)
         }
     }
@@ -173,7 +176,7 @@ pub fn bind(r: &mut Remote, gl: &mut gl::Context, width: u32, height: u32, confi
         gl.execute(Command::Scissor { x: 0, y: 0, w, h });
     }
     let mut l = link();
-    l.flush();
+    l.flush(r);
     let r2 = match r.bound {
         None => {
             let group = gl.share_group();
@@ -207,25 +210,22 @@ pub fn answered_by_server(cmd: &Command) -> bool {
 }
 
 /// Queues `cmd` for the server.
-pub fn command(r: &Remote, cmd: &Command) {
+pub fn command(r: &mut Remote, cmd: &Command) {
     if r.bound.is_none() {
         return;
     }
-    let mut l = link();
-    if l.batch_ctx != r.id {
-        l.flush();
-        l.batch_ctx = r.id;
+    if let Err(e) = r.batch.push(cmd) {
+        link().lost(e)
     }
-    l.batch.push(cmd.clone());
-    if l.batch.len() >= BATCH {
-        l.flush();
+    if r.batch.full(BATCH_BYTES) || matches!(cmd, Command::Flush | Command::Finish) {
+        link().flush(r);
     }
 }
 
 /// Runs `cmd` on the server after everything queued, and returns its answer.
-pub fn request(r: &Remote, cmd: Command) -> Reply {
+pub fn request(r: &mut Remote, cmd: Command) -> Reply {
     let mut l = link();
-    l.flush();
+    l.flush(r);
     match l.conn.request(r.id, cmd) {
         Ok(reply) => reply,
         Err(e) => l.lost(e),
@@ -233,12 +233,12 @@ pub fn request(r: &Remote, cmd: Command) -> Reply {
 }
 
 /// A frame: the server's front buffer, brought into `fb` (the drawable's full-size framebuffer).
-pub fn frame(r: &Remote, fb: &SharedFramebuffer) {
+pub fn frame(r: &mut Remote, fb: &SharedFramebuffer) {
     if r.bound.is_none() {
         return;
     }
     let mut l = link();
-    l.flush();
+    l.flush(r);
     let res = l.conn.read_frame(r.id, FrameBuffer::Front).map(|frame| {
         let image = frame.image;
         let mut f = fb.lock().unwrap_or_else(|e| e.into_inner());
@@ -261,13 +261,13 @@ pub fn frame(r: &Remote, fb: &SharedFramebuffer) {
 }
 
 /// The context is being destroyed.
-pub fn destroy(r: &Remote) {
+pub fn destroy(r: &mut Remote) {
     if r.bound.is_none() {
         return;
     }
     let mut l = link();
     l.groups.retain(|&(_, id)| id != r.id);
-    l.flush();
+    l.flush(r);
     if let Err(e) = l.conn.destroy_context(r.id) {
         l.lost(e)
     }

@@ -70,6 +70,12 @@ impl Connection {
         Ok(())
     }
 
+    /// Sends one whole frame that the caller encoded (a `BatchEncoder` frame).
+    pub fn send_frame(&mut self, frame: &[u8]) -> Result<()> {
+        self.writer.write_all(frame)?;
+        Ok(())
+    }
+
     fn seq(&mut self) -> u32 {
         self.next_seq = self.next_seq.wrapping_add(1);
         self.next_seq

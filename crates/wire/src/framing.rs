@@ -26,7 +26,7 @@ const READ_CHUNK: usize = 64 << 10;
 /// error (the caller splits batches; a frame too big to send is a server error).
 pub fn encode<T: Serialize>(msg: &T) -> Result<Vec<u8>> {
     let mut out = vec![0u8; 4];
-    out = postcard::to_extend(msg, out)?;
+    postcard::serialize_with_flavor(msg, crate::batch::Append(&mut out))?;
     let len = out.len() - 4;
     if len > MAX_MESSAGE as usize {
         return Err(WireError::TooLarge(len as u64));

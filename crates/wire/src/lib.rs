@@ -21,6 +21,7 @@
 #![forbid(unsafe_code)]
 
 pub mod addr;
+pub mod batch;
 mod bounded;
 pub mod connection;
 pub mod error;
@@ -33,6 +34,7 @@ pub mod tiles;
 pub mod trace;
 
 pub use addr::Address;
+pub use batch::BatchEncoder;
 pub use connection::Connection;
 pub use error::{Result, WireError};
 pub use framing::MAX_MESSAGE;

@@ -47,6 +47,36 @@ fn execute(ctx: &mut Context, cmd: Command) -> Reply {
     }
 }
 
+/// Runs a batch as `execute` runs each command (a panic is contained per command and the
+/// rest of the batch still runs), with one unwind guard per batch instead of per command, and
+/// the attribute commands of immediate mode through the context's direct calls (the C
+/// libraries' own fast path: `gl::Context::vertex` is `execute(Command::Vertex { v })`).
+fn execute_all(ctx: &mut Context, commands: Vec<Command>) {
+    let mut it = commands.into_iter();
+    loop {
+        let run = catch_unwind(AssertUnwindSafe(|| {
+            for cmd in it.by_ref() {
+                match cmd {
+                    Command::Vertex { v } => ctx.vertex(v),
+                    Command::Color { c } => ctx.color(c),
+                    Command::Normal { n } => ctx.normal(n),
+                    Command::TexCoord { unit, t } => ctx.tex_coord(unit, t),
+                    cmd => {
+                        ctx.execute(cmd);
+                    }
+                }
+            }
+        }));
+        match run {
+            Ok(()) => return,
+            Err(_) => {
+                ctx.discard_partial_primitive();
+                ctx.set_error(GlError::OutOfMemory);
+            }
+        }
+    }
+}
+
 impl Contexts {
     fn get(&mut self, id: u32) -> Result<&mut RemoteContext, Refusal> {
         self.map
@@ -110,9 +140,7 @@ impl Contexts {
             }
             ClientMessage::Batch { ctx, commands } => {
                 let c = self.get(ctx)?;
-                for cmd in commands {
-                    execute(&mut c.gl, cmd);
-                }
+                execute_all(&mut c.gl, commands);
                 Ok(None)
             }
             ClientMessage::Request { ctx, seq, command } => {
