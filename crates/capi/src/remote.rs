@@ -2,8 +2,9 @@
 //! OSMesa context renders on a `softgl serve` render server (`crates/wire`, `docs/WIRE.md`).
 //!
 //! How: the context keeps a replica of its GL state. Every command runs on the context's own
-//! `gl::Context` as in process, but bound to a 1x1 framebuffer, so that nothing is rasterized
-//! here; and every command is batched to the server, whose context renders into the real
+//! `gl::Context` as in process, but as a replica (`gl::Context::set_replica`: primitives are
+//! dropped before transformation) bound to a 1x1 framebuffer (so that pixel commands cost
+//! nothing); and every command is batched to the server, whose context renders into the real
 //! framebuffer. The replica is the same state machine fed the same commands, so glGet*,
 //! glIsEnabled, glGetError, glGenLists, glGenTextures, feedback and selection are answered here,
 //! exactly, with no round trip. Round trips happen only where the answer is rendered pixels
@@ -168,6 +169,7 @@ pub fn bind(r: &mut Remote, gl: &mut gl::Context, width: u32, height: u32, confi
         })
     });
     gl.make_current(Some(replica.clone()));
+    gl.set_replica(true);
     if first {
         // The window size the server's context starts with (spec 2.11.1, 4.1.2), which the
         // 1x1 replica cannot give; run here only, the server sets it itself.

@@ -46,6 +46,8 @@ pub struct Context {
     pub(crate) render_state_dirty: bool,
     /// Whether a framebuffer has ever been bound (spec 2.11.1: the viewport and scissor are set
     /// to the window size the first time a context is made current).
+    /// State only: primitives of GL_RENDER mode are not drawn (`set_replica`).
+    pub(crate) replica: bool,
     pub(crate) ever_bound: bool,
 }
 
@@ -79,6 +81,7 @@ impl Context {
             error: None,
             render_state_dirty: true,
             ever_bound: false,
+            replica: false,
         }
     }
 
@@ -166,6 +169,15 @@ impl Context {
         self.fb = fb;
         self.render_state_dirty = true;
         self.vertex.setup_dirty = true;
+    }
+
+    /// Makes the context a state replica (or a full context again): every command still runs
+    /// and changes state as before (so queries, errors, names, feedback and selection give the
+    /// answers a full context gives), but the primitives of GL_RENDER mode are dropped before
+    /// transformation and rasterization. The C libraries' remote mode keeps such a replica
+    /// beside the server's context, which draws.
+    pub fn set_replica(&mut self, on: bool) {
+        self.replica = on;
     }
 
     /// The bound (draw) framebuffer, if any.

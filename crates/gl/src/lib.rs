@@ -31,6 +31,8 @@ pub mod vertex;
 
 #[cfg(test)]
 mod context_tests;
+#[cfg(test)]
+mod replica_tests;
 
 pub use command::Command;
 pub use context::Context;

@@ -99,6 +99,9 @@ impl Context {
     /// independent points, lines and triangles that name vertices several times as their
     /// distinct vertices plus indices (`reuse`).
     fn draw_batch(&mut self, last: bool) {
+        if self.replica && self.vertex.render_mode == GL_RENDER {
+            return;
+        }
         let v = &mut self.vertex;
         let independent = matches!(v.begin_mode, Some(GL_POINTS | GL_LINES | GL_TRIANGLES));
         if independent && v.render_mode == GL_RENDER && v.reuse.share(&v.batch) {
@@ -127,7 +130,7 @@ impl Context {
         let Some(mode) = self.vertex.begin_mode else {
             return;
         };
-        if self.vertex.batch.len() == 0 {
+        if self.vertex.batch.len() == 0 || (self.replica && self.vertex.render_mode == GL_RENDER) {
             return;
         }
         self.refresh_setup();
