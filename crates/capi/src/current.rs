@@ -60,7 +60,7 @@ pub struct CapiContext {
     /// Reused buffers for client images and arrays, and for indices (`scratch`).
     pub scratch_bytes: crate::scratch::Scratch<u8>,
     pub scratch_indices: crate::scratch::Scratch<u32>,
-    /// The server-side context, in remote mode (`SOFTGL_SERVER`, `remote`; OSMesa only).
+    /// The server-side context, in remote mode (`SOFTGL_SERVER`, `remote`).
     pub remote: Option<crate::remote::Remote>,
     /// What the trace says of this context, when tracing (`SOFTGL_TRACE`, `trace`).
     pub trace: Option<crate::trace::Traced>,
@@ -123,7 +123,7 @@ impl CapiContext {
         }
         if matches!(cmd, Command::Viewport { .. }) {
             if let Some(s) = &mut self.surface {
-                s.follow_size(&mut self.gl);
+                s.follow_size(&mut self.gl, self.remote.as_mut());
             }
         }
         if let Some(t) = &mut self.trace {

@@ -23,25 +23,31 @@
 use std::any::Any;
 
 use crate::current::CapiContext;
+use crate::remote::Remote;
 
 /// A context's window-system binding (see the module docs). `Any`: the window system's own
 /// entry points (glXGetCurrentDrawable, ...) read their binding back by downcasting.
+///
+/// `remote`: the context's server-side context in remote mode (`crate::remote`), where the
+/// drawing happens on the server and these calls bring its frames back.
 pub trait Surface: Any + Send {
     /// At make-current: (re)binds `gl` to the drawables, after syncing their sizes.
-    fn bind(&mut self, gl: &mut gl::Context);
+    fn bind(&mut self, gl: &mut gl::Context, remote: Option<&mut Remote>);
     /// Before glViewport: follows the drawable's size, rebinding `gl` when it changed.
-    fn follow_size(&mut self, gl: &mut gl::Context);
+    fn follow_size(&mut self, gl: &mut gl::Context, remote: Option<&mut Remote>);
     /// After glFlush / glFinish with rendering since the last present: presents the front
     /// buffer when it is drawn to.
-    fn present(&mut self, gl: &mut gl::Context);
+    fn present(&mut self, gl: &mut gl::Context, remote: Option<&mut Remote>);
     /// Swaps the draw drawable's buffers (with an implicit glFlush) and presents.
-    fn swap(&mut self, gl: &mut gl::Context);
+    fn swap(&mut self, gl: &mut gl::Context, remote: Option<&mut Remote>);
 }
 
 impl CapiContext {
     /// Makes `surface` what the context presents to, and binds the GL context to it.
     pub fn set_surface(&mut self, surface: Box<dyn Surface>) {
-        self.surface.insert(surface).bind(&mut self.gl);
+        self.surface
+            .insert(surface)
+            .bind(&mut self.gl, self.remote.as_mut());
     }
 
     /// The context's surface, as the window system's type `T` (None: another or none).
@@ -60,7 +66,7 @@ impl CapiContext {
                         crate::trace::frame(t, &self.gl, wire::FrameBuffer::Front);
                     }
                 }
-                s.present(&mut self.gl);
+                s.present(&mut self.gl, self.remote.as_mut());
             }
         }
     }
@@ -71,6 +77,9 @@ impl CapiContext {
     pub fn release_surface(&mut self) {
         self.present();
         self.gl.finish();
+        if let Some(r) = &mut self.remote {
+            crate::remote::flush(r);
+        }
     }
 
     /// glXSwapBuffers on the context's draw drawable (just the implicit glFlush's finish
@@ -86,7 +95,7 @@ impl CapiContext {
             crate::trace::frame(t, &self.gl, buffer);
         }
         match &mut self.surface {
-            Some(s) => s.swap(&mut self.gl),
+            Some(s) => s.swap(&mut self.gl, self.remote.as_mut()),
             None => self.gl.finish(),
         }
     }

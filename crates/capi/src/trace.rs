@@ -148,15 +148,7 @@ impl Tracer {
         let key = Arc::as_ptr(fb) as usize;
         let (w, h, config) = {
             let f = fb.lock().unwrap_or_else(|e| e.into_inner());
-            let c = f.config();
-            let config = ContextConfig {
-                alpha_bits: c.alpha_bits,
-                depth_bits: c.depth_bits,
-                stencil_bits: c.stencil_bits,
-                accum_bits: c.accum_bits,
-                double_buffered: c.double_buffered,
-            };
-            (f.width(), f.height(), config)
+            (f.width(), f.height(), ContextConfig::of(f.config()))
         };
         match tr.bound {
             Some(b) if b == (key, w, h) => {}

@@ -50,9 +50,15 @@ impl Binding {
         }
     }
 
-    /// After glFlush / glFinish with rendering since the last present (and before the
-    /// context is released): presents the front buffer when it is being drawn to.
-    pub fn present_front(&self, gl: &mut gl::Context) {
+    /// Syncs the drawables' framebuffer sizes with the X drawables; true when one changed.
+    pub fn sync_sizes(&self) -> bool {
+        let draw = self.draw.sync_size();
+        draw | (!Arc::ptr_eq(&self.draw, &self.read) && self.read.sync_size())
+    }
+
+    /// Whether `gl` draws into the front buffer, which a glFlush / glFinish then shows: the
+    /// draw buffer is a front one, or the drawable is single-buffered.
+    pub fn draws_front(&self, gl: &mut gl::Context) -> bool {
         let front = int_reply(gl.execute(Command::GetIntegerv {
             pname: GL_DRAW_BUFFER,
         }))
@@ -62,7 +68,13 @@ impl Binding {
                 GL_FRONT | GL_FRONT_AND_BACK | GL_FRONT_LEFT | GL_LEFT
             )
         });
-        if front || !self.draw.format.double_buffered {
+        front || !self.draw.format.double_buffered
+    }
+
+    /// After glFlush / glFinish with rendering since the last present (and before the
+    /// context is released): presents the front buffer when it is being drawn to.
+    pub fn present_front(&self, gl: &mut gl::Context) {
+        if self.draws_front(gl) {
             gl.finish();
             // A failed put (the window is gone) has no GL error; the next make-current or
             // swap reports the bad drawable.

@@ -215,12 +215,26 @@ fn run_with_timeout(mut cmd: Command, exe: &Path) -> Result<Run, String> {
 
 /// Builds program `name` and runs it on `target` under its own Xvfb, returning its image.
 pub fn render(repo: &Repo, name: &str, target: Target) -> Result<Image, String> {
+    render_with(repo, name, target, &[])
+}
+
+/// [`render`] with more environment variables (`SOFTGL_SERVER`, ...).
+pub fn render_with(
+    repo: &Repo,
+    name: &str,
+    target: Target,
+    envs: &[(&str, &str)],
+) -> Result<Image, String> {
     let exe = build(repo, name)?;
     let x = Xvfb::start()?;
-    let pam = exe.with_extension(format!("{target:?}.pam").to_lowercase());
+    // Runs of one program in parallel (in process and remote) write images of their own.
+    static RUN: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
+    let run = RUN.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let pam =
+        exe.with_extension(format!("{target:?}.{}.{run}.pam", std::process::id()).to_lowercase());
     std::fs::remove_file(&pam).ok();
     let mut cmd = Command::new(&exe);
-    cmd.arg(&pam);
+    cmd.arg(&pam).envs(envs.iter().copied());
     configure(repo, &mut cmd, target, &x)?;
     let run = run_with_timeout(cmd, &exe)?;
     drop(x);
@@ -232,7 +246,9 @@ pub fn render(repo: &Repo, name: &str, target: Target) -> Result<Image, String> 
         ));
     }
     check_renderer(&run.stdout, target)?;
-    Image::read_pam(&pam)
+    let img = Image::read_pam(&pam);
+    std::fs::remove_file(&pam).ok();
+    img
 }
 
 /// Renders program `name` on softgl and compares it with its reference.
@@ -255,10 +271,22 @@ pub fn glxgears(
     seconds: u64,
     args: &[&str],
 ) -> Result<(ExitStatus, Image), String> {
+    glxgears_with(repo, target, seconds, args, &[])
+}
+
+/// [`glxgears`] with more environment variables (`SOFTGL_SERVER`, ...).
+pub fn glxgears_with(
+    repo: &Repo,
+    target: Target,
+    seconds: u64,
+    args: &[&str],
+    envs: &[(&str, &str)],
+) -> Result<(ExitStatus, Image), String> {
     let xgrab = build(repo, "xgrab")?;
     let x = Xvfb::start()?;
     let gears = Path::new("glxgears");
     let mut cmd = Command::new(gears);
+    cmd.envs(envs.iter().copied());
     cmd.args(args)
         .stdin(Stdio::null())
         .stdout(Stdio::null())
@@ -278,7 +306,15 @@ pub fn glxgears(
             stderr.trim()
         ));
     }
-    let pam = build_dir(repo).join(format!("glxgears-{target:?}.pam").to_lowercase());
+    let pam = build_dir(repo).join(
+        format!(
+            "glxgears-{target:?}-{}-{}.pam",
+            std::process::id(),
+            x.display()
+        )
+        .to_lowercase()
+        .replace(':', ""),
+    );
     std::fs::remove_file(&pam).ok();
     let mut grab = Command::new(&xgrab);
     grab.arg("glxgears").arg(&pam).env("DISPLAY", x.display());

@@ -76,6 +76,14 @@ impl Stream {
         }
     }
 
+    /// Whether the peer is on this machine: a Unix socket, or TCP to a loopback address.
+    pub fn is_local(&self) -> bool {
+        match self {
+            Stream::Unix(_) => true,
+            Stream::Tcp(s) => s.peer_addr().is_ok_and(|a| a.ip().is_loopback()),
+        }
+    }
+
     pub fn try_clone(&self) -> io::Result<Stream> {
         Ok(match self {
             Stream::Unix(s) => Stream::Unix(s.try_clone()?),

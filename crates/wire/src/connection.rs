@@ -31,17 +31,31 @@ pub struct Connection {
     next_seq: u32,
     /// The last frame of each context, which the next frame's tiles update.
     frames: HashMap<u32, Image>,
+    /// The last frame of each surface.
+    surface_frames: HashMap<u32, Image>,
+    /// Bytes `queue_frame` keeps for the next write.
+    queued: Vec<u8>,
 }
 
 impl Connection {
-    /// Connects to `addr` ("unix:PATH" or "tcp:HOST:PORT") and does the handshake.
+    /// Connects to `addr` ("unix:PATH" or "tcp:HOST:PORT") and does the handshake, asking for
+    /// raw tiles (`features::RAW_TILES`) when the server is on this machine.
     pub fn connect(addr: &str) -> Result<Connection> {
-        Self::connect_with(addr, &ClientHello::new(0))
+        let stream = Stream::connect(&Address::parse(addr)?)?;
+        let features = if stream.is_local() {
+            crate::handshake::features::RAW_TILES
+        } else {
+            0
+        };
+        Self::handshake(stream, &ClientHello::new(features))
     }
 
     /// [`Connection::connect`] with a hello of the caller's.
     pub fn connect_with(addr: &str, hello: &ClientHello) -> Result<Connection> {
-        let mut stream = Stream::connect(&Address::parse(addr)?)?;
+        Self::handshake(Stream::connect(&Address::parse(addr)?)?, hello)
+    }
+
+    fn handshake(mut stream: Stream, hello: &ClientHello) -> Result<Connection> {
         let features = client_handshake(&mut stream, hello)?;
         Ok(Connection {
             reader: BufReader::new(stream.try_clone()?),
@@ -49,6 +63,8 @@ impl Connection {
             features,
             next_seq: 0,
             frames: HashMap::new(),
+            surface_frames: HashMap::new(),
+            queued: Vec::new(),
         })
     }
 
@@ -66,14 +82,33 @@ impl Connection {
     }
 
     fn send(&mut self, msg: &ClientMessage) -> Result<()> {
-        self.writer.write_all(&encode(msg)?)?;
+        let bytes = encode(msg)?;
+        self.write(&bytes)
+    }
+
+    /// Writes `bytes` after what `queue_frame` kept, in one write.
+    fn write(&mut self, bytes: &[u8]) -> Result<()> {
+        if self.queued.is_empty() {
+            self.writer.write_all(bytes)?;
+        } else {
+            self.queued.extend_from_slice(bytes);
+            let r = self.writer.write_all(&self.queued);
+            self.queued.clear();
+            r?;
+        }
         Ok(())
     }
 
     /// Sends one whole frame that the caller encoded (a `BatchEncoder` frame).
     pub fn send_frame(&mut self, frame: &[u8]) -> Result<()> {
-        self.writer.write_all(frame)?;
-        Ok(())
+        self.write(frame)
+    }
+
+    /// Keeps one whole frame that the caller encoded, to be sent in the same write as the next
+    /// message (a batch followed by the request that waits for it: one wake-up of the server
+    /// instead of two). Call a sending method next.
+    pub fn queue_frame(&mut self, frame: &[u8]) {
+        self.queued.extend_from_slice(frame);
     }
 
     fn seq(&mut self) -> u32 {
@@ -155,22 +190,58 @@ impl Connection {
     pub fn read_frame(&mut self, ctx: u32, buffer: FrameBuffer) -> Result<FrameRead<'_>> {
         let seq = self.seq();
         self.send(&ClientMessage::ReadFrame { ctx, seq, buffer })?;
-        match self.answer(seq)? {
-            ServerMessage::Frame {
-                width,
-                height,
-                tiles,
-                ..
-            } => {
-                let img = self.frames.entry(ctx).or_default();
-                apply(img, width, height, &tiles)?;
-                Ok(FrameRead {
-                    image: img,
-                    tiles: tiles.len(),
-                })
-            }
-            m => Err(WireError::Protocol(format!("expected a frame, got {m:?}"))),
-        }
+        let answer = self.answer(seq)?;
+        frame_into(answer, self.frames.entry(ctx).or_default())
+    }
+
+    /// A surface of its own (a GLX drawable): see `ClientMessage::CreateSurface`.
+    pub fn create_surface(
+        &mut self,
+        id: u32,
+        width: u32,
+        height: u32,
+        config: ContextConfig,
+    ) -> Result<()> {
+        self.surface_frames.remove(&id);
+        self.send(&ClientMessage::CreateSurface {
+            id,
+            width,
+            height,
+            config,
+        })
+    }
+
+    pub fn resize_surface(&mut self, id: u32, width: u32, height: u32) -> Result<()> {
+        self.send(&ClientMessage::ResizeSurface { id, width, height })
+    }
+
+    pub fn destroy_surface(&mut self, id: u32) -> Result<()> {
+        self.surface_frames.remove(&id);
+        self.send(&ClientMessage::DestroySurface { id })
+    }
+
+    /// Context `ctx` draws into surface `draw` and reads from `read`.
+    pub fn bind_surfaces(&mut self, ctx: u32, draw: u32, read: u32) -> Result<()> {
+        self.send(&ClientMessage::BindSurfaces { ctx, draw, read })
+    }
+
+    /// Surface `id`'s colour buffer `buffer`, brought up to date (one round trip).
+    pub fn read_surface(&mut self, id: u32, buffer: FrameBuffer) -> Result<FrameRead<'_>> {
+        let seq = self.seq();
+        self.send(&ClientMessage::ReadSurface { id, seq, buffer })?;
+        self.surface_frame(id, seq)
+    }
+
+    /// Swaps surface `id`'s buffers; its new front buffer, brought up to date (one round trip).
+    pub fn swap_surface(&mut self, id: u32) -> Result<FrameRead<'_>> {
+        let seq = self.seq();
+        self.send(&ClientMessage::SwapSurface { id, seq })?;
+        self.surface_frame(id, seq)
+    }
+
+    fn surface_frame(&mut self, id: u32, seq: u32) -> Result<FrameRead<'_>> {
+        let answer = self.answer(seq)?;
+        frame_into(answer, self.surface_frames.entry(id).or_default())
     }
 
     /// Says goodbye and closes.
@@ -191,5 +262,24 @@ impl Connection {
     #[doc(hidden)]
     pub fn next_message(&mut self) -> Result<Option<ServerMessage>> {
         read_server_message(&mut self.reader)
+    }
+}
+
+/// Applies a `Frame` answer to the last frame `img`.
+fn frame_into(answer: ServerMessage, img: &mut Image) -> Result<FrameRead<'_>> {
+    match answer {
+        ServerMessage::Frame {
+            width,
+            height,
+            tiles,
+            ..
+        } => {
+            apply(img, width, height, &tiles)?;
+            Ok(FrameRead {
+                image: img,
+                tiles: tiles.len(),
+            })
+        }
+        m => Err(WireError::Protocol(format!("expected a frame, got {m:?}"))),
     }
 }

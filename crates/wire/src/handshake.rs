@@ -18,9 +18,16 @@ pub const MAGIC: [u8; 8] = *b"SOFTGLW\0";
 /// The protocol version this crate speaks.
 pub const VERSION: u16 = 1;
 
-/// Feature bits this implementation understands (none yet: every bit is reserved, and a
-/// server accepts the intersection of what the client asks and what it knows).
-pub const SUPPORTED_FEATURES: u64 = 0;
+/// Feature bits a client may ask for.
+pub mod features {
+    /// Frames may carry uncompressed tiles (`TileEncoding::Raw`): for a client on the same
+    /// machine (a Unix socket, loopback TCP), where copying bytes is cheaper than LZ4.
+    pub const RAW_TILES: u64 = 1;
+}
+
+/// Feature bits this implementation understands (the others are reserved; a server accepts
+/// the intersection of what the client asks and what it knows).
+pub const SUPPORTED_FEATURES: u64 = features::RAW_TILES;
 
 /// `auth_method` 0: no authentication (the only method until TLS and authentication arrive).
 pub const AUTH_NONE: u8 = 0;

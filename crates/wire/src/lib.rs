@@ -35,12 +35,13 @@ pub mod trace;
 
 pub use addr::Address;
 pub use batch::BatchEncoder;
-pub use connection::Connection;
+pub use connection::{Connection, FrameRead};
 pub use error::{Result, WireError};
 pub use framing::MAX_MESSAGE;
-pub use handshake::{MAGIC, VERSION};
+pub use handshake::{features, ClientHello, MAGIC, VERSION};
 pub use message::{
-    error_code, ClientMessage, ContextConfig, FrameBuffer, ServerMessage, Tile, MAX_BATCH_COMMANDS,
+    error_code, ClientMessage, ContextConfig, FrameBuffer, ServerMessage, Tile, TileEncoding,
+    MAX_BATCH_COMMANDS,
 };
 pub use replay::{Frame, Replay, Stats};
 pub use tiles::Image;

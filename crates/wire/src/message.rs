@@ -45,6 +45,17 @@ impl Default for ContextConfig {
 }
 
 impl ContextConfig {
+    /// The buffers of a framebuffer configuration (its size aside).
+    pub fn of(c: &FramebufferConfig) -> ContextConfig {
+        ContextConfig {
+            alpha_bits: c.alpha_bits,
+            depth_bits: c.depth_bits,
+            stencil_bits: c.stencil_bits,
+            accum_bits: c.accum_bits,
+            double_buffered: c.double_buffered,
+        }
+    }
+
     /// The framebuffer configuration of a `width` x `height` drawable, or why these bits are
     /// not one softgl can make.
     pub fn framebuffer(&self, width: u32, height: u32) -> Result<FramebufferConfig, String> {
@@ -134,22 +145,75 @@ pub enum ClientMessage {
     },
     /// The client is done; the server closes the connection.
     Goodbye,
+    /// A drawable of the connection's own (a GLX window, pixmap or pbuffer): a `width` x
+    /// `height` framebuffer with `config`'s buffers, that contexts draw into after
+    /// `BindSurfaces`. Several contexts may draw into one surface and one context into
+    /// several, one after the other, as with GLX drawables.
+    CreateSurface {
+        id: u32,
+        width: u32,
+        height: u32,
+        config: ContextConfig,
+    },
+    /// The surface gets this size (contents undefined when it changes); the contexts bound to
+    /// it stay bound.
+    ResizeSurface {
+        id: u32,
+        width: u32,
+        height: u32,
+    },
+    /// Forgets the surface's id; contexts bound to it keep drawing into it until rebound.
+    DestroySurface {
+        id: u32,
+    },
+    /// Context `ctx` draws into surface `draw` and reads from surface `read`
+    /// (glXMakeContextCurrent). The first binding of a context sets its viewport and scissor
+    /// box to the draw surface's size, if `CreateContext` did not already.
+    BindSurfaces {
+        ctx: u32,
+        draw: u32,
+        read: u32,
+    },
+    /// Finishes every context drawing into the surface, and answers with
+    /// `ServerMessage::Frame` of its colour buffer `buffer`: the tiles that changed since the
+    /// last frame sent for this surface.
+    ReadSurface {
+        id: u32,
+        seq: u32,
+        buffer: FrameBuffer,
+    },
+    /// glXSwapBuffers: finishes every context drawing into the surface, makes its back buffer
+    /// the front buffer (the back buffer keeps its contents), and answers as `ReadSurface` of
+    /// the new front buffer. A single-buffered surface is not swapped.
+    SwapSurface {
+        id: u32,
+        seq: u32,
+    },
 }
 
 /// Side of the square tiles frames are cut into (the last column and row may be narrower).
 pub const FRAME_TILE: u32 = 64;
 
-/// A rectangle of a frame: `x`, `y` from the lower-left corner (GL window coordinates),
-/// `lz4` the LZ4 *block* (no frame header, no size prefix) of its `w * h * 4` RGBA8 bytes,
-/// rows bottom to top.
+/// A rectangle of a frame: `x`, `y` from the lower-left corner (GL window coordinates), `data`
+/// its `w * h * 4` RGBA8 bytes, rows bottom to top, encoded as `encoding` says.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Tile {
     pub x: u32,
     pub y: u32,
     pub w: u32,
     pub h: u32,
+    pub encoding: TileEncoding,
     #[serde(with = "serde_bytes_compat")]
-    pub lz4: Vec<u8>,
+    pub data: Vec<u8>,
+}
+
+/// How a tile's bytes are encoded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum TileEncoding {
+    /// An LZ4 *block* (no frame header, no size prefix).
+    Lz4,
+    /// The bytes themselves: only to a client that asked for `features::RAW_TILES`.
+    Raw,
 }
 
 /// `Vec<u8>` encodes as a length and the bytes in postcard either way; this module only keeps
@@ -216,4 +280,8 @@ pub mod error_code {
     pub const TIMEOUT: u32 = 5;
     /// The server failed on its side (the answer would exceed the message limit, ...).
     pub const SERVER: u32 = 6;
+    /// A surface id this connection has not created.
+    pub const UNKNOWN_SURFACE: u32 = 7;
+    /// `CreateSurface` with an id already in use on this connection.
+    pub const SURFACE_EXISTS: u32 = 8;
 }

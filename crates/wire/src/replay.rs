@@ -186,6 +186,14 @@ impl<R: Read> Replay<R> {
                     self.done = true;
                     None
                 }
+                ClientMessage::BindSurfaces { ctx, .. } => Some(*ctx),
+                // Executed, but their frames are not written: softgl's capture records
+                // contexts' frames (`ReadFrame`) only.
+                ClientMessage::CreateSurface { .. }
+                | ClientMessage::ResizeSurface { .. }
+                | ClientMessage::DestroySurface { .. }
+                | ClientMessage::ReadSurface { .. }
+                | ClientMessage::SwapSurface { .. } => None,
             };
             self.totals.add(&stats);
             if let Some(ctx) = ctx {

@@ -4,7 +4,7 @@
 //! in well under its render time). The client keeps the image the tiles apply to.
 
 use crate::error::{Result, WireError};
-use crate::message::{Tile, FRAME_TILE, MAX_SIZE};
+use crate::message::{Tile, TileEncoding, FRAME_TILE, MAX_SIZE};
 
 /// An RGBA8 image, rows bottom to top (GL window order).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -52,41 +52,51 @@ fn rects(width: u32, height: u32) -> impl Iterator<Item = (u32, u32, u32, u32)> 
     })
 }
 
-/// The bytes of one tile of `img`, rows bottom to top.
-fn tile_bytes(img: &Image, x: u32, y: u32, w: u32, h: u32) -> Vec<u8> {
+/// The rows of tile (x, y, w, h) of `img`, as byte slices.
+fn tile_rows(img: &Image, x: u32, y: u32, w: u32, h: u32) -> impl Iterator<Item = &[u8]> {
     let stride = img.width as usize * 4;
-    let mut out = Vec::with_capacity((w * h * 4) as usize);
-    for row in y..y + h {
-        let start = row as usize * stride + x as usize * 4;
-        out.extend_from_slice(&img.pixels[start..start + w as usize * 4]);
-    }
-    out
+    let (x, w) = (x as usize * 4, w as usize * 4);
+    (y..y + h).map(move |row| {
+        let start = row as usize * stride + x;
+        &img.pixels[start..start + w]
+    })
 }
 
-/// The tiles of `new` that differ from `last` (every tile when there is no last image or its
-/// size differs), compressed.
-pub fn changed_tiles(last: Option<&Image>, new: &Image) -> Vec<Tile> {
+/// The tiles of `new` that differ from `last` (all of them without a `last` of the same size),
+/// compared in place; LZ4-compressed, or as they are when `raw` (`features::RAW_TILES`).
+pub fn changed_tiles(last: Option<&Image>, new: &Image, raw: bool) -> Vec<Tile> {
     let last = last.filter(|l| l.width == new.width && l.height == new.height);
+    let mut bytes = Vec::with_capacity((FRAME_TILE * FRAME_TILE * 4) as usize);
     rects(new.width, new.height)
         .filter_map(|(x, y, w, h)| {
-            let bytes = tile_bytes(new, x, y, w, h);
-            if last.is_some_and(|l| tile_bytes(l, x, y, w, h) == bytes) {
+            let same =
+                last.is_some_and(|l| tile_rows(l, x, y, w, h).eq(tile_rows(new, x, y, w, h)));
+            if same {
                 return None;
             }
+            let (encoding, data) = if raw {
+                let mut data = Vec::with_capacity((w * h * 4) as usize);
+                tile_rows(new, x, y, w, h).for_each(|r| data.extend_from_slice(r));
+                (TileEncoding::Raw, data)
+            } else {
+                bytes.clear();
+                tile_rows(new, x, y, w, h).for_each(|r| bytes.extend_from_slice(r));
+                (TileEncoding::Lz4, lz4_flex::block::compress(&bytes))
+            };
             Some(Tile {
                 x,
                 y,
                 w,
                 h,
-                lz4: lz4_flex::block::compress(&bytes),
+                encoding,
+                data,
             })
         })
         .collect()
 }
 
-/// Applies a frame's tiles to `img` (resized, and cleared to zero, when the frame's size
-/// differs). Every tile is checked: inside the frame, at most a tile's size, and
-/// decompressing to exactly `w * h * 4` bytes.
+/// Writes `tiles` into `img`, first made `width` x `height` (zeroed when its size changes).
+/// Every tile is checked: inside the frame, 1..=64 on each side, exactly `w * h * 4` bytes.
 pub fn apply(img: &mut Image, width: u32, height: u32, tiles: &[Tile]) -> Result<()> {
     if !(1..=MAX_SIZE).contains(&width) || !(1..=MAX_SIZE).contains(&height) {
         return Err(WireError::Protocol(format!("frame size {width}x{height}")));
@@ -99,6 +109,7 @@ pub fn apply(img: &mut Image, width: u32, height: u32, tiles: &[Tile]) -> Result
         };
     }
     let stride = width as usize * 4;
+    let mut scratch = Vec::new();
     for t in tiles {
         let inside = (1..=FRAME_TILE).contains(&t.w)
             && (1..=FRAME_TILE).contains(&t.h)
@@ -111,8 +122,15 @@ pub fn apply(img: &mut Image, width: u32, height: u32, tiles: &[Tile]) -> Result
             )));
         }
         let n = (t.w * t.h * 4) as usize;
-        let bytes = lz4_flex::block::decompress(&t.lz4, n)
-            .map_err(|e| WireError::Protocol(format!("tile at ({}, {}): {e}", t.x, t.y)))?;
+        let bytes: &[u8] = match t.encoding {
+            TileEncoding::Raw => &t.data,
+            TileEncoding::Lz4 => {
+                scratch.resize(n, 0);
+                let got = lz4_flex::block::decompress_into(&t.data, &mut scratch)
+                    .map_err(|e| WireError::Protocol(format!("tile at ({}, {}): {e}", t.x, t.y)))?;
+                &scratch[..got]
+            }
+        };
         if bytes.len() != n {
             return Err(WireError::Protocol(format!(
                 "tile at ({}, {}) holds {} bytes, not {n}",
@@ -150,11 +168,13 @@ mod tests {
     #[test]
     fn first_frame_sends_every_tile_and_applies_exactly() {
         let img = image(130, 70, |x, y| [x as u8, y as u8, (x ^ y) as u8, 255]);
-        let tiles = changed_tiles(None, &img);
-        assert_eq!(tiles.len(), 3 * 2);
-        let mut got = Image::default();
-        apply(&mut got, 130, 70, &tiles).unwrap();
-        assert_eq!(got, img);
+        for raw in [false, true] {
+            let tiles = changed_tiles(None, &img, raw);
+            assert_eq!(tiles.len(), 3 * 2);
+            let mut got = Image::default();
+            apply(&mut got, 130, 70, &tiles).unwrap();
+            assert_eq!(got, img);
+        }
     }
 
     #[test]
@@ -167,7 +187,7 @@ mod tests {
                 [1, 2, 3, 4]
             }
         });
-        let tiles = changed_tiles(Some(&a), &b);
+        let tiles = changed_tiles(Some(&a), &b, false);
         assert_eq!(tiles.len(), 1);
         assert_eq!(
             (tiles[0].x, tiles[0].y, tiles[0].w, tiles[0].h),
@@ -176,14 +196,14 @@ mod tests {
         let mut got = a.clone();
         apply(&mut got, 130, 70, &tiles).unwrap();
         assert_eq!(got, b);
-        assert!(changed_tiles(Some(&b), &b).is_empty());
+        assert!(changed_tiles(Some(&b), &b, true).is_empty());
     }
 
     #[test]
     fn a_resize_sends_everything() {
         let a = image(64, 64, |_, _| [0; 4]);
         let b = image(65, 64, |_, _| [0; 4]);
-        assert_eq!(changed_tiles(Some(&a), &b).len(), 2);
+        assert_eq!(changed_tiles(Some(&a), &b, false).len(), 2);
     }
 
     #[test]
@@ -195,8 +215,21 @@ mod tests {
             y,
             w,
             h,
-            lz4: lz4.to_vec(),
+            encoding: TileEncoding::Lz4,
+            data: lz4.to_vec(),
         };
+        let raw = |len: usize| Tile {
+            x: 0,
+            y: 0,
+            w: 2,
+            h: 2,
+            encoding: TileEncoding::Raw,
+            data: vec![5; len],
+        };
+        assert!(apply(&mut img, 4, 4, &[raw(16)]).is_ok());
+        assert_eq!(img.pixel(1, 1), [5; 4]);
+        assert!(apply(&mut img, 4, 4, &[raw(15)]).is_err());
+        assert!(apply(&mut img, 4, 4, &[raw(17)]).is_err());
         assert!(apply(&mut img, 4, 4, &[tile(0, 0, 2, 2, &good)]).is_ok());
         assert!(apply(&mut img, 4, 4, &[tile(3, 0, 2, 2, &good)]).is_err());
         assert!(apply(&mut img, 4, 4, &[tile(u32::MAX, 0, 2, 2, &good)]).is_err());

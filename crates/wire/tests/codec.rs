@@ -12,7 +12,9 @@ use wire::handshake::{
     self, read_client_hello, read_server_hello, write_client_hello, write_server_hello,
     ClientHello, ServerHello,
 };
-use wire::{ClientMessage, ContextConfig, FrameBuffer, ServerMessage, Tile, WireError};
+use wire::{
+    ClientMessage, ContextConfig, FrameBuffer, ServerMessage, Tile, TileEncoding, WireError,
+};
 
 fn command() -> impl Strategy<Value = Command> {
     prop_oneof![
@@ -120,9 +122,21 @@ fn server_message() -> impl Strategy<Value = ServerMessage> {
         any::<u32>(),
         any::<u32>(),
         any::<u32>(),
+        any::<bool>(),
         prop::collection::vec(any::<u8>(), 0..30),
     )
-        .prop_map(|(x, y, w, h, lz4)| Tile { x, y, w, h, lz4 });
+        .prop_map(|(x, y, w, h, raw, data)| Tile {
+            x,
+            y,
+            w,
+            h,
+            encoding: if raw {
+                TileEncoding::Raw
+            } else {
+                TileEncoding::Lz4
+            },
+            data,
+        });
     prop_oneof![
         (any::<u32>(), reply()).prop_map(|(seq, reply)| ServerMessage::Reply { seq, reply }),
         (

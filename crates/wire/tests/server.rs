@@ -357,3 +357,92 @@ fn connection_is_send() {
     fn send<T: Send>() {}
     send::<Connection>();
 }
+
+fn clear_to(c: [f32; 4]) -> Vec<Command> {
+    vec![
+        Command::ClearColor { c },
+        Command::Clear {
+            mask: GL_COLOR_BUFFER_BIT,
+        },
+    ]
+}
+
+/// GLX drawables as surfaces: two contexts draw into one double-buffered surface, a swap
+/// brings its back buffer to the front (and keeps the back buffer), a context moves to a
+/// second surface and back without mixing their contents, resizes keep contexts bound,
+/// and unknown or duplicate surface ids are protocol errors.
+#[test]
+fn surfaces_are_shared_drawables_with_swaps() {
+    let s = start(ServerConfig::default());
+    let mut c = connect(&s.addrs[0]);
+    let double = ContextConfig {
+        double_buffered: true,
+        ..ContextConfig::default()
+    };
+    c.create_surface(10, 40, 30, double).unwrap();
+    c.create_surface(11, 40, 30, double).unwrap();
+    c.create_context(1, 40, 30, double, None).unwrap();
+    c.create_context(2, 40, 30, double, Some(1)).unwrap();
+    c.bind_surfaces(1, 10, 10).unwrap();
+    c.bind_surfaces(2, 10, 10).unwrap();
+    c.batch(1, clear_to([0.0, 0.0, 1.0, 1.0])).unwrap();
+    // Context 2 draws the lower-left triangle over context 1's clear, into the same surface.
+    c.batch(2, draw_commands()[2..].to_vec()).unwrap();
+    assert_eq!(
+        c.request(2, Command::GetIntegerv { pname: GL_VIEWPORT })
+            .unwrap(),
+        Reply::Ints(vec![0, 0, 40, 30])
+    );
+    let front = c.read_surface(10, FrameBuffer::Front).unwrap();
+    assert_eq!(front.tiles, 1);
+    assert_ne!(front.image.pixel(1, 1), [0, 255, 0, 255], "not swapped yet");
+    let f = c.swap_surface(10).unwrap();
+    assert_eq!((f.image.width, f.image.height), (40, 30));
+    assert_eq!(f.image.pixel(1, 1), [0, 255, 0, 255]);
+    assert_eq!(f.image.pixel(38, 28), [0, 0, 255, 255]);
+    // The back buffer kept its contents.
+    let back = c.read_surface(10, FrameBuffer::Back).unwrap();
+    assert_eq!(back.tiles, 0, "back equals the front just sent");
+
+    // Context 1 on surface 11, then back on 10: each surface keeps its own pixels.
+    c.bind_surfaces(1, 11, 11).unwrap();
+    c.batch(1, clear_to([1.0, 1.0, 0.0, 1.0])).unwrap();
+    let f = c.swap_surface(11).unwrap();
+    assert_eq!(f.image.pixel(1, 1), [255, 255, 0, 255]);
+    c.bind_surfaces(1, 10, 10).unwrap();
+    let f = c.read_surface(10, FrameBuffer::Front).unwrap();
+    assert_eq!(f.image.pixel(38, 28), [0, 0, 255, 255]);
+
+    // A resize: contexts stay bound and draw at the new size, viewport unchanged.
+    c.resize_surface(10, 70, 50).unwrap();
+    c.batch(2, clear_to([1.0, 0.0, 0.0, 1.0])).unwrap();
+    let f = c.swap_surface(10).unwrap();
+    assert_eq!((f.image.width, f.image.height, f.tiles), (70, 50, 2));
+    assert_eq!(f.image.pixel(69, 49), [255, 0, 0, 255]);
+    assert_eq!(
+        c.request(2, Command::GetIntegerv { pname: GL_VIEWPORT })
+            .unwrap(),
+        Reply::Ints(vec![0, 0, 40, 30])
+    );
+
+    // A single-buffered surface has no back buffer to read; a swap is only a read.
+    c.create_surface(12, 8, 8, ContextConfig::default())
+        .unwrap();
+    c.create_context(3, 8, 8, ContextConfig::default(), None)
+        .unwrap();
+    c.bind_surfaces(3, 12, 12).unwrap();
+    c.batch(3, clear_to([0.0, 1.0, 0.0, 1.0])).unwrap();
+    assert_eq!(
+        c.swap_surface(12).unwrap().image.pixel(7, 7),
+        [0, 255, 0, 255]
+    );
+    c.destroy_surface(11).unwrap();
+    c.create_surface(10, 8, 8, double).unwrap();
+    expect_error_then_close(&mut c, error_code::SURFACE_EXISTS);
+
+    let mut c = connect(&s.addrs[1]);
+    c.create_context(1, 8, 8, double, None).unwrap();
+    c.bind_surfaces(1, 99, 99).unwrap();
+    expect_error_then_close(&mut c, error_code::UNKNOWN_SURFACE);
+    s.stop();
+}

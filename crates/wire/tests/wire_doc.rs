@@ -10,7 +10,7 @@ use std::collections::HashMap;
 use gl::types::{ArrayBlock, ArrayKind, ClientArrays, Indices, Params, PixelStoreModes, Pixels};
 use gl::{Command, GlError, Reply};
 use reflect::Shape;
-use wire::{ClientMessage, ContextConfig, FrameBuffer, ServerMessage, Tile};
+use wire::{ClientMessage, ContextConfig, FrameBuffer, ServerMessage, Tile, TileEncoding};
 
 fn doc() -> String {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/WIRE.md");
@@ -104,6 +104,7 @@ fn variant_tables_match_the_code() {
     check_enum::<ServerMessage>(&d, "ServerMessage");
     check_enum::<Reply>(&d, "Reply");
     check_enum::<FrameBuffer>(&d, "FrameBuffer");
+    check_enum::<TileEncoding>(&d, "TileEncoding");
     check_enum::<Params>(&d, "Params");
     check_enum::<ArrayKind>(&d, "ArrayKind");
     check_enum::<Indices>(&d, "Indices");
@@ -238,6 +239,8 @@ fn handshake_constants_match() {
         (BAD_ARGUMENT, "BAD_ARGUMENT"),
         (TIMEOUT, "TIMEOUT"),
         (SERVER, "SERVER"),
+        (UNKNOWN_SURFACE, "UNKNOWN_SURFACE"),
+        (SURFACE_EXISTS, "SURFACE_EXISTS"),
     ] {
         assert!(d.contains(&format!("| {code} | `{name}` |")), "{name}");
     }

@@ -49,11 +49,12 @@ fn create_context(
         return null_mut();
     }
     match registry::create(dpy as usize, config, visual, render_type, ctx_id(share)) {
-        Some(id) => id as GLXContext,
-        None => {
+        Ok(id) => id as GLXContext,
+        Err(registry::CreateError::BadShare) => {
             report(dpy, GlxError::GlxBadContext, share as XID, minor);
             null_mut()
         }
+        Err(registry::CreateError::Unreachable) => null_mut(),
     }
 }
 

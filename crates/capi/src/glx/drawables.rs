@@ -103,7 +103,14 @@ pub extern "C" fn glXSwapBuffers(dpy: *mut Display, d: GLXDrawable) {
         if current == d && d != 0 {
             with_current((), |c| c.swap());
         } else if let Some(s) = drawable::lookup(dpy, d) {
-            let _ = s.swap_buffers();
+            // In remote mode a drawable with a server surface is swapped there.
+            let remote = with_current(None, |c| {
+                Some(crate::remote::glx::swap_other(c.remote.as_mut(), &s))
+            })
+            .unwrap_or_else(|| crate::remote::glx::swap_other(None, &s));
+            if !remote {
+                let _ = s.swap_buffers();
+            }
         } else {
             report(dpy, GlxError::GlxBadDrawable, d, request::SWAP_BUFFERS);
         }

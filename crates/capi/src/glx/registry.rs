@@ -17,38 +17,60 @@ use ::glx::context::{self, CopyError, Destroy, GlxContextInfo, MakeCurrentError}
 use x11_dl::xlib::{Display, XID};
 
 use crate::current::{self, with_context, with_current, CapiContext};
+use crate::remote::{self, Remote};
 use crate::surface::Surface;
 
 /// The GLX binding as a context's surface: each call forwards to `glx::binding`.
 impl Surface for Binding {
-    fn bind(&mut self, gl: &mut gl::Context) {
-        Binding::bind(self, gl, true);
+    fn bind(&mut self, gl: &mut gl::Context, remote: Option<&mut Remote>) {
+        match remote {
+            Some(r) => remote::glx::bind(r, gl, self, true),
+            None => Binding::bind(self, gl, true),
+        }
     }
 
-    fn follow_size(&mut self, gl: &mut gl::Context) {
-        Binding::bind(self, gl, false);
+    fn follow_size(&mut self, gl: &mut gl::Context, remote: Option<&mut Remote>) {
+        match remote {
+            Some(r) => remote::glx::bind(r, gl, self, false),
+            None => Binding::bind(self, gl, false),
+        }
     }
 
-    fn present(&mut self, gl: &mut gl::Context) {
-        self.present_front(gl);
+    fn present(&mut self, gl: &mut gl::Context, remote: Option<&mut Remote>) {
+        match remote {
+            Some(r) => remote::glx::present(r, gl, self),
+            None => self.present_front(gl),
+        }
     }
 
-    fn swap(&mut self, gl: &mut gl::Context) {
-        Binding::swap(self, gl);
+    fn swap(&mut self, gl: &mut gl::Context, remote: Option<&mut Remote>) {
+        match remote {
+            Some(r) => remote::glx::swap(r, gl, self),
+            None => Binding::swap(self, gl),
+        }
     }
 }
 
-/// Creates a context for `config` (None when `share` is given but is not a GLX context).
+/// Why a context could not be created.
+pub enum CreateError {
+    /// `share` is not a GLX context (GLXBadContext).
+    BadShare,
+    /// SOFTGL_SERVER names a server that cannot be reached (said on stderr; no X error).
+    Unreachable,
+}
+
+/// Creates a context for `config` (in remote mode, with its link to the render server).
 pub fn create(
     dpy: usize,
     config: FbConfig,
     visual: usize,
     render_type: i32,
     share: usize,
-) -> Option<usize> {
-    let group = context::share_group_of(share).ok()?;
-    crate::remote::glx_note();
+) -> Result<usize, CreateError> {
+    let group = context::share_group_of(share).map_err(|_| CreateError::BadShare)?;
+    let remote = remote::new_context().map_err(|_| CreateError::Unreachable)?;
     let mut ctx = CapiContext::new(0, config.depth_bits, config.stencil_bits, config.accum_bits);
+    ctx.remote = remote;
     if let Some(g) = group {
         ctx.gl = gl::Context::with_share_group(g);
     }
@@ -66,7 +88,7 @@ pub fn create(
             share_group,
         },
     );
-    Some(id)
+    Ok(id)
 }
 
 /// glXCopyContext (section 3.3.7): the attribute groups of `mask` from `src` into `dst`, with

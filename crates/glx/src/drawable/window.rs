@@ -73,6 +73,61 @@ impl GlxDrawable {
         Ok(Some(size))
     }
 
+    /// The presenter's spare image, at the framebuffer's size (see `Presenter::take_spare`).
+    /// Call it on a live window.
+    fn take_spare(&self) -> Result<crate::present::Target, u8> {
+        let size = {
+            let fb = self.lock_fb();
+            (fb.width(), fb.height())
+        };
+        // SAFETY: a live drawable's display is open; `visual`/`x_depth` come from the
+        // format, which `config` built from this display's visuals.
+        unsafe {
+            self.presenter().take_spare(
+                self.dpy as *mut Display,
+                self.format.visual as *mut Visual,
+                self.format.x_depth,
+                size,
+            )
+        }
+    }
+
+    /// glXSwapBuffers when the new front buffer is in the framebuffer already (remote mode:
+    /// the render server swapped, and its frame was written into the front buffer): shows
+    /// it as `finish_and_swap` does, converted into the spare image, the window's size asked
+    /// for first (the swap's one round trip, which completes the last put), the put not
+    /// waited for. Returns the window's size (None for a pbuffer, a pixmap or a
+    /// single-buffered drawable, where a swap shows nothing).
+    pub fn show_swapped(&self) -> Result<Option<(u32, u32)>, u8> {
+        let Kind::Window { window, .. } = self.kind else {
+            return Ok(None);
+        };
+        if !self.format.double_buffered || !self.is_live() {
+            return Ok(None);
+        }
+        let dpy = self.dpy as *mut Display;
+        let taken = self.take_spare();
+        let Ok(mut target) = taken else {
+            self.present_front()?;
+            return Ok(None);
+        };
+        let fb = self.lock_fb();
+        target.convert(&fb, ColorBuffer::Front);
+        let mut p = self.presenter();
+        // SAFETY: as above; `target` came from this presenter's `take_spare` on `dpy`.
+        unsafe {
+            let win = match p.window_size(dpy, window) {
+                Ok(win) => win,
+                Err(e) => {
+                    p.restore_spare(dpy, target);
+                    return Err(e);
+                }
+            };
+            p.put_target(dpy, window, target, false)?;
+            Ok(Some(win))
+        }
+    }
+
     /// glXSwapBuffers for the context drawing into this drawable: finishes its rendering
     /// (`gl`), then swaps and presents as `swap_buffers` does, converting the back buffer
     /// into the image tile by tile as the tiles are drawn (`gl::Context::finish_visiting`),
@@ -89,20 +144,7 @@ impl GlxDrawable {
             return self.swap_buffers();
         }
         let dpy = self.dpy as *mut Display;
-        let size = {
-            let fb = self.lock_fb();
-            (fb.width(), fb.height())
-        };
-        // SAFETY: a live drawable's display is open; `visual`/`x_depth` come from the
-        // format, which `config` built from this display's visuals.
-        let taken = unsafe {
-            self.presenter().take_spare(
-                dpy,
-                self.format.visual as *mut Visual,
-                self.format.x_depth,
-                size,
-            )
-        };
+        let taken = self.take_spare();
         let Ok(mut target) = taken else {
             gl.finish();
             return self.swap_buffers();

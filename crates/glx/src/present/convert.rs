@@ -12,6 +12,7 @@ use std::sync::Mutex;
 
 use gl::framebuffer::{ColorBuffer, Framebuffer, Run, Tile, TILE_SIZE};
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use super::layout::{rgba_to_bgra, PixelLayout};
 
@@ -199,11 +200,29 @@ pub fn convert_cached(
     shown: &mut Vec<Option<u32>>,
 ) {
     if let Some(frame) = FrameConversion::new(fb, buffer, layout, dst, stride, shown) {
-        fb.tiles()
-            .par_iter()
-            .enumerate()
-            .for_each(|(i, t)| frame.convert(i, t));
+        if SERIAL.load(Ordering::Relaxed) {
+            fb.tiles()
+                .iter()
+                .enumerate()
+                .for_each(|(i, t)| frame.convert(i, t));
+        } else {
+            fb.tiles()
+                .par_iter()
+                .enumerate()
+                .for_each(|(i, t)| frame.convert(i, t));
+        }
     }
+}
+
+/// Whether [`convert_cached`] converts on the calling thread only.
+static SERIAL: AtomicBool = AtomicBool::new(false);
+
+/// Makes conversions run on the calling thread only (`true`), for a process whose rendering
+/// happens elsewhere (the C libraries' remote mode): waking the thread pool for a frame's
+/// conversion, and its threads' spinning before they sleep again, then takes more of the
+/// machine's cores than the conversion saves, from the render server that needs them.
+pub fn set_serial(serial: bool) {
+    SERIAL.store(serial, Ordering::Relaxed);
 }
 
 /// A conversion of one colour buffer into an image, tile by tile, in any order and on any

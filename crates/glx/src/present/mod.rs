@@ -49,7 +49,7 @@ use std::ptr;
 use gl::framebuffer::{ColorBuffer, Framebuffer};
 use x11_dl::xlib::{Display, Visual, Xlib};
 
-pub use convert::{convert, convert_cached, FrameConversion};
+pub use convert::{convert, convert_cached, set_serial, FrameConversion};
 pub use layout::PixelLayout;
 pub use target::Target;
 

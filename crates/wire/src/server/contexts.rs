@@ -18,19 +18,25 @@ use crate::tiles::{changed_tiles, Image};
 /// A protocol error: code and message for `ServerMessage::Error`.
 pub(crate) type Refusal = (u32, String);
 
-struct RemoteContext {
-    gl: Context,
-    fb: SharedFramebuffer,
-    config: ContextConfig,
-    last_frame: Option<Image>,
+pub(super) struct RemoteContext {
+    pub(super) gl: Context,
+    /// What the context draws into: its own framebuffer, or its draw surface's.
+    pub(super) fb: SharedFramebuffer,
+    pub(super) config: ContextConfig,
+    pub(super) last_frame: Option<Image>,
+    /// The surfaces bound with `BindSurfaces` (draw, read), until `MakeCurrent`.
+    pub(super) surfaces: Option<(u32, u32)>,
 }
 
 #[derive(Default)]
 pub(crate) struct Contexts {
-    map: HashMap<u32, RemoteContext>,
+    pub(super) map: HashMap<u32, RemoteContext>,
+    pub(super) surfaces: HashMap<u32, super::surfaces::Surface>,
+    /// Frames may carry raw tiles (the client asked for `features::RAW_TILES`).
+    pub(super) raw_tiles: bool,
 }
 
-fn bad(msg: String) -> Refusal {
+pub(super) fn bad(msg: String) -> Refusal {
     (error_code::BAD_ARGUMENT, msg)
 }
 
@@ -78,7 +84,15 @@ fn execute_all(ctx: &mut Context, commands: Vec<Command>) {
 }
 
 impl Contexts {
-    fn get(&mut self, id: u32) -> Result<&mut RemoteContext, Refusal> {
+    /// A client's contexts; `raw_tiles`: its frames may carry raw tiles.
+    pub(crate) fn new(raw_tiles: bool) -> Self {
+        Contexts {
+            raw_tiles,
+            ..Contexts::default()
+        }
+    }
+
+    pub(super) fn get(&mut self, id: u32) -> Result<&mut RemoteContext, Refusal> {
         self.map
             .get_mut(&id)
             .ok_or_else(|| (error_code::UNKNOWN_CONTEXT, format!("no context {id}")))
@@ -111,6 +125,7 @@ impl Contexts {
                         fb,
                         config,
                         last_frame: None,
+                        surfaces: None,
                     },
                 );
                 Ok(None)
@@ -130,8 +145,9 @@ impl Contexts {
                     let fb = c.fb.lock().unwrap_or_else(|e| e.into_inner());
                     (fb.width(), fb.height()) == (width, height)
                 };
-                if !same {
+                if !same || c.surfaces.is_some() {
                     let cfg = c.config.framebuffer(width, height).map_err(bad)?;
+                    c.surfaces = None;
                     c.fb = Framebuffer::shared(cfg);
                     c.gl.make_current(Some(c.fb.clone()));
                     c.last_frame = None;
@@ -149,12 +165,13 @@ impl Contexts {
                 Ok(Some(ServerMessage::Reply { seq, reply }))
             }
             ClientMessage::ReadFrame { ctx, seq, buffer } => {
+                let raw = self.raw_tiles;
                 let c = self.get(ctx)?;
                 if buffer == FrameBuffer::Back && !c.config.double_buffered {
                     return Err(bad(format!("context {ctx} has no back buffer")));
                 }
                 let img = read_image(c, buffer);
-                let tiles = changed_tiles(c.last_frame.as_ref(), &img);
+                let tiles = changed_tiles(c.last_frame.as_ref(), &img, raw);
                 let (width, height) = (img.width, img.height);
                 c.last_frame = Some(img);
                 Ok(Some(ServerMessage::Frame {
@@ -165,6 +182,19 @@ impl Contexts {
                 }))
             }
             ClientMessage::Goodbye => Ok(None),
+            ClientMessage::CreateSurface {
+                id,
+                width,
+                height,
+                config,
+            } => self.create_surface(id, width, height, config),
+            ClientMessage::ResizeSurface { id, width, height } => {
+                self.resize_surface(id, width, height)
+            }
+            ClientMessage::DestroySurface { id } => self.destroy_surface(id),
+            ClientMessage::BindSurfaces { ctx, draw, read } => self.bind_surfaces(ctx, draw, read),
+            ClientMessage::ReadSurface { id, seq, buffer } => self.read_surface(id, seq, buffer),
+            ClientMessage::SwapSurface { id, seq } => self.swap_surface(id, seq),
         }
     }
 }
@@ -172,7 +202,12 @@ impl Contexts {
 /// Finishes rendering and reads the buffer as RGBA8, rows bottom to top.
 fn read_image(c: &mut RemoteContext, buffer: FrameBuffer) -> Image {
     c.gl.finish();
-    let fb = c.fb.lock().unwrap_or_else(|e| e.into_inner());
+    read_fb(&c.fb, buffer)
+}
+
+/// Reads `buffer` of `fb` (with no rendering pending) as RGBA8, rows bottom to top.
+pub(super) fn read_fb(fb: &SharedFramebuffer, buffer: FrameBuffer) -> Image {
+    let fb = fb.lock().unwrap_or_else(|e| e.into_inner());
     let (width, height) = (fb.width(), fb.height());
     let stride = width as usize * 4;
     let mut pixels = vec![0u8; stride * height as usize];

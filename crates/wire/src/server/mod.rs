@@ -8,6 +8,7 @@
 pub(crate) mod contexts;
 mod listen;
 mod session;
+mod surfaces;
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;

@@ -67,7 +67,7 @@ fn run(stream: Stream, config: &ServerConfig) -> Result<String, String> {
         return Err(format!("handshake refused: {}", ans.reason));
     }
 
-    let mut contexts = Contexts::default();
+    let mut contexts = Contexts::new(ans.features & crate::handshake::features::RAW_TILES != 0);
     loop {
         let msg = match read_client_message(&mut reader) {
             Ok(Some(ClientMessage::Goodbye)) => return Ok("goodbye".into()),

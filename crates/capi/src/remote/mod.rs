@@ -1,5 +1,6 @@
 //! Remote mode (issue #15): with `SOFTGL_SERVER=unix:PATH` or `SOFTGL_SERVER=tcp:HOST:PORT`, an
-//! OSMesa context renders on a `softgl serve` render server (`crates/wire`, `docs/WIRE.md`).
+//! OSMesa or GLX context renders on a `softgl serve` render server (`crates/wire`,
+//! `docs/WIRE.md`).
 //!
 //! How: the context keeps a replica of its GL state. Every command runs on the context's own
 //! `gl::Context` as in process, but as a replica (`gl::Context::set_replica`: primitives are
@@ -9,19 +10,25 @@
 //! glIsEnabled, glGetError, glGenLists, glGenTextures, feedback and selection are answered here,
 //! exactly, with no round trip. Round trips happen only where the answer is rendered pixels
 //! (`answered_by_server`: glReadPixels, glGetTexImage, glGetCompressedTexImage,
-//! glGetQueryObject) and at frames: the flush that copies the rendering into the application's
-//! buffer asks for the frame, which comes back as the tiles that changed (LZ4), written into
-//! the context's full-size framebuffer that `copy_out` reads. One round trip per frame.
+//! glGetQueryObject) and at frames, which come back as the tiles that changed (LZ4):
+//! - OSMesa (this module): the flush that copies the rendering into the application's buffer
+//!   asks for the context's frame, written into the context's full-size framebuffer that
+//!   `copy_out` reads;
+//! - GLX (`glx`): drawables are server surfaces; glXSwapBuffers is one `SwapSurface` round
+//!   trip whose frame is written into the drawable's framebuffer and shown through the usual
+//!   X presentation, and so is a glFlush that shows the front buffer (`ReadSurface`).
 //!
 //! One connection per process, shared by its contexts (commands of contexts sharing objects
-//! stay in order); it is opened at the first remote context. A server that cannot be reached
-//! makes OSMesaCreateContext fail, after one message on stderr; a server that goes away later
-//! ends the program with one message (exit status 1), as there is no rendering to go on with.
-//! Every read has a timeout, so a stuck server cannot hang the program.
+//! stay in order: a context's batch is sent at glFlush / glFinish and when it stops being
+//! current); it is opened at the first remote context. A server that cannot be reached
+//! makes OSMesaCreateContext / glXCreateContext fail, after one message on stderr; a server
+//! that goes away later ends the program with one message (exit status 1), as there is no
+//! rendering to go on with. Every read has a timeout, so a stuck server cannot hang the
+//! program.
 //!
-//! Not yet: GLX contexts render in process (with one note on stderr), OSMesaGetDepthBuffer
-//! gives no depth values, and the application buffer's contents at make-current are not
-//! sent to the server.
+//! Not yet: OSMesaGetDepthBuffer gives no depth values, the application buffer's contents at
+//! make-current are not sent to the server, and glXCopyContext copies the replica's state
+//! only.
 
 use std::sync::{Mutex, MutexGuard, OnceLock};
 use std::time::Duration;
@@ -29,6 +36,8 @@ use std::time::Duration;
 use gl::framebuffer::ColorBuffer;
 use gl::{Command, Framebuffer, FramebufferConfig, Reply, SharedFramebuffer};
 use wire::{Connection, ContextConfig, FrameBuffer};
+
+pub mod glx;
 
 /// Bytes of commands gathered before they are sent as one batch.
 const BATCH_BYTES: usize = 64 << 10;
@@ -48,6 +57,8 @@ pub struct Remote {
     /// glFlush / glFinish, which is where the spec orders the commands of contexts sharing
     /// objects (appendix D.3).
     batch: wire::BatchEncoder,
+    /// The server surface the context draws into (GLX).
+    draw_surface: Option<u32>,
 }
 
 struct Link {
@@ -56,6 +67,9 @@ struct Link {
     next_id: u32,
     /// Every live remote context's share group, with its id.
     groups: Vec<(gl::ShareGroup, u32)>,
+    /// The GLX drawables that have a server surface.
+    surfaces: Vec<glx::SurfaceEntry>,
+    next_surface: u32,
 }
 
 static LINK: OnceLock<Option<Mutex<Link>>> = OnceLock::new();
@@ -69,17 +83,31 @@ fn address() -> Option<String> {
 
 fn open() -> Option<Mutex<Link>> {
     let addr = address()?;
-    let conn = Connection::connect(&addr).and_then(|mut c| {
+    // SOFTGL_TILES=lz4: compressed frames even from a server on this machine (which sends
+    // raw tiles otherwise, cheaper to copy than to decompress).
+    let lz4 = std::env::var("SOFTGL_TILES").is_ok_and(|t| t == "lz4");
+    let conn = if lz4 {
+        Connection::connect_with(&addr, &wire::ClientHello::new(0))
+    } else {
+        Connection::connect(&addr)
+    };
+    let conn = conn.and_then(|mut c| {
         c.set_timeout(Some(ANSWER_TIMEOUT))?;
         Ok(c)
     });
     match conn {
-        Ok(conn) => Some(Mutex::new(Link {
-            conn,
-            addr,
-            next_id: 1,
-            groups: Vec::new(),
-        })),
+        Ok(conn) => {
+            // The cores are the render server's: frames are converted for X on this thread.
+            ::glx::present::set_serial(true);
+            Some(Mutex::new(Link {
+                conn,
+                addr,
+                next_id: 1,
+                groups: Vec::new(),
+                surfaces: Vec::new(),
+                next_surface: 1,
+            }))
+        }
         Err(e) => {
             eprintln!("softgl: SOFTGL_SERVER={addr}: cannot reach the render server: {e}");
             None
@@ -115,19 +143,15 @@ pub fn new_context() -> Result<Option<Remote>, Unreachable> {
         bound: None,
         replica: None,
         batch: wire::BatchEncoder::default(),
+        draw_surface: None,
     }))
 }
 
-/// GLX contexts render in process even with SOFTGL_SERVER set: says so once.
-pub fn glx_note() {
-    static SAID: OnceLock<()> = OnceLock::new();
-    if address().is_some() {
-        SAID.get_or_init(|| {
-            eprintln!(
-                "softgl: SOFTGL_SERVER is set, but GLX contexts do not render remotely yet: \
-                 rendering in process"
-            )
-        });
+/// Sends the context's queued commands (before another context's commands may go: at
+/// release).
+pub fn flush(r: &mut Remote) {
+    if !r.batch.is_empty() {
+        link().flush(r);
     }
 }
 
@@ -139,6 +163,17 @@ impl Link {
             self.addr
         );
         std::process::exit(1)
+    }
+
+    /// Keeps `r`'s queued commands to go in one write with the request sent next.
+    fn queue(&mut self, r: &mut Remote) {
+        if r.batch.is_empty() {
+            return;
+        }
+        match r.batch.frame(r.id) {
+            Ok(f) => self.conn.queue_frame(&f),
+            Err(e) => self.lost(e),
+        }
     }
 
     /// Sends `r`'s queued commands.
@@ -153,12 +188,21 @@ impl Link {
     }
 }
 
-/// Binds the context's replica for a `width` x `height` drawable with `config`'s buffers, and
-/// creates or resizes the server's context to match.
-pub fn bind(r: &mut Remote, gl: &mut gl::Context, width: u32, height: u32, config: ContextConfig) {
-    let first = r.bound.is_none();
-    let replica = r.replica.get_or_insert_with(|| {
-        Framebuffer::shared(FramebufferConfig {
+/// Binds the context's replica for a `width` x `height` drawable with `config`'s buffers (a
+/// new replica when the buffers differ from the last one's). True the first time: the server's
+/// context is still to be created.
+fn bind_replica(
+    r: &mut Remote,
+    gl: &mut gl::Context,
+    width: u32,
+    height: u32,
+    config: ContextConfig,
+) -> bool {
+    let same = r.replica.as_ref().is_some_and(|fb| {
+        ContextConfig::of(fb.lock().unwrap_or_else(|e| e.into_inner()).config()) == config
+    });
+    if !same {
+        r.replica = Some(Framebuffer::shared(FramebufferConfig {
             width: 1,
             height: 1,
             depth_bits: config.depth_bits,
@@ -166,9 +210,10 @@ pub fn bind(r: &mut Remote, gl: &mut gl::Context, width: u32, height: u32, confi
             accum_bits: config.accum_bits,
             alpha_bits: config.alpha_bits,
             double_buffered: config.double_buffered,
-        })
-    });
-    gl.make_current(Some(replica.clone()));
+        }));
+    }
+    let first = r.bound.is_none();
+    gl.make_current(r.replica.clone());
     gl.set_replica(true);
     if first {
         // The window size the server's context starts with (spec 2.11.1, 4.1.2), which the
@@ -177,23 +222,42 @@ pub fn bind(r: &mut Remote, gl: &mut gl::Context, width: u32, height: u32, confi
         gl.execute(Command::Viewport { x: 0, y: 0, w, h });
         gl.execute(Command::Scissor { x: 0, y: 0, w, h });
     }
+    first
+}
+
+impl Link {
+    /// Creates the server's context for `r` (sharing with a context of its share group).
+    fn create_context(
+        &mut self,
+        r: &Remote,
+        gl: &gl::Context,
+        width: u32,
+        height: u32,
+        config: ContextConfig,
+    ) -> wire::Result<()> {
+        let group = gl.share_group();
+        let share = self
+            .groups
+            .iter()
+            .find(|(g, _)| g.same_as(&group))
+            .map(|&(_, id)| id);
+        self.groups.push((group, r.id));
+        self.conn.create_context(r.id, width, height, config, share)
+    }
+}
+
+/// Binds the context's replica for a `width` x `height` drawable with `config`'s buffers, and
+/// creates or resizes the server's context to match (OSMesa).
+pub fn bind(r: &mut Remote, gl: &mut gl::Context, width: u32, height: u32, config: ContextConfig) {
+    bind_replica(r, gl, width, height, config);
     let mut l = link();
     l.flush(r);
-    let r2 = match r.bound {
-        None => {
-            let group = gl.share_group();
-            let share = l
-                .groups
-                .iter()
-                .find(|(g, _)| g.same_as(&group))
-                .map(|&(_, id)| id);
-            l.groups.push((group, r.id));
-            l.conn.create_context(r.id, width, height, config, share)
-        }
+    let sent = match r.bound {
+        None => l.create_context(r, gl, width, height, config),
         Some(size) if size != (width, height) => l.conn.make_current(r.id, width, height),
         Some(_) => Ok(()),
     };
-    if let Err(e) = r2 {
+    if let Err(e) = sent {
         l.lost(e)
     }
     r.bound = Some((width, height));
@@ -227,7 +291,7 @@ pub fn command(r: &mut Remote, cmd: &Command) {
 /// Runs `cmd` on the server after everything queued, and returns its answer.
 pub fn request(r: &mut Remote, cmd: Command) -> Reply {
     let mut l = link();
-    l.flush(r);
+    l.queue(r);
     match l.conn.request(r.id, cmd) {
         Ok(reply) => reply,
         Err(e) => l.lost(e),
@@ -240,25 +304,28 @@ pub fn frame(r: &mut Remote, fb: &SharedFramebuffer) {
         return;
     }
     let mut l = link();
-    l.flush(r);
-    let res = l.conn.read_frame(r.id, FrameBuffer::Front).map(|frame| {
-        let image = frame.image;
-        let mut f = fb.lock().unwrap_or_else(|e| e.into_inner());
-        if (f.width(), f.height()) == (image.width, image.height) {
-            let stride = image.width as usize * 4;
-            f.write_rgba8(
-                ColorBuffer::Front,
-                0,
-                0,
-                image.width,
-                image.height,
-                &image.pixels,
-                stride,
-            );
-        }
-    });
-    if let Err(e) = res {
-        l.lost(e)
+    l.queue(r);
+    match l.conn.read_frame(r.id, FrameBuffer::Front) {
+        Ok(frame) => write_front(fb, frame.image),
+        Err(e) => l.lost(e),
+    }
+}
+
+/// Writes a frame from the server into `fb`'s front buffer (when the sizes agree: a resize
+/// since is shown at the next frame).
+fn write_front(fb: &SharedFramebuffer, image: &wire::Image) {
+    let mut f = fb.lock().unwrap_or_else(|e| e.into_inner());
+    if (f.width(), f.height()) == (image.width, image.height) {
+        let stride = image.width as usize * 4;
+        f.write_rgba8(
+            ColorBuffer::Front,
+            0,
+            0,
+            image.width,
+            image.height,
+            &image.pixels,
+            stride,
+        );
     }
 }
 
