@@ -9,8 +9,12 @@
 # It prints softgl's pass count next to llvmpipe's (264 on the same list, the oracle's
 # baseline/llvmpipe.tsv).
 #
-# Usage: scripts/piglit.sh [--update] [-t REGEX]
-#   --update   rewrite tests/piglit/expected.tsv from this run (after checking it ran all tests)
+# With --remote every test renders on a `softgl serve` (a private one on a Unix socket, started
+# and stopped by its PID) through SOFTGL_SERVER, judged against tests/piglit/expected-remote.tsv.
+#
+# Usage: scripts/piglit.sh [--remote] [--update] [-t REGEX]
+#   --remote   run every test remotely (issue #15), against its own baseline
+#   --update   rewrite the baseline from this run (after checking it ran all tests)
 #   -t REGEX   only tests whose name matches (no baseline check for the others; not with --update)
 # Environment: ORACLE (default <repo>/../shared/oracle), TEST_TIMEOUT (seconds per test,
 #   default 10: llvmpipe's slowest test on the list takes 6 s, and with 2 shards even a run
@@ -22,12 +26,14 @@ cd "$root"
 oracle=${ORACLE:-$root/../shared/oracle}
 expected=tests/piglit/expected.tsv
 update=0
+remote=0
 filter=()
 while [ $# -gt 0 ]; do
     case $1 in
         --update) update=1 ;;
+        --remote) remote=1 ;;
         -t) filter=(-t "$2"); shift ;;
-        *) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+        *) sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
     esac
     shift
 done
@@ -35,7 +41,23 @@ done
 [ -x "$oracle/piglit-gl1.sh" ] || { echo "piglit: no runner $oracle/piglit-gl1.sh (set ORACLE)" >&2; exit 2; }
 [ -e build/lib/libGL.so.1 ] || bash scripts/build-lib.sh
 
-out=${PIGLIT_OUT:-${CARGO_TARGET_DIR:-$root/target}/piglit/softgl.tsv}
+name=softgl
+if [ $remote = 1 ]; then
+    expected=tests/piglit/expected-remote.tsv
+    name=remote
+    cargo build --release -q -p softgl-cli
+    sdir=$(mktemp -d)
+    "${CARGO_TARGET_DIR:-$root/target}/release/softgl" serve --listen "unix:$sdir/s.sock" \
+        2>"$sdir/serve.log" &
+    spid=$!
+    trap 'kill $spid 2>/dev/null; wait $spid 2>/dev/null; rm -rf "$sdir"' EXIT
+    for _ in $(seq 100); do
+        grep -q "listening on" "$sdir/serve.log" && break
+        sleep 0.05
+    done
+    export SOFTGL_SERVER=unix:$sdir/s.sock
+fi
+out=${PIGLIT_OUT:-${CARGO_TARGET_DIR:-$root/target}/piglit/$name.tsv}
 mkdir -p "$(dirname "$out")"
 rm -f "$out"
 TEST_TIMEOUT=${TEST_TIMEOUT:-10} "$oracle/piglit-gl1.sh" "${filter[@]}" -o "$out" build/lib |
@@ -49,7 +71,7 @@ total=$(grep -vc '^#' "$oracle/piglit-gl1.list" | tr -d ' ')
 ran=$(wc -l < "$current")
 passed=$(awk -F'\t' '$2 == "pass"' "$current" | wc -l)
 llvmpipe=$(awk -F'\t' 'NR > 1 && $2 == "pass"' "$oracle/baseline/llvmpipe.tsv" | wc -l)
-echo "piglit: softgl passes $passed of $ran tests run (llvmpipe passes $llvmpipe of $total)"
+echo "piglit: softgl${SOFTGL_SERVER:+ (remote: SOFTGL_SERVER=$SOFTGL_SERVER)} passes $passed of $ran tests run (llvmpipe passes $llvmpipe of $total)"
 
 if [ $update = 1 ]; then
     [ "$ran" = "$total" ] || { echo "piglit: only $ran of $total tests ran; baseline not updated" >&2; exit 1; }
@@ -58,6 +80,7 @@ if [ $update = 1 ]; then
     exit 0
 fi
 [ -r "$expected" ] || { echo "piglit: no baseline $expected (run scripts/piglit.sh --update)" >&2; exit 1; }
+echo "piglit: judged against $expected"
 
 # judge: baseline vs $current, per test; prints regressions, improvements and a summary, and
 # exits 1 when there is a regression.
@@ -83,7 +106,7 @@ judge() {
 }
 
 verdict=$(mktemp)
-trap 'rm -f "$current" "$verdict"' EXIT
+trap 'rm -f "$current" "$verdict"; [ -z "${spid:-}" ] || { kill $spid; wait $spid; rm -rf "$sdir"; } 2>/dev/null' EXIT
 if judge > "$verdict"; then cat "$verdict"; exit 0; fi
 # A loaded machine can push a slow test over its timeout: run the regressed tests once more,
 # alone and with a longer timeout (RERUN_TIMEOUT, default 60 s: texture-heavy tests such as

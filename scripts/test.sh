@@ -5,7 +5,7 @@
 # softgl's libGL under private Xvfb servers, against Mesa's references, crates/imagetest), then
 # the scene image tests again at every SIMD level the CPU has, which must all give the same
 # pixels (crates/imagetest/tests/simd_levels.rs), and last piglit's GL 1.x + GLX list against the
-# committed baseline (scripts/piglit.sh).
+# committed baseline (scripts/piglit.sh), in process and through a render server (--remote).
 # System packages (Mesa, its headers, freeglut, Xvfb, glxgears, piglit, a C compiler) come from
 # .ci/run on Debian 12. Tests that need X fail when Xvfb or glxgears is missing; only
 # SOFTGL_SKIP_X=1, set on purpose, makes them skip (crates/imagetest/src/xvfb.rs).
@@ -39,6 +39,9 @@ cargo test -p softgl-imagetest --test simd_levels -- --ignored --nocapture
 
 step "scripts/piglit.sh (against tests/piglit/expected.tsv)"
 bash scripts/piglit.sh
+
+step "scripts/piglit.sh --remote (every test on softgl serve, against tests/piglit/expected-remote.tsv)"
+bash scripts/piglit.sh --remote
 
 echo
 echo "all tests passed"

@@ -18,6 +18,7 @@ use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
 
 use gl::{Command, GlError, Reply};
+use wire::Attrib;
 
 use crate::osmesa_buffer::OsmesaBinding;
 use crate::surface::Surface;
@@ -73,6 +74,13 @@ pub struct CapiContext {
     /// Test hook: the next `execute` panics.
     #[cfg(test)]
     pub panic_next: bool,
+}
+
+/// What the direct attribute methods hand to remote mode, tracing and the test hooks.
+enum Hooked {
+    /// Encoded by hand in remote mode (`wire::attribs`).
+    Attrib(Attrib),
+    Command(Command),
 }
 
 impl CapiContext {
@@ -160,9 +168,23 @@ impl CapiContext {
 
     /// The test hooks of `execute` for the direct attribute methods below.
     #[inline(always)]
-    fn attrib_hook(&mut self, cmd: impl FnOnce() -> Command) {
+    fn attrib_hook(&mut self, cmd: impl FnOnce() -> Hooked) {
         if self.trace.is_some() || self.remote.is_some() || cfg!(test) {
             self.attrib_hook_slow(cmd());
+        }
+        self.rendered = true;
+    }
+
+    /// `attrib_hook` for the attributes remote mode encodes by hand: their remote path takes
+    /// no `Command` (a large value to build and pass, a tenth of a remote client's time).
+    #[inline(always)]
+    fn attrib_hook_fast(&mut self, a: Attrib) {
+        if self.trace.is_none() && !cfg!(test) {
+            if let Some(r) = &mut self.remote {
+                crate::remote::attrib(r, a);
+            }
+        } else {
+            self.attrib_hook_slow(Hooked::Attrib(a));
         }
         self.rendered = true;
     }
@@ -171,10 +193,20 @@ impl CapiContext {
     /// `vertex`, `color`, ... inline into the entry points).
     #[cold]
     #[inline(never)]
-    fn attrib_hook_slow(&mut self, c: Command) {
+    fn attrib_hook_slow(&mut self, h: Hooked) {
         if let Some(r) = &mut self.remote {
-            crate::remote::command(r, &c);
+            match h {
+                Hooked::Attrib(a) => crate::remote::attrib(r, a),
+                Hooked::Command(ref c) => crate::remote::command(r, c),
+            }
         }
+        if self.trace.is_none() && !cfg!(test) {
+            return;
+        }
+        let c = match h {
+            Hooked::Attrib(a) => a.command(),
+            Hooked::Command(c) => c,
+        };
         if let Some(t) = &mut self.trace {
             crate::trace::command(t, &self.gl, &c);
         }
@@ -191,35 +223,35 @@ impl CapiContext {
     /// `execute(Command::Vertex { v })`.
     #[inline(always)]
     pub fn vertex(&mut self, v: [f32; 4]) {
-        self.attrib_hook(|| Command::Vertex { v });
+        self.attrib_hook_fast(Attrib::Vertex(v));
         self.gl.vertex(v);
     }
 
     /// As `execute(Command::Color { c })`, see [`CapiContext::vertex`].
     #[inline(always)]
     pub fn color(&mut self, c: [f32; 4]) {
-        self.attrib_hook(|| Command::Color { c });
+        self.attrib_hook_fast(Attrib::Color(c));
         self.gl.color(c);
     }
 
     /// As `execute(Command::Normal { n })`, see [`CapiContext::vertex`].
     #[inline(always)]
     pub fn normal(&mut self, n: [f32; 3]) {
-        self.attrib_hook(|| Command::Normal { n });
+        self.attrib_hook_fast(Attrib::Normal(n));
         self.gl.normal(n);
     }
 
     /// As `execute(Command::TexCoord { unit, t })`, see [`CapiContext::vertex`].
     #[inline(always)]
     pub fn tex_coord(&mut self, unit: u32, t: [f32; 4]) {
-        self.attrib_hook(|| Command::TexCoord { unit, t });
+        self.attrib_hook_fast(Attrib::TexCoord(unit, t));
         self.gl.tex_coord(unit, t);
     }
 
     /// As `execute(Command::MultiTexCoord { target, t })`, see [`CapiContext::vertex`].
     #[inline(always)]
     pub fn multi_tex_coord(&mut self, target: u32, t: [f32; 4]) {
-        self.attrib_hook(|| Command::MultiTexCoord { target, t });
+        self.attrib_hook(|| Hooked::Command(Command::MultiTexCoord { target, t }));
         self.gl.multi_tex_coord(target, t);
     }
 

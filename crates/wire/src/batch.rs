@@ -7,6 +7,7 @@
 
 use gl::Command;
 
+use crate::attribs::Attrib;
 use crate::error::{Result, WireError};
 use crate::message::{ClientMessage, MAX_BATCH_COMMANDS};
 use crate::MAX_MESSAGE;
@@ -19,7 +20,7 @@ pub struct BatchEncoder {
 }
 
 /// postcard's varint of `v` (LEB128: 7 bits per byte, low first).
-fn varint(mut v: u64, out: &mut Vec<u8>) {
+pub(crate) fn varint(mut v: u64, out: &mut Vec<u8>) {
     while v >= 0x80 {
         out.push((v as u8) | 0x80);
         v >>= 7;
@@ -72,6 +73,13 @@ impl BatchEncoder {
         postcard::serialize_with_flavor(cmd, Append(&mut self.body))?;
         self.count += 1;
         Ok(())
+    }
+
+    /// Appends an attribute command (the same bytes as `push(&a.command())`, faster).
+    #[inline]
+    pub fn push_attrib(&mut self, a: Attrib) {
+        crate::attribs::encode(&mut self.body, a);
+        self.count += 1;
     }
 
     /// Whether the batch should be sent before another command is added: at

@@ -10,7 +10,7 @@ use gl::{Command, Reply};
 
 use crate::addr::{Address, Stream};
 use crate::error::{Result, WireError};
-use crate::framing::{encode, read_server_message};
+use crate::framing::{decode, encode, read_payload, read_server_message};
 use crate::handshake::{client_handshake, ClientHello};
 use crate::message::{
     ClientMessage, ContextConfig, FrameBuffer, ServerMessage, MAX_BATCH_COMMANDS,
@@ -35,6 +35,18 @@ pub struct Connection {
     surface_frames: HashMap<u32, Image>,
     /// Bytes `queue_frame` keeps for the next write.
     queued: Vec<u8>,
+    stats: LinkStats,
+}
+
+/// Counts of a connection's traffic (`SOFTGL_REMOTE_STATS`, `bench/remote.sh`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct LinkStats {
+    /// Answers waited for (requests and frames): each one round trip.
+    pub round_trips: u64,
+    /// Bytes written, framing included.
+    pub bytes_sent: u64,
+    /// Bytes of answers read, framing included.
+    pub bytes_received: u64,
 }
 
 impl Connection {
@@ -65,6 +77,7 @@ impl Connection {
             frames: HashMap::new(),
             surface_frames: HashMap::new(),
             queued: Vec::new(),
+            stats: LinkStats::default(),
         })
     }
 
@@ -86,8 +99,14 @@ impl Connection {
         self.write(&bytes)
     }
 
+    /// What this connection sent and received so far.
+    pub fn stats(&self) -> LinkStats {
+        self.stats
+    }
+
     /// Writes `bytes` after what `queue_frame` kept, in one write.
     fn write(&mut self, bytes: &[u8]) -> Result<()> {
+        self.stats.bytes_sent += (self.queued.len() + bytes.len()) as u64;
         if self.queued.is_empty() {
             self.writer.write_all(bytes)?;
         } else {
@@ -118,7 +137,11 @@ impl Connection {
 
     /// The next message, which must answer `seq`.
     fn answer(&mut self, seq: u32) -> Result<ServerMessage> {
-        let msg = read_server_message(&mut self.reader)?.ok_or_else(|| {
+        self.stats.round_trips += 1;
+        let payload = read_payload(&mut self.reader)?;
+        self.stats.bytes_received += payload.as_ref().map_or(0, |p| 4 + p.len() as u64);
+        let msg = payload.map(|p| decode::<ServerMessage>(&p)).transpose()?;
+        let msg = msg.ok_or_else(|| {
             WireError::Io(std::io::Error::new(
                 std::io::ErrorKind::UnexpectedEof,
                 "the server closed the connection",

@@ -21,6 +21,7 @@
 #![forbid(unsafe_code)]
 
 pub mod addr;
+pub mod attribs;
 pub mod batch;
 mod bounded;
 pub mod connection;
@@ -34,8 +35,9 @@ pub mod tiles;
 pub mod trace;
 
 pub use addr::Address;
+pub use attribs::Attrib;
 pub use batch::BatchEncoder;
-pub use connection::{Connection, FrameRead};
+pub use connection::{Connection, FrameRead, LinkStats};
 pub use error::{Result, WireError};
 pub use framing::MAX_MESSAGE;
 pub use handshake::{features, ClientHello, MAGIC, VERSION};

@@ -124,6 +124,7 @@ pub fn present(r: &mut Remote, gl: &mut gl::Context, b: &Binding) {
     {
         let mut l = link();
         l.queue(r);
+        l.frames += 1;
         match l.conn.read_surface(id, FrameBuffer::Front) {
             Ok(frame) => write_front(&b.draw.fb, frame.image),
             Err(e) => l.lost(e),
@@ -170,6 +171,7 @@ fn swap_surface(l: &mut Link, id: u32, d: &GlxDrawable) -> Option<(u32, u32)> {
     if !swaps(d) {
         return None;
     }
+    l.frames += 1;
     match l.conn.swap_surface(id) {
         Ok(frame) if d.x_drawable().is_some() => write_front(&d.fb, frame.image),
         Ok(_) => return None,

@@ -26,9 +26,16 @@
 //! rendering to go on with. Every read has a timeout, so a stuck server cannot hang the
 //! program.
 //!
+//! Frames come as raw tiles from a server on this machine (cheaper to copy than to
+//! decompress), LZ4 ones otherwise or with `SOFTGL_TILES=lz4`. `SOFTGL_REMOTE_STATS` prints
+//! the frames, round trips and bytes at exit.
+//!
 //! Not yet: OSMesaGetDepthBuffer gives no depth values, the application buffer's contents at
-//! make-current are not sent to the server, and glXCopyContext copies the replica's state
-//! only.
+//! make-current are not sent to the server, glXCopyContext copies the replica's state only,
+//! and commands a context has queued are not sent when another thread's context sharing its
+//! objects sends its own (they go at that context's glFlush, glFinish, swap or release:
+//! piglit's glx-multithread-texture creates textures in one thread and, without a flush,
+//! uses them in others).
 
 use std::sync::{Mutex, MutexGuard, OnceLock};
 use std::time::Duration;
@@ -70,6 +77,32 @@ struct Link {
     /// The GLX drawables that have a server surface.
     surfaces: Vec<glx::SurfaceEntry>,
     next_surface: u32,
+    /// Frames brought back (swaps, presents, OSMesa flushes), for SOFTGL_REMOTE_STATS.
+    frames: u64,
+}
+
+/// SOFTGL_REMOTE_STATS: at exit, one line on stderr with the frames and the connection's
+/// round trips and bytes, in all and per frame (`bench/remote.sh` reads it).
+extern "C" fn print_stats() {
+    let _ = std::panic::catch_unwind(|| {
+        let Some(m) = LINK.get().and_then(Option::as_ref) else {
+            return;
+        };
+        let Ok(l) = m.try_lock() else { return };
+        let s = l.conn.stats();
+        let per = |n: u64| n as f64 / l.frames.max(1) as f64;
+        eprintln!(
+            "softgl remote: {} frames, {} round trips ({:.2}/frame), {} bytes sent \
+             ({:.0}/frame), {} bytes received ({:.0}/frame)",
+            l.frames,
+            s.round_trips,
+            per(s.round_trips),
+            s.bytes_sent,
+            per(s.bytes_sent),
+            s.bytes_received,
+            per(s.bytes_received)
+        );
+    });
 }
 
 static LINK: OnceLock<Option<Mutex<Link>>> = OnceLock::new();
@@ -99,6 +132,11 @@ fn open() -> Option<Mutex<Link>> {
         Ok(conn) => {
             // The cores are the render server's: frames are converted for X on this thread.
             ::glx::present::set_serial(true);
+            if std::env::var_os("SOFTGL_REMOTE_STATS").is_some() {
+                // SAFETY: `print_stats` is an extern "C" fn without arguments that catches
+                // panics.
+                unsafe { libc::atexit(print_stats) };
+            }
             Some(Mutex::new(Link {
                 conn,
                 addr,
@@ -106,6 +144,7 @@ fn open() -> Option<Mutex<Link>> {
                 groups: Vec::new(),
                 surfaces: Vec::new(),
                 next_surface: 1,
+                frames: 0,
             }))
         }
         Err(e) => {
@@ -288,6 +327,19 @@ pub fn command(r: &mut Remote, cmd: &Command) {
     }
 }
 
+/// Queues an immediate-mode attribute command for the server (as `command`, encoded by hand).
+/// Out of line: the entry points that call it stay small for the in-process path.
+#[inline(never)]
+pub fn attrib(r: &mut Remote, a: wire::Attrib) {
+    if r.bound.is_none() {
+        return;
+    }
+    r.batch.push_attrib(a);
+    if r.batch.full(BATCH_BYTES) {
+        link().flush(r);
+    }
+}
+
 /// Runs `cmd` on the server after everything queued, and returns its answer.
 pub fn request(r: &mut Remote, cmd: Command) -> Reply {
     let mut l = link();
@@ -305,6 +357,7 @@ pub fn frame(r: &mut Remote, fb: &SharedFramebuffer) {
     }
     let mut l = link();
     l.queue(r);
+    l.frames += 1;
     match l.conn.read_frame(r.id, FrameBuffer::Front) {
         Ok(frame) => write_front(fb, frame.image),
         Err(e) => l.lost(e),

@@ -1,4 +1,8 @@
-//! A `softgl serve` process for the remote tests (`remote.rs`, `remote_x11.rs`).
+//! A `softgl serve` process for the remote tests (`remote.rs`, `remote_x11.rs`,
+//! `remote_latency.rs`).
+
+// Each test crate uses a part of `common`.
+#![allow(dead_code)]
 
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};

@@ -34,6 +34,8 @@ pub(crate) struct Contexts {
     pub(super) surfaces: HashMap<u32, super::surfaces::Surface>,
     /// Frames may carry raw tiles (the client asked for `features::RAW_TILES`).
     pub(super) raw_tiles: bool,
+    /// The context the last message ran commands on.
+    last_ctx: Option<u32>,
 }
 
 pub(super) fn bad(msg: String) -> Refusal {
@@ -98,8 +100,27 @@ impl Contexts {
             .ok_or_else(|| (error_code::UNKNOWN_CONTEXT, format!("no context {id}")))
     }
 
+    /// Before commands of `ctx` run: when the last commands were another context's, that one
+    /// finishes its rendering, as a context that stops being current in the C libraries does
+    /// (`CapiContext::release_surface`): what it drew is in the framebuffer it shares with
+    /// the contexts that come next (piglit's glx-multi-context-single-window).
+    pub(super) fn switch_to(&mut self, ctx: u32) {
+        if let Some(last) = self.last_ctx.replace(ctx).filter(|&l| l != ctx) {
+            if let Some(c) = self.map.get_mut(&last) {
+                c.gl.finish();
+            }
+        }
+    }
+
     /// Handles one message (not Goodbye): the answer to send, if any.
     pub(crate) fn handle(&mut self, msg: ClientMessage) -> Result<Option<ServerMessage>, Refusal> {
+        match &msg {
+            ClientMessage::Batch { ctx, .. }
+            | ClientMessage::Request { ctx, .. }
+            | ClientMessage::ReadFrame { ctx, .. }
+            | ClientMessage::BindSurfaces { ctx, .. } => self.switch_to(*ctx),
+            _ => {}
+        }
         match msg {
             ClientMessage::CreateContext {
                 id,

@@ -5,6 +5,7 @@
 //! listeners (removing Unix socket files), shuts the clients' sockets down and joins their
 //! threads. Connects, disconnects and errors are logged on stderr, one line each.
 
+mod batch_stream;
 pub(crate) mod contexts;
 mod listen;
 mod session;

@@ -7,11 +7,18 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::addr::Stream;
 use crate::error::WireError;
-use crate::framing::{read_client_message, write_message};
+use crate::framing::{decode, read_payload, write_message};
 use crate::handshake::{answer, read_client_hello, status, write_server_hello, ServerHello};
 use crate::message::{error_code, ClientMessage, ServerMessage};
+use crate::server::batch_stream::is_batch;
 use crate::server::contexts::Contexts;
 use crate::server::{log, ServerConfig};
+
+/// A message as read: a batch still as bytes, anything else decoded.
+enum Incoming {
+    Batch(Vec<u8>),
+    Message(ClientMessage),
+}
 
 fn timed_out(e: &WireError) -> bool {
     matches!(e, WireError::Io(e) if matches!(e.kind(), io::ErrorKind::WouldBlock | io::ErrorKind::TimedOut))
@@ -69,8 +76,14 @@ fn run(stream: Stream, config: &ServerConfig) -> Result<String, String> {
 
     let mut contexts = Contexts::new(ans.features & crate::handshake::features::RAW_TILES != 0);
     loop {
-        let msg = match read_client_message(&mut reader) {
-            Ok(Some(ClientMessage::Goodbye)) => return Ok("goodbye".into()),
+        let read = read_payload(&mut reader).and_then(|p| match p {
+            // A batch runs as it is decoded (`batch_stream`); other messages are decoded whole.
+            Some(p) if is_batch(&p) => Ok(Some(Incoming::Batch(p))),
+            Some(p) => decode::<ClientMessage>(&p).map(|m| Some(Incoming::Message(m))),
+            None => Ok(None),
+        });
+        let incoming = match read {
+            Ok(Some(Incoming::Message(ClientMessage::Goodbye))) => return Ok("goodbye".into()),
             Ok(Some(m)) => m,
             Ok(None) => return Ok("closed the connection".into()),
             Err(e) if timed_out(&e) => {
@@ -84,8 +97,11 @@ fn run(stream: Stream, config: &ServerConfig) -> Result<String, String> {
                 return Err(format!("protocol error: {text}"));
             }
         };
-        let answer = catch_unwind(AssertUnwindSafe(|| contexts.handle(msg)))
-            .unwrap_or_else(|_| Err((error_code::SERVER, "internal server error".into())));
+        let answer = catch_unwind(AssertUnwindSafe(|| match incoming {
+            Incoming::Batch(p) => contexts.run_batch(&p).map(|()| None),
+            Incoming::Message(m) => contexts.handle(m),
+        }))
+        .unwrap_or_else(|_| Err((error_code::SERVER, "internal server error".into())));
         match answer {
             Ok(None) => {}
             Ok(Some(reply)) => match write_message(&mut writer, &reply) {

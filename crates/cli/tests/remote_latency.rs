@@ -1,0 +1,66 @@
+//! A frame costs one round trip (issue #15): glxgears renders through a proxy that adds 10 ms
+//! each way (a 20 ms round trip) and must reach at least 0.8 / RTT = 40 frames per second;
+//! it cannot exceed 1 / RTT = 50 (with a little slack for timing), which shows the proxy's
+//! delay is really paid, once per frame. Bounded in time.
+
+mod common;
+
+use std::io::{BufRead, BufReader};
+use std::process::{Command, Stdio};
+use std::sync::mpsc;
+use std::time::Duration;
+
+use common::{proxy, server::serve};
+use imagetest::harness::Repo;
+use imagetest::xvfb::{need, Xvfb, GLXGEARS, XVFB};
+
+const RTT: f64 = 0.020;
+
+#[test]
+fn glxgears_pays_one_round_trip_per_frame() {
+    if !need(&[XVFB, GLXGEARS]) {
+        return;
+    }
+    let repo = Repo::here();
+    let lib = repo.ensure_softgl_lib().unwrap();
+    let server = serve();
+    let addr = proxy::start(&server.unix, Duration::from_secs_f64(RTT / 2.0));
+    let x = Xvfb::start().unwrap();
+    let mut child = Command::new("glxgears")
+        .env("DISPLAY", x.display())
+        .env("LD_LIBRARY_PATH", &lib)
+        .env("SOFTGL_SERVER", &addr)
+        .env("vblank_mode", "0")
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let (tx, rx) = mpsc::channel();
+    let out = child.stdout.take().unwrap();
+    std::thread::spawn(move || {
+        for line in BufReader::new(out).lines().map_while(Result::ok) {
+            let _ = tx.send(line);
+        }
+    });
+    // glxgears prints "N frames in 5.0 seconds = F FPS" every five seconds.
+    let line = rx.recv_timeout(Duration::from_secs(30));
+    let _ = child.kill();
+    let _ = child.wait();
+    let line = line.expect("glxgears printed its frame rate");
+    let fps: f64 = line
+        .split("= ")
+        .nth(1)
+        .and_then(|f| f.split_whitespace().next())
+        .and_then(|f| f.parse().ok())
+        .unwrap_or_else(|| panic!("no frame rate in {line:?}"));
+    println!("glxgears over a {} ms round trip: {fps} fps", RTT * 1000.0);
+    assert!(
+        fps >= 0.8 / RTT,
+        "{fps} fps: a frame costs more than one round trip of {RTT} s"
+    );
+    assert!(
+        fps <= 1.05 / RTT,
+        "{fps} fps: faster than one round trip per frame, the proxy's delay is not paid"
+    );
+}
