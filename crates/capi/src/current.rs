@@ -135,7 +135,12 @@ impl CapiContext {
             }
         }
         if let Some(t) = &mut self.trace {
-            crate::trace::command(t, &self.gl, &cmd);
+            crate::trace::command(
+                t,
+                &self.gl,
+                self.remote.as_ref().and_then(|r| r.drawable()),
+                &cmd,
+            );
         }
         let client_attrib = match cmd {
             Command::PushClientAttrib { mask } => Some(Some(mask)),
@@ -176,17 +181,28 @@ impl CapiContext {
     }
 
     /// `attrib_hook` for the attributes remote mode encodes by hand: their remote path takes
-    /// no `Command` (a large value to build and pass, a tenth of a remote client's time).
+    /// no `Command` (a large value to build and pass, a tenth of a remote client's time); the
+    /// in-process path is the same one test.
     #[inline(always)]
-    fn attrib_hook_fast(&mut self, a: Attrib) {
+    fn attrib_hook_fast(&mut self, a: impl FnOnce() -> Attrib) {
+        if self.trace.is_some() || self.remote.is_some() || cfg!(test) {
+            self.attrib_out_of_process(a());
+        }
+        self.rendered = true;
+    }
+
+    /// `attrib_hook_fast` in remote mode, tracing, or under test.
+    #[cold]
+    #[inline(never)]
+    fn attrib_out_of_process(&mut self, a: Attrib) -> bool {
         if self.trace.is_none() && !cfg!(test) {
             if let Some(r) = &mut self.remote {
                 crate::remote::attrib(r, a);
+                return true;
             }
-        } else {
-            self.attrib_hook_slow(Hooked::Attrib(a));
         }
-        self.rendered = true;
+        self.attrib_hook_slow(Hooked::Attrib(a));
+        self.remote.is_some()
     }
 
     /// Remote mode, tracing and the test hooks, out of the immediate-mode hot path (kept small enough that
@@ -208,7 +224,12 @@ impl CapiContext {
             Hooked::Command(c) => c,
         };
         if let Some(t) = &mut self.trace {
-            crate::trace::command(t, &self.gl, &c);
+            crate::trace::command(
+                t,
+                &self.gl,
+                self.remote.as_ref().and_then(|r| r.drawable()),
+                &c,
+            );
         }
         #[cfg(test)]
         {
@@ -223,28 +244,41 @@ impl CapiContext {
     /// `execute(Command::Vertex { v })`.
     #[inline(always)]
     pub fn vertex(&mut self, v: [f32; 4]) {
-        self.attrib_hook_fast(Attrib::Vertex(v));
+        if (self.trace.is_some() || self.remote.is_some() || cfg!(test))
+            && self.vertex_out_of_process(v)
+        {
+            return;
+        }
+        self.rendered = true;
         self.gl.vertex(v);
+    }
+
+    /// `vertex` in remote mode, tracing or under test; true when the replica may skip it.
+    #[cold]
+    #[inline(never)]
+    fn vertex_out_of_process(&mut self, v: [f32; 4]) -> bool {
+        self.rendered = true;
+        self.attrib_out_of_process(Attrib::Vertex(v)) && self.gl.drops_vertices()
     }
 
     /// As `execute(Command::Color { c })`, see [`CapiContext::vertex`].
     #[inline(always)]
     pub fn color(&mut self, c: [f32; 4]) {
-        self.attrib_hook_fast(Attrib::Color(c));
+        self.attrib_hook_fast(|| Attrib::Color(c));
         self.gl.color(c);
     }
 
     /// As `execute(Command::Normal { n })`, see [`CapiContext::vertex`].
     #[inline(always)]
     pub fn normal(&mut self, n: [f32; 3]) {
-        self.attrib_hook_fast(Attrib::Normal(n));
+        self.attrib_hook_fast(|| Attrib::Normal(n));
         self.gl.normal(n);
     }
 
     /// As `execute(Command::TexCoord { unit, t })`, see [`CapiContext::vertex`].
     #[inline(always)]
     pub fn tex_coord(&mut self, unit: u32, t: [f32; 4]) {
-        self.attrib_hook_fast(Attrib::TexCoord(unit, t));
+        self.attrib_hook_fast(|| Attrib::TexCoord(unit, t));
         self.gl.tex_coord(unit, t);
     }
 

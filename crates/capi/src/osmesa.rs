@@ -244,6 +244,7 @@ fn bind(c: &mut CapiContext, buffer: usize, ty: u32, width: i32, height: i32) {
                 accum_bits: c.accum_bits,
                 double_buffered: false,
             };
+            r.set_drawable(fb);
             crate::remote::bind(r, &mut c.gl, width as u32, height as u32, config);
         }
         None => c.gl.make_current(Some(fb)),

@@ -158,7 +158,12 @@ impl CapiContext {
             return;
         }
         if let Some(t) = &mut self.trace {
-            crate::trace::frame(t, &self.gl, wire::FrameBuffer::Front);
+            crate::trace::frame(
+                t,
+                &self.gl,
+                self.remote.as_ref().and_then(|r| r.drawable()),
+                wire::FrameBuffer::Front,
+            );
         }
         self.gl.finish();
         if let (Some(r), Some(b)) = (&mut self.remote, &self.osmesa) {

@@ -63,7 +63,12 @@ impl CapiContext {
             if std::mem::take(&mut self.rendered) {
                 if let Some(t) = &mut self.trace {
                     if !double_buffered(&self.gl) {
-                        crate::trace::frame(t, &self.gl, wire::FrameBuffer::Front);
+                        crate::trace::frame(
+                            t,
+                            &self.gl,
+                            self.remote.as_ref().and_then(|r| r.drawable()),
+                            wire::FrameBuffer::Front,
+                        );
                     }
                 }
                 s.present(&mut self.gl, self.remote.as_mut());
@@ -92,7 +97,12 @@ impl CapiContext {
             } else {
                 wire::FrameBuffer::Front
             };
-            crate::trace::frame(t, &self.gl, buffer);
+            crate::trace::frame(
+                t,
+                &self.gl,
+                self.remote.as_ref().and_then(|r| r.drawable()),
+                buffer,
+            );
         }
         match &mut self.surface {
             Some(s) => s.swap(&mut self.gl, self.remote.as_mut()),

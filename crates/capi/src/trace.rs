@@ -29,7 +29,7 @@ use std::fs::File;
 use std::io::BufWriter;
 use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
 
-use gl::Command;
+use gl::{Command, SharedFramebuffer};
 use wire::trace::TraceWriter;
 use wire::{ClientMessage, ContextConfig, FrameBuffer};
 
@@ -142,9 +142,12 @@ impl Tracer {
         }
     }
 
-    /// Writes `CreateContext` or `MakeCurrent` when `gl`'s binding is not what the trace says.
-    fn sync(&mut self, tr: &mut Traced, gl: &gl::Context) {
-        let Some(fb) = gl.framebuffer() else { return };
+    /// Writes `CreateContext` or `MakeCurrent` when `gl`'s binding (or, in remote mode,
+    /// `drawable`, the drawable's real framebuffer) is not what the trace says.
+    fn sync(&mut self, tr: &mut Traced, gl: &gl::Context, drawable: Option<&SharedFramebuffer>) {
+        let Some(fb) = drawable.or(gl.framebuffer()) else {
+            return;
+        };
         let key = Arc::as_ptr(fb) as usize;
         let (w, h, config) = {
             let f = fb.lock().unwrap_or_else(|e| e.into_inner());
@@ -178,10 +181,15 @@ impl Tracer {
     }
 }
 
-/// Before `cmd` runs on `gl`.
-pub fn command(tr: &mut Traced, gl: &gl::Context, cmd: &Command) {
+/// Before `cmd` runs on `gl` (`drawable`: see `Tracer::sync`).
+pub fn command(
+    tr: &mut Traced,
+    gl: &gl::Context,
+    drawable: Option<&SharedFramebuffer>,
+    cmd: &Command,
+) {
     let Some(mut t) = tracer() else { return };
-    t.sync(tr, gl);
+    t.sync(tr, gl, drawable);
     if tr.bound.is_none() {
         return;
     }
@@ -196,9 +204,14 @@ pub fn command(tr: &mut Traced, gl: &gl::Context, cmd: &Command) {
 }
 
 /// A frame boundary: `buffer` of the context's drawable holds a finished frame.
-pub fn frame(tr: &mut Traced, gl: &gl::Context, buffer: FrameBuffer) {
+pub fn frame(
+    tr: &mut Traced,
+    gl: &gl::Context,
+    drawable: Option<&SharedFramebuffer>,
+    buffer: FrameBuffer,
+) {
     let Some(mut t) = tracer() else { return };
-    t.sync(tr, gl);
+    t.sync(tr, gl, drawable);
     if tr.bound.is_none() {
         return;
     }

@@ -3,8 +3,11 @@
 //! replay's last frame (the scene's final glFinish) must equal the image the scene wrote, pixel
 //! for pixel. A scene that writes an image it computed itself (`scene_set_output`, from
 //! glReadPixels results) instead of its colour buffer has no frame to compare with: it is
-//! replayed (the replay must succeed and give a frame) but not compared. The second test
+//! replayed (the replay must succeed and give a frame) but not compared. A few scenes are
+//! traced while they render remotely (`SOFTGL_SERVER`), with the same check. The last test
 //! traces a GLX program under Xvfb.
+
+mod common;
 
 use imagetest::harness::{Repo, Target};
 use imagetest::Image;
@@ -23,13 +26,21 @@ fn frames(dir: &Path) -> Vec<std::path::PathBuf> {
 }
 
 fn replay_scene(repo: &Repo, tmp: &Path, name: &str) -> Result<(), String> {
+    replay_scene_with(repo, tmp, name, &[])
+}
+
+/// `replay_scene` with more environment variables for the traced run.
+fn replay_scene_with(
+    repo: &Repo,
+    tmp: &Path,
+    name: &str,
+    envs: &[(&str, &str)],
+) -> Result<(), String> {
     let exe = repo.build_scene(name, Target::Softgl)?;
     let trace = tmp.join(format!("{name}.trace"));
-    let (live, stderr) = repo.run_scene_with(
-        &exe,
-        Target::Softgl,
-        &[("SOFTGL_TRACE", trace.to_str().unwrap())],
-    )?;
+    let mut all = vec![("SOFTGL_TRACE", trace.to_str().unwrap())];
+    all.extend_from_slice(envs);
+    let (live, stderr) = repo.run_scene_with(&exe, Target::Softgl, &all)?;
     if !stderr.trim().is_empty() {
         return Err(format!("{name}: the traced run printed: {stderr}"));
     }
@@ -87,6 +98,25 @@ fn every_scene_replays_pixel_for_pixel() {
         names.len(),
         failures.join("\n")
     );
+}
+
+/// Capture in remote mode records the drawable (not the replica's 1x1 framebuffer) and the
+/// same commands: the replay equals the live remote image.
+#[test]
+fn remote_scenes_replay_pixel_for_pixel() {
+    let repo = Repo::here();
+    let tmp = tempfile::tempdir().unwrap();
+    let server = common::server::serve();
+    let names = repo.scene_names();
+    let picked: Vec<&String> = names.iter().step_by(8).collect();
+    assert!(picked.len() >= 5, "only {} scenes picked", picked.len());
+    let failures: Vec<String> = picked
+        .iter()
+        .filter_map(|n| {
+            replay_scene_with(&repo, tmp.path(), n, &[("SOFTGL_SERVER", &server.unix)]).err()
+        })
+        .collect();
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 /// A GLX program under Xvfb: `tests/x11/gears.c` (glxgears' picture, display lists, freeglut,

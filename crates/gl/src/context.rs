@@ -180,6 +180,16 @@ impl Context {
         self.replica = on;
     }
 
+    /// Whether glVertex may be skipped: a replica in GL_RENDER mode, not compiling a list,
+    /// drops its primitives, so it need not gather their vertices (a vertex changes no state
+    /// a query could see). The C libraries' remote mode asks before each glVertex.
+    #[inline]
+    pub fn drops_vertices(&self) -> bool {
+        self.replica
+            && self.vertex.render_mode == crate::enums::GL_RENDER
+            && !self.lists.is_compiling()
+    }
+
     /// The bound (draw) framebuffer, if any.
     pub fn framebuffer(&self) -> Option<&SharedFramebuffer> {
         self.fb.as_ref()

@@ -446,3 +446,67 @@ fn surfaces_are_shared_drawables_with_swaps() {
     expect_error_then_close(&mut c, error_code::UNKNOWN_SURFACE);
     s.stop();
 }
+
+/// Batches run as they are decoded (`server/batch_stream.rs`) and are validated as the generic
+/// decoder validates them: a truncated command, bytes after the last command, a count above the
+/// limit and an unknown command index are protocol errors; an unknown context is one too. A
+/// batch of hand-encoded attributes and generic commands renders as the same commands would.
+#[test]
+fn streamed_batches_are_validated() {
+    let s = start(ServerConfig::default());
+    let frame = |payload: &[u8]| {
+        let mut out = (payload.len() as u32).to_le_bytes().to_vec();
+        out.extend_from_slice(payload);
+        out
+    };
+    // A well-formed batch built by hand: head (Batch, ctx 1, 1 command) + Vertex.
+    let head = postcard::to_allocvec(&wire::ClientMessage::Batch {
+        ctx: 1,
+        commands: vec![],
+    })
+    .unwrap();
+    let vertex = postcard::to_allocvec(&Command::Vertex {
+        v: [0.5, 0.5, 0.0, 1.0],
+    })
+    .unwrap();
+    let batch = |count: u8, body: &[u8]| {
+        let mut p = head[..head.len() - 1].to_vec();
+        p.push(count);
+        p.extend_from_slice(body);
+        frame(&p)
+    };
+    let bad = [
+        batch(1, &vertex[..vertex.len() - 2]),
+        batch(1, &[vertex.clone(), vec![0]].concat()),
+        batch(2, &vertex),
+        batch(1, &[0xFF, 0x7F]),
+    ];
+    for (i, bytes) in bad.iter().enumerate() {
+        let mut c = connect(&s.addrs[i % 2]);
+        c.create_context(1, 8, 8, ContextConfig::default(), None)
+            .unwrap();
+        c.send_raw(bytes).unwrap();
+        expect_error_then_close(&mut c, error_code::MALFORMED);
+    }
+    let mut c = connect(&s.addrs[0]);
+    c.send_raw(&batch(1, &vertex)).unwrap();
+    expect_error_then_close(&mut c, error_code::UNKNOWN_CONTEXT);
+
+    // Attributes (streamed by hand) and generic commands mixed: the triangle is drawn.
+    let mut c = connect(&s.addrs[1]);
+    c.create_context(1, 100, 70, ContextConfig::default(), None)
+        .unwrap();
+    let mut e = wire::BatchEncoder::default();
+    for cmd in draw_commands() {
+        match cmd {
+            Command::Vertex { v } => e.push_attrib(wire::Attrib::Vertex(v)),
+            Command::Color { c } => e.push_attrib(wire::Attrib::Color(c)),
+            cmd => e.push(&cmd).unwrap(),
+        }
+    }
+    c.send_frame(&e.frame(1).unwrap()).unwrap();
+    let f = c.read_frame(1, FrameBuffer::Front).unwrap();
+    assert_eq!(f.image.pixel(3, 3), [0, 255, 0, 255]);
+    assert_eq!(f.image.pixel(96, 66), [255, 0, 0, 255]);
+    s.stop();
+}

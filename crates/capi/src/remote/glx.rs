@@ -96,6 +96,7 @@ fn rebind(r: &mut Remote, gl: &mut gl::Context, b: &Binding, needed: bool) {
         return;
     }
     let ((w, h), config) = shape(&b.draw);
+    r.set_drawable(b.draw.fb.clone());
     let first = bind_replica(r, gl, w, h, config);
     let mut l = link();
     l.flush(r);

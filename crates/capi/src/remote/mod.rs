@@ -66,6 +66,21 @@ pub struct Remote {
     batch: wire::BatchEncoder,
     /// The server surface the context draws into (GLX).
     draw_surface: Option<u32>,
+    /// The drawable's own framebuffer (full size, where frames land), which a trace records
+    /// as the context's drawable rather than the replica's 1x1 one.
+    drawable: Option<SharedFramebuffer>,
+}
+
+impl Remote {
+    /// The drawable's framebuffer (None before the first binding).
+    pub fn drawable(&self) -> Option<&SharedFramebuffer> {
+        self.drawable.as_ref()
+    }
+
+    /// Sets the drawable's framebuffer (at make-current).
+    pub fn set_drawable(&mut self, fb: SharedFramebuffer) {
+        self.drawable = Some(fb);
+    }
 }
 
 struct Link {
@@ -183,6 +198,7 @@ pub fn new_context() -> Result<Option<Remote>, Unreachable> {
         replica: None,
         batch: wire::BatchEncoder::default(),
         draw_surface: None,
+        drawable: None,
     }))
 }
 
@@ -328,8 +344,7 @@ pub fn command(r: &mut Remote, cmd: &Command) {
 }
 
 /// Queues an immediate-mode attribute command for the server (as `command`, encoded by hand).
-/// Out of line: the entry points that call it stay small for the in-process path.
-#[inline(never)]
+#[inline]
 pub fn attrib(r: &mut Remote, a: wire::Attrib) {
     if r.bound.is_none() {
         return;

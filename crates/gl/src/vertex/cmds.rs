@@ -35,10 +35,8 @@ impl Context {
     }
     #[inline(always)]
     pub(crate) fn cmd_vertex(&mut self, v: [f32; 4]) {
-        // Outside Begin/End a vertex has no effect (spec 2.6.3 leaves it undefined). A replica
-        // in GL_RENDER mode drops its primitives (`set_replica`), so it need not gather their
-        // vertices: a vertex changes no state a query could see.
-        if self.vertex.in_begin_end() && !(self.replica && self.vertex.render_mode == GL_RENDER) {
+        // Outside Begin/End a vertex has no effect (spec 2.6.3 leaves it undefined).
+        if self.vertex.in_begin_end() {
             self.emit_vertex(v);
         }
     }
