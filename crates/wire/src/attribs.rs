@@ -39,6 +39,7 @@ struct Tags {
     tex_coord: u8,
 }
 
+#[inline]
 fn tags() -> Option<&'static Tags> {
     static TAGS: OnceLock<Option<Tags>> = OnceLock::new();
     TAGS.get_or_init(|| {
@@ -65,6 +66,28 @@ fn put_floats<const N: usize>(buf: &mut [u8; 22], at: usize, v: &[f32; N]) -> us
     at + 4 * N
 }
 
+/// Appends `tag` and the (at most 4) floats `v`: the bytes are put together in two registers
+/// and appended as 24, the unused tail cut off again. Two stores of constant size, where
+/// assembling the bytes in a stack buffer at odd offsets and copying it out (memmove of a
+/// variable length, or a wide load of narrow stores, which the CPU cannot forward) took most
+/// of a remote immediate-mode client's time per command.
+#[inline(always)]
+fn put_tagged<const N: usize>(out: &mut Vec<u8>, tag: u8, v: &[f32; N]) {
+    let (mut lo, mut hi) = (u128::from(tag), 0u64);
+    for (i, f) in v.iter().enumerate() {
+        let shift = 8 + 32 * i as u32;
+        lo |= u128::from(f.to_bits()) << shift;
+        if shift > 96 {
+            hi |= u64::from(f.to_bits() >> (128 - shift));
+        }
+    }
+    let mut b = [0u8; 24];
+    b[..16].copy_from_slice(&lo.to_le_bytes());
+    b[16..].copy_from_slice(&hi.to_le_bytes());
+    out.extend_from_slice(&b);
+    out.truncate(out.len() - (24 - (1 + 4 * N)));
+}
+
 /// Appends the encoding of `a` (what `postcard` gives for `a.command()`), built on the stack
 /// and appended at once.
 #[inline]
@@ -74,26 +97,13 @@ pub fn encode(out: &mut Vec<u8>, a: Attrib) {
         let _ = postcard::serialize_with_flavor(&a.command(), crate::batch::Append(out));
         return;
     };
-    // Tag (1) + unit varint (at most 5) + 4 floats (16). The common arms append a constant
-    // length, which compiles to a few moves rather than a call to memmove.
-    let mut buf = [0u8; 22];
     match a {
-        Attrib::Vertex(v) => {
-            buf[0] = t.vertex;
-            put_floats(&mut buf, 1, &v);
-            out.extend_from_slice(&buf[..17]);
-        }
-        Attrib::Color(c) => {
-            buf[0] = t.color;
-            put_floats(&mut buf, 1, &c);
-            out.extend_from_slice(&buf[..17]);
-        }
-        Attrib::Normal(n) => {
-            buf[0] = t.normal;
-            put_floats(&mut buf, 1, &n);
-            out.extend_from_slice(&buf[..13]);
-        }
+        Attrib::Vertex(v) => put_tagged(out, t.vertex, &v),
+        Attrib::Color(c) => put_tagged(out, t.color, &c),
+        Attrib::Normal(n) => put_tagged(out, t.normal, &n),
         Attrib::TexCoord(mut unit, tc) => {
+            // Tag (1) + unit varint (at most 5) + 4 floats (16), built on the stack.
+            let mut buf = [0u8; 22];
             buf[0] = t.tex_coord;
             let mut at = 1;
             while unit >= 0x80 {
@@ -103,7 +113,8 @@ pub fn encode(out: &mut Vec<u8>, a: Attrib) {
             }
             buf[at] = unit as u8;
             let n = put_floats(&mut buf, at + 1, &tc);
-            out.extend_from_slice(&buf[..n]);
+            out.extend_from_slice(&buf);
+            out.truncate(out.len() - (buf.len() - n));
         }
     }
 }

@@ -10,12 +10,13 @@ use gl::{Command, Reply};
 
 use crate::addr::{Address, Stream};
 use crate::error::{Result, WireError};
+use crate::frame_codec::apply_frame;
 use crate::framing::{decode, encode, read_payload, read_server_message};
 use crate::handshake::{client_handshake, ClientHello};
 use crate::message::{
     ClientMessage, ContextConfig, FrameBuffer, ServerMessage, MAX_BATCH_COMMANDS,
 };
-use crate::tiles::{apply, Image};
+use crate::tiles::Image;
 
 /// A frame as `read_frame` returns it: the full image and how many tiles came.
 #[derive(Debug)]
@@ -135,28 +136,42 @@ impl Connection {
         self.next_seq
     }
 
-    /// The next message, which must answer `seq`.
-    fn answer(&mut self, seq: u32) -> Result<ServerMessage> {
+    /// The next message's payload, the answer to a request (counted as a round trip).
+    fn answer_payload(&mut self) -> Result<Vec<u8>> {
         self.stats.round_trips += 1;
         let payload = read_payload(&mut self.reader)?;
         self.stats.bytes_received += payload.as_ref().map_or(0, |p| 4 + p.len() as u64);
-        let msg = payload.map(|p| decode::<ServerMessage>(&p)).transpose()?;
-        let msg = msg.ok_or_else(|| {
+        payload.ok_or_else(|| {
             WireError::Io(std::io::Error::new(
                 std::io::ErrorKind::UnexpectedEof,
                 "the server closed the connection",
             ))
-        })?;
-        match msg {
-            ServerMessage::Error { code, message } => Err(WireError::Remote(code, message)),
-            ServerMessage::Reply { seq: s, .. } | ServerMessage::Frame { seq: s, .. }
-                if s != seq =>
-            {
-                Err(WireError::Protocol(format!(
-                    "answer to {s} while waiting for {seq}"
-                )))
+        })
+    }
+
+    /// The next message, which must answer `seq`.
+    fn answer(&mut self, seq: u32) -> Result<ServerMessage> {
+        let payload = self.answer_payload()?;
+        checked(decode::<ServerMessage>(&payload)?, seq)
+    }
+
+    /// The next message, which must be the frame answering `seq`: applied to `img` as it is
+    /// decoded (`frame_codec::apply_frame`). How many tiles it had.
+    fn frame_answer(&mut self, seq: u32, img: FrameOf) -> Result<FrameRead<'_>> {
+        let payload = self.answer_payload()?;
+        let img = match img {
+            FrameOf::Context(id) => self.frames.entry(id).or_default(),
+            FrameOf::Surface(id) => self.surface_frames.entry(id).or_default(),
+        };
+        match apply_frame(&payload, img)? {
+            Some((s, tiles)) if s == seq => Ok(FrameRead { image: img, tiles }),
+            Some((s, _)) => Err(WireError::Protocol(format!(
+                "answer to {s} while waiting for {seq}"
+            ))),
+            None => {
+                let m = checked(decode::<ServerMessage>(&payload)?, seq)?;
+                Err(WireError::Protocol(format!("expected a frame, got {m:?}")))
             }
-            m => Ok(m),
         }
     }
 
@@ -213,8 +228,7 @@ impl Connection {
     pub fn read_frame(&mut self, ctx: u32, buffer: FrameBuffer) -> Result<FrameRead<'_>> {
         let seq = self.seq();
         self.send(&ClientMessage::ReadFrame { ctx, seq, buffer })?;
-        let answer = self.answer(seq)?;
-        frame_into(answer, self.frames.entry(ctx).or_default())
+        self.frame_answer(seq, FrameOf::Context(ctx))
     }
 
     /// A surface of its own (a GLX drawable): see `ClientMessage::CreateSurface`.
@@ -257,14 +271,26 @@ impl Connection {
 
     /// Swaps surface `id`'s buffers; its new front buffer, brought up to date (one round trip).
     pub fn swap_surface(&mut self, id: u32) -> Result<FrameRead<'_>> {
+        let seq = self.send_swap_surface(id)?;
+        self.surface_frame(id, seq)
+    }
+
+    /// The first half of `swap_surface`: sends the swap and returns its sequence number, for
+    /// `swap_answer` to wait for after the caller did something else meanwhile (nothing
+    /// else may be sent in between).
+    pub fn send_swap_surface(&mut self, id: u32) -> Result<u32> {
         let seq = self.seq();
         self.send(&ClientMessage::SwapSurface { id, seq })?;
+        Ok(seq)
+    }
+
+    /// The second half of `swap_surface`: the frame answering the swap `seq` of surface `id`.
+    pub fn swap_answer(&mut self, id: u32, seq: u32) -> Result<FrameRead<'_>> {
         self.surface_frame(id, seq)
     }
 
     fn surface_frame(&mut self, id: u32, seq: u32) -> Result<FrameRead<'_>> {
-        let answer = self.answer(seq)?;
-        frame_into(answer, self.surface_frames.entry(id).or_default())
+        self.frame_answer(seq, FrameOf::Surface(id))
     }
 
     /// Says goodbye and closes.
@@ -288,21 +314,23 @@ impl Connection {
     }
 }
 
-/// Applies a `Frame` answer to the last frame `img`.
-fn frame_into(answer: ServerMessage, img: &mut Image) -> Result<FrameRead<'_>> {
-    match answer {
-        ServerMessage::Frame {
-            width,
-            height,
-            tiles,
-            ..
-        } => {
-            apply(img, width, height, &tiles)?;
-            Ok(FrameRead {
-                image: img,
-                tiles: tiles.len(),
-            })
+/// Which image a frame updates.
+#[derive(Clone, Copy)]
+enum FrameOf {
+    Context(u32),
+    Surface(u32),
+}
+
+/// `msg`, when it may answer `seq`: a server error or an answer to another request is an
+/// error.
+fn checked(msg: ServerMessage, seq: u32) -> Result<ServerMessage> {
+    match msg {
+        ServerMessage::Error { code, message } => Err(WireError::Remote(code, message)),
+        ServerMessage::Reply { seq: s, .. } | ServerMessage::Frame { seq: s, .. } if s != seq => {
+            Err(WireError::Protocol(format!(
+                "answer to {s} while waiting for {seq}"
+            )))
         }
-        m => Err(WireError::Protocol(format!("expected a frame, got {m:?}"))),
+        m => Ok(m),
     }
 }

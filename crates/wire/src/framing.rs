@@ -2,9 +2,9 @@
 //! the payload, the postcard encoding of one [`ClientMessage`] or [`ServerMessage`].
 //!
 //! Reading validates before it allocates: a length above [`MAX_MESSAGE`] is an error without
-//! reading further, and the payload buffer grows only as its bytes arrive (a peer that
-//! announces 64 MiB and sends ten bytes costs ten bytes, not 64 MiB), never beyond the
-//! announced length. postcard then decodes from that slice, so a length prefix inside the
+//! reading further, and the payload buffer grows only as its bytes arrive, to at most twice
+//! what came (a peer that announces 64 MiB and sends ten bytes costs 64 KiB, not 64 MiB),
+//! never beyond the announced length. postcard then decodes from that slice, so a length prefix inside the
 //! payload that claims more than the payload holds fails at the payload's end; the message
 //! must use the payload exactly (trailing bytes are an error).
 
@@ -19,7 +19,7 @@ use crate::message::{ClientMessage, ServerMessage};
 /// Largest payload, in bytes.
 pub const MAX_MESSAGE: u32 = 64 << 20;
 
-/// Bytes read at a time while a payload arrives.
+/// Bytes a payload's buffer starts with while the payload arrives (it doubles from there).
 const READ_CHUNK: usize = 64 << 10;
 
 /// Encodes `msg` as one frame (length and payload); a payload above [`MAX_MESSAGE`] is an
@@ -61,20 +61,14 @@ pub fn read_payload(r: &mut impl Read) -> Result<Option<Vec<u8>>> {
         return Err(WireError::TooLarge(len as u64));
     }
     let len = len as usize;
-    let mut payload = Vec::with_capacity(len.min(READ_CHUNK));
+    // The buffer doubles as bytes arrive (never past `len`): no copy of the whole payload
+    // per chunk, and at most twice what came.
+    let mut payload = Vec::new();
     while payload.len() < len {
-        let start = payload.len();
-        let want = (len - start).min(READ_CHUNK);
+        let want = payload.len().max(READ_CHUNK).min(len - payload.len());
         payload.reserve_exact(want);
-        payload.resize(start + want, 0);
-        let n = loop {
-            match r.read(&mut payload[start..]) {
-                Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
-                other => break other?,
-            }
-        };
-        payload.truncate(start + n);
-        if n == 0 {
+        let n = r.by_ref().take(want as u64).read_to_end(&mut payload)?;
+        if n < want {
             return Err(io::Error::from(io::ErrorKind::UnexpectedEof).into());
         }
     }

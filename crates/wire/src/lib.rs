@@ -26,6 +26,7 @@ pub mod batch;
 mod bounded;
 pub mod connection;
 pub mod error;
+pub mod frame_codec;
 pub mod framing;
 pub mod handshake;
 pub mod message;

@@ -28,9 +28,11 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use gl::Command;
 
 use crate::error::{Result, WireError};
-use crate::message::{error_code, ClientMessage, FrameBuffer, ServerMessage};
+use crate::frame_codec::apply_frame;
+use crate::message::{error_code, ClientMessage, FrameBuffer};
 use crate::server::contexts::Contexts;
-use crate::tiles::{apply, Image};
+use crate::server::frames::Outgoing;
+use crate::tiles::Image;
 use crate::trace::{TraceReader, TRACE_HEADER_LEN};
 
 /// Counts of a span of a trace (see the module documentation for what each one is).
@@ -214,19 +216,16 @@ impl<R: Read> Replay<R> {
                         "message refused (server error code {code}): {text}"
                     ))
                 })?;
-            if let (
-                Some((ctx, buffer)),
-                Some(ServerMessage::Frame {
-                    width,
-                    height,
-                    tiles,
-                    ..
-                }),
-            ) = (frame_of, answer)
-            {
+            if let (Some((ctx, buffer)), Some(Outgoing::Encoded(framed))) = (frame_of, answer) {
                 let image = self.images.entry(ctx).or_default();
-                apply(image, width, height, &tiles)
+                let applied = apply_frame(&framed[4..], image)
                     .inspect_err(|_| self.failed_at = Some(start))?;
+                if applied.is_none() {
+                    self.failed_at = Some(start);
+                    return Err(WireError::Protocol(
+                        "a frame answer that is no frame".into(),
+                    ));
+                }
                 let number = self.numbers.entry(ctx).or_default();
                 let frame = Frame {
                     ctx,

@@ -38,7 +38,7 @@ impl Image {
 }
 
 /// The tile rectangles of a `width` x `height` frame, bottom row of tiles first.
-fn rects(width: u32, height: u32) -> impl Iterator<Item = (u32, u32, u32, u32)> {
+pub(crate) fn rects(width: u32, height: u32) -> impl Iterator<Item = (u32, u32, u32, u32)> {
     (0..height.div_ceil(FRAME_TILE)).flat_map(move |ty| {
         (0..width.div_ceil(FRAME_TILE)).map(move |tx| {
             let (x, y) = (tx * FRAME_TILE, ty * FRAME_TILE);
@@ -53,7 +53,13 @@ fn rects(width: u32, height: u32) -> impl Iterator<Item = (u32, u32, u32, u32)> 
 }
 
 /// The rows of tile (x, y, w, h) of `img`, as byte slices.
-fn tile_rows(img: &Image, x: u32, y: u32, w: u32, h: u32) -> impl Iterator<Item = &[u8]> {
+pub(crate) fn tile_rows(
+    img: &Image,
+    x: u32,
+    y: u32,
+    w: u32,
+    h: u32,
+) -> impl Iterator<Item = &[u8]> {
     let stride = img.width as usize * 4;
     let (x, w) = (x as usize * 4, w as usize * 4);
     (y..y + h).map(move |row| {
@@ -98,6 +104,17 @@ pub fn changed_tiles(last: Option<&Image>, new: &Image, raw: bool) -> Vec<Tile> 
 /// Writes `tiles` into `img`, first made `width` x `height` (zeroed when its size changes).
 /// Every tile is checked: inside the frame, 1..=64 on each side, exactly `w * h * 4` bytes.
 pub fn apply(img: &mut Image, width: u32, height: u32, tiles: &[Tile]) -> Result<()> {
+    prepare(img, width, height)?;
+    let mut scratch = Vec::new();
+    for t in tiles {
+        apply_tile(img, (t.x, t.y, t.w, t.h), t.encoding, &t.data, &mut scratch)?;
+    }
+    Ok(())
+}
+
+/// Makes `img` a `width` x `height` frame (zeroed when its size changes); an error for a size
+/// outside 1..=MAX_SIZE.
+pub(crate) fn prepare(img: &mut Image, width: u32, height: u32) -> Result<()> {
     if !(1..=MAX_SIZE).contains(&width) || !(1..=MAX_SIZE).contains(&height) {
         return Err(WireError::Protocol(format!("frame size {width}x{height}")));
     }
@@ -108,41 +125,48 @@ pub fn apply(img: &mut Image, width: u32, height: u32, tiles: &[Tile]) -> Result
             pixels: vec![0; width as usize * height as usize * 4],
         };
     }
+    Ok(())
+}
+
+/// Writes one tile, (x, y, w, h) and its `data` as `encoding` says, into `img` (`prepare`d),
+/// checked as `apply` says; `scratch` holds a decompressed tile.
+pub(crate) fn apply_tile(
+    img: &mut Image,
+    (x, y, w, h): (u32, u32, u32, u32),
+    encoding: TileEncoding,
+    data: &[u8],
+    scratch: &mut Vec<u8>,
+) -> Result<()> {
+    let (width, height) = (img.width, img.height);
+    let inside = (1..=FRAME_TILE).contains(&w)
+        && (1..=FRAME_TILE).contains(&h)
+        && x.checked_add(w).is_some_and(|e| e <= width)
+        && y.checked_add(h).is_some_and(|e| e <= height);
+    if !inside {
+        return Err(WireError::Protocol(format!(
+            "tile {w}x{h} at ({x}, {y}) outside the {width}x{height} frame"
+        )));
+    }
+    let n = (w * h * 4) as usize;
+    let bytes: &[u8] = match encoding {
+        TileEncoding::Raw => data,
+        TileEncoding::Lz4 => {
+            scratch.resize(n, 0);
+            let got = lz4_flex::block::decompress_into(data, scratch)
+                .map_err(|e| WireError::Protocol(format!("tile at ({x}, {y}): {e}")))?;
+            &scratch[..got]
+        }
+    };
+    if bytes.len() != n {
+        return Err(WireError::Protocol(format!(
+            "tile at ({x}, {y}) holds {} bytes, not {n}",
+            bytes.len()
+        )));
+    }
     let stride = width as usize * 4;
-    let mut scratch = Vec::new();
-    for t in tiles {
-        let inside = (1..=FRAME_TILE).contains(&t.w)
-            && (1..=FRAME_TILE).contains(&t.h)
-            && t.x.checked_add(t.w).is_some_and(|e| e <= width)
-            && t.y.checked_add(t.h).is_some_and(|e| e <= height);
-        if !inside {
-            return Err(WireError::Protocol(format!(
-                "tile {}x{} at ({}, {}) outside the {width}x{height} frame",
-                t.w, t.h, t.x, t.y
-            )));
-        }
-        let n = (t.w * t.h * 4) as usize;
-        let bytes: &[u8] = match t.encoding {
-            TileEncoding::Raw => &t.data,
-            TileEncoding::Lz4 => {
-                scratch.resize(n, 0);
-                let got = lz4_flex::block::decompress_into(&t.data, &mut scratch)
-                    .map_err(|e| WireError::Protocol(format!("tile at ({}, {}): {e}", t.x, t.y)))?;
-                &scratch[..got]
-            }
-        };
-        if bytes.len() != n {
-            return Err(WireError::Protocol(format!(
-                "tile at ({}, {}) holds {} bytes, not {n}",
-                t.x,
-                t.y,
-                bytes.len()
-            )));
-        }
-        for (r, row) in bytes.chunks_exact(t.w as usize * 4).enumerate() {
-            let start = (t.y as usize + r) * stride + t.x as usize * 4;
-            img.pixels[start..start + row.len()].copy_from_slice(row);
-        }
+    for (r, row) in bytes.chunks_exact(w as usize * 4).enumerate() {
+        let start = (y as usize + r) * stride + x as usize * 4;
+        img.pixels[start..start + row.len()].copy_from_slice(row);
     }
     Ok(())
 }

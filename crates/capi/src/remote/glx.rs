@@ -167,19 +167,24 @@ fn swaps(d: &GlxDrawable) -> bool {
 }
 
 /// Swaps surface `id` of drawable `d` (single-buffered drawables and pixmaps: nothing, as in
-/// process) and shows its new front buffer; the window's size when it was shown.
+/// process) and shows its new front buffer; the window's size when it was shown (asked for
+/// while the server draws).
 fn swap_surface(l: &mut Link, id: u32, d: &GlxDrawable) -> Option<(u32, u32)> {
     if !swaps(d) {
         return None;
     }
     l.frames += 1;
-    match l.conn.swap_surface(id) {
-        Ok(frame) if d.x_drawable().is_some() => write_front(&d.fb, frame.image),
+    let seq = l.conn.send_swap_surface(id).unwrap_or_else(|e| l.lost(e));
+    // X's round trip while the server draws. A failed one or a failed put (the window is
+    // gone) has no GL error; the next make-current reports it.
+    let win = d.swap_round_trip().ok().flatten();
+    match l.conn.swap_answer(id, seq) {
+        Ok(frame) if win.is_some() => write_front(&d.fb, frame.image),
         Ok(_) => return None,
         Err(e) => l.lost(e),
     }
-    // A failed put (the window is gone) has no GL error; the next make-current reports it.
-    d.show_swapped().ok().flatten()
+    let _ = d.show_swapped();
+    win
 }
 
 /// glXSwapBuffers on a drawable that is not the current context's: when it has a server

@@ -92,39 +92,44 @@ impl GlxDrawable {
         }
     }
 
-    /// glXSwapBuffers when the new front buffer is in the framebuffer already (remote mode:
-    /// the render server swapped, and its frame was written into the front buffer): shows
-    /// it as `finish_and_swap` does, converted into the spare image, the window's size asked
-    /// for first (the swap's one round trip, which completes the last put), the put not
-    /// waited for. Returns the window's size (None for a pbuffer, a pixmap or a
-    /// single-buffered drawable, where a swap shows nothing).
-    pub fn show_swapped(&self) -> Result<Option<(u32, u32)>, u8> {
+    /// The first half of a glXSwapBuffers whose new front buffer comes from elsewhere
+    /// (remote mode: the render server swaps, and its frame is written into the front
+    /// buffer): the swap's one round trip to X, asking for the window's size, which also
+    /// completes the last put. Done while the render server draws the frame. None for a
+    /// pbuffer, a pixmap or a single-buffered drawable, where a swap shows nothing.
+    pub fn swap_round_trip(&self) -> Result<Option<(u32, u32)>, u8> {
         let Kind::Window { window, .. } = self.kind else {
             return Ok(None);
         };
         if !self.format.double_buffered || !self.is_live() {
             return Ok(None);
         }
-        let dpy = self.dpy as *mut Display;
-        let taken = self.take_spare();
-        let Ok(mut target) = taken else {
-            self.present_front()?;
-            return Ok(None);
+        // SAFETY: a live drawable's display is open.
+        unsafe {
+            self.presenter()
+                .window_size(self.dpy as *mut Display, window)
+                .map(Some)
+        }
+    }
+
+    /// The second half, once the frame is in the front buffer: shows it as
+    /// `finish_and_swap` does, converted into the spare image, the put not waited for.
+    pub fn show_swapped(&self) -> Result<(), u8> {
+        let Kind::Window { window, .. } = self.kind else {
+            return Ok(());
+        };
+        if !self.is_live() {
+            return Ok(());
+        }
+        let Ok(mut target) = self.take_spare() else {
+            return self.present_front();
         };
         let fb = self.lock_fb();
         target.convert(&fb, ColorBuffer::Front);
-        let mut p = self.presenter();
-        // SAFETY: as above; `target` came from this presenter's `take_spare` on `dpy`.
+        // SAFETY: as above; `target` came from this presenter's `take_spare` on this display.
         unsafe {
-            let win = match p.window_size(dpy, window) {
-                Ok(win) => win,
-                Err(e) => {
-                    p.restore_spare(dpy, target);
-                    return Err(e);
-                }
-            };
-            p.put_target(dpy, window, target, false)?;
-            Ok(Some(win))
+            self.presenter()
+                .put_target(self.dpy as *mut Display, window, target, false)
         }
     }
 

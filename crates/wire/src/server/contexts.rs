@@ -7,13 +7,12 @@
 use std::collections::HashMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use gl::framebuffer::ColorBuffer;
 use gl::{Command, Context, Framebuffer, GlError, Reply, SharedFramebuffer};
 
+use super::frames::{FrameState, Outgoing};
 use crate::message::{
     check_size, error_code, ClientMessage, ContextConfig, FrameBuffer, ServerMessage,
 };
-use crate::tiles::{changed_tiles, Image};
 
 /// A protocol error: code and message for `ServerMessage::Error`.
 pub(crate) type Refusal = (u32, String);
@@ -23,7 +22,7 @@ pub(super) struct RemoteContext {
     /// What the context draws into: its own framebuffer, or its draw surface's.
     pub(super) fb: SharedFramebuffer,
     pub(super) config: ContextConfig,
-    pub(super) last_frame: Option<Image>,
+    pub(super) frames: FrameState,
     /// The surfaces bound with `BindSurfaces` (draw, read), until `MakeCurrent`.
     pub(super) surfaces: Option<(u32, u32)>,
 }
@@ -113,7 +112,7 @@ impl Contexts {
     }
 
     /// Handles one message (not Goodbye): the answer to send, if any.
-    pub(crate) fn handle(&mut self, msg: ClientMessage) -> Result<Option<ServerMessage>, Refusal> {
+    pub(crate) fn handle(&mut self, msg: ClientMessage) -> Result<Option<Outgoing>, Refusal> {
         match &msg {
             ClientMessage::Batch { ctx, .. }
             | ClientMessage::Request { ctx, .. }
@@ -145,7 +144,7 @@ impl Contexts {
                         gl,
                         fb,
                         config,
-                        last_frame: None,
+                        frames: FrameState::default(),
                         surfaces: None,
                     },
                 );
@@ -171,7 +170,7 @@ impl Contexts {
                     c.surfaces = None;
                     c.fb = Framebuffer::shared(cfg);
                     c.gl.make_current(Some(c.fb.clone()));
-                    c.last_frame = None;
+                    c.frames.reset();
                 }
                 Ok(None)
             }
@@ -183,7 +182,7 @@ impl Contexts {
             ClientMessage::Request { ctx, seq, command } => {
                 let c = self.get(ctx)?;
                 let reply = execute(&mut c.gl, command);
-                Ok(Some(ServerMessage::Reply { seq, reply }))
+                Ok(Some(Outgoing::Message(ServerMessage::Reply { seq, reply })))
             }
             ClientMessage::ReadFrame { ctx, seq, buffer } => {
                 let raw = self.raw_tiles;
@@ -191,16 +190,8 @@ impl Contexts {
                 if buffer == FrameBuffer::Back && !c.config.double_buffered {
                     return Err(bad(format!("context {ctx} has no back buffer")));
                 }
-                let img = read_image(c, buffer);
-                let tiles = changed_tiles(c.last_frame.as_ref(), &img, raw);
-                let (width, height) = (img.width, img.height);
-                c.last_frame = Some(img);
-                Ok(Some(ServerMessage::Frame {
-                    seq,
-                    width,
-                    height,
-                    tiles,
-                }))
+                c.gl.finish();
+                c.frames.next(&c.fb, buffer, seq, raw).map(Some)
             }
             ClientMessage::Goodbye => Ok(None),
             ClientMessage::CreateSurface {
@@ -217,29 +208,5 @@ impl Contexts {
             ClientMessage::ReadSurface { id, seq, buffer } => self.read_surface(id, seq, buffer),
             ClientMessage::SwapSurface { id, seq } => self.swap_surface(id, seq),
         }
-    }
-}
-
-/// Finishes rendering and reads the buffer as RGBA8, rows bottom to top.
-fn read_image(c: &mut RemoteContext, buffer: FrameBuffer) -> Image {
-    c.gl.finish();
-    read_fb(&c.fb, buffer)
-}
-
-/// Reads `buffer` of `fb` (with no rendering pending) as RGBA8, rows bottom to top.
-pub(super) fn read_fb(fb: &SharedFramebuffer, buffer: FrameBuffer) -> Image {
-    let fb = fb.lock().unwrap_or_else(|e| e.into_inner());
-    let (width, height) = (fb.width(), fb.height());
-    let stride = width as usize * 4;
-    let mut pixels = vec![0u8; stride * height as usize];
-    let which = match buffer {
-        FrameBuffer::Front => ColorBuffer::Front,
-        FrameBuffer::Back => ColorBuffer::Back,
-    };
-    fb.read_rgba8(which, 0, 0, width, height, &mut pixels, stride);
-    Image {
-        width,
-        height,
-        pixels,
     }
 }

@@ -13,6 +13,10 @@ use std::path::PathBuf;
 use crate::addr::{Address, Stream};
 use crate::error::{Result, WireError};
 
+/// Send buffer asked for on Unix-socket connections: room for a whole frame (a 300x300 window
+/// of changed tiles is 360 KB; the default buffer is 208 KiB).
+const SEND_BUFFER: usize = 4 << 20;
+
 pub(crate) enum Listener {
     Unix { l: UnixListener, path: PathBuf },
     Tcp(TcpListener),
@@ -84,6 +88,13 @@ impl Listener {
                     Stream::Unix(u) => u.set_nonblocking(false)?,
                     Stream::Tcp(t) => t.set_nonblocking(false)?,
                 }
+                // Best effort (the kernel caps it at net.core.wmem_max): a frame is written
+                // whole and the server goes on with the next batch, instead of waiting for
+                // the client to drain a default-sized buffer part way.
+                let _ = match &s {
+                    Stream::Unix(u) => socket2::SockRef::from(u).set_send_buffer_size(SEND_BUFFER),
+                    Stream::Tcp(t) => socket2::SockRef::from(t).set_send_buffer_size(SEND_BUFFER),
+                };
                 Ok(Some((s, peer)))
             }
             Err(e) if e.kind() == io::ErrorKind::WouldBlock => Ok(None),

@@ -7,6 +7,7 @@
 
 mod batch_stream;
 pub(crate) mod contexts;
+pub(crate) mod frames;
 mod listen;
 mod session;
 mod surfaces;

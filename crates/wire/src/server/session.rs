@@ -2,7 +2,7 @@
 //! Goodbye, end of stream, an idle timeout or a protocol error (answered with
 //! `ServerMessage::Error`, then the connection is closed; other clients are not affected).
 
-use std::io::{self, BufReader};
+use std::io::{self, BufReader, Write};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::addr::Stream;
@@ -12,6 +12,7 @@ use crate::handshake::{answer, read_client_hello, status, write_server_hello, Se
 use crate::message::{error_code, ClientMessage, ServerMessage};
 use crate::server::batch_stream::is_batch;
 use crate::server::contexts::Contexts;
+use crate::server::frames::Outgoing;
 use crate::server::{log, ServerConfig};
 
 /// A message as read: a batch still as bytes, anything else decoded.
@@ -104,7 +105,7 @@ fn run(stream: Stream, config: &ServerConfig) -> Result<String, String> {
         .unwrap_or_else(|_| Err((error_code::SERVER, "internal server error".into())));
         match answer {
             Ok(None) => {}
-            Ok(Some(reply)) => match write_message(&mut writer, &reply) {
+            Ok(Some(reply)) => match send(&mut writer, reply) {
                 Ok(()) => {}
                 Err(WireError::TooLarge(n)) => {
                     let text = format!("answer of {n} bytes exceeds the message limit");
@@ -118,5 +119,13 @@ fn run(stream: Stream, config: &ServerConfig) -> Result<String, String> {
                 return Err(format!("protocol error: {text}"));
             }
         }
+    }
+}
+
+/// Writes one answer.
+fn send(w: &mut Stream, answer: Outgoing) -> Result<(), WireError> {
+    match answer {
+        Outgoing::Message(m) => write_message(w, &m),
+        Outgoing::Encoded(bytes) => Ok(w.write_all(&bytes)?),
     }
 }

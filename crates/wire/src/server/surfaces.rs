@@ -7,21 +7,21 @@
 
 use gl::{Framebuffer, SharedFramebuffer};
 
-use super::contexts::{bad, read_fb, Contexts, Refusal};
-use crate::message::{check_size, error_code, ContextConfig, FrameBuffer, ServerMessage};
-use crate::tiles::{changed_tiles, Image};
+use super::contexts::{bad, Contexts, Refusal};
+use super::frames::{FrameState, Outgoing};
+use crate::message::{check_size, error_code, ContextConfig, FrameBuffer};
 
 pub(crate) struct Surface {
     fb: SharedFramebuffer,
     config: ContextConfig,
-    last_frame: Option<Image>,
+    frames: FrameState,
 }
 
 fn unknown(id: u32) -> Refusal {
     (error_code::UNKNOWN_SURFACE, format!("no surface {id}"))
 }
 
-type Answer = Result<Option<ServerMessage>, Refusal>;
+type Answer = Result<Option<Outgoing>, Refusal>;
 
 impl Contexts {
     fn surface(&mut self, id: u32) -> Result<&mut Surface, Refusal> {
@@ -42,7 +42,7 @@ impl Contexts {
         let surface = Surface {
             fb: Framebuffer::shared(cfg),
             config,
-            last_frame: None,
+            frames: FrameState::default(),
         };
         self.surfaces.insert(id, surface);
         Ok(None)
@@ -59,7 +59,7 @@ impl Contexts {
         fb.lock()
             .unwrap_or_else(|e| e.into_inner())
             .resize(width, height);
-        self.surface(id)?.last_frame = None;
+        self.surface(id)?.frames.reset();
         // Rebound so that they notice the new size (as glx::binding does after a resize).
         for c in self.map.values_mut() {
             if let Some((draw, read)) = c.surfaces {
@@ -85,7 +85,7 @@ impl Contexts {
             c.gl.make_current_rw(Some(draw_fb.clone()), Some(read_fb));
             c.fb = draw_fb;
             c.surfaces = Some((draw, read));
-            c.last_frame = None;
+            c.frames.reset();
         }
         Ok(None)
     }
@@ -98,7 +98,7 @@ impl Contexts {
         let fb = s.fb.clone();
         self.finish_drawing(&fb);
         let raw = self.raw_tiles;
-        Ok(Some(self.surface(id)?.frame(seq, buffer, raw)))
+        self.surface(id)?.frame(seq, buffer, raw).map(Some)
     }
 
     pub(super) fn swap_surface(&mut self, id: u32, seq: u32) -> Answer {
@@ -109,7 +109,7 @@ impl Contexts {
         if s.config.double_buffered {
             fb.lock().unwrap_or_else(|e| e.into_inner()).swap_buffers();
         }
-        Ok(Some(s.frame(seq, FrameBuffer::Front, raw)))
+        s.frame(seq, FrameBuffer::Front, raw).map(Some)
     }
 
     /// Finishes the rendering of every context drawing into `fb`.
@@ -124,17 +124,8 @@ impl Contexts {
 
 impl Surface {
     /// The frame of `buffer` (rendering finished), as changed tiles.
-    fn frame(&mut self, seq: u32, buffer: FrameBuffer, raw: bool) -> ServerMessage {
-        let img = read_fb(&self.fb, buffer);
-        let tiles = changed_tiles(self.last_frame.as_ref(), &img, raw);
-        let (width, height) = (img.width, img.height);
-        self.last_frame = Some(img);
-        ServerMessage::Frame {
-            seq,
-            width,
-            height,
-            tiles,
-        }
+    fn frame(&mut self, seq: u32, buffer: FrameBuffer, raw: bool) -> Result<Outgoing, Refusal> {
+        self.frames.next(&self.fb, buffer, seq, raw)
     }
 }
 
