@@ -10,7 +10,7 @@ use gl::{Command, Reply};
 
 use crate::addr::{Address, Stream};
 use crate::error::{Result, WireError};
-use crate::frame_codec::apply_frame;
+use crate::frame_codec::{apply_frame, Rect};
 use crate::framing::{decode, encode, read_payload, read_server_message};
 use crate::handshake::{client_handshake, ClientHello};
 use crate::message::{
@@ -23,6 +23,8 @@ use crate::tiles::Image;
 pub struct FrameRead<'a> {
     pub image: &'a Image,
     pub tiles: usize,
+    /// The rectangles of the tiles that came (the rest of `image` is as in the last frame).
+    pub changed: &'a [Rect],
 }
 
 pub struct Connection {
@@ -36,6 +38,8 @@ pub struct Connection {
     surface_frames: HashMap<u32, Image>,
     /// Bytes `queue_frame` keeps for the next write.
     queued: Vec<u8>,
+    /// The tiles the last frame brought.
+    changed: Vec<Rect>,
     stats: LinkStats,
 }
 
@@ -78,6 +82,7 @@ impl Connection {
             frames: HashMap::new(),
             surface_frames: HashMap::new(),
             queued: Vec::new(),
+            changed: Vec::new(),
             stats: LinkStats::default(),
         })
     }
@@ -163,8 +168,12 @@ impl Connection {
             FrameOf::Context(id) => self.frames.entry(id).or_default(),
             FrameOf::Surface(id) => self.surface_frames.entry(id).or_default(),
         };
-        match apply_frame(&payload, img)? {
-            Some((s, tiles)) if s == seq => Ok(FrameRead { image: img, tiles }),
+        match apply_frame(&payload, img, &mut self.changed)? {
+            Some((s, tiles)) if s == seq => Ok(FrameRead {
+                image: img,
+                tiles,
+                changed: &self.changed,
+            }),
             Some((s, _)) => Err(WireError::Protocol(format!(
                 "answer to {s} while waiting for {seq}"
             ))),

@@ -103,11 +103,20 @@ impl<'a> Cursor<'a> {
     }
 }
 
+/// A tile's rectangle: x, y (from the bottom), width, height.
+pub type Rect = (u32, u32, u32, u32);
+
 /// If `payload` is a `ServerMessage::Frame`: writes its tiles into `img` as
-/// `tiles::apply` does and returns its sequence number and how many tiles it had. Ok(None):
+/// `tiles::apply` does, their rectangles into `changed` (cleared first), and returns its
+/// sequence number and how many tiles it had. Ok(None):
 /// another message, for postcard to decode. A payload postcard would refuse, or whose tiles
 /// `apply` would, is an error here too (`img` is then part-written: the connection is over).
-pub fn apply_frame(payload: &[u8], img: &mut Image) -> Result<Option<(u32, usize)>> {
+pub fn apply_frame(
+    payload: &[u8],
+    img: &mut Image,
+    changed: &mut Vec<Rect>,
+) -> Result<Option<(u32, usize)>> {
+    changed.clear();
     let mut c = Cursor(payload);
     if c.varint().ok() != Some(FRAME_TAG.into()) {
         return Ok(None);
@@ -133,6 +142,7 @@ pub fn apply_frame(payload: &[u8], img: &mut Image) -> Result<Option<(u32, usize
     let mut scratch = Vec::new();
     for (rect, encoding, data) in tiles {
         apply_tile(img, rect, encoding, data, &mut scratch)?;
+        changed.push(rect);
     }
     Ok(Some((seq, count)))
 }
@@ -189,7 +199,7 @@ mod tests {
 
     fn in_place(payload: &[u8], img: &Image) -> Option<Option<(Image, u32, usize)>> {
         let mut img = img.clone();
-        match apply_frame(payload, &mut img) {
+        match apply_frame(payload, &mut img, &mut Vec::new()) {
             Ok(Some((seq, n))) => Some(Some((img, seq, n))),
             Ok(None) => match decode::<ServerMessage>(payload) {
                 Ok(_) => Some(None),
@@ -219,7 +229,7 @@ mod tests {
         })
         .unwrap();
         assert_eq!(
-            apply_frame(&reply[4..], &mut Image::default()).unwrap(),
+            apply_frame(&reply[4..], &mut Image::default(), &mut vec![(1, 2, 3, 4)]).unwrap(),
             None
         );
     }

@@ -218,7 +218,7 @@ impl<R: Read> Replay<R> {
                 })?;
             if let (Some((ctx, buffer)), Some(Outgoing::Encoded(framed))) = (frame_of, answer) {
                 let image = self.images.entry(ctx).or_default();
-                let applied = apply_frame(&framed[4..], image)
+                let applied = apply_frame(&framed[4..], image, &mut Vec::new())
                     .inspect_err(|_| self.failed_at = Some(start))?;
                 if applied.is_none() {
                     self.failed_at = Some(start);

@@ -29,6 +29,9 @@ pub(super) struct SurfaceEntry {
     drawable: Weak<GlxDrawable>,
     id: u32,
     size: (u32, u32),
+    /// The contents epoch of the drawable's framebuffer at the last frame written into it
+    /// (`write_front`).
+    front_epoch: u64,
 }
 
 /// The size and buffers of a drawable's framebuffer.
@@ -70,6 +73,7 @@ impl Link {
             drawable: Arc::downgrade(d),
             id,
             size: (w, h),
+            front_epoch: 0,
         });
         Ok(id)
     }
@@ -80,6 +84,15 @@ impl Link {
             .iter()
             .find(|e| std::ptr::eq(e.drawable.as_ptr(), Arc::as_ptr(d)))
             .map(|e| e.id)
+    }
+}
+
+/// Where surface `id`'s front epoch is kept: its entry's, or `scratch` for a surface not
+/// listed (frames are only asked for listed ones; a scratch 0 writes the whole frame).
+fn epoch_of<'a>(surfaces: &'a mut [SurfaceEntry], id: u32, scratch: &'a mut u64) -> &'a mut u64 {
+    match surfaces.iter_mut().find(|e| e.id == id) {
+        Some(e) => &mut e.front_epoch,
+        None => scratch,
     }
 }
 
@@ -123,11 +136,12 @@ pub fn present(r: &mut Remote, gl: &mut gl::Context, b: &Binding) {
         return;
     }
     {
-        let mut l = link();
+        let mut guard = link();
+        let l = &mut *guard;
         l.queue(r);
         l.frames += 1;
         match l.conn.read_surface(id, FrameBuffer::Front) {
-            Ok(frame) => write_front(&b.draw.fb, frame.image),
+            Ok(frame) => write_front(&b.draw.fb, &frame, epoch_of(&mut l.surfaces, id, &mut 0)),
             Err(e) => l.lost(e),
         }
     }
@@ -179,7 +193,9 @@ fn swap_surface(l: &mut Link, id: u32, d: &GlxDrawable) -> Option<(u32, u32)> {
     // gone) has no GL error; the next make-current reports it.
     let win = d.swap_round_trip().ok().flatten();
     match l.conn.swap_answer(id, seq) {
-        Ok(frame) if win.is_some() => write_front(&d.fb, frame.image),
+        Ok(frame) if win.is_some() => {
+            write_front(&d.fb, &frame, epoch_of(&mut l.surfaces, id, &mut 0))
+        }
         Ok(_) => return None,
         Err(e) => l.lost(e),
     }

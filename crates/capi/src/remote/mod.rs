@@ -69,6 +69,9 @@ pub struct Remote {
     /// The drawable's own framebuffer (full size, where frames land), which a trace records
     /// as the context's drawable rather than the replica's 1x1 one.
     drawable: Option<SharedFramebuffer>,
+    /// The contents epoch of the framebuffer the last OSMesa frame was written into (see
+    /// `write_front`).
+    front_epoch: u64,
 }
 
 impl Remote {
@@ -199,6 +202,7 @@ pub fn new_context() -> Result<Option<Remote>, Unreachable> {
         batch: wire::BatchEncoder::default(),
         draw_surface: None,
         drawable: None,
+        front_epoch: 0,
     }))
 }
 
@@ -374,27 +378,43 @@ pub fn frame(r: &mut Remote, fb: &SharedFramebuffer) {
     l.queue(r);
     l.frames += 1;
     match l.conn.read_frame(r.id, FrameBuffer::Front) {
-        Ok(frame) => write_front(fb, frame.image),
+        Ok(frame) => write_front(fb, &frame, &mut r.front_epoch),
         Err(e) => l.lost(e),
     }
 }
 
 /// Writes a frame from the server into `fb`'s front buffer (when the sizes agree: a resize
-/// since is shown at the next frame).
-fn write_front(fb: &SharedFramebuffer, image: &wire::Image) {
+/// since is shown at the next frame). Only the tiles that came are written when `*epoch` is
+/// `fb`'s contents epoch: `fb` holds the last frame written, and nothing else draws into a
+/// remote context's framebuffer (a resize renews the epoch and the server then sends every
+/// tile); the whole frame otherwise. `*epoch` becomes the epoch written at.
+fn write_front(fb: &SharedFramebuffer, frame: &wire::FrameRead, epoch: &mut u64) {
     let mut f = fb.lock().unwrap_or_else(|e| e.into_inner());
-    if (f.width(), f.height()) == (image.width, image.height) {
-        let stride = image.width as usize * 4;
-        f.write_rgba8(
-            ColorBuffer::Front,
-            0,
-            0,
-            image.width,
-            image.height,
-            &image.pixels,
-            stride,
-        );
+    let image = frame.image;
+    if (f.width(), f.height()) != (image.width, image.height) {
+        *epoch = 0;
+        return;
     }
+    let stride = image.width as usize * 4;
+    if *epoch == f.contents_epoch() {
+        for &(x, y, w, h) in frame.changed {
+            let start = y as usize * stride + x as usize * 4;
+            let (x, y) = (x as i32, y as i32);
+            f.write_rgba8(
+                ColorBuffer::Front,
+                x,
+                y,
+                w,
+                h,
+                &image.pixels[start..],
+                stride,
+            );
+        }
+    } else {
+        let (w, h) = (image.width, image.height);
+        f.write_rgba8(ColorBuffer::Front, 0, 0, w, h, &image.pixels, stride);
+    }
+    *epoch = f.contents_epoch();
 }
 
 /// The context is being destroyed.

@@ -89,7 +89,12 @@ pub struct Framebuffer {
     tiles_x: u32,
     tiles_y: u32,
     tiles: Vec<Tile>,
+    /// See `contents_epoch`.
+    epoch: u64,
 }
+
+/// The next `Framebuffer::contents_epoch`.
+static NEXT_EPOCH: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 impl std::fmt::Debug for Framebuffer {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -108,6 +113,7 @@ impl Framebuffer {
             tiles_x: 0,
             tiles_y: 0,
             tiles: Vec::new(),
+            epoch: 0,
         };
         fb.resize(config.width, config.height);
         fb
@@ -164,6 +170,15 @@ impl Framebuffer {
     pub fn return_tiles(&mut self, tiles: Vec<Tile>) {
         debug_assert_eq!(tiles.len(), (self.tiles_x * self.tiles_y) as usize);
         self.tiles = tiles;
+        self.epoch = NEXT_EPOCH.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    }
+
+    /// A number no other framebuffer has, renewed by every resize (after which the contents
+    /// are new): a copy of the colour buffers taken at one epoch still matches them at the same
+    /// epoch, as far as nothing was drawn since (what remote mode's frames rely on to write
+    /// only the tiles that changed).
+    pub fn contents_epoch(&self) -> u64 {
+        self.epoch
     }
 
     /// Writes every deferred clear (in parallel).
