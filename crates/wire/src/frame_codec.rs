@@ -14,7 +14,7 @@ use crate::message::TileEncoding;
 use crate::tiles::{apply_tile, prepare, rects, tile_rows, Image};
 
 /// `ServerMessage::Frame`'s variant index (checked against postcard by the tests).
-const FRAME_TAG: u8 = 1;
+pub(crate) const FRAME_TAG: u8 = 1;
 
 fn put_varint(out: &mut Vec<u8>, mut v: u32) {
     while v >= 0x80 {

@@ -8,7 +8,7 @@
 use std::os::raw::{c_char, c_uint};
 use std::ptr;
 
-use x11_dl::xlib::{Display, Visual, XImage, ZPixmap};
+use x11_dl::xlib::{Display, Visual, XImage, Xlib, ZPixmap};
 use x11_dl::xshm::{XShmSegmentInfo, Xext};
 
 use super::layout::{image_layout, image_len};
@@ -29,6 +29,8 @@ pub(super) unsafe fn create(
 ) -> Option<Target> {
     let x = xlib::xlib()?;
     let xe = xlib::xext()?;
+    // SAFETY: `dpy` is open (caller).
+    unsafe { keep_libxext_alive(x, xe, dpy) };
     // SAFETY: `dpy` is open (caller).
     if unsafe { (xe.XShmQueryExtension)(dpy) } == 0 {
         return None;
@@ -103,6 +105,37 @@ pub(super) unsafe fn create(
         memory: Memory::Shm(info),
         shown: Vec::new(),
     })
+}
+
+/// A display connection of softgl's own, opened once before the first MIT-SHM call and
+/// never closed (its address; 0 when it could not be opened).
+static KEEPER: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+
+/// Works around a race in libXext. Its first use of an extension on a display (MIT-SHM here)
+/// also registers the display with libXext's Generic Event bookkeeping, and XCloseDisplay
+/// frees that bookkeeping once the last registered display is closed, with an unlocked
+/// check. So two threads closing their displays at once both free it: a double free, seen
+/// as heap corruption in piglit-like programs with one display per thread
+/// (`tests/x11/glx_threads.c`: 9 of 100 runs under AddressSanitizer, "attempting
+/// double-free" in XCloseDisplay). Mesa's GLX does not use libXext. A display of softgl's
+/// own that is registered first and never closed keeps the count above zero, and, being set
+/// up once on one thread before any other MIT-SHM use, also settles libXext's unlocked
+/// lazy initialisation of that bookkeeping.
+///
+/// # Safety
+/// `dpy` is an open display.
+unsafe fn keep_libxext_alive(x: &Xlib, xe: &Xext, dpy: *mut Display) {
+    KEEPER.get_or_init(|| {
+        // SAFETY: `dpy` is open (caller); its display string is a NUL-terminated string
+        // Xlib owns, read by XOpenDisplay before returning.
+        unsafe {
+            let keeper = (x.XOpenDisplay)((x.XDisplayString)(dpy));
+            if !keeper.is_null() {
+                (xe.XShmQueryExtension)(keeper);
+            }
+            keeper as usize
+        }
+    });
 }
 
 /// Puts all of `t` (an image in an attached segment) at the top-left of `drawable`, sending
