@@ -24,9 +24,70 @@ fn put_varint(out: &mut Vec<u8>, mut v: u32) {
     out.push(v as u8);
 }
 
+/// Writes one framed `ServerMessage::Frame`: the head, then each tile (its rectangle, its
+/// encoding and its bytes, raw or LZ4-compressed), then the length prefix.
+pub(crate) struct FrameWriter {
+    out: Vec<u8>,
+    raw: bool,
+    scratch: Vec<u8>,
+}
+
+impl FrameWriter {
+    /// A frame of `size` answering `seq` with `count` tiles holding `data` bytes in all.
+    pub(crate) fn new(seq: u32, size: (u32, u32), count: usize, raw: bool, data: usize) -> Self {
+        // Raw tiles take exactly their bytes and at most 13 of header; LZ4 ones usually less.
+        let mut out = Vec::with_capacity(24 + if raw { data + 13 * count } else { 0 });
+        out.extend_from_slice(&[0; 4]);
+        out.push(FRAME_TAG);
+        for v in [seq, size.0, size.1, count as u32] {
+            put_varint(&mut out, v);
+        }
+        FrameWriter {
+            out,
+            raw,
+            scratch: Vec::new(),
+        }
+    }
+
+    /// Appends the tile (x, y, w, h), whose `w * h * 4` bytes `bytes` appends to the vector
+    /// it is given.
+    pub(crate) fn tile(
+        &mut self,
+        (x, y, w, h): (u32, u32, u32, u32),
+        bytes: impl FnOnce(&mut Vec<u8>),
+    ) {
+        for v in [x, y, w, h] {
+            put_varint(&mut self.out, v);
+        }
+        if self.raw {
+            self.out.push(TileEncoding::Raw as u8);
+            put_varint(&mut self.out, w * h * 4);
+            bytes(&mut self.out);
+        } else {
+            self.scratch.clear();
+            bytes(&mut self.scratch);
+            let packed = lz4_flex::block::compress(&self.scratch);
+            self.out.push(TileEncoding::Lz4 as u8);
+            put_varint(&mut self.out, packed.len() as u32);
+            self.out.extend_from_slice(&packed);
+        }
+    }
+
+    /// The framed message; an error when the payload exceeds MAX_MESSAGE.
+    pub(crate) fn finish(mut self) -> Result<Vec<u8>> {
+        let len = self.out.len() - 4;
+        if len > MAX_MESSAGE as usize {
+            return Err(WireError::TooLarge(len as u64));
+        }
+        self.out[..4].copy_from_slice(&(len as u32).to_le_bytes());
+        Ok(self.out)
+    }
+}
+
 /// The whole framed message (length prefix and payload) of `ServerMessage::Frame { seq,
 /// width, height, tiles }` with `tiles = tiles::changed_tiles(last, new, raw)`, the bytes
-/// `framing::encode` makes of it.
+/// `framing::encode` makes of it (the server sends frames made from its framebuffer's tiles,
+/// `server/frames.rs`, which its tests check against this).
 pub fn encode_frame(seq: u32, last: Option<&Image>, new: &Image, raw: bool) -> Result<Vec<u8>> {
     let last = last.filter(|l| l.width == new.width && l.height == new.height);
     let changed: Vec<_> = rects(new.width, new.height)
@@ -38,37 +99,13 @@ pub fn encode_frame(seq: u32, last: Option<&Image>, new: &Image, raw: bool) -> R
         .iter()
         .map(|&(_, _, w, h)| (w * h * 4) as usize)
         .sum();
-    // Raw tiles take exactly their bytes and at most 13 of header; LZ4 ones usually less.
-    let mut out = Vec::with_capacity(24 + if raw { data + 13 * changed.len() } else { 0 });
-    out.extend_from_slice(&[0; 4]);
-    out.push(FRAME_TAG);
-    for v in [seq, new.width, new.height, changed.len() as u32] {
-        put_varint(&mut out, v);
-    }
-    let mut bytes = Vec::new();
+    let mut frame = FrameWriter::new(seq, (new.width, new.height), changed.len(), raw, data);
     for (x, y, w, h) in changed {
-        for v in [x, y, w, h] {
-            put_varint(&mut out, v);
-        }
-        if raw {
-            out.push(TileEncoding::Raw as u8);
-            put_varint(&mut out, w * h * 4);
-            tile_rows(new, x, y, w, h).for_each(|r| out.extend_from_slice(r));
-        } else {
-            bytes.clear();
-            tile_rows(new, x, y, w, h).for_each(|r| bytes.extend_from_slice(r));
-            let packed = lz4_flex::block::compress(&bytes);
-            out.push(TileEncoding::Lz4 as u8);
-            put_varint(&mut out, packed.len() as u32);
-            out.extend_from_slice(&packed);
-        }
+        frame.tile((x, y, w, h), |out| {
+            tile_rows(new, x, y, w, h).for_each(|r| out.extend_from_slice(r))
+        });
     }
-    let len = out.len() - 4;
-    if len > MAX_MESSAGE as usize {
-        return Err(WireError::TooLarge(len as u64));
-    }
-    out[..4].copy_from_slice(&(len as u32).to_le_bytes());
-    Ok(out)
+    frame.finish()
 }
 
 /// A payload being read: what is left of it.

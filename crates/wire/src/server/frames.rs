@@ -15,8 +15,8 @@ use gl::{Framebuffer, SharedFramebuffer};
 
 use super::contexts::Refusal;
 use crate::error::WireError;
-use crate::framing::MAX_MESSAGE;
-use crate::message::{error_code, FrameBuffer, ServerMessage, TileEncoding};
+use crate::frame_codec::FrameWriter;
+use crate::message::{error_code, FrameBuffer, ServerMessage};
 
 /// An answer on its way to the client: a message, or one encoded already (a frame).
 #[derive(Debug)]
@@ -100,48 +100,15 @@ impl FrameState {
             .iter()
             .map(|&i| (tiles[i].w * tiles[i].h * 4) as usize)
             .sum();
-        let mut out = Vec::with_capacity(24 + if raw { data + 13 * changed.len() } else { 0 });
-        out.extend_from_slice(&[0; 4]);
-        out.push(crate::frame_codec::FRAME_TAG);
-        for v in [seq, size.0, size.1, changed.len() as u32] {
-            put_varint(&mut out, v);
-        }
-        let mut bytes = Vec::new();
+        let mut frame = FrameWriter::new(seq, size, changed.len(), raw, data);
         for i in changed {
             let t = &tiles[i];
-            for v in [t.x0 as u32, t.y0 as u32, t.w, t.h] {
-                put_varint(&mut out, v);
-            }
-            let n = t.w * t.h * 4;
-            if raw {
-                out.push(TileEncoding::Raw as u8);
-                put_varint(&mut out, n);
-                put_words(&mut out, &self.shown[i], n as usize);
-            } else {
-                bytes.clear();
-                put_words(&mut bytes, &self.shown[i], n as usize);
-                let packed = lz4_flex::block::compress(&bytes);
-                out.push(TileEncoding::Lz4 as u8);
-                put_varint(&mut out, packed.len() as u32);
-                out.extend_from_slice(&packed);
-            }
+            let n = (t.w * t.h * 4) as usize;
+            let rect = (t.x0 as u32, t.y0 as u32, t.w, t.h);
+            frame.tile(rect, |out| put_words(out, &self.shown[i], n));
         }
-        let len = out.len() - 4;
-        if len > MAX_MESSAGE as usize {
-            self.reset();
-            return Err(WireError::TooLarge(len as u64));
-        }
-        out[..4].copy_from_slice(&(len as u32).to_le_bytes());
-        Ok(out)
+        frame.finish().inspect_err(|_| self.reset())
     }
-}
-
-fn put_varint(out: &mut Vec<u8>, mut v: u32) {
-    while v >= 0x80 {
-        out.push(v as u8 | 0x80);
-        v >>= 7;
-    }
-    out.push(v as u8);
 }
 
 /// Appends the bytes of what `shown` holds (`n` bytes: its `w * h` words).
