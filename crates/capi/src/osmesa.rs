@@ -85,7 +85,7 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32, share: *mut c_void)
     if let Some(g) = group {
         ctx.gl = gl::Context::with_share_group(g);
     }
-    match crate::remote::new_context() {
+    match crate::remote::new_context(&ctx.gl.share_group()) {
         Ok(r) => ctx.remote = r,
         Err(crate::remote::Unreachable) => return null_mut(),
     }

@@ -68,13 +68,12 @@ pub fn create(
     share: usize,
 ) -> Result<usize, CreateError> {
     let group = context::share_group_of(share).map_err(|_| CreateError::BadShare)?;
-    let remote = remote::new_context().map_err(|_| CreateError::Unreachable)?;
     let mut ctx = CapiContext::new(0, config.depth_bits, config.stencil_bits, config.accum_bits);
-    ctx.remote = remote;
     if let Some(g) = group {
         ctx.gl = gl::Context::with_share_group(g);
     }
     let share_group = ctx.gl.share_group();
+    ctx.remote = remote::new_context(&share_group).map_err(|_| CreateError::Unreachable)?;
     let id = current::register(ctx);
     context::insert(
         id,

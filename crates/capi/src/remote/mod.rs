@@ -30,14 +30,19 @@
 //! decompress), LZ4 ones otherwise or with `SOFTGL_TILES=lz4`. `SOFTGL_REMOTE_STATS` prints
 //! the frames, round trips and bytes at exit.
 //!
+//! Shared objects (spec appendix D): a context whose share group has other remote contexts
+//! sends its batch right after each command that changes a texture, display list or buffer
+//! object (`edits_shared_objects`), so that a context of another thread sees the change as it
+//! would in process, without a glFlush of the changing context (piglit's
+//! glx-multithread-texture fills textures in one thread and, with no flush, draws with them
+//! in others). A context alone in its group batches those commands as any other.
+//!
 //! Not yet: OSMesaGetDepthBuffer gives no depth values, the application buffer's contents at
-//! make-current are not sent to the server, glXCopyContext copies the replica's state only,
-//! and commands a context has queued are not sent when another thread's context sharing its
-//! objects sends its own (they go at that context's glFlush, glFinish, swap or release:
-//! piglit's glx-multithread-texture creates textures in one thread and, without a flush,
-//! uses them in others).
+//! make-current are not sent to the server, and glXCopyContext copies the replica's state
+//! only.
 
-use std::sync::{Mutex, MutexGuard, OnceLock};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
 use std::time::Duration;
 
 use gl::framebuffer::ColorBuffer;
@@ -72,6 +77,8 @@ pub struct Remote {
     /// The contents epoch of the framebuffer the last OSMesa frame was written into (see
     /// `write_front`).
     front_epoch: u64,
+    /// How many remote contexts (this one included) use the context's share group.
+    members: Arc<AtomicUsize>,
 }
 
 impl Remote {
@@ -92,6 +99,9 @@ struct Link {
     next_id: u32,
     /// Every live remote context's share group, with its id.
     groups: Vec<(gl::ShareGroup, u32)>,
+    /// Every share group of a remote context, with its count of remote contexts (created,
+    /// not yet destroyed: bound to the server or not).
+    members: Vec<(gl::ShareGroup, Arc<AtomicUsize>)>,
     /// The GLX drawables that have a server surface.
     surfaces: Vec<glx::SurfaceEntry>,
     next_surface: u32,
@@ -160,6 +170,7 @@ fn open() -> Option<Mutex<Link>> {
                 addr,
                 next_id: 1,
                 groups: Vec::new(),
+                members: Vec::new(),
                 surfaces: Vec::new(),
                 next_surface: 1,
                 frames: 0,
@@ -184,8 +195,8 @@ fn link() -> MutexGuard<'static, Link> {
 #[derive(Debug)]
 pub struct Unreachable;
 
-/// A new OSMesa context's remote link: Ok(None) without SOFTGL_SERVER.
-pub fn new_context() -> Result<Option<Remote>, Unreachable> {
+/// A new context's remote link (`group`: its share group): Ok(None) without SOFTGL_SERVER.
+pub fn new_context(group: &gl::ShareGroup) -> Result<Option<Remote>, Unreachable> {
     if address().is_none() {
         return Ok(None);
     }
@@ -195,6 +206,15 @@ pub fn new_context() -> Result<Option<Remote>, Unreachable> {
     let mut l = link();
     let id = l.next_id;
     l.next_id += 1;
+    let members = match l.members.iter().find(|(g, _)| g.same_as(group)) {
+        Some((_, n)) => n.clone(),
+        None => {
+            let n = Arc::new(AtomicUsize::new(0));
+            l.members.push((group.clone(), n.clone()));
+            n
+        }
+    };
+    members.fetch_add(1, Ordering::Relaxed);
     Ok(Some(Remote {
         id,
         bound: None,
@@ -203,6 +223,7 @@ pub fn new_context() -> Result<Option<Remote>, Unreachable> {
         draw_surface: None,
         drawable: None,
         front_epoch: 0,
+        members,
     }))
 }
 
@@ -334,6 +355,29 @@ pub fn answered_by_server(cmd: &Command) -> bool {
     )
 }
 
+/// Whether `cmd` may change a texture, display list or buffer object, which the contexts
+/// sharing it see at once (see the module doc).
+fn edits_shared_objects(cmd: &Command) -> bool {
+    matches!(
+        cmd,
+        Command::EndList
+            | Command::DeleteLists { .. }
+            | Command::TexParameter { .. }
+            | Command::TexImage { .. }
+            | Command::TexSubImage { .. }
+            | Command::CopyTexImage { .. }
+            | Command::CopyTexSubImage { .. }
+            | Command::CompressedTexImage { .. }
+            | Command::CompressedTexSubImage { .. }
+            | Command::DeleteTextures { .. }
+            | Command::PrioritizeTextures { .. }
+            | Command::BufferData { .. }
+            | Command::BufferSubData { .. }
+            | Command::WriteMappedBuffer { .. }
+            | Command::DeleteBuffers { .. }
+    )
+}
+
 /// Queues `cmd` for the server.
 pub fn command(r: &mut Remote, cmd: &Command) {
     if r.bound.is_none() {
@@ -342,7 +386,10 @@ pub fn command(r: &mut Remote, cmd: &Command) {
     if let Err(e) = r.batch.push(cmd) {
         link().lost(e)
     }
-    if r.batch.full(BATCH_BYTES) || matches!(cmd, Command::Flush | Command::Finish) {
+    if r.batch.full(BATCH_BYTES)
+        || matches!(cmd, Command::Flush | Command::Finish)
+        || (edits_shared_objects(cmd) && r.members.load(Ordering::Relaxed) > 1)
+    {
         link().flush(r);
     }
 }
@@ -419,10 +466,13 @@ fn write_front(fb: &SharedFramebuffer, frame: &wire::FrameRead, epoch: &mut u64)
 
 /// The context is being destroyed.
 pub fn destroy(r: &mut Remote) {
+    let mut l = link();
+    if r.members.fetch_sub(1, Ordering::Relaxed) == 1 {
+        l.members.retain(|(_, n)| !Arc::ptr_eq(n, &r.members));
+    }
     if r.bound.is_none() {
         return;
     }
-    let mut l = link();
     l.groups.retain(|&(_, id)| id != r.id);
     l.flush(r);
     if let Err(e) = l.conn.destroy_context(r.id) {
