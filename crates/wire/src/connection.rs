@@ -11,7 +11,7 @@ use gl::{Command, Reply};
 use crate::addr::{Address, Stream};
 use crate::error::{Result, WireError};
 use crate::frame_codec::{apply_frame, Rect};
-use crate::framing::{decode, encode, read_payload, read_server_message};
+use crate::framing::{decode, encode, read_payload_into, read_server_message};
 use crate::handshake::{client_handshake, ClientHello};
 use crate::message::{
     ClientMessage, ContextConfig, FrameBuffer, ServerMessage, MAX_BATCH_COMMANDS,
@@ -40,6 +40,8 @@ pub struct Connection {
     queued: Vec<u8>,
     /// The tiles the last frame brought.
     changed: Vec<Rect>,
+    /// The last answer's payload (`answer_payload`), kept for the next one's bytes.
+    payload: Vec<u8>,
     stats: LinkStats,
 }
 
@@ -83,6 +85,7 @@ impl Connection {
             surface_frames: HashMap::new(),
             queued: Vec::new(),
             changed: Vec::new(),
+            payload: Vec::new(),
             stats: LinkStats::default(),
         })
     }
@@ -141,12 +144,16 @@ impl Connection {
         self.next_seq
     }
 
-    /// The next message's payload, the answer to a request (counted as a round trip).
-    fn answer_payload(&mut self) -> Result<Vec<u8>> {
+    /// Reads the next message's payload, the answer to a request (counted as a round trip),
+    /// into `self.payload`: its length there.
+    fn answer_payload(&mut self) -> Result<usize> {
         self.stats.round_trips += 1;
-        let payload = read_payload(&mut self.reader)?;
-        self.stats.bytes_received += payload.as_ref().map_or(0, |p| 4 + p.len() as u64);
-        payload.ok_or_else(|| {
+        if self.payload.len() > crate::framing::KEEP_BUFFER {
+            self.payload = Vec::new();
+        }
+        let len = read_payload_into(&mut self.reader, &mut self.payload)?;
+        self.stats.bytes_received += len.map_or(0, |n| 4 + n as u64);
+        len.ok_or_else(|| {
             WireError::Io(std::io::Error::new(
                 std::io::ErrorKind::UnexpectedEof,
                 "the server closed the connection",
@@ -156,19 +163,20 @@ impl Connection {
 
     /// The next message, which must answer `seq`.
     fn answer(&mut self, seq: u32) -> Result<ServerMessage> {
-        let payload = self.answer_payload()?;
-        checked(decode::<ServerMessage>(&payload)?, seq)
+        let len = self.answer_payload()?;
+        checked(decode::<ServerMessage>(&self.payload[..len])?, seq)
     }
 
     /// The next message, which must be the frame answering `seq`: applied to `img` as it is
     /// decoded (`frame_codec::apply_frame`). How many tiles it had.
     fn frame_answer(&mut self, seq: u32, img: FrameOf) -> Result<FrameRead<'_>> {
-        let payload = self.answer_payload()?;
+        let len = self.answer_payload()?;
+        let payload = &self.payload[..len];
         let img = match img {
             FrameOf::Context(id) => self.frames.entry(id).or_default(),
             FrameOf::Surface(id) => self.surface_frames.entry(id).or_default(),
         };
-        match apply_frame(&payload, img, &mut self.changed)? {
+        match apply_frame(payload, img, &mut self.changed)? {
             Some((s, tiles)) if s == seq => Ok(FrameRead {
                 image: img,
                 tiles,
@@ -178,7 +186,7 @@ impl Connection {
                 "answer to {s} while waiting for {seq}"
             ))),
             None => {
-                let m = checked(decode::<ServerMessage>(&payload)?, seq)?;
+                let m = checked(decode::<ServerMessage>(payload)?, seq)?;
                 Err(WireError::Protocol(format!("expected a frame, got {m:?}")))
             }
         }

@@ -19,6 +19,11 @@ use crate::message::{ClientMessage, ServerMessage};
 /// Largest payload, in bytes.
 pub const MAX_MESSAGE: u32 = 64 << 20;
 
+/// A reused payload buffer (`read_payload_into`) longer than this is dropped after its
+/// message instead of kept for the next (the one large texture upload does not hold its size
+/// for the connection's lifetime).
+pub const KEEP_BUFFER: usize = 16 << 20;
+
 /// Bytes a payload's buffer starts with while the payload arrives (it doubles from there).
 const READ_CHUNK: usize = 64 << 10;
 
@@ -45,6 +50,19 @@ pub fn write_message<T: Serialize>(w: &mut impl Write, msg: &T) -> Result<()> {
 /// Reads one frame's payload: `Ok(None)` at a clean end of stream (no byte of a new frame),
 /// an error for an oversized length or a stream that ends inside the frame.
 pub fn read_payload(r: &mut impl Read) -> Result<Option<Vec<u8>>> {
+    let mut payload = Vec::new();
+    Ok(read_payload_into(r, &mut payload)?.map(|len| {
+        payload.truncate(len);
+        payload
+    }))
+}
+
+/// [`read_payload`] into `buf`, reused from message to message: the payload is
+/// `buf[..len]` for the `Some(len)` returned (`buf` may be longer, holding bytes of an
+/// earlier message past `len`). A buffer already as long as the payload is read into as it
+/// is, in as few reads as the stream gives (no allocation, no zeroing); a shorter one grows
+/// as the bytes arrive, as [`read_payload`]'s does.
+pub fn read_payload_into(r: &mut impl Read, buf: &mut Vec<u8>) -> Result<Option<usize>> {
     let mut len = [0u8; 4];
     let mut got = 0;
     while got < 4 {
@@ -61,18 +79,22 @@ pub fn read_payload(r: &mut impl Read) -> Result<Option<Vec<u8>>> {
         return Err(WireError::TooLarge(len as u64));
     }
     let len = len as usize;
-    // The buffer doubles as bytes arrive (never past `len`): no copy of the whole payload
-    // per chunk, and at most twice what came.
-    let mut payload = Vec::new();
-    while payload.len() < len {
-        let want = payload.len().max(READ_CHUNK).min(len - payload.len());
-        payload.reserve_exact(want);
-        let n = r.by_ref().take(want as u64).read_to_end(&mut payload)?;
-        if n < want {
-            return Err(io::Error::from(io::ErrorKind::UnexpectedEof).into());
+    let mut got = 0;
+    while got < len {
+        if buf.len() <= got {
+            // The buffer doubles as bytes arrive (never past `len`): at most twice what came.
+            let more = got.max(READ_CHUNK).min(len - got);
+            buf.resize(got + more, 0);
+        }
+        let end = buf.len().min(len);
+        match r.read(&mut buf[got..end]) {
+            Ok(0) => return Err(io::Error::from(io::ErrorKind::UnexpectedEof).into()),
+            Ok(n) => got += n,
+            Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e.into()),
         }
     }
-    Ok(Some(payload))
+    Ok(Some(len))
 }
 
 /// Decodes one message from exactly `payload`.

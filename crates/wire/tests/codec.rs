@@ -425,3 +425,92 @@ fn client_handshake_checks_the_answer() {
         Err(WireError::Refused(2, _))
     ));
 }
+
+/// A reader that hands out at most `chunk` bytes per read, and counts its reads.
+struct Trickle<'a> {
+    bytes: &'a [u8],
+    chunk: usize,
+    reads: usize,
+}
+
+impl std::io::Read for Trickle<'_> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        self.reads += 1;
+        let n = buf.len().min(self.chunk).min(self.bytes.len());
+        buf[..n].copy_from_slice(&self.bytes[..n]);
+        self.bytes = &self.bytes[n..];
+        Ok(n)
+    }
+}
+
+fn framed(payload: &[u8]) -> Vec<u8> {
+    let mut f = (payload.len() as u32).to_le_bytes().to_vec();
+    f.extend_from_slice(payload);
+    f
+}
+
+/// A reused buffer: longer payloads grow it, shorter ones leave its stale tail alone, every
+/// payload reads back exactly; a buffer already long enough is read into in one read per
+/// chunk the stream gives (no small reads of a growing buffer).
+#[test]
+fn payload_buffer_is_reused() {
+    let big: Vec<u8> = (0..300_000u32).map(|i| (i * 7 % 251) as u8).collect();
+    let small = [1u8, 2, 3];
+    let mut stream = framed(&big);
+    stream.extend(framed(&small));
+    stream.extend(framed(&big[..200_000]));
+    stream.extend(framed(&[]));
+    let mut r = Trickle {
+        bytes: &stream,
+        chunk: 1 << 20,
+        reads: 0,
+    };
+    let mut buf = Vec::new();
+    let n = wire::framing::read_payload_into(&mut r, &mut buf).unwrap();
+    assert_eq!(&buf[..n.unwrap()], &big[..]);
+    let n = wire::framing::read_payload_into(&mut r, &mut buf).unwrap();
+    assert_eq!(&buf[..n.unwrap()], &small[..]);
+    assert!(buf.len() >= big.len(), "the buffer kept its size");
+    r.reads = 0;
+    let n = wire::framing::read_payload_into(&mut r, &mut buf).unwrap();
+    assert_eq!(&buf[..n.unwrap()], &big[..200_000]);
+    assert_eq!(r.reads, 2, "the length, then the whole payload in one read");
+    assert_eq!(
+        wire::framing::read_payload_into(&mut r, &mut buf).unwrap(),
+        Some(0)
+    );
+    assert_eq!(
+        wire::framing::read_payload_into(&mut r, &mut buf).unwrap(),
+        None
+    );
+}
+
+/// Payloads arriving a few bytes at a time, and a stream ending inside one, through the
+/// reused buffer as through `read_payload`.
+#[test]
+fn payload_buffer_reads_trickles_and_refuses_truncation() {
+    let payload: Vec<u8> = (0..70_000u32).map(|i| i as u8).collect();
+    let stream = framed(&payload);
+    let mut r = Trickle {
+        bytes: &stream,
+        chunk: 333,
+        reads: 0,
+    };
+    let mut buf = vec![9u8; 10];
+    let n = wire::framing::read_payload_into(&mut r, &mut buf).unwrap();
+    assert_eq!(&buf[..n.unwrap()], &payload[..]);
+    let cut = &stream[..stream.len() - 1];
+    let mut r = Trickle {
+        bytes: cut,
+        chunk: 4096,
+        reads: 0,
+    };
+    let e = wire::framing::read_payload_into(&mut r, &mut buf);
+    assert!(
+        matches!(e, Err(WireError::Io(ref e)) if e.kind() == std::io::ErrorKind::UnexpectedEof)
+    );
+    assert!(matches!(
+        read_payload(&mut Cursor::new(cut)),
+        Err(WireError::Io(_))
+    ));
+}

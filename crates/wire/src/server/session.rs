@@ -7,7 +7,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::addr::Stream;
 use crate::error::WireError;
-use crate::framing::{decode, read_payload, write_message};
+use crate::framing::{decode, read_payload_into, write_message};
 use crate::handshake::{answer, read_client_hello, status, write_server_hello, ServerHello};
 use crate::message::{error_code, ClientMessage, ServerMessage};
 use crate::server::batch_stream::is_batch;
@@ -15,9 +15,10 @@ use crate::server::contexts::Contexts;
 use crate::server::frames::Outgoing;
 use crate::server::{log, ServerConfig};
 
-/// A message as read: a batch still as bytes, anything else decoded.
+/// A message as read: a batch still as bytes (the first `len` of the payload buffer),
+/// anything else decoded.
 enum Incoming {
-    Batch(Vec<u8>),
+    Batch(usize),
     Message(ClientMessage),
 }
 
@@ -76,11 +77,13 @@ fn run(stream: Stream, config: &ServerConfig) -> Result<String, String> {
     }
 
     let mut contexts = Contexts::new(ans.features & crate::handshake::features::RAW_TILES != 0);
+    // Reused from message to message (`read_payload_into`).
+    let mut buf = Vec::new();
     loop {
-        let read = read_payload(&mut reader).and_then(|p| match p {
+        let read = read_payload_into(&mut reader, &mut buf).and_then(|n| match n {
             // A batch runs as it is decoded (`batch_stream`); other messages are decoded whole.
-            Some(p) if is_batch(&p) => Ok(Some(Incoming::Batch(p))),
-            Some(p) => decode::<ClientMessage>(&p).map(|m| Some(Incoming::Message(m))),
+            Some(n) if is_batch(&buf[..n]) => Ok(Some(Incoming::Batch(n))),
+            Some(n) => decode::<ClientMessage>(&buf[..n]).map(|m| Some(Incoming::Message(m))),
             None => Ok(None),
         });
         let incoming = match read {
@@ -99,10 +102,13 @@ fn run(stream: Stream, config: &ServerConfig) -> Result<String, String> {
             }
         };
         let answer = catch_unwind(AssertUnwindSafe(|| match incoming {
-            Incoming::Batch(p) => contexts.run_batch(&p).map(|()| None),
+            Incoming::Batch(n) => contexts.run_batch(&buf[..n]).map(|()| None),
             Incoming::Message(m) => contexts.handle(m),
         }))
         .unwrap_or_else(|_| Err((error_code::SERVER, "internal server error".into())));
+        if buf.len() > crate::framing::KEEP_BUFFER {
+            buf = Vec::new();
+        }
         match answer {
             Ok(None) => {}
             Ok(Some(reply)) => match send(&mut writer, reply) {
