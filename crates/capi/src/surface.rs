@@ -84,6 +84,7 @@ impl CapiContext {
         self.gl.finish();
         if let Some(r) = &mut self.remote {
             crate::remote::flush(r);
+            crate::remote::complete_swaps();
         }
     }
 

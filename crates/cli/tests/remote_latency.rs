@@ -1,7 +1,10 @@
-//! A frame costs one round trip (issue #15): glxgears renders through a proxy that adds 10 ms
-//! each way (a 20 ms round trip) and must reach at least 0.8 / RTT = 40 frames per second;
-//! it cannot exceed 1 / RTT = 50 (with a little slack for timing), which shows the proxy's
-//! delay is really paid, once per frame. Bounded in time.
+//! A frame costs one round trip (issue #15), and pipelined swaps overlap two of them:
+//! glxgears renders through a proxy that adds 10 ms each way (a 20 ms round trip). Each swap
+//! sends its frame's request and reads the previous frame's answer, so two frames are in
+//! flight: it must reach at least 1.5 / RTT = 75 frames per second (swaps that waited for
+//! their own frames would stop at 1 / RTT = 50) and cannot exceed 2 / RTT = 100 (with a
+//! little slack for timing), which shows the proxy's delay is really paid, once per frame.
+//! Bounded in time.
 
 mod common;
 
@@ -56,11 +59,11 @@ fn glxgears_pays_one_round_trip_per_frame() {
         .unwrap_or_else(|| panic!("no frame rate in {line:?}"));
     println!("glxgears over a {} ms round trip: {fps} fps", RTT * 1000.0);
     assert!(
-        fps >= 0.8 / RTT,
-        "{fps} fps: a frame costs more than one round trip of {RTT} s"
+        fps >= 1.5 / RTT,
+        "{fps} fps: frames do not overlap their round trips of {RTT} s (pipelined swaps)"
     );
     assert!(
-        fps <= 1.05 / RTT,
-        "{fps} fps: faster than one round trip per frame, the proxy's delay is not paid"
+        fps <= 2.1 / RTT,
+        "{fps} fps: faster than two frames per round trip, the proxy's delay is not paid"
     );
 }

@@ -6,26 +6,15 @@
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
 use std::sync::mpsc;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
+mod common;
+
+use common::process::wait_exit;
 use gl::enums::*;
 use wire::{Connection, ContextConfig, FrameBuffer};
 
 const LIMIT: Duration = Duration::from_secs(30);
-
-fn wait_exit(child: &mut std::process::Child) -> std::process::ExitStatus {
-    let start = Instant::now();
-    loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            return s;
-        }
-        if start.elapsed() > LIMIT {
-            let _ = child.kill();
-            panic!("softgl serve did not exit in time");
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-}
 
 #[test]
 fn serve_draws_for_clients_and_stops_on_sigterm() {
@@ -87,7 +76,7 @@ fn serve_draws_for_clients_and_stops_on_sigterm() {
         .status()
         .unwrap();
     assert!(status.success());
-    let status = wait_exit(&mut child);
+    let status = wait_exit(&mut child, LIMIT, "softgl serve");
     assert!(status.success(), "{status:?}");
     assert!(!sock.exists(), "socket file removed");
     while let Ok(l) = rx.recv_timeout(Duration::from_secs(2)) {

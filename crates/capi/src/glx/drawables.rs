@@ -125,6 +125,11 @@ pub extern "C" fn glXWaitGL() {
         with_current((), |c| {
             c.gl.finish();
             c.present();
+            if c.remote.is_some() {
+                // The last swap's frame is shown before later X rendering (remote mode's
+                // pipelined swaps).
+                crate::remote::complete_swaps();
+            }
         })
     })
 }

@@ -12,13 +12,27 @@
 //! - glXSwapBuffers (`swap`): `SwapSurface`, one round trip: the server finishes, swaps and
 //!   answers with the tiles of the new front buffer that changed.
 //!
+//! Pipelined swaps: with one remote context in the process, glXSwapBuffers sends the swap and
+//! returns without its frame, which stays pending (`Pending`); the next swap reads and shows
+//! it once its own swap is sent, so the server draws frame N+1 while this thread shows frame
+//! N (the two halves of a frame no longer wait for each other: glxgears about 1.6 times as
+//! fast). Every other answer read first completes the pending frame (answers come in order),
+//! and so do glFinish, glXWaitGL and release, so that what the spec orders stays ordered
+//! (GLX 1.4 section 3.3.9: X rendering after glXWaitGL sees the frame). A frame the
+//! application does not come back for within `LATE` (it drew, swapped and sleeps in its event
+//! loop) is shown by a thread of softgl's through an X connection of its own
+//! (`glx::present::side`), as it may not touch the application's display. With several
+//! contexts (which threads may drive at once), swaps wait for their frames, as before.
+//!
 //! A drawable's surface is destroyed on the server when the drawable is gone here (its entry
 //! holds it weakly; dead entries are swept at every binding).
 
-use std::sync::{Arc, Weak};
+use std::sync::{Arc, Condvar, Mutex, OnceLock, Weak};
+use std::time::Duration;
 
 use ::glx::binding::Binding;
 use ::glx::drawable::GlxDrawable;
+use ::glx::present::side::SideTarget;
 use wire::{ContextConfig, FrameBuffer};
 
 use super::{bind_replica, link, write_front, Link, Remote};
@@ -32,6 +46,126 @@ pub(super) struct SurfaceEntry {
     /// The contents epoch of the drawable's framebuffer at the last frame written into it
     /// (`write_front`).
     front_epoch: u64,
+}
+
+/// How long a pending frame waits for the application before softgl's own thread shows it.
+const LATE: Duration = Duration::from_millis(10);
+
+/// A swap sent to the server whose frame is still to be read (see the module doc).
+#[derive(Debug)]
+pub(super) struct Pending {
+    id: u32,
+    seq: u32,
+    drawable: Arc<GlxDrawable>,
+    /// Whether the window answered the swap's size query (the frame is shown only then).
+    shown: bool,
+    /// Where softgl's own thread shows it (None: it cannot).
+    side: Option<SideTarget>,
+    /// Which pending swap this is, for the watch thread.
+    generation: u64,
+}
+
+/// Where a completed frame is shown from.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum ShowFrom {
+    /// The application's thread, through its display (the presenter's MIT-SHM path).
+    Application,
+    /// softgl's watch thread, through the side connection.
+    Side,
+}
+
+impl Link {
+    /// Reads and shows the pending swap's frame, if any (on the application's thread).
+    pub(super) fn complete_swap(&mut self) {
+        self.finish_pending(ShowFrom::Application);
+    }
+
+    fn finish_pending(&mut self, from: ShowFrom) {
+        let Some(p) = self.pending.take() else { return };
+        match self.conn.swap_answer(p.id, p.seq) {
+            Ok(frame) if p.shown => write_front(
+                &p.drawable.fb,
+                &frame,
+                epoch_of(&mut self.surfaces, p.id, &mut 0),
+            ),
+            Ok(_) => return,
+            Err(e) => self.lost(e),
+        }
+        // A failed put (the window is gone) has no GL error; the next make-current reports
+        // it.
+        match (from, &p.side) {
+            (ShowFrom::Application, _) => {
+                let _ = p.drawable.show_swapped();
+            }
+            (ShowFrom::Side, Some(t)) => {
+                if let Err(e) = p.drawable.present_front_side(t) {
+                    side_failed(&e);
+                }
+            }
+            (ShowFrom::Side, None) => {}
+        }
+    }
+}
+
+/// Says once that the side connection does not work (frames the application leaves pending
+/// then show at its next swap or GL call that waits).
+fn side_failed(why: &str) {
+    static SAID: std::sync::Once = std::sync::Once::new();
+    SAID.call_once(|| {
+        eprintln!("softgl: cannot show a late remote frame from softgl's own X connection: {why}")
+    });
+}
+
+/// The watch thread's state: the generation of the newest pending swap.
+struct Watch {
+    newest: Mutex<u64>,
+    wake: Condvar,
+}
+
+static WATCH: OnceLock<Option<Arc<Watch>>> = OnceLock::new();
+
+/// Tells the watch thread (started at the first pipelined swap) of pending swap `generation`.
+/// False when there is no watch thread (it could not be started): the swap then waits.
+fn watch(generation: u64) -> bool {
+    let w = WATCH.get_or_init(|| {
+        let w = Arc::new(Watch {
+            newest: Mutex::new(0),
+            wake: Condvar::new(),
+        });
+        let theirs = w.clone();
+        std::thread::Builder::new()
+            .name("softgl-frames".into())
+            .spawn(move || watch_loop(&theirs))
+            .ok()
+            .map(|_| w)
+    });
+    let Some(w) = w else { return false };
+    *w.newest.lock().unwrap_or_else(|e| e.into_inner()) = generation;
+    w.wake.notify_one();
+    true
+}
+
+/// Shows a pending frame that is still pending `LATE` after its swap. Wakes at most once per
+/// `LATE` while swaps keep coming.
+fn watch_loop(w: &Watch) {
+    let mut seen = 0;
+    loop {
+        let newest = {
+            let g = w.newest.lock().unwrap_or_else(|e| e.into_inner());
+            *w.wake
+                .wait_while(g, |g| *g == seen)
+                .unwrap_or_else(|e| e.into_inner())
+        };
+        seen = newest;
+        std::thread::sleep(LATE);
+        // Never unwinds out of the thread: a panic here would only lose this frame's show.
+        let _ = std::panic::catch_unwind(|| {
+            let mut l = link();
+            if l.pending.as_ref().is_some_and(|p| p.generation == newest) {
+                l.finish_pending(ShowFrom::Side);
+            }
+        });
+    }
 }
 
 /// The size and buffers of a drawable's framebuffer.
@@ -139,6 +273,7 @@ pub fn present(r: &mut Remote, gl: &mut gl::Context, b: &Binding) {
         let mut guard = link();
         let l = &mut *guard;
         l.queue(r);
+        l.complete_swap();
         l.frames += 1;
         match l.conn.read_surface(id, FrameBuffer::Front) {
             Ok(frame) => write_front(&b.draw.fb, &frame, epoch_of(&mut l.surfaces, id, &mut 0)),
@@ -181,9 +316,9 @@ fn swaps(d: &GlxDrawable) -> bool {
 }
 
 /// Swaps surface `id` of drawable `d` (single-buffered drawables and pixmaps: nothing, as in
-/// process) and shows its new front buffer; the window's size when it was shown (asked for
-/// while the server draws).
-fn swap_surface(l: &mut Link, id: u32, d: &GlxDrawable) -> Option<(u32, u32)> {
+/// process) and shows its new front buffer, or leaves it pending (see the module doc); the
+/// window's size (asked for while the server draws).
+fn swap_surface(l: &mut Link, id: u32, d: &Arc<GlxDrawable>) -> Option<(u32, u32)> {
     if !swaps(d) {
         return None;
     }
@@ -192,14 +327,23 @@ fn swap_surface(l: &mut Link, id: u32, d: &GlxDrawable) -> Option<(u32, u32)> {
     // X's round trip while the server draws. A failed one or a failed put (the window is
     // gone) has no GL error; the next make-current reports it.
     let win = d.swap_round_trip().ok().flatten();
-    match l.conn.swap_answer(id, seq) {
-        Ok(frame) if win.is_some() => {
-            write_front(&d.fb, &frame, epoch_of(&mut l.surfaces, id, &mut 0))
-        }
-        Ok(_) => return None,
-        Err(e) => l.lost(e),
+    // The last swap's frame, which came before this one's (and is shown before it).
+    l.complete_swap();
+    let generation = l.frames;
+    let pending = Pending {
+        id,
+        seq,
+        drawable: d.clone(),
+        shown: win.is_some(),
+        side: d.side_target(),
+        generation,
+    };
+    if l.live == 1 && watch(generation) {
+        l.pending = Some(pending);
+    } else {
+        l.pending = Some(pending);
+        l.complete_swap();
     }
-    let _ = d.show_swapped();
     win
 }
 

@@ -107,6 +107,10 @@ struct Link {
     next_surface: u32,
     /// Frames brought back (swaps, presents, OSMesa flushes), for SOFTGL_REMOTE_STATS.
     frames: u64,
+    /// Remote contexts created and not destroyed.
+    live: usize,
+    /// The swap whose frame is still to be read (`glx`, pipelined swaps).
+    pending: Option<glx::Pending>,
 }
 
 /// SOFTGL_REMOTE_STATS: at exit, one line on stderr with the frames and the connection's
@@ -174,6 +178,8 @@ fn open() -> Option<Mutex<Link>> {
                 surfaces: Vec::new(),
                 next_surface: 1,
                 frames: 0,
+                live: 0,
+                pending: None,
             }))
         }
         Err(e) => {
@@ -215,6 +221,7 @@ pub fn new_context(group: &gl::ShareGroup) -> Result<Option<Remote>, Unreachable
         }
     };
     members.fetch_add(1, Ordering::Relaxed);
+    l.live += 1;
     Ok(Some(Remote {
         id,
         bound: None,
@@ -390,7 +397,20 @@ pub fn command(r: &mut Remote, cmd: &Command) {
         || matches!(cmd, Command::Flush | Command::Finish)
         || (edits_shared_objects(cmd) && r.members.load(Ordering::Relaxed) > 1)
     {
-        link().flush(r);
+        let mut l = link();
+        l.flush(r);
+        if matches!(cmd, Command::Finish) {
+            // glFinish: the last swap's frame is on the screen when it returns.
+            l.complete_swap();
+        }
+    }
+}
+
+/// Reads and shows the frame of a swap still pending (`glx`, pipelined swaps): at glXWaitGL
+/// and when a context stops being current, on the application's thread.
+pub fn complete_swaps() {
+    if let Some(m) = LINK.get().and_then(Option::as_ref) {
+        m.lock().unwrap_or_else(|e| e.into_inner()).complete_swap();
     }
 }
 
@@ -410,6 +430,7 @@ pub fn attrib(r: &mut Remote, a: wire::Attrib) {
 pub fn request(r: &mut Remote, cmd: Command) -> Reply {
     let mut l = link();
     l.queue(r);
+    l.complete_swap();
     match l.conn.request(r.id, cmd) {
         Ok(reply) => reply,
         Err(e) => l.lost(e),
@@ -423,6 +444,7 @@ pub fn frame(r: &mut Remote, fb: &SharedFramebuffer) {
     }
     let mut l = link();
     l.queue(r);
+    l.complete_swap();
     l.frames += 1;
     match l.conn.read_frame(r.id, FrameBuffer::Front) {
         Ok(frame) => write_front(fb, &frame, &mut r.front_epoch),
@@ -467,6 +489,7 @@ fn write_front(fb: &SharedFramebuffer, frame: &wire::FrameRead, epoch: &mut u64)
 /// The context is being destroyed.
 pub fn destroy(r: &mut Remote) {
     let mut l = link();
+    l.live -= 1;
     if r.members.fetch_sub(1, Ordering::Relaxed) == 1 {
         l.members.retain(|(_, n)| !Arc::ptr_eq(n, &r.members));
     }

@@ -1,4 +1,5 @@
 //! Helpers shared by the integration tests.
 
+pub mod process;
 pub mod proxy;
 pub mod server;

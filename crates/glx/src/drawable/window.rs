@@ -112,6 +112,45 @@ impl GlxDrawable {
         }
     }
 
+    /// Where a put from another thread goes (`present::side`): None but for a live window.
+    /// Call it on the application's thread (it reads the display's name).
+    pub fn side_target(&self) -> Option<crate::present::side::SideTarget> {
+        let Kind::Window { window, .. } = self.kind else {
+            return None;
+        };
+        let x = crate::xlib::xlib()?;
+        if !self.is_live() || self.format.visual == 0 {
+            return None;
+        }
+        // SAFETY: a live drawable's display is open; XDisplayString gives its NUL-terminated
+        // name, owned by the display; `visual` is a Visual of this display (`config`).
+        let (display, visual) = unsafe {
+            let name = (x.XDisplayString)(self.dpy as *mut Display);
+            if name.is_null() {
+                return None;
+            }
+            let name = std::ffi::CStr::from_ptr(name)
+                .to_string_lossy()
+                .into_owned();
+            (name, (*(self.format.visual as *mut Visual)).visualid)
+        };
+        Some(crate::present::side::SideTarget {
+            display,
+            window: window as u32,
+            visual: visual as u32,
+        })
+    }
+
+    /// Shows the front buffer through the side connection (`present::side`), from a thread
+    /// that is not the application's. Err: why not.
+    pub fn present_front_side(&self, t: &crate::present::side::SideTarget) -> Result<(), String> {
+        if !self.is_live() {
+            return Ok(());
+        }
+        let fb = self.lock_fb();
+        crate::present::side::put_front(t, &fb)
+    }
+
     /// The second half, once the frame is in the front buffer: shows it as
     /// `finish_and_swap` does, converted into the spare image, the put not waited for.
     pub fn show_swapped(&self) -> Result<(), u8> {

@@ -32,13 +32,15 @@
 //!
 //! Modules: `layout` (X pixel layouts), `convert` (the conversion, tile by tile), `target`
 //! (an image and its memory), and one per mechanism: `shm` (MIT-SHM) and `put_image`
-//! (XPutImage). Which X drawable a GLX drawable presents to (a window, a pixmap, nothing for a
+//! (XPutImage), and `side` (a put from another thread than the application's, on an X
+//! connection of softgl's own). Which X drawable a GLX drawable presents to (a window, a pixmap, nothing for a
 //! pbuffer) is the drawable's business (`crate::drawable`).
 
 mod convert;
 mod layout;
 mod put_image;
 mod shm;
+pub mod side;
 mod target;
 #[cfg(test)]
 mod tests;
