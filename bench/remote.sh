@@ -26,8 +26,13 @@ cc -O2 -Wall -o "$out/xgrab" tests/x11/xgrab.c -lX11
 
 dir=$(mktemp -d)
 log=$dir/serve.log
+# Plain loopback TCP (--insecure) with a token, as a local client would use it (TLS: see
+# docs/SECURITY.md); the clients send it as SOFTGL_TOKEN.
+head -c 24 /dev/urandom | od -An -tx1 | tr -d ' \n' >"$dir/token"
+export SOFTGL_TOKEN
+SOFTGL_TOKEN=$(cat "$dir/token")
 "${CARGO_TARGET_DIR:-$root/target}/release/softgl" serve --listen "unix:$dir/s.sock" \
-    --listen tcp:127.0.0.1:0 2>"$log" &
+    --listen tcp:127.0.0.1:0 --insecure --token-file "$dir/token" 2>"$log" &
 spid=$!
 Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>"$dir/display" 2>/dev/null &
 xpid=$!

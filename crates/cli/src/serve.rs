@@ -1,39 +1,78 @@
-//! `softgl serve --listen ADDR [--listen ADDR ...] [--idle-timeout SECS]`: the render server
-//! (`wire::server`). ADDR is `unix:PATH` or `tcp:HOST:PORT` with a loopback HOST (no TLS or
-//! authentication before issue #16). SIGTERM and SIGINT stop it cleanly: the listeners close,
-//! Unix socket files are removed, clients are disconnected, and it exits with status 0.
+//! `softgl serve --listen ADDR [--listen ADDR ...] [options]`: the render server
+//! (`wire::server`, `docs/SECURITY.md`). ADDR is `unix:PATH` or `tcp:HOST:PORT`. TCP needs a
+//! token (`--token-file`) and is TLS (`--tls-cert`, `--tls-key`); plain TCP only with
+//! `--insecure`, on loopback. Unix sockets are owner-only; `--allow-uid` lets other users'
+//! processes in. SIGTERM and SIGINT stop it cleanly: the listeners close, Unix socket files
+//! are removed, clients are disconnected, and it exits with status 0.
+use std::path::Path;
 use std::process::ExitCode;
 use std::time::Duration;
 
 use wire::server::{Server, ServerConfig};
 
-pub const USAGE: &str =
-    "softgl serve --listen unix:PATH|tcp:HOST:PORT [--listen ...] [--idle-timeout SECS]";
+pub const USAGE: &str = "softgl serve --listen unix:PATH|tcp:HOST:PORT [--listen ...] \
+     [--token-file FILE] [--tls-cert FILE --tls-key FILE | --insecure] [--allow-uid UID ...] \
+     [--idle-timeout SECS]";
+
+const HELP: &str = "  --token-file FILE  clients must send this token (SOFTGL_TOKEN / SOFTGL_TOKEN_FILE); needed for TCP
+  --tls-cert FILE, --tls-key FILE  PEM certificate chain and private key: TCP is TLS
+  --insecure  plain TCP, accepted only on loopback addresses
+  --allow-uid UID  a user besides this one whose processes may use the Unix sockets (repeatable)
+  --idle-timeout SECS  disconnect clients silent this long; 0 never (default 600)";
 
 pub fn main(args: &[String]) -> Result<ExitCode, String> {
     let mut listen = Vec::new();
     let mut config = ServerConfig::default();
+    let (mut cert, mut key) = (None, None);
     let mut it = args.iter();
     while let Some(a) = it.next() {
+        let mut value = |flag: &str, what: &str| {
+            it.next()
+                .cloned()
+                .ok_or_else(|| format!("{flag} needs {what}; usage: {USAGE}"))
+        };
         match a.as_str() {
-            "--listen" => listen.push(
-                it.next()
-                    .ok_or_else(|| format!("--listen needs an address; usage: {USAGE}"))?
-                    .clone(),
-            ),
+            "--listen" => listen.push(value("--listen", "an address")?),
             "--idle-timeout" => {
-                let secs: u64 = it
-                    .next()
-                    .and_then(|s| s.parse().ok())
-                    .ok_or_else(|| format!("--idle-timeout needs whole seconds; usage: {USAGE}"))?;
+                let secs: u64 = value("--idle-timeout", "whole seconds")?
+                    .parse()
+                    .map_err(|_| format!("--idle-timeout needs whole seconds; usage: {USAGE}"))?;
                 config.idle_timeout = (secs > 0).then(|| Duration::from_secs(secs));
             }
+            "--token-file" => {
+                let f = value("--token-file", "a file")?;
+                let token = wire::handshake::read_token_file(Path::new(&f))
+                    .map_err(|e| format!("serve: {e}"))?;
+                config.token = Some(token);
+            }
+            "--tls-cert" => cert = Some(value("--tls-cert", "a PEM file")?),
+            "--tls-key" => key = Some(value("--tls-key", "a PEM file")?),
+            "--insecure" => config.insecure = true,
+            "--allow-uid" => {
+                let uid = value("--allow-uid", "a numeric uid")?
+                    .parse()
+                    .map_err(|_| format!("--allow-uid needs a numeric uid; usage: {USAGE}"))?;
+                config.allow_uids.push(uid);
+            }
             "-h" | "--help" => {
-                println!("usage: {USAGE}\n  --idle-timeout 0 never disconnects idle clients (default 600)");
+                println!("usage: {USAGE}\n{HELP}");
                 return Ok(ExitCode::SUCCESS);
             }
             other => return Err(format!("serve: unknown argument '{other}'; usage: {USAGE}")),
         }
+    }
+    match (cert, key) {
+        (Some(c), Some(k)) => {
+            if config.insecure {
+                return Err("serve: --insecure and --tls-cert exclude each other".into());
+            }
+            config.tls = Some(
+                wire::tls::server_config(Path::new(&c), Path::new(&k))
+                    .map_err(|e| format!("serve: {e}"))?,
+            );
+        }
+        (None, None) => {}
+        _ => return Err("serve: --tls-cert and --tls-key go together".into()),
     }
     if listen.is_empty() {
         return Err(format!("serve: no --listen address; usage: {USAGE}"));

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::server::serve;
+use common::server::{serve, TOKEN};
 use imagetest::harness::{Repo, Target};
 
 #[test]
@@ -27,7 +27,11 @@ fn every_scene_renders_remotely_as_in_process() {
         };
         // Raw tiles over the Unix socket, LZ4 ones over TCP.
         for (addr, tiles) in [(&server.unix, "raw"), (&server.tcp, "lz4")] {
-            let envs = [("SOFTGL_SERVER", addr.as_str()), ("SOFTGL_TILES", tiles)];
+            let envs = [
+                ("SOFTGL_SERVER", addr.as_str()),
+                ("SOFTGL_TILES", tiles),
+                ("SOFTGL_TOKEN", TOKEN),
+            ];
             match repo.run_scene_with(&exe, Target::Softgl, &envs) {
                 Ok((img, _)) if img == local => {}
                 Ok(_) => failures.push(format!("{name} over {addr}: image differs")),

@@ -8,7 +8,8 @@ mod common;
 
 use std::process::Command;
 
-use common::server::serve;
+use common::process::build_osmesa_program;
+use common::server::{serve, TOKEN};
 use imagetest::harness::Repo;
 
 #[test]
@@ -16,16 +17,7 @@ fn partly_changed_frames_equal_in_process() {
     let repo = Repo::here();
     let lib = repo.lib_dir();
     let dir = tempfile::tempdir().unwrap();
-    let exe = dir.path().join("frames");
-    let built = Command::new("cc")
-        .arg(repo.root.join("tests/remote/frames.c"))
-        .arg("-o")
-        .arg(&exe)
-        .arg(format!("-L{}", lib.display()))
-        .args(["-Wl,--no-as-needed", "-lOSMesa", "-lGL"])
-        .status()
-        .unwrap();
-    assert!(built.success(), "cc tests/remote/frames.c failed");
+    let exe = build_osmesa_program(&repo.root, &lib, "frames", dir.path());
     let run = |envs: &[(&str, &str)]| {
         let out = Command::new(&exe)
             .env("LD_LIBRARY_PATH", &lib)
@@ -46,7 +38,11 @@ fn partly_changed_frames_equal_in_process() {
     assert_ne!(local[..frame], local[frame..2 * frame]);
     let server = serve();
     for (addr, tiles) in [(&server.unix, "raw"), (&server.tcp, "lz4")] {
-        let remote = run(&[("SOFTGL_SERVER", addr), ("SOFTGL_TILES", tiles)]);
+        let remote = run(&[
+            ("SOFTGL_SERVER", addr),
+            ("SOFTGL_TILES", tiles),
+            ("SOFTGL_TOKEN", TOKEN),
+        ]);
         assert_eq!(remote.len(), local.len(), "over {addr}");
         let first_bad = remote.iter().zip(&local).position(|(a, b)| a != b);
         assert_eq!(first_bad, None, "over {addr}: byte {first_bad:?} differs");

@@ -49,7 +49,7 @@ fn a_frame_left_pending_is_shown() {
             .stdin(Stdio::null())
             .stdout(Stdio::piped());
         if let Some(a) = addr {
-            cmd.env("SOFTGL_SERVER", a);
+            cmd.envs(server.env(a));
         }
         let mut child = cmd.spawn().unwrap();
         let out = child.stdout.take().unwrap();

@@ -8,12 +8,11 @@
 
 mod common;
 
-use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
-use std::sync::mpsc;
 use std::time::Duration;
 
-use common::{proxy, server::serve};
+use common::proxy;
+use common::server::{serve, TOKEN};
 use imagetest::harness::Repo;
 use imagetest::xvfb::{need, Xvfb, GLXGEARS, XVFB};
 
@@ -33,19 +32,14 @@ fn glxgears_pays_one_round_trip_per_frame() {
         .env("DISPLAY", x.display())
         .env("LD_LIBRARY_PATH", &lib)
         .env("SOFTGL_SERVER", &addr)
+        .env("SOFTGL_TOKEN", TOKEN)
         .env("vblank_mode", "0")
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
         .unwrap();
-    let (tx, rx) = mpsc::channel();
-    let out = child.stdout.take().unwrap();
-    std::thread::spawn(move || {
-        for line in BufReader::new(out).lines().map_while(Result::ok) {
-            let _ = tx.send(line);
-        }
-    });
+    let rx = crate::common::process::lines(child.stdout.take().unwrap());
     // glxgears prints "N frames in 5.0 seconds = F FPS" every five seconds.
     let line = rx.recv_timeout(Duration::from_secs(30));
     let _ = child.kill();

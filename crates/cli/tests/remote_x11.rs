@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::server::serve;
+use common::server::{serve, TOKEN};
 use imagetest::harness::{Repo, Target};
 use imagetest::x11;
 use imagetest::xvfb::{need, GLXGEARS, XVFB};
@@ -32,7 +32,11 @@ fn every_x11_program_renders_remotely_as_in_process() {
             }
         };
         for (addr, tiles) in [(&server.unix, "raw"), (&server.tcp, "lz4")] {
-            let envs = [("SOFTGL_SERVER", addr.as_str()), ("SOFTGL_TILES", tiles)];
+            let envs = [
+                ("SOFTGL_SERVER", addr.as_str()),
+                ("SOFTGL_TILES", tiles),
+                ("SOFTGL_TOKEN", TOKEN),
+            ];
             match x11::render_with(&repo, name, Target::Softgl, &envs) {
                 Ok(img) if img == local => {}
                 Ok(img) => {
@@ -64,7 +68,7 @@ fn glxgears_runs_remotely() {
     let repo = Repo::here();
     let server = serve();
     for addr in [&server.unix, &server.tcp] {
-        let envs = [("SOFTGL_SERVER", addr.as_str())];
+        let envs = server.env(addr);
         let (status, img) = x11::glxgears_with(&repo, Target::Softgl, 2, &[], &envs)
             .unwrap_or_else(|e| panic!("glxgears over {addr}: {e}"));
         assert!(

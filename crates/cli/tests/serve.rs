@@ -3,9 +3,7 @@
 //! disconnects, and on SIGTERM exits with status 0 having removed its socket file. A
 //! non-loopback TCP address is refused with a message naming issue #16. Bounded in time.
 
-use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
-use std::sync::mpsc;
 use std::time::Duration;
 
 mod common;
@@ -21,18 +19,16 @@ fn serve_draws_for_clients_and_stops_on_sigterm() {
     let dir = tempfile::tempdir().unwrap();
     let sock = dir.path().join("softgl.sock");
     let unix = format!("unix:{}", sock.display());
+    let token = dir.path().join("token");
+    std::fs::write(&token, "serve-test\n").unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_softgl"))
         .args(["serve", "--listen", &unix, "--listen", "tcp:127.0.0.1:0"])
+        .args(["--insecure", "--token-file"])
+        .arg(&token)
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    let (tx, rx) = mpsc::channel();
-    let stderr = child.stderr.take().unwrap();
-    std::thread::spawn(move || {
-        for line in BufReader::new(stderr).lines().map_while(Result::ok) {
-            let _ = tx.send(line);
-        }
-    });
+    let rx = crate::common::process::lines(child.stderr.take().unwrap());
     let mut log = Vec::new();
     let next_line = |log: &mut Vec<String>| {
         let l = rx.recv_timeout(LIMIT).expect("a log line in time");
@@ -50,7 +46,8 @@ fn serve_draws_for_clients_and_stops_on_sigterm() {
     assert!(sock.exists());
 
     for addr in [unix.as_str(), tcp.as_str()] {
-        let mut c = Connection::connect(addr).unwrap();
+        let hello = wire::ClientHello::new(0).with_token(b"serve-test");
+        let mut c = Connection::connect_with(addr, &hello).unwrap();
         c.set_timeout(Some(LIMIT)).unwrap();
         c.create_context(7, 16, 16, ContextConfig::default(), None)
             .unwrap();
@@ -89,18 +86,50 @@ fn serve_draws_for_clients_and_stops_on_sigterm() {
 }
 
 #[test]
-fn serve_refuses_non_loopback_tcp_and_bad_arguments() {
-    let out = Command::new(env!("CARGO_BIN_EXE_softgl"))
-        .args(["serve", "--listen", "tcp:0.0.0.0:0"])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("loopback") && err.contains("#16"), "{err}");
+fn serve_refuses_unsafe_tcp_and_bad_arguments() {
+    let dir = tempfile::tempdir().unwrap();
+    let token = dir.path().join("token");
+    std::fs::write(&token, "t\n").unwrap();
+    let token = token.to_str().unwrap();
+    let empty = dir.path().join("empty");
+    std::fs::write(&empty, "\n").unwrap();
+    let empty = empty.to_str().unwrap();
+    for (args, why) in [
+        (&["--listen", "tcp:127.0.0.1:0"][..], "token"),
+        (
+            &["--listen", "tcp:127.0.0.1:0", "--token-file", token],
+            "TLS",
+        ),
+        (
+            &[
+                "--listen",
+                "tcp:0.0.0.0:0",
+                "--token-file",
+                token,
+                "--insecure",
+            ],
+            "loopback",
+        ),
+        (&["--listen", "unix:/tmp/x", "--token-file", empty], "empty"),
+        (
+            &["--listen", "unix:/tmp/x", "--tls-cert", token],
+            "together",
+        ),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_softgl"))
+            .arg("serve")
+            .args(args)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(why), "{args:?}: {err}");
+    }
     for args in [
         &["serve"][..],
         &["serve", "--listen"],
         &["serve", "--bogus"],
+        &["serve", "--listen", "unix:/tmp/x", "--allow-uid", "me"],
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_softgl"))
             .args(args)

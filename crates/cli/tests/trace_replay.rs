@@ -112,9 +112,7 @@ fn remote_scenes_replay_pixel_for_pixel() {
     assert!(picked.len() >= 5, "only {} scenes picked", picked.len());
     let failures: Vec<String> = picked
         .iter()
-        .filter_map(|n| {
-            replay_scene_with(&repo, tmp.path(), n, &[("SOFTGL_SERVER", &server.unix)]).err()
-        })
+        .filter_map(|n| replay_scene_with(&repo, tmp.path(), n, &server.env(&server.unix)).err())
         .collect();
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -56,60 +56,101 @@ impl Address {
     }
 }
 
-/// A connected stream of either kind.
+/// A connected stream: a Unix socket, plain TCP, or TLS over TCP (`crate::tls`).
 #[derive(Debug)]
 pub enum Stream {
     Unix(UnixStream),
     Tcp(TcpStream),
+    TlsClient(Box<crate::tls::ClientStream>),
+    TlsServer(Box<crate::tls::ServerStream>),
 }
 
 impl Stream {
+    /// Connects to `addr`; TCP is TLS as `tls::client_wants_tls` decides, configured from
+    /// the environment.
     pub fn connect(addr: &Address) -> Result<Stream> {
+        Self::connect_tls(addr, None)
+    }
+
+    /// [`Stream::connect`]; with `tls`, a TCP address is TLS with that configuration.
+    pub fn connect_tls(
+        addr: &Address,
+        tls: Option<std::sync::Arc<rustls::ClientConfig>>,
+    ) -> Result<Stream> {
         match addr {
             Address::Unix(p) => Ok(Stream::Unix(UnixStream::connect(p)?)),
             Address::Tcp(h, port) => {
-                let s = TcpStream::connect(&Address::resolve(h, *port)?[..])?;
+                let addrs = Address::resolve(h, *port)?;
+                let s = TcpStream::connect(&addrs[..])?;
                 // Batches are written whole; small requests must not wait for Nagle.
                 s.set_nodelay(true)?;
+                if tls.is_some() || crate::tls::client_wants_tls(&addrs) {
+                    // The handshake must not wait forever for a silent server.
+                    s.set_read_timeout(Some(Duration::from_secs(30)))?;
+                    let t = crate::tls::connect(s, h, tls)?;
+                    return Ok(Stream::TlsClient(Box::new(t)));
+                }
                 Ok(Stream::Tcp(s))
             }
         }
     }
 
-    /// Whether the peer is on this machine: a Unix socket, or TCP to a loopback address.
-    pub fn is_local(&self) -> bool {
+    /// The TCP socket under a TCP or TLS stream.
+    fn tcp(&self) -> Option<&TcpStream> {
         match self {
-            Stream::Unix(_) => true,
-            Stream::Tcp(s) => s.peer_addr().is_ok_and(|a| a.ip().is_loopback()),
+            Stream::Unix(_) => None,
+            Stream::Tcp(s) => Some(s),
+            Stream::TlsClient(s) => Some(&s.sock),
+            Stream::TlsServer(s) => Some(&s.sock),
         }
     }
 
+    /// Whether the stream is encrypted (TLS).
+    pub fn is_tls(&self) -> bool {
+        matches!(self, Stream::TlsClient(_) | Stream::TlsServer(_))
+    }
+
+    /// Whether the peer is on this machine: a Unix socket, or TCP to a loopback address.
+    pub fn is_local(&self) -> bool {
+        match self.tcp() {
+            None => true,
+            Some(s) => s.peer_addr().is_ok_and(|a| a.ip().is_loopback()),
+        }
+    }
+
+    /// A second handle on the socket: for a TLS stream, on its TCP socket, good for
+    /// `shutdown` only (reading or writing it would bypass TLS).
     pub fn try_clone(&self) -> io::Result<Stream> {
         Ok(match self {
             Stream::Unix(s) => Stream::Unix(s.try_clone()?),
             Stream::Tcp(s) => Stream::Tcp(s.try_clone()?),
+            Stream::TlsClient(s) => Stream::Tcp(s.sock.try_clone()?),
+            Stream::TlsServer(s) => Stream::Tcp(s.sock.try_clone()?),
         })
     }
 
     pub fn set_read_timeout(&self, t: Option<Duration>) -> io::Result<()> {
-        match self {
-            Stream::Unix(s) => s.set_read_timeout(t),
-            Stream::Tcp(s) => s.set_read_timeout(t),
+        match (self, self.tcp()) {
+            (Stream::Unix(s), _) => s.set_read_timeout(t),
+            (_, Some(s)) => s.set_read_timeout(t),
+            _ => Ok(()),
         }
     }
 
     pub fn set_write_timeout(&self, t: Option<Duration>) -> io::Result<()> {
-        match self {
-            Stream::Unix(s) => s.set_write_timeout(t),
-            Stream::Tcp(s) => s.set_write_timeout(t),
+        match (self, self.tcp()) {
+            (Stream::Unix(s), _) => s.set_write_timeout(t),
+            (_, Some(s)) => s.set_write_timeout(t),
+            _ => Ok(()),
         }
     }
 
     /// Shuts both directions down (a thread blocked reading it wakes up with end of stream).
     pub fn shutdown(&self) -> io::Result<()> {
-        match self {
-            Stream::Unix(s) => s.shutdown(std::net::Shutdown::Both),
-            Stream::Tcp(s) => s.shutdown(std::net::Shutdown::Both),
+        match (self, self.tcp()) {
+            (Stream::Unix(s), _) => s.shutdown(std::net::Shutdown::Both),
+            (_, Some(s)) => s.shutdown(std::net::Shutdown::Both),
+            _ => Ok(()),
         }
     }
 }
@@ -119,6 +160,8 @@ impl Read for Stream {
         match self {
             Stream::Unix(s) => s.read(buf),
             Stream::Tcp(s) => s.read(buf),
+            Stream::TlsClient(s) => s.read(buf),
+            Stream::TlsServer(s) => s.read(buf),
         }
     }
 }
@@ -128,6 +171,8 @@ impl Write for Stream {
         match self {
             Stream::Unix(s) => s.write(buf),
             Stream::Tcp(s) => s.write(buf),
+            Stream::TlsClient(s) => s.write(buf),
+            Stream::TlsServer(s) => s.write(buf),
         }
     }
 
@@ -135,6 +180,8 @@ impl Write for Stream {
         match self {
             Stream::Unix(s) => s.flush(),
             Stream::Tcp(s) => s.flush(),
+            Stream::TlsClient(s) => s.flush(),
+            Stream::TlsServer(s) => s.flush(),
         }
     }
 }

@@ -28,8 +28,9 @@ pub struct FrameRead<'a> {
 }
 
 pub struct Connection {
+    /// The stream, read through a buffer and written through `get_mut` (one object, as a
+    /// TLS stream must be).
     reader: BufReader<Stream>,
-    writer: Stream,
     features: u64,
     next_seq: u32,
     /// The last frame of each context, which the next frame's tiles update.
@@ -58,7 +59,8 @@ pub struct LinkStats {
 
 impl Connection {
     /// Connects to `addr` ("unix:PATH" or "tcp:HOST:PORT") and does the handshake, asking for
-    /// raw tiles (`features::RAW_TILES`) when the server is on this machine.
+    /// raw tiles (`features::RAW_TILES`) when the server is on this machine, with the
+    /// environment's token (`SOFTGL_TOKEN` / `SOFTGL_TOKEN_FILE`) if it has one.
     pub fn connect(addr: &str) -> Result<Connection> {
         let stream = Stream::connect(&Address::parse(addr)?)?;
         let features = if stream.is_local() {
@@ -66,7 +68,7 @@ impl Connection {
         } else {
             0
         };
-        Self::handshake(stream, &ClientHello::new(features))
+        Self::handshake(stream, &crate::handshake::hello_from_env(features)?)
     }
 
     /// [`Connection::connect`] with a hello of the caller's.
@@ -74,11 +76,22 @@ impl Connection {
         Self::handshake(Stream::connect(&Address::parse(addr)?)?, hello)
     }
 
+    /// [`Connection::connect_with`] over TLS with `tls` (for a TCP address).
+    pub fn connect_tls(
+        addr: &str,
+        hello: &ClientHello,
+        tls: std::sync::Arc<rustls::ClientConfig>,
+    ) -> Result<Connection> {
+        Self::handshake(
+            Stream::connect_tls(&Address::parse(addr)?, Some(tls))?,
+            hello,
+        )
+    }
+
     fn handshake(mut stream: Stream, hello: &ClientHello) -> Result<Connection> {
         let features = client_handshake(&mut stream, hello)?;
         Ok(Connection {
-            reader: BufReader::new(stream.try_clone()?),
-            writer: stream,
+            reader: BufReader::new(stream),
             features,
             next_seq: 0,
             frames: HashMap::new(),
@@ -93,8 +106,8 @@ impl Connection {
     /// Gives up on a read or write that waits longer than `t` (None: wait forever, the
     /// default): the call fails with an I/O error of kind WouldBlock or TimedOut.
     pub fn set_timeout(&mut self, t: Option<std::time::Duration>) -> Result<()> {
-        self.writer.set_read_timeout(t)?;
-        self.writer.set_write_timeout(t)?;
+        self.reader.get_ref().set_read_timeout(t)?;
+        self.reader.get_ref().set_write_timeout(t)?;
         Ok(())
     }
 
@@ -117,10 +130,10 @@ impl Connection {
     fn write(&mut self, bytes: &[u8]) -> Result<()> {
         self.stats.bytes_sent += (self.queued.len() + bytes.len()) as u64;
         if self.queued.is_empty() {
-            self.writer.write_all(bytes)?;
+            self.reader.get_mut().write_all(bytes)?;
         } else {
             self.queued.extend_from_slice(bytes);
-            let r = self.writer.write_all(&self.queued);
+            let r = self.reader.get_mut().write_all(&self.queued);
             self.queued.clear();
             r?;
         }
@@ -313,14 +326,14 @@ impl Connection {
     /// Says goodbye and closes.
     pub fn goodbye(mut self) -> Result<()> {
         self.send(&ClientMessage::Goodbye)?;
-        self.writer.flush()?;
+        self.reader.get_mut().flush()?;
         Ok(())
     }
 
     /// Sends raw bytes (tests of the server's validation).
     #[doc(hidden)]
     pub fn send_raw(&mut self, bytes: &[u8]) -> Result<()> {
-        self.writer.write_all(bytes)?;
+        self.reader.get_mut().write_all(bytes)?;
         Ok(())
     }
 

@@ -29,8 +29,12 @@ pub mod features {
 /// the intersection of what the client asks and what it knows).
 pub const SUPPORTED_FEATURES: u64 = features::RAW_TILES;
 
-/// `auth_method` 0: no authentication (the only method until TLS and authentication arrive).
+/// `auth_method` 0: no authentication (accepted only by a server without a token).
 pub const AUTH_NONE: u8 = 0;
+
+/// `auth_method` 1: `auth` is the server's token (`softgl serve --token-file`), compared in
+/// constant time before anything else of the client is read.
+pub const AUTH_TOKEN: u8 = 1;
 
 /// Server hello status codes.
 pub mod status {
@@ -38,6 +42,10 @@ pub mod status {
     pub const VERSION_UNSUPPORTED: u8 = 1;
     pub const AUTH_REFUSED: u8 = 2;
     pub const BAD_HELLO: u8 = 3;
+    /// The listener is TLS and the client spoke in the clear (or the reverse).
+    pub const TLS_REQUIRED: u8 = 4;
+    /// Refused for a reason of the server's (its client limit, a peer uid not allowed).
+    pub const UNAVAILABLE: u8 = 5;
 }
 
 /// What the client sends first.
@@ -59,6 +67,65 @@ impl ClientHello {
             auth_method: AUTH_NONE,
             auth: Vec::new(),
         }
+    }
+
+    /// The same hello, authenticated by `token` (`AUTH_TOKEN`).
+    pub fn with_token(mut self, token: &[u8]) -> Self {
+        self.auth_method = AUTH_TOKEN;
+        self.auth = token.to_vec();
+        self
+    }
+}
+
+/// A hello asking for `features`, with the token of the environment (`token_from_env`) when
+/// it has one.
+pub fn hello_from_env(features: u64) -> Result<ClientHello> {
+    let hello = ClientHello::new(features);
+    Ok(match token_from_env()? {
+        Some(t) => hello.with_token(&t),
+        None => hello,
+    })
+}
+
+/// A token as a file holds it: its bytes without trailing whitespace (the newline an editor
+/// or `echo` adds). Err for an empty token or a file that cannot be read.
+pub fn read_token_file(path: &std::path::Path) -> Result<Vec<u8>> {
+    let mut t = std::fs::read(path).map_err(|e| {
+        WireError::Protocol(format!(
+            "cannot read the token file {}: {e}",
+            path.display()
+        ))
+    })?;
+    while t.last().is_some_and(|b| b.is_ascii_whitespace()) {
+        t.pop();
+    }
+    if t.is_empty() {
+        return Err(WireError::Protocol(format!(
+            "the token file {} is empty",
+            path.display()
+        )));
+    }
+    if t.len() > u16::MAX as usize {
+        return Err(WireError::Protocol(format!(
+            "the token in {} is longer than {} bytes",
+            path.display(),
+            u16::MAX
+        )));
+    }
+    Ok(t)
+}
+
+/// The token a client sends, from its environment: `SOFTGL_TOKEN` (the token itself), else
+/// `SOFTGL_TOKEN_FILE` (a file holding it, see [`read_token_file`]); Ok(None) with neither.
+pub fn token_from_env() -> Result<Option<Vec<u8>>> {
+    if let Some(t) = std::env::var_os("SOFTGL_TOKEN").filter(|t| !t.is_empty()) {
+        return Ok(Some(
+            std::os::unix::ffi::OsStrExt::as_bytes(t.as_os_str()).to_vec(),
+        ));
+    }
+    match std::env::var_os("SOFTGL_TOKEN_FILE").filter(|t| !t.is_empty()) {
+        Some(p) => read_token_file(std::path::Path::new(&p)).map(Some),
+        None => Ok(None),
     }
 }
 
@@ -162,8 +229,9 @@ pub fn read_server_hello(r: &mut impl Read) -> Result<ServerHello> {
 }
 
 /// The server's side: the answer to `hello` (the caller writes it, then goes on only if its
-/// status is OK).
-pub fn answer(hello: &ClientHello) -> ServerHello {
+/// status is OK). With a `token`, the hello must carry it (`AUTH_TOKEN`, compared in
+/// constant time); without one, only `AUTH_NONE` is accepted.
+pub fn answer(hello: &ClientHello, token: Option<&[u8]>) -> ServerHello {
     let (status, reason) = if hello.version != VERSION {
         (
             status::VERSION_UNSUPPORTED,
@@ -172,11 +240,26 @@ pub fn answer(hello: &ClientHello) -> ServerHello {
                 hello.version
             ),
         )
+    } else if let Some(token) = token {
+        let given = hello.auth_method == AUTH_TOKEN;
+        // Constant time in the token's bytes: a wrong guess says nothing of how much was
+        // right.
+        let right = given && bool::from(subtle::ConstantTimeEq::ct_eq(&hello.auth[..], token));
+        if right {
+            (status::OK, String::new())
+        } else if given {
+            (status::AUTH_REFUSED, "wrong token".to_string())
+        } else {
+            (
+                status::AUTH_REFUSED,
+                "this server needs a token (set SOFTGL_TOKEN or SOFTGL_TOKEN_FILE)".to_string(),
+            )
+        }
     } else if hello.auth_method != AUTH_NONE {
         (
             status::AUTH_REFUSED,
             format!(
-                "authentication method {} is not supported (only 0, none)",
+                "authentication method {} is not accepted: this server has no token",
                 hello.auth_method
             ),
         )

@@ -33,6 +33,7 @@ pub mod message;
 pub mod replay;
 pub mod server;
 pub mod tiles;
+pub mod tls;
 pub mod trace;
 
 pub use addr::Address;

@@ -366,21 +366,53 @@ fn wrong_magic_is_an_error() {
 
 #[test]
 fn server_answers_versions_and_auth() {
-    let ok = handshake::answer(&ClientHello::new(u64::MAX));
+    let ok = handshake::answer(&ClientHello::new(u64::MAX), None);
     assert_eq!(ok.status, handshake::status::OK);
     assert_eq!(ok.features, handshake::SUPPORTED_FEATURES);
     let mut v2 = ClientHello::new(0);
     v2.version = 2;
     assert_eq!(
-        handshake::answer(&v2).status,
+        handshake::answer(&v2, None).status,
         handshake::status::VERSION_UNSUPPORTED
     );
-    let mut auth = ClientHello::new(0);
-    auth.auth_method = 1;
-    assert_eq!(
-        handshake::answer(&auth).status,
-        handshake::status::AUTH_REFUSED
-    );
+    // A token offered to a server without one, and an unknown method.
+    for method in [handshake::AUTH_TOKEN, 7] {
+        let mut auth = ClientHello::new(0);
+        auth.auth_method = method;
+        assert_eq!(
+            handshake::answer(&auth, None).status,
+            handshake::status::AUTH_REFUSED
+        );
+    }
+}
+
+/// With a token: only the same bytes pass; none, a prefix, a longer one or another method
+/// are refused, each with a reason.
+#[test]
+fn server_checks_the_token() {
+    let token = b"s3cret-token".as_slice();
+    let with = |t: &[u8]| handshake::answer(&ClientHello::new(0).with_token(t), Some(token));
+    assert_eq!(with(token).status, handshake::status::OK);
+    for wrong in [&b"s3cret-tokeN"[..], b"s3cret", b"s3cret-token!", b""] {
+        let a = with(wrong);
+        assert_eq!(a.status, handshake::status::AUTH_REFUSED, "{wrong:?}");
+        assert_eq!(a.reason, "wrong token");
+    }
+    let none = handshake::answer(&ClientHello::new(0), Some(token));
+    assert_eq!(none.status, handshake::status::AUTH_REFUSED);
+    assert!(none.reason.contains("SOFTGL_TOKEN"), "{}", none.reason);
+}
+
+/// Token files: trailing whitespace is not part of the token; an empty one is an error.
+#[test]
+fn token_files_are_trimmed_and_checked() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("token");
+    std::fs::write(&p, "abc def\n\n").unwrap();
+    assert_eq!(handshake::read_token_file(&p).unwrap(), b"abc def");
+    std::fs::write(&p, " \n").unwrap();
+    assert!(handshake::read_token_file(&p).is_err());
+    assert!(handshake::read_token_file(&dir.path().join("absent")).is_err());
 }
 
 /// The client side refuses a server that answers with another version or a refusal.

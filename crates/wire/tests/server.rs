@@ -23,7 +23,13 @@ struct Running {
     _dir: tempfile::TempDir,
 }
 
-fn start(config: ServerConfig) -> Running {
+/// The token of the test servers.
+const TOKEN: &[u8] = b"wire-test-token";
+
+/// A server on a Unix socket and plain loopback TCP (`insecure`), both asking for `TOKEN`.
+fn start(mut config: ServerConfig) -> Running {
+    config.token = Some(TOKEN.to_vec());
+    config.insecure = true;
     let dir = tempfile::tempdir().unwrap();
     let sock = format!("unix:{}", dir.path().join("s").display());
     let server = Server::bind(&[sock.as_str(), "tcp:127.0.0.1:0"], config).unwrap();
@@ -53,8 +59,13 @@ impl Running {
     }
 }
 
+/// The hello of the test clients: raw tiles, the token.
+fn hello() -> wire::handshake::ClientHello {
+    wire::handshake::ClientHello::new(wire::features::RAW_TILES).with_token(TOKEN)
+}
+
 fn connect(addr: &str) -> Connection {
-    let mut c = Connection::connect(addr).unwrap();
+    let mut c = Connection::connect_with(addr, &hello()).unwrap();
     c.set_timeout(Some(LIMIT)).unwrap();
     c
 }
@@ -310,6 +321,7 @@ fn a_bad_client_is_dropped_alone() {
 fn idle_clients_time_out() {
     let s = start(ServerConfig {
         idle_timeout: Some(Duration::from_millis(200)),
+        ..ServerConfig::default()
     });
     let mut c = connect(&s.addrs[0]);
     std::thread::sleep(Duration::from_millis(400));
@@ -328,13 +340,44 @@ fn stopping_disconnects_clients() {
     assert!(c.request(1, Command::GetError).is_err());
 }
 
+/// Start-up refusals (docs/SECURITY.md): TCP without a token; TCP without TLS unless
+/// --insecure; --insecure off loopback. (Nothing here listens beyond loopback: a refused
+/// bind binds nothing.)
 #[test]
-fn non_loopback_tcp_is_refused() {
-    let e = Server::bind(&["tcp:0.0.0.0:0"], ServerConfig::default())
-        .err()
-        .expect("refused");
-    let text = e.to_string();
-    assert!(text.contains("loopback") && text.contains("#16"), "{text}");
+fn tcp_needs_a_token_and_tls_or_insecure_loopback() {
+    let refusal = |addr: &str, config: ServerConfig| {
+        Server::bind(&[addr], config)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_else(|| panic!("{addr} was accepted"))
+    };
+    let token = Some(b"t".to_vec());
+    let e = refusal("tcp:127.0.0.1:0", ServerConfig::default());
+    assert!(e.contains("token"), "{e}");
+    let e = refusal(
+        "tcp:127.0.0.1:0",
+        ServerConfig {
+            token: token.clone(),
+            ..ServerConfig::default()
+        },
+    );
+    assert!(e.contains("TLS") && e.contains("--insecure"), "{e}");
+    let insecure = ServerConfig {
+        token: token.clone(),
+        insecure: true,
+        ..ServerConfig::default()
+    };
+    let e = refusal("tcp:0.0.0.0:0", insecure.clone());
+    assert!(e.contains("loopback"), "{e}");
+    assert!(Server::bind(&["tcp:127.0.0.1:0"], insecure).is_ok());
+    // A Unix socket needs neither, and is owner-only.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("s");
+    let addr = format!("unix:{}", path.display());
+    let _s = Server::bind(&[addr.as_str()], ServerConfig::default()).unwrap();
+    use std::os::unix::fs::PermissionsExt;
+    let mode = std::fs::metadata(&path).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode, 0o600, "{mode:o}");
 }
 
 #[test]

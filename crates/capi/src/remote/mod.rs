@@ -152,7 +152,7 @@ fn open() -> Option<Mutex<Link>> {
     // raw tiles otherwise, cheaper to copy than to decompress).
     let lz4 = std::env::var("SOFTGL_TILES").is_ok_and(|t| t == "lz4");
     let conn = if lz4 {
-        Connection::connect_with(&addr, &wire::ClientHello::new(0))
+        wire::handshake::hello_from_env(0).and_then(|h| Connection::connect_with(&addr, &h))
     } else {
         Connection::connect(&addr)
     };

@@ -4,19 +4,28 @@
 // Each test crate uses a part of `common`.
 #![allow(dead_code)]
 
-use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
-use std::sync::mpsc;
 use std::time::Duration;
 
 const LIMIT: Duration = Duration::from_secs(30);
 
-/// A `softgl serve` process, killed when dropped.
+/// The token of the test servers (clients send it as `SOFTGL_TOKEN`).
+pub const TOKEN: &str = "softgl-test-token";
+
+/// A `softgl serve` process, killed when dropped: a Unix socket and plain loopback TCP
+/// (`--insecure`), both asking for [`TOKEN`].
 pub struct Server {
     child: Child,
     pub unix: String,
     pub tcp: String,
     _dir: tempfile::TempDir,
+}
+
+impl Server {
+    /// The environment of a client of `addr`: SOFTGL_SERVER and the token.
+    pub fn env<'a>(&self, addr: &'a str) -> [(&'static str, &'a str); 2] {
+        [("SOFTGL_SERVER", addr), ("SOFTGL_TOKEN", TOKEN)]
+    }
 }
 
 impl Drop for Server {
@@ -29,18 +38,16 @@ impl Drop for Server {
 pub fn serve() -> Server {
     let dir = tempfile::tempdir().unwrap();
     let unix = format!("unix:{}", dir.path().join("s.sock").display());
+    let token = dir.path().join("token");
+    std::fs::write(&token, format!("{TOKEN}\n")).unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_softgl"))
         .args(["serve", "--listen", &unix, "--listen", "tcp:127.0.0.1:0"])
+        .args(["--insecure", "--token-file"])
+        .arg(&token)
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    let (tx, rx) = mpsc::channel();
-    let stderr = child.stderr.take().unwrap();
-    std::thread::spawn(move || {
-        for line in BufReader::new(stderr).lines().map_while(Result::ok) {
-            let _ = tx.send(line);
-        }
-    });
+    let rx = super::process::lines(child.stderr.take().unwrap());
     let mut listening = (false, None);
     while !(listening.0 && listening.1.is_some()) {
         let l = rx

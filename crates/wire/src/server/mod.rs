@@ -32,12 +32,26 @@ pub(crate) fn log(line: &str) {
 pub struct ServerConfig {
     /// A client silent this long (or not reading for this long) is disconnected; None: never.
     pub idle_timeout: Option<Duration>,
+    /// The token every client must send in its hello (`--token-file`); None: none asked
+    /// (Unix sockets only: TCP listeners need one).
+    pub token: Option<Vec<u8>>,
+    /// TCP listeners are TLS with this configuration (`--tls-cert`, `--tls-key`).
+    pub tls: Option<Arc<rustls::ServerConfig>>,
+    /// Plain TCP is allowed, on loopback addresses only (`--insecure`).
+    pub insecure: bool,
+    /// Users besides the server's own whose processes may connect to its Unix sockets
+    /// (`--allow-uid`).
+    pub allow_uids: Vec<u32>,
 }
 
 impl Default for ServerConfig {
     fn default() -> Self {
         ServerConfig {
             idle_timeout: Some(Duration::from_secs(600)),
+            token: None,
+            tls: None,
+            insecure: false,
+            allow_uids: Vec::new(),
         }
     }
 }
@@ -64,11 +78,12 @@ struct Client {
 }
 
 impl Server {
-    /// Binds every address ("unix:PATH", "tcp:HOST:PORT" with a loopback HOST).
+    /// Binds every address ("unix:PATH", "tcp:HOST:PORT"); TCP needs `config.token`, and
+    /// `config.tls` or `config.insecure` with a loopback HOST (`listen`).
     pub fn bind(addrs: &[impl AsRef<str>], config: ServerConfig) -> Result<Server> {
         let listeners = addrs
             .iter()
-            .map(|a| Listener::bind(a.as_ref()))
+            .map(|a| Listener::bind(a.as_ref(), &config))
             .collect::<Result<Vec<_>>>()?;
         Ok(Server {
             listeners,
@@ -104,19 +119,19 @@ impl Server {
             let mut accepted = false;
             for l in &self.listeners {
                 match l.accept() {
-                    Ok(Some((stream, peer))) => {
+                    Ok(Some(a)) => {
                         accepted = true;
                         next_id += 1;
                         let id = next_id;
-                        log(&format!("client {id} connected from {peer}"));
-                        let Ok(clone) = stream.try_clone() else {
+                        log(&format!("client {id} connected from {}", a.peer));
+                        let Ok(clone) = a.stream.try_clone() else {
                             log(&format!("client {id} dropped: cannot clone its socket"));
                             continue;
                         };
                         let config = self.config.clone();
                         let spawned = std::thread::Builder::new()
                             .name(format!("softgl-client-{id}"))
-                            .spawn(move || session::serve(id, stream, &config));
+                            .spawn(move || session::serve(id, a, &config));
                         match spawned {
                             Ok(handle) => clients.push(Client {
                                 handle,

@@ -1,6 +1,8 @@
-//! One client's connection, on its own thread: handshake, then messages in order until
-//! Goodbye, end of stream, an idle timeout or a protocol error (answered with
-//! `ServerMessage::Error`, then the connection is closed; other clients are not affected).
+//! One client's connection, on its own thread: admission (TLS, the peer's uid), handshake
+//! (version, token), then messages in order until Goodbye, end of stream, an idle timeout or
+//! a protocol error (answered with `ServerMessage::Error`, then the connection is closed;
+//! other clients are not affected). Nothing of a client is decoded past its hello before it
+//! is admitted and authenticated (`docs/SECURITY.md`).
 
 use std::io::{self, BufReader, Write};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -13,6 +15,7 @@ use crate::message::{error_code, ClientMessage, ServerMessage};
 use crate::server::batch_stream::is_batch;
 use crate::server::contexts::Contexts;
 use crate::server::frames::Outgoing;
+use crate::server::listen::Accepted;
 use crate::server::{log, ServerConfig};
 
 /// A message as read: a batch still as bytes (the first `len` of the payload buffer),
@@ -27,8 +30,8 @@ fn timed_out(e: &WireError) -> bool {
 }
 
 /// Serves one client until it leaves; logs one line when it does.
-pub(crate) fn serve(id: u64, stream: Stream, config: &ServerConfig) {
-    let end = match run(stream, config) {
+pub(crate) fn serve(id: u64, a: Accepted, config: &ServerConfig) {
+    let end = match run(a, config) {
         Ok(how) => how,
         Err(e) => e,
     };
@@ -45,20 +48,87 @@ fn send_error(w: &mut Stream, code: u32, message: &str) {
     );
 }
 
+/// How long admission and the handshake may take (a client that connects and says nothing
+/// holds a thread this long at most).
+const HANDSHAKE_TIMEOUT: std::time::Duration = std::time::Duration::from_secs(10);
+
+/// Answers the hello of a client that is refused before its handshake is judged (`status`,
+/// `reason`), having read the hello when it is one (so the client reads the answer rather
+/// than a reset connection).
+fn refuse(stream: &mut BufReader<Stream>, status: u8, reason: &str) {
+    let _ = read_client_hello(stream);
+    let _ = write_server_hello(
+        stream.get_mut(),
+        &ServerHello {
+            version: crate::VERSION,
+            features: 0,
+            status,
+            reason: reason.into(),
+        },
+    );
+}
+
+/// Admission: a Unix peer's uid must be the server's or allowed (`--allow-uid`); a TLS
+/// listener's client runs the TLS handshake, a clear hello gets `TLS_REQUIRED`; a plain TCP
+/// listener refuses a TLS hello. The stream to speak on, or why the client was refused.
+fn admit(a: Accepted, config: &ServerConfig) -> Result<Stream, String> {
+    if let Stream::Unix(_) = a.stream {
+        let own = rustix::process::getuid().as_raw();
+        let allowed = a
+            .uid
+            .is_some_and(|u| u == own || config.allow_uids.contains(&u));
+        if !allowed {
+            let why = match a.uid {
+                Some(u) => format!("uid {u} may not use this server (softgl serve --allow-uid)"),
+                None => "the peer's uid cannot be read".to_string(),
+            };
+            refuse(&mut BufReader::new(a.stream), status::UNAVAILABLE, &why);
+            return Err(format!("refused: {why}"));
+        }
+        return Ok(a.stream);
+    }
+    let Stream::Tcp(tcp) = a.stream else {
+        return Ok(a.stream);
+    };
+    let mut first = [0u8; 1];
+    let tls_hello = match tcp.peek(&mut first) {
+        Ok(1) => first[0] == crate::tls::TLS_HANDSHAKE,
+        Ok(_) => return Err("closed the connection before its hello".into()),
+        Err(e) => return Err(format!("i/o error before the hello: {e}")),
+    };
+    match (&a.tls, tls_hello) {
+        (Some(tls), true) => crate::tls::accept(tcp, tls)
+            .map(|s| Stream::TlsServer(Box::new(s)))
+            .map_err(|e| format!("refused: {e}")),
+        (Some(_), false) => {
+            let why = "this server speaks TLS on TCP: set SOFTGL_TLS_CA=FILE (its certificate \
+                       or CA) or SOFTGL_TLS=1 (the system's roots)";
+            refuse(
+                &mut BufReader::new(Stream::Tcp(tcp)),
+                status::TLS_REQUIRED,
+                why,
+            );
+            Err("refused: a client spoke in the clear to a TLS listener".into())
+        }
+        (None, true) => Err("refused: a TLS hello on a plain (--insecure) listener".into()),
+        (None, false) => Ok(Stream::Tcp(tcp)),
+    }
+}
+
 /// Ok(how the client left) or Err(why it was dropped), as log text.
-fn run(stream: Stream, config: &ServerConfig) -> Result<String, String> {
-    stream
-        .set_read_timeout(config.idle_timeout)
-        .and_then(|_| stream.set_write_timeout(config.idle_timeout))
+fn run(a: Accepted, config: &ServerConfig) -> Result<String, String> {
+    a.stream
+        .set_read_timeout(Some(HANDSHAKE_TIMEOUT))
+        .and_then(|_| a.stream.set_write_timeout(Some(HANDSHAKE_TIMEOUT)))
         .map_err(|e| format!("socket setup: {e}"))?;
-    let mut writer = stream;
-    let mut reader = BufReader::new(writer.try_clone().map_err(|e| e.to_string())?);
+    let stream = admit(a, config)?;
+    let mut reader = BufReader::new(stream);
 
     let hello = match read_client_hello(&mut reader) {
         Ok(h) => h,
         Err(e @ WireError::BadMagic(_)) => {
             let _ = write_server_hello(
-                &mut writer,
+                reader.get_mut(),
                 &ServerHello {
                     version: crate::VERSION,
                     features: 0,
@@ -70,11 +140,16 @@ fn run(stream: Stream, config: &ServerConfig) -> Result<String, String> {
         }
         Err(e) => return Err(format!("handshake: {e}")),
     };
-    let ans = answer(&hello);
-    write_server_hello(&mut writer, &ans).map_err(|e| format!("handshake: {e}"))?;
+    let ans = answer(&hello, config.token.as_deref());
+    write_server_hello(reader.get_mut(), &ans).map_err(|e| format!("handshake: {e}"))?;
     if ans.status != status::OK {
         return Err(format!("handshake refused: {}", ans.reason));
     }
+    reader
+        .get_ref()
+        .set_read_timeout(config.idle_timeout)
+        .and_then(|_| reader.get_ref().set_write_timeout(config.idle_timeout))
+        .map_err(|e| format!("socket setup: {e}"))?;
 
     let mut contexts = Contexts::new(ans.features & crate::handshake::features::RAW_TILES != 0);
     // Reused from message to message (`read_payload_into`).
@@ -91,13 +166,13 @@ fn run(stream: Stream, config: &ServerConfig) -> Result<String, String> {
             Ok(Some(m)) => m,
             Ok(None) => return Ok("closed the connection".into()),
             Err(e) if timed_out(&e) => {
-                send_error(&mut writer, error_code::TIMEOUT, "idle timeout");
+                send_error(reader.get_mut(), error_code::TIMEOUT, "idle timeout");
                 return Err("idle timeout".into());
             }
             Err(WireError::Io(e)) => return Err(format!("i/o error: {e}")),
             Err(e) => {
                 let text = e.to_string();
-                send_error(&mut writer, error_code::MALFORMED, &text);
+                send_error(reader.get_mut(), error_code::MALFORMED, &text);
                 return Err(format!("protocol error: {text}"));
             }
         };
@@ -111,17 +186,17 @@ fn run(stream: Stream, config: &ServerConfig) -> Result<String, String> {
         }
         match answer {
             Ok(None) => {}
-            Ok(Some(reply)) => match send(&mut writer, reply) {
+            Ok(Some(reply)) => match send(reader.get_mut(), reply) {
                 Ok(()) => {}
                 Err(WireError::TooLarge(n)) => {
                     let text = format!("answer of {n} bytes exceeds the message limit");
-                    send_error(&mut writer, error_code::SERVER, &text);
+                    send_error(reader.get_mut(), error_code::SERVER, &text);
                     return Err(text);
                 }
                 Err(e) => return Err(format!("i/o error: {e}")),
             },
             Err((code, text)) => {
-                send_error(&mut writer, code, &text);
+                send_error(reader.get_mut(), code, &text);
                 return Err(format!("protocol error: {text}"));
             }
         }
