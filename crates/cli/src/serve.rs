@@ -12,13 +12,30 @@ use wire::server::{Server, ServerConfig};
 
 pub const USAGE: &str = "softgl serve --listen unix:PATH|tcp:HOST:PORT [--listen ...] \
      [--token-file FILE] [--tls-cert FILE --tls-key FILE | --insecure] [--allow-uid UID ...] \
-     [--idle-timeout SECS]";
+     [--idle-timeout SECS] [--max-clients N] [--max-contexts N] [--max-message BYTES] \
+     [--max-client-mem BYTES]";
 
 const HELP: &str = "  --token-file FILE  clients must send this token (SOFTGL_TOKEN / SOFTGL_TOKEN_FILE); needed for TCP
   --tls-cert FILE, --tls-key FILE  PEM certificate chain and private key: TCP is TLS
   --insecure  plain TCP, accepted only on loopback addresses
   --allow-uid UID  a user besides this one whose processes may use the Unix sockets (repeatable)
-  --idle-timeout SECS  disconnect clients silent this long; 0 never (default 600)";
+  --idle-timeout SECS  disconnect clients silent this long; 0 never (default 600)
+  --max-clients N  clients served at once; one more is refused (default 256)
+  --max-contexts N  contexts, and surfaces, per client (default 64)
+  --max-message BYTES  largest message a client may send (default and most 64M)
+  --max-client-mem BYTES  a client's framebuffers at most (default 1G)
+  BYTES: a number, or one with K, M or G (1024-based)";
+
+/// A byte count: digits, optionally followed by K, M or G (1024-based).
+fn bytes(s: &str) -> Option<u64> {
+    let (digits, shift) = match s.as_bytes().last()? {
+        b'K' | b'k' => (&s[..s.len() - 1], 10),
+        b'M' | b'm' => (&s[..s.len() - 1], 20),
+        b'G' | b'g' => (&s[..s.len() - 1], 30),
+        _ => (s, 0),
+    };
+    digits.parse::<u64>().ok()?.checked_mul(1 << shift)
+}
 
 pub fn main(args: &[String]) -> Result<ExitCode, String> {
     let mut listen = Vec::new();
@@ -48,6 +65,36 @@ pub fn main(args: &[String]) -> Result<ExitCode, String> {
             "--tls-cert" => cert = Some(value("--tls-cert", "a PEM file")?),
             "--tls-key" => key = Some(value("--tls-key", "a PEM file")?),
             "--insecure" => config.insecure = true,
+            "--max-clients" => {
+                config.max_clients = value("--max-clients", "a count")?
+                    .parse()
+                    .ok()
+                    .filter(|&n| n > 0)
+                    .ok_or_else(|| {
+                        format!("--max-clients needs a count above 0; usage: {USAGE}")
+                    })?;
+            }
+            "--max-contexts" => {
+                config.limits.max_contexts = value("--max-contexts", "a count")?
+                    .parse()
+                    .ok()
+                    .filter(|&n| n > 0)
+                    .ok_or_else(|| {
+                        format!("--max-contexts needs a count above 0; usage: {USAGE}")
+                    })?;
+            }
+            "--max-message" => {
+                config.max_message = bytes(&value("--max-message", "a size")?)
+                    .filter(|&n| (1024..=u64::from(wire::MAX_MESSAGE)).contains(&n))
+                    .ok_or_else(|| {
+                        format!("--max-message needs a size from 1K to 64M; usage: {USAGE}")
+                    })? as u32;
+            }
+            "--max-client-mem" => {
+                config.limits.max_framebuffer_bytes = bytes(&value("--max-client-mem", "a size")?)
+                    .filter(|&n| n > 0)
+                    .ok_or_else(|| format!("--max-client-mem needs a size; usage: {USAGE}"))?;
+            }
             "--allow-uid" => {
                 let uid = value("--allow-uid", "a numeric uid")?
                     .parse()

@@ -40,7 +40,8 @@ impl fmt::Display for WireError {
             WireError::TooLarge(n) => {
                 write!(
                     f,
-                    "message of {n} bytes exceeds {} bytes",
+                    "message of {n} bytes exceeds the limit (at most {} bytes; a server's \
+                     --max-message may be lower)",
                     crate::MAX_MESSAGE
                 )
             }

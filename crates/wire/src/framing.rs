@@ -63,6 +63,16 @@ pub fn read_payload(r: &mut impl Read) -> Result<Option<Vec<u8>>> {
 /// is, in as few reads as the stream gives (no allocation, no zeroing); a shorter one grows
 /// as the bytes arrive, as [`read_payload`]'s does.
 pub fn read_payload_into(r: &mut impl Read, buf: &mut Vec<u8>) -> Result<Option<usize>> {
+    read_payload_limited(r, buf, MAX_MESSAGE)
+}
+
+/// [`read_payload_into`] with a lower limit than [`MAX_MESSAGE`] (a server's
+/// `--max-message`): a longer payload is `TooLarge` without reading on.
+pub fn read_payload_limited(
+    r: &mut impl Read,
+    buf: &mut Vec<u8>,
+    limit: u32,
+) -> Result<Option<usize>> {
     let mut len = [0u8; 4];
     let mut got = 0;
     while got < 4 {
@@ -75,7 +85,7 @@ pub fn read_payload_into(r: &mut impl Read, buf: &mut Vec<u8>) -> Result<Option<
         }
     }
     let len = u32::from_le_bytes(len);
-    if len > MAX_MESSAGE {
+    if len > limit.min(MAX_MESSAGE) {
         return Err(WireError::TooLarge(len as u64));
     }
     let len = len as usize;

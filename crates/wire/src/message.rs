@@ -284,4 +284,6 @@ pub mod error_code {
     pub const UNKNOWN_SURFACE: u32 = 7;
     /// `CreateSurface` with an id already in use on this connection.
     pub const SURFACE_EXISTS: u32 = 8;
+    /// Past one of the server's limits for a client (contexts, surfaces, framebuffer bytes).
+    pub const LIMIT: u32 = 9;
 }

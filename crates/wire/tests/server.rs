@@ -553,3 +553,96 @@ fn streamed_batches_are_validated() {
     assert_eq!(f.image.pixel(96, 66), [255, 0, 0, 255]);
     s.stop();
 }
+
+/// Per-client limits (docs/SECURITY.md): one context past `max_contexts`, or framebuffers past
+/// `max_framebuffer_bytes` (new, resized, or a surface), get `LIMIT` and a disconnect; the
+/// others of the server go on.
+#[test]
+fn client_limits_are_kept() {
+    let s = start(ServerConfig {
+        limits: wire::server::ClientLimits {
+            max_contexts: 2,
+            // Two 64x64 double-buffered RGBA + 24-bit depth framebuffers: 12 bytes a pixel.
+            max_framebuffer_bytes: 2 * 64 * 64 * 12,
+        },
+        ..ServerConfig::default()
+    });
+    let config = ContextConfig::default();
+    let mut good = connect(&s.addrs[0]);
+    good.create_context(1, 8, 8, config, None).unwrap();
+
+    // A third context.
+    let mut c = connect(&s.addrs[0]);
+    c.create_context(1, 8, 8, config, None).unwrap();
+    c.create_context(2, 8, 8, config, None).unwrap();
+    c.create_context(3, 8, 8, config, None).unwrap();
+    expect_error_then_close(&mut c, error_code::LIMIT);
+    // Framebuffers: one that fits, one that does not.
+    let mut c = connect(&s.addrs[1]);
+    c.create_context(1, 64, 64, config, None).unwrap();
+    c.create_context(2, 64, 65, config, None).unwrap();
+    expect_error_then_close(&mut c, error_code::LIMIT);
+    // A resize past it.
+    let mut c = connect(&s.addrs[0]);
+    c.create_context(1, 64, 64, config, None).unwrap();
+    c.make_current(1, 128, 64).unwrap();
+    c.make_current(1, 128, 65).unwrap();
+    expect_error_then_close(&mut c, error_code::LIMIT);
+    // A surface past it.
+    let mut c = connect(&s.addrs[0]);
+    c.create_surface(1, 64, 64, config).unwrap();
+    c.create_surface(2, 64, 64, config).unwrap();
+    c.create_surface(3, 1, 1, config).unwrap();
+    expect_error_then_close(&mut c, error_code::LIMIT);
+
+    assert_eq!(good.request(1, Command::GetError).unwrap(), Reply::Uint(0));
+    good.goodbye().unwrap();
+    s.stop();
+}
+
+/// `max_message`: a longer message is a protocol error (MALFORMED) without reading it.
+#[test]
+fn messages_past_the_servers_limit_are_refused() {
+    let s = start(ServerConfig {
+        max_message: 4096,
+        ..ServerConfig::default()
+    });
+    let mut c = connect(&s.addrs[0]);
+    c.create_context(1, 8, 8, ContextConfig::default(), None)
+        .unwrap();
+    c.send_raw(&5000u32.to_le_bytes()).unwrap();
+    expect_error_then_close(&mut c, error_code::MALFORMED);
+    s.stop();
+}
+
+/// `max_clients`: one client more gets status UNAVAILABLE, and is served once one leaves.
+#[test]
+fn clients_past_the_maximum_are_refused() {
+    let s = start(ServerConfig {
+        max_clients: 2,
+        ..ServerConfig::default()
+    });
+    let a = connect(&s.addrs[0]);
+    let b = connect(&s.addrs[1]);
+    match Connection::connect_with(&s.addrs[0], &hello()) {
+        Err(WireError::Refused(wire::handshake::status::UNAVAILABLE, r)) => {
+            assert!(r.contains("--max-clients"), "{r}")
+        }
+        other => panic!("a third client: {:?}", other.err()),
+    }
+    a.goodbye().unwrap();
+    // The server notices the goodbye when it next accepts.
+    let start = std::time::Instant::now();
+    loop {
+        match Connection::connect_with(&s.addrs[0], &hello()) {
+            Ok(c) => {
+                c.goodbye().unwrap();
+                break;
+            }
+            Err(_) if start.elapsed() < LIMIT => std::thread::sleep(Duration::from_millis(20)),
+            Err(e) => panic!("no room after a client left: {e}"),
+        }
+    }
+    b.goodbye().unwrap();
+    s.stop();
+}

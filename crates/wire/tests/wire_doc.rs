@@ -241,6 +241,7 @@ fn handshake_constants_match() {
         (SERVER, "SERVER"),
         (UNKNOWN_SURFACE, "UNKNOWN_SURFACE"),
         (SURFACE_EXISTS, "SURFACE_EXISTS"),
+        (LIMIT, "LIMIT"),
     ] {
         assert!(d.contains(&format!("| {code} | `{name}` |")), "{name}");
     }

@@ -27,6 +27,34 @@ pub(super) struct RemoteContext {
     pub(super) surfaces: Option<(u32, u32)>,
 }
 
+/// What one client may hold (`softgl serve --max-contexts`, `--max-client-mem`).
+#[derive(Clone, Copy, Debug)]
+pub struct ClientLimits {
+    /// Contexts, and surfaces, each.
+    pub max_contexts: usize,
+    /// Bytes of the client's framebuffers (contexts' and surfaces').
+    pub max_framebuffer_bytes: u64,
+}
+
+impl Default for ClientLimits {
+    fn default() -> Self {
+        ClientLimits {
+            max_contexts: 64,
+            max_framebuffer_bytes: 1 << 30,
+        }
+    }
+}
+
+/// The bytes a framebuffer of `c` holds: colour (one or two buffers of 4 bytes a pixel),
+/// depth (4), stencil (1), accumulation (8).
+pub(super) fn framebuffer_bytes(c: &gl::FramebufferConfig) -> u64 {
+    let per_pixel = 4 * (1 + u64::from(c.double_buffered))
+        + if c.depth_bits > 0 { 4 } else { 0 }
+        + if c.stencil_bits > 0 { 1 } else { 0 }
+        + if c.accum_bits > 0 { 8 } else { 0 };
+    u64::from(c.width) * u64::from(c.height) * per_pixel
+}
+
 #[derive(Default)]
 pub(crate) struct Contexts {
     pub(super) map: HashMap<u32, RemoteContext>,
@@ -35,6 +63,7 @@ pub(crate) struct Contexts {
     pub(super) raw_tiles: bool,
     /// The context the last message ran commands on.
     last_ctx: Option<u32>,
+    pub(super) limits: ClientLimits,
 }
 
 pub(super) fn bad(msg: String) -> Refusal {
@@ -86,11 +115,55 @@ fn execute_all(ctx: &mut Context, commands: Vec<Command>) {
 
 impl Contexts {
     /// A client's contexts; `raw_tiles`: its frames may carry raw tiles.
-    pub(crate) fn new(raw_tiles: bool) -> Self {
+    pub(crate) fn new(raw_tiles: bool, limits: ClientLimits) -> Self {
         Contexts {
             raw_tiles,
+            limits,
             ..Contexts::default()
         }
+    }
+
+    /// Refuses a framebuffer change that would take the client's framebuffers from `old`
+    /// bytes (the one replaced, 0 for a new one) to `new` past its limit.
+    pub(super) fn check_framebuffer(
+        &self,
+        old: u64,
+        new: &gl::FramebufferConfig,
+    ) -> Result<(), Refusal> {
+        let held: u64 = self
+            .map
+            .values()
+            .map(|c| framebuffer_bytes(c.fb.lock().unwrap_or_else(|e| e.into_inner()).config()))
+            .chain(self.surfaces.values().map(|s| {
+                framebuffer_bytes(s.fb.lock().unwrap_or_else(|e| e.into_inner()).config())
+            }))
+            .sum();
+        let after = held.saturating_sub(old) + framebuffer_bytes(new);
+        if after > self.limits.max_framebuffer_bytes {
+            return Err((
+                error_code::LIMIT,
+                format!(
+                    "framebuffers of {after} bytes would exceed this client's {} \
+                     (softgl serve --max-client-mem)",
+                    self.limits.max_framebuffer_bytes
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Refuses an object beyond `max_contexts` (`what`: "contexts" or "surfaces").
+    pub(super) fn check_count(&self, held: usize, what: &str) -> Result<(), Refusal> {
+        if held >= self.limits.max_contexts {
+            return Err((
+                error_code::LIMIT,
+                format!(
+                    "more than {} {what} (softgl serve --max-contexts)",
+                    self.limits.max_contexts
+                ),
+            ));
+        }
+        Ok(())
     }
 
     pub(super) fn get(&mut self, id: u32) -> Result<&mut RemoteContext, Refusal> {
@@ -131,7 +204,9 @@ impl Contexts {
                 if self.map.contains_key(&id) {
                     return Err((error_code::CONTEXT_EXISTS, format!("context {id} exists")));
                 }
+                self.check_count(self.map.len(), "contexts")?;
                 let fb_config = config.framebuffer(width, height).map_err(bad)?;
+                self.check_framebuffer(0, &fb_config)?;
                 let mut gl = match share {
                     None => Context::new(),
                     Some(s) => Context::with_share_group(self.get(s)?.gl.share_group()),
@@ -160,13 +235,17 @@ impl Contexts {
             }
             ClientMessage::MakeCurrent { id, width, height } => {
                 check_size(width, height).map_err(bad)?;
-                let c = self.get(id)?;
-                let same = {
+                let (same, old) = {
+                    let c = self.get(id)?;
                     let fb = c.fb.lock().unwrap_or_else(|e| e.into_inner());
-                    (fb.width(), fb.height()) == (width, height)
+                    let same = (fb.width(), fb.height()) == (width, height);
+                    (same && c.surfaces.is_none(), framebuffer_bytes(fb.config()))
                 };
-                if !same || c.surfaces.is_some() {
-                    let cfg = c.config.framebuffer(width, height).map_err(bad)?;
+                if !same {
+                    let config = self.get(id)?.config;
+                    let cfg = config.framebuffer(width, height).map_err(bad)?;
+                    self.check_framebuffer(old, &cfg)?;
+                    let c = self.get(id)?;
                     c.surfaces = None;
                     c.fb = Framebuffer::shared(cfg);
                     c.gl.make_current(Some(c.fb.clone()));

@@ -19,7 +19,12 @@ use std::time::Duration;
 
 use crate::addr::Stream;
 use crate::error::Result;
+pub use contexts::ClientLimits;
 use listen::Listener;
+
+/// Connections refused for being past `max_clients` that may be answered at once (each on a
+/// thread of its own for at most the handshake's time); more are closed unanswered.
+const MAX_REFUSING: usize = 8;
 
 /// How long the accept loop sleeps when no client is waiting.
 const POLL: Duration = Duration::from_millis(20);
@@ -42,6 +47,12 @@ pub struct ServerConfig {
     /// Users besides the server's own whose processes may connect to its Unix sockets
     /// (`--allow-uid`).
     pub allow_uids: Vec<u32>,
+    /// Clients served at once (`--max-clients`); one more gets status UNAVAILABLE.
+    pub max_clients: usize,
+    /// Largest message a client may send, in bytes (`--max-message`, at most MAX_MESSAGE).
+    pub max_message: u32,
+    /// What each client may hold (`--max-contexts`, `--max-client-mem`).
+    pub limits: ClientLimits,
 }
 
 impl Default for ServerConfig {
@@ -52,8 +63,46 @@ impl Default for ServerConfig {
             tls: None,
             insecure: false,
             allow_uids: Vec::new(),
+            max_clients: 256,
+            max_message: crate::MAX_MESSAGE,
+            limits: ClientLimits::default(),
         }
     }
+}
+
+/// One whole server session over `input` (a client's bytes from its hello on) and what the
+/// server wrote back: for fuzzing and property tests of a session (`fuzz/`,
+/// `tests/session_bytes.rs`). The client is admitted as a Unix peer of the server's uid,
+/// with `config`'s token and limits. Never panics: whatever `input` holds, the session ends
+/// with Ok (the client left) or Err (it was dropped).
+#[doc(hidden)]
+pub fn session_over_bytes(
+    input: &[u8],
+    config: &ServerConfig,
+) -> (std::result::Result<String, String>, Vec<u8>) {
+    struct Duplex<'a> {
+        input: &'a [u8],
+        output: Vec<u8>,
+    }
+    impl std::io::Read for Duplex<'_> {
+        fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+            self.input.read(buf)
+        }
+    }
+    impl std::io::Write for Duplex<'_> {
+        fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+            self.output.write(buf)
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+    let mut reader = std::io::BufReader::new(Duplex {
+        input,
+        output: Vec::new(),
+    });
+    let end = session::converse(&mut reader, config, |_| Ok(()));
+    (end, reader.into_inner().output)
 }
 
 /// Stops a running [`Server`] from another thread.
@@ -78,6 +127,35 @@ struct Client {
 }
 
 impl Server {
+    /// Answers client `id`, past `max_clients`, with status UNAVAILABLE on a thread of its
+    /// own, or closes it unanswered when `MAX_REFUSING` such answers are under way.
+    fn refuse_full(
+        &self,
+        id: u64,
+        a: listen::Accepted,
+        refusing: &Arc<std::sync::atomic::AtomicUsize>,
+    ) {
+        let max = self.config.max_clients;
+        if refusing.fetch_add(1, Ordering::SeqCst) >= MAX_REFUSING {
+            refusing.fetch_sub(1, Ordering::SeqCst);
+            log(&format!(
+                "client {id} dropped: {max} clients are served (--max-clients)"
+            ));
+            return;
+        }
+        let config = self.config.clone();
+        let refusing = refusing.clone();
+        let spawned = std::thread::Builder::new()
+            .name(format!("softgl-refuse-{id}"))
+            .spawn(move || {
+                session::refuse_full(id, a, &config);
+                refusing.fetch_sub(1, Ordering::SeqCst);
+            });
+        if spawned.is_err() {
+            log(&format!("client {id} dropped: no thread to answer it"));
+        }
+    }
+
     /// Binds every address ("unix:PATH", "tcp:HOST:PORT"); TCP needs `config.token`, and
     /// `config.tls` or `config.insecure` with a loopback HOST (`listen`).
     pub fn bind(addrs: &[impl AsRef<str>], config: ServerConfig) -> Result<Server> {
@@ -114,6 +192,7 @@ impl Server {
             log(&format!("listening on {a}"));
         }
         let mut clients: Vec<Client> = Vec::new();
+        let refusing = Arc::new(std::sync::atomic::AtomicUsize::new(0));
         let mut next_id = 0u64;
         while !self.stop.load(Ordering::SeqCst) {
             let mut accepted = false;
@@ -124,6 +203,11 @@ impl Server {
                         next_id += 1;
                         let id = next_id;
                         log(&format!("client {id} connected from {}", a.peer));
+                        clients.retain(|c| !c.handle.is_finished());
+                        if clients.len() >= self.config.max_clients {
+                            self.refuse_full(id, a, &refusing);
+                            continue;
+                        }
                         let Ok(clone) = a.stream.try_clone() else {
                             log(&format!("client {id} dropped: cannot clone its socket"));
                             continue;

@@ -4,12 +4,12 @@
 //! other clients are not affected). Nothing of a client is decoded past its hello before it
 //! is admitted and authenticated (`docs/SECURITY.md`).
 
-use std::io::{self, BufReader, Write};
+use std::io::{self, BufReader, Read, Write};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::addr::Stream;
 use crate::error::WireError;
-use crate::framing::{decode, read_payload_into, write_message};
+use crate::framing::{decode, read_payload_limited, write_message};
 use crate::handshake::{answer, read_client_hello, status, write_server_hello, ServerHello};
 use crate::message::{error_code, ClientMessage, ServerMessage};
 use crate::server::batch_stream::is_batch;
@@ -38,7 +38,7 @@ pub(crate) fn serve(id: u64, a: Accepted, config: &ServerConfig) {
     log(&format!("client {id} disconnected: {end}"));
 }
 
-fn send_error(w: &mut Stream, code: u32, message: &str) {
+fn send_error(w: &mut impl Write, code: u32, message: &str) {
     let _ = write_message(
         w,
         &ServerMessage::Error {
@@ -115,6 +115,21 @@ fn admit(a: Accepted, config: &ServerConfig) -> Result<Stream, String> {
     }
 }
 
+/// A client past the server's `max_clients`: admitted as any (TLS, uid), its hello answered
+/// with status UNAVAILABLE, then closed; logs one line.
+pub(crate) fn refuse_full(id: u64, a: Accepted, config: &ServerConfig) {
+    let _ = a.stream.set_read_timeout(Some(HANDSHAKE_TIMEOUT));
+    let _ = a.stream.set_write_timeout(Some(HANDSHAKE_TIMEOUT));
+    let why = format!(
+        "the server is full: {} clients are served (softgl serve --max-clients)",
+        config.max_clients
+    );
+    if let Ok(stream) = admit(a, config) {
+        refuse(&mut BufReader::new(stream), status::UNAVAILABLE, &why);
+    }
+    log(&format!("client {id} disconnected: refused: {why}"));
+}
+
 /// Ok(how the client left) or Err(why it was dropped), as log text.
 fn run(a: Accepted, config: &ServerConfig) -> Result<String, String> {
     a.stream
@@ -123,8 +138,21 @@ fn run(a: Accepted, config: &ServerConfig) -> Result<String, String> {
         .map_err(|e| format!("socket setup: {e}"))?;
     let stream = admit(a, config)?;
     let mut reader = BufReader::new(stream);
+    converse(&mut reader, config, |s: &Stream| {
+        s.set_read_timeout(config.idle_timeout)?;
+        s.set_write_timeout(config.idle_timeout)
+    })
+}
 
-    let hello = match read_client_hello(&mut reader) {
+/// The conversation with an admitted client on any byte stream: its hello judged, then its
+/// messages until it leaves or is dropped (`accepted` runs on the stream once its hello was
+/// accepted: the socket's idle timeouts). Ok(how the client left) or Err(why it was dropped).
+pub(crate) fn converse<S: Read + Write>(
+    reader: &mut BufReader<S>,
+    config: &ServerConfig,
+    accepted: impl FnOnce(&S) -> io::Result<()>,
+) -> Result<String, String> {
+    let hello = match read_client_hello(reader) {
         Ok(h) => h,
         Err(e @ WireError::BadMagic(_)) => {
             let _ = write_server_hello(
@@ -145,22 +173,20 @@ fn run(a: Accepted, config: &ServerConfig) -> Result<String, String> {
     if ans.status != status::OK {
         return Err(format!("handshake refused: {}", ans.reason));
     }
-    reader
-        .get_ref()
-        .set_read_timeout(config.idle_timeout)
-        .and_then(|_| reader.get_ref().set_write_timeout(config.idle_timeout))
-        .map_err(|e| format!("socket setup: {e}"))?;
+    accepted(reader.get_ref()).map_err(|e| format!("socket setup: {e}"))?;
 
-    let mut contexts = Contexts::new(ans.features & crate::handshake::features::RAW_TILES != 0);
+    let raw_tiles = ans.features & crate::handshake::features::RAW_TILES != 0;
+    let mut contexts = Contexts::new(raw_tiles, config.limits);
     // Reused from message to message (`read_payload_into`).
     let mut buf = Vec::new();
     loop {
-        let read = read_payload_into(&mut reader, &mut buf).and_then(|n| match n {
-            // A batch runs as it is decoded (`batch_stream`); other messages are decoded whole.
-            Some(n) if is_batch(&buf[..n]) => Ok(Some(Incoming::Batch(n))),
-            Some(n) => decode::<ClientMessage>(&buf[..n]).map(|m| Some(Incoming::Message(m))),
-            None => Ok(None),
-        });
+        let read =
+            read_payload_limited(reader, &mut buf, config.max_message).and_then(|n| match n {
+                // A batch runs as it is decoded (`batch_stream`); other messages are decoded whole.
+                Some(n) if is_batch(&buf[..n]) => Ok(Some(Incoming::Batch(n))),
+                Some(n) => decode::<ClientMessage>(&buf[..n]).map(|m| Some(Incoming::Message(m))),
+                None => Ok(None),
+            });
         let incoming = match read {
             Ok(Some(Incoming::Message(ClientMessage::Goodbye))) => return Ok("goodbye".into()),
             Ok(Some(m)) => m,
@@ -204,7 +230,7 @@ fn run(a: Accepted, config: &ServerConfig) -> Result<String, String> {
 }
 
 /// Writes one answer.
-fn send(w: &mut Stream, answer: Outgoing) -> Result<(), WireError> {
+fn send(w: &mut impl Write, answer: Outgoing) -> Result<(), WireError> {
     match answer {
         Outgoing::Message(m) => write_message(w, &m),
         Outgoing::Encoded(bytes) => Ok(w.write_all(&bytes)?),

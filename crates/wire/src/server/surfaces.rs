@@ -12,7 +12,7 @@ use super::frames::{FrameState, Outgoing};
 use crate::message::{check_size, error_code, ContextConfig, FrameBuffer};
 
 pub(crate) struct Surface {
-    fb: SharedFramebuffer,
+    pub(super) fb: SharedFramebuffer,
     config: ContextConfig,
     frames: FrameState,
 }
@@ -38,7 +38,9 @@ impl Contexts {
         if self.surfaces.contains_key(&id) {
             return Err((error_code::SURFACE_EXISTS, format!("surface {id} exists")));
         }
+        self.check_count(self.surfaces.len(), "surfaces")?;
         let cfg = config.framebuffer(width, height).map_err(bad)?;
+        self.check_framebuffer(0, &cfg)?;
         let surface = Surface {
             fb: Framebuffer::shared(cfg),
             config,
@@ -53,6 +55,15 @@ impl Contexts {
         let fb = self.surface(id)?.fb.clone();
         if size_of(&fb) == (width, height) {
             return Ok(None);
+        }
+        {
+            let (old, mut cfg) = {
+                let f = fb.lock().unwrap_or_else(|e| e.into_inner());
+                (super::contexts::framebuffer_bytes(f.config()), *f.config())
+            };
+            cfg.width = width;
+            cfg.height = height;
+            self.check_framebuffer(old, &cfg)?;
         }
         // With nothing pending for the old size, as the C libraries resize a drawable.
         self.finish_drawing(&fb);
