@@ -10,6 +10,13 @@ mod serve;
 
 use std::process::ExitCode;
 
+/// mimalloc, not the system allocator, for the render server: glibc keeps what a client's
+/// thread freed in that thread's arena, so a disconnected client's framebuffers, textures and
+/// lists stayed resident (about 40 MB of a 50 MB client, measured); mimalloc returns freed
+/// pages within milliseconds (`cli/tests/remote_faults.rs`).
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 const HELP: &str = "\
 softgl: a memory-safe OpenGL 1.5 implementation
 

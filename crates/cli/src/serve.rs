@@ -4,8 +4,9 @@
 //! `--insecure`, on loopback. Unix sockets are owner-only; `--allow-uid` lets other users'
 //! processes in. SIGTERM and SIGINT stop it cleanly: the listeners close, Unix socket files
 //! are removed, clients are disconnected, and it exits with status 0.
+use std::os::unix::process::CommandExt;
 use std::path::Path;
-use std::process::ExitCode;
+use std::process::{Command, ExitCode};
 use std::time::Duration;
 
 use wire::server::{Server, ServerConfig};
@@ -37,7 +38,27 @@ fn bytes(s: &str) -> Option<u64> {
     digits.parse::<u64>().ok()?.checked_mul(1 << shift)
 }
 
+/// The options of the binary's allocator (mimalloc, `main.rs`) for the server, which it reads
+/// only at process start: a freed page goes back to the system at once, so that a client's
+/// memory leaves with it (its thread's pages would otherwise stay resident until reused).
+const ALLOCATOR_ENV: [(&str, &str); 2] = [
+    ("MIMALLOC_PURGE_DECOMMITS", "1"),
+    ("MIMALLOC_PURGE_DELAY", "0"),
+];
+
 pub fn main(args: &[String]) -> Result<ExitCode, String> {
+    if std::env::var_os(ALLOCATOR_ENV[0].0).is_none() {
+        if let Ok(exe) = std::env::current_exe() {
+            // The same process (pid, signals, files), started again with the options set;
+            // exec returns only when it failed, and the server then runs with the defaults.
+            let err = Command::new(exe)
+                .arg("serve")
+                .args(args)
+                .envs(ALLOCATOR_ENV)
+                .exec();
+            eprintln!("softgl serve: running with the allocator's defaults (exec: {err})");
+        }
+    }
     let mut listen = Vec::new();
     let mut config = ServerConfig::default();
     let (mut cert, mut key) = (None, None);

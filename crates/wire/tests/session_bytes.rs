@@ -116,6 +116,10 @@ fn messages(out: &[u8]) -> usize {
 
 #[test]
 fn a_valid_session_renders() {
+    // scripts/fuzz.sh seeds the session target with it.
+    if let Some(p) = std::env::var_os("SOFTGL_WRITE_SEED") {
+        std::fs::write(p, valid_session()).unwrap();
+    }
     let (end, out) = survives(&valid_session());
     assert_eq!(end, Ok("goodbye".to_string()));
     assert_eq!(out[18], wire::handshake::status::OK);
