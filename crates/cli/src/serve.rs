@@ -22,7 +22,7 @@ const HELP: &str = "  --token-file FILE  clients must send this token (SOFTGL_TO
   --allow-uid UID  a user besides this one whose processes may use the Unix sockets (repeatable)
   --idle-timeout SECS  disconnect clients silent this long; 0 never (default 600)
   --max-clients N  clients served at once; one more is refused (default 256)
-  --max-contexts N  contexts, and surfaces, per client (default 64)
+  --max-contexts N  contexts, and surfaces, per client (default 1024)
   --max-message BYTES  largest message a client may send (default and most 64M)
   --max-client-mem BYTES  a client's framebuffers at most (default 1G)
   BYTES: a number, or one with K, M or G (1024-based)";

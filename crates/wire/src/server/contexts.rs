@@ -39,7 +39,7 @@ pub struct ClientLimits {
 impl Default for ClientLimits {
     fn default() -> Self {
         ClientLimits {
-            max_contexts: 64,
+            max_contexts: 1024,
             max_framebuffer_bytes: 1 << 30,
         }
     }
